@@ -1,0 +1,41 @@
+# Set-up and the two main jobs. `make demo` and `make test` create .venv when it is missing.
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test test-all install assets specs bench lint clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	# The CPU build of torch first: an unpinned torch would pull a multi-GB CUDA build.
+	$(BIN)/python -m pip install -q torch==2.13.0
+	$(BIN)/python -m pip install -q -e '.[dev]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/acrg-bench demo
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+test-all: $(STAMP)
+	$(BIN)/python -m pytest -q -m ''
+
+assets: $(STAMP)
+	$(BIN)/acrg-bench build-assets
+
+specs: $(STAMP)
+	$(BIN)/acrg-bench build-scenes --specs-only
+
+bench: $(STAMP)
+	$(BIN)/python bench/bench_generation.py
+
+lint: $(STAMP)
+	$(BIN)/ruff check acrg_bullet agents tests bench
+
+clean:
+	rm -rf $(VENV) .pytest_cache build *.egg-info

@@ -1,0 +1,1 @@
+"""Asset builders (furniture); registered on import."""

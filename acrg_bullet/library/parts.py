@@ -1,0 +1,223 @@
+"""Building blocks of the furniture and object library: parts, meshes, surfaces, assets.
+
+An asset is one rigid body made of several primitive *parts* (boxes, cylinders, spheres) and
+optional OBJ *meshes* (lathed bowls, lamp shades, rings). Every asset shares one frame
+convention, which the room generator relies on:
+
+* origin at the centre of the footprint, on the floor: ``z = 0`` is the asset's lowest point;
+* the front faces local ``+y``; the back (the side that goes against a wall) is at ``-y``;
+* wall-mounted assets (paintings, switches, windows, doors) have their back face at
+  ``y = -depth / 2`` and are lifted to ``mount_height`` by the generator.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+
+RGBA = tuple[float, float, float, float]
+Vec3 = tuple[float, float, float]
+
+
+class Placement(str, enum.Enum):
+    """Where an asset goes in a room."""
+
+    FLOOR_WALL = "floor_wall"  # on the floor, back against a wall (fridge, counter, bed)
+    FLOOR_FREE = "floor_free"  # on the floor, free-standing (chair, table, floor lamp)
+    FLOOR_COVER = "floor_cover"  # flat on the floor, walkable (rug)
+    SURFACE = "surface"  # stands on a receptacle surface (toaster, book)
+    WALL = "wall"  # hangs on a wall (painting, light switch, window, door)
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """A triangle mesh in the asset frame; faces index ``vertices`` from 0."""
+
+    vertices: tuple[Vec3, ...]
+    faces: tuple[tuple[int, int, int], ...]
+
+    def bounds(self) -> tuple[Vec3, Vec3]:
+        xs, ys, zs = zip(*self.vertices)
+        return (min(xs), min(ys), min(zs)), (max(xs), max(ys), max(zs))
+
+
+@dataclass(frozen=True)
+class Part:
+    """One visual (and, unless ``collide`` is False, collision) element.
+
+    Attributes:
+        shape: ``box`` | ``cylinder`` | ``sphere`` | ``mesh``.
+        size: box ``(sx, sy, sz)`` full extents; cylinder ``(radius, length)`` along local z;
+            sphere ``(radius,)``; mesh ``()`` (the mesh is already in the asset frame).
+        xyz: centre of the part in the asset frame (ignored for meshes: use ``(0, 0, 0)``).
+        rgba: colour, components in 0..1.
+        rpy: roll, pitch, yaw of the part in radians.
+        mesh: key into :attr:`AssetSpec.meshes` when ``shape == "mesh"``.
+        collide: also a collision element (False for thin decoration such as knobs).
+    """
+
+    shape: str
+    size: tuple[float, ...]
+    xyz: Vec3
+    rgba: RGBA
+    rpy: Vec3 = (0.0, 0.0, 0.0)
+    mesh: str | None = None
+    collide: bool = True
+
+    def __post_init__(self) -> None:
+        want = {"box": 3, "cylinder": 2, "sphere": 1, "mesh": 0}
+        if self.shape not in want:
+            raise ValueError(f"part shape {self.shape!r}; expected one of {sorted(want)}")
+        if len(self.size) != want[self.shape]:
+            raise ValueError(f"{self.shape} part needs {want[self.shape]} sizes, got {self.size}")
+        if self.shape == "mesh" and not self.mesh:
+            raise ValueError("mesh part needs a mesh name")
+
+    def corners(self, meshes: dict[str, Mesh]) -> list[Vec3]:
+        """Points whose bounding box bounds the part (used for footprints)."""
+        if self.shape == "mesh":
+            return list(meshes[self.mesh].vertices)  # type: ignore[index]
+        if self.shape == "box":
+            hx, hy, hz = (s / 2 for s in self.size)
+        elif self.shape == "cylinder":
+            hx = hy = self.size[0]
+            hz = self.size[1] / 2
+        else:
+            hx = hy = hz = self.size[0]
+        pts = [(sx * hx, sy * hy, sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+        return [_add(self.xyz, _rotate_rpy(p, self.rpy)) for p in pts]
+
+
+@dataclass(frozen=True)
+class Surface:
+    """A horizontal area objects can stand on, in the asset frame.
+
+    ``z`` is the height of the surface above the asset origin; the extent is the rectangle
+    ``[xmin, xmax] x [ymin, ymax]``; ``clearance`` is the free height above it (a shelf under
+    another shelf), None when open above.
+    """
+
+    name: str
+    z: float
+    xmin: float
+    xmax: float
+    ymin: float
+    ymax: float
+    clearance: float | None = None
+
+
+@dataclass
+class AssetSpec:
+    """What an asset builder returns: geometry plus the metadata the generator reads.
+
+    Attributes:
+        kind: the category for the 22 targets (``"Toaster"``), else a furniture kind
+            (``"CounterCabinet"``).
+        variant: 0-based variant number; the asset id is ``f"{kind}_{variant}"``.
+        placement: where it goes (:class:`Placement`).
+        parts: the primitive parts.
+        meshes: named meshes referenced by mesh parts.
+        surfaces: receptacle surfaces (empty for non-receptacles).
+        anchors: fixed mount points for child objects, by child kind, in the asset frame,
+            e.g. a stove's ``{"StoveBurner": [(x, y, z), ...]}`` or a vanity's ``{"Sink": ...}``.
+        mount_height: for WALL assets, the height of the asset's bottom above the floor.
+        mass: kg, used when a SURFACE object is dropped and settled by physics.
+        tags: free labels the generator may filter on (``"kitchen"``, ``"bathroom"``).
+    """
+
+    kind: str
+    variant: int
+    placement: Placement
+    parts: list[Part]
+    meshes: dict[str, Mesh] = field(default_factory=dict)
+    surfaces: list[Surface] = field(default_factory=list)
+    anchors: dict[str, list[Vec3]] = field(default_factory=dict)
+    mount_height: float = 0.0
+    mass: float = 1.0
+    tags: tuple[str, ...] = ()
+
+    @property
+    def asset_id(self) -> str:
+        return f"{self.kind}_{self.variant}"
+
+    def bounds(self) -> tuple[Vec3, Vec3]:
+        """Axis-aligned bounds of all parts in the asset frame."""
+        pts = [c for part in self.parts for c in part.corners(self.meshes)]
+        xs, ys, zs = zip(*pts)
+        return (min(xs), min(ys), min(zs)), (max(xs), max(ys), max(zs))
+
+
+# --- mesh helpers -------------------------------------------------------------------------
+
+
+def lathe(profile: list[tuple[float, float]], segments: int = 24, z0: float = 0.0,
+          xy: tuple[float, float] = (0.0, 0.0)) -> Mesh:
+    """Surface of revolution about the z axis.
+
+    Args:
+        profile: ``(radius, z)`` points from bottom to top; a radius of 0 closes the mesh there.
+        segments: number of steps around the axis.
+        z0: added to every z.
+        xy: centre of the axis in the asset frame.
+    """
+    verts: list[Vec3] = []
+    for r, z in profile:
+        for k in range(segments):
+            a = 2 * math.pi * k / segments
+            verts.append((xy[0] + r * math.cos(a), xy[1] + r * math.sin(a), z0 + z))
+    faces: list[tuple[int, int, int]] = []
+    for i in range(len(profile) - 1):
+        for k in range(segments):
+            a, b = i * segments + k, i * segments + (k + 1) % segments
+            c, d = a + segments, b + segments
+            faces += [(a, b, d), (a, d, c)]
+    # caps so that a closed profile renders solid from every side
+    for ring, flip in ((0, True), (len(profile) - 1, False)):
+        r, z = profile[ring]
+        if r <= 0:
+            continue
+        centre = len(verts)
+        verts.append((xy[0], xy[1], z0 + z))
+        for k in range(segments):
+            a, b = ring * segments + k, ring * segments + (k + 1) % segments
+            faces.append((centre, b, a) if flip else (centre, a, b))
+    return Mesh(tuple(verts), tuple(faces))
+
+
+def torus(major: float, minor: float, z: float, segments: int = 24, sides: int = 8,
+          xy: tuple[float, float] = (0.0, 0.0)) -> Mesh:
+    """A ring (burner ring, handle loop) lying in the horizontal plane at height ``z``."""
+    verts: list[Vec3] = []
+    for i in range(segments):
+        a = 2 * math.pi * i / segments
+        for j in range(sides):
+            b = 2 * math.pi * j / sides
+            r = major + minor * math.cos(b)
+            verts.append((xy[0] + r * math.cos(a), xy[1] + r * math.sin(a), z + minor * math.sin(b)))
+    faces: list[tuple[int, int, int]] = []
+    for i in range(segments):
+        for j in range(sides):
+            a = i * sides + j
+            b = ((i + 1) % segments) * sides + j
+            c = ((i + 1) % segments) * sides + (j + 1) % sides
+            d = i * sides + (j + 1) % sides
+            faces += [(a, b, c), (a, c, d)]
+    return Mesh(tuple(verts), tuple(faces))
+
+
+def _rotate_rpy(p: Vec3, rpy: Vec3) -> Vec3:
+    """Rotate ``p`` by URDF roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll))."""
+    x, y, z = p
+    r, pt, yw = rpy
+    # roll about x
+    y, z = y * math.cos(r) - z * math.sin(r), y * math.sin(r) + z * math.cos(r)
+    # pitch about y
+    x, z = x * math.cos(pt) + z * math.sin(pt), -x * math.sin(pt) + z * math.cos(pt)
+    # yaw about z
+    x, y = x * math.cos(yw) - y * math.sin(yw), x * math.sin(yw) + y * math.cos(yw)
+    return (x, y, z)
+
+
+def _add(a: Vec3, b: Vec3) -> Vec3:
+    return (a[0] + b[0], a[1] + b[1], a[2] + b[2])

@@ -1,0 +1,1 @@
+"""Asset builders (structure); registered on import."""

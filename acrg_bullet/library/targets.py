@@ -1,0 +1,1 @@
+"""Asset builders (targets); registered on import."""
