@@ -1,1 +1,1152 @@
-"""Asset builders (furniture); registered on import."""
+"""Asset builders for non-target furniture; registered on import.
+
+Kitchen counters and ranges, tables, seating, storage, beds, bathroom fixtures, house plants and
+cardboard boxes. Every builder follows the frame convention of :mod:`acrg_bullet.library.parts`
+(origin at the footprint centre on the floor, front at ``+y``). Receptacles carry their
+:class:`Surface` list (inset ~3 cm from the edges) and mount-point ``anchors``.
+
+Cabinet-like assets are one collision carcass plus thin non-colliding fronts (doors, drawer
+fronts, handles), so the collision geometry stays a handful of boxes.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Part, Placement, Surface, lathe, torus
+from acrg_bullet.library.registry import register
+
+# --- shared palettes (the same colours recur across kinds, so colour never gives a kind away) --
+
+WHITE: RGBA = (0.92, 0.92, 0.90, 1.0)
+CREAM: RGBA = (0.89, 0.84, 0.72, 1.0)
+BLACK: RGBA = (0.11, 0.11, 0.12, 1.0)
+CHARCOAL: RGBA = (0.24, 0.24, 0.26, 1.0)
+GREY: RGBA = (0.55, 0.56, 0.57, 1.0)
+STEEL: RGBA = (0.70, 0.72, 0.74, 1.0)
+DARK_STEEL: RGBA = (0.40, 0.42, 0.44, 1.0)
+OAK: RGBA = (0.72, 0.54, 0.34, 1.0)
+WALNUT: RGBA = (0.40, 0.26, 0.16, 1.0)
+PINE: RGBA = (0.83, 0.69, 0.49, 1.0)
+RED: RGBA = (0.60, 0.26, 0.23, 1.0)
+BLUE: RGBA = (0.29, 0.38, 0.53, 1.0)
+GREEN: RGBA = (0.38, 0.48, 0.38, 1.0)
+SAND: RGBA = (0.76, 0.70, 0.60, 1.0)
+STONE: RGBA = (0.80, 0.79, 0.76, 1.0)
+GRANITE: RGBA = (0.20, 0.20, 0.22, 1.0)
+GLASS_DARK: RGBA = (0.06, 0.06, 0.07, 1.0)
+GLASS_LIGHT: RGBA = (0.74, 0.85, 0.88, 1.0)
+MIRROR: RGBA = (0.80, 0.86, 0.90, 1.0)
+LEAF: tuple[RGBA, ...] = ((0.24, 0.45, 0.22, 1.0), (0.32, 0.54, 0.27, 1.0), (0.19, 0.37, 0.19, 1.0))
+SOIL: RGBA = (0.25, 0.18, 0.12, 1.0)
+TERRACOTTA: RGBA = (0.70, 0.40, 0.28, 1.0)
+CARDBOARD: RGBA = (0.71, 0.56, 0.38, 1.0)
+
+INSET = 0.03  # surfaces are inset this far from the edges
+
+
+# --- small geometry helpers ------------------------------------------------------------------
+
+
+def _shade(c: RGBA, f: float) -> RGBA:
+    """``c`` darkened (f < 1) or lightened (f > 1), clipped to [0, 1]."""
+    return (min(1.0, c[0] * f), min(1.0, c[1] * f), min(1.0, c[2] * f), c[3])
+
+
+def _bx(
+    x0: float,
+    x1: float,
+    y0: float,
+    y1: float,
+    z0: float,
+    z1: float,
+    rgba: RGBA,
+    collide: bool = True,
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> Part:
+    """Make a box given by its extents."""
+    return Part(
+        "box",
+        (x1 - x0, y1 - y0, z1 - z0),
+        ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2),
+        rgba,
+        rpy=rpy,
+        collide=collide,
+    )
+
+
+def _cyl(r: float, z0: float, z1: float, x: float, y: float, rgba: RGBA, collide: bool = True) -> Part:
+    """Make a vertical cylinder from ``z0`` to ``z1``."""
+    return Part("cylinder", (r, z1 - z0), (x, y, (z0 + z1) / 2), rgba, collide=collide)
+
+
+def _knob(x: float, y: float, z: float, rgba: RGBA, r: float = 0.014, length: float = 0.02) -> Part:
+    """Make a round knob sticking out of a +y face at ``y``."""
+    return Part("cylinder", (r, length), (x, y + length / 2, z), rgba, rpy=(math.pi / 2, 0, 0), collide=False)
+
+
+def _bar(
+    xc: float, zc: float, y: float, length: float, rgba: RGBA, vertical: bool = False, out: float = 0.022
+) -> list[Part]:
+    """Make a bar handle on two stand-offs, on a +y face at ``y``, sticking out ``out``."""
+    t = 0.011
+    if vertical:
+        parts = [
+            _bx(xc - t / 2, xc + t / 2, y + out - t, y + out, zc - length / 2, zc + length / 2, rgba, False)
+        ]
+        ends = [(xc, zc - length / 2 + 0.015), (xc, zc + length / 2 - 0.015)]
+    else:
+        parts = [
+            _bx(xc - length / 2, xc + length / 2, y + out - t, y + out, zc - t / 2, zc + t / 2, rgba, False)
+        ]
+        ends = [(xc - length / 2 + 0.015, zc), (xc + length / 2 - 0.015, zc)]
+    for ex, ez in ends:
+        parts.append(_bx(ex - 0.004, ex + 0.004, y, y + out - t, ez - 0.004, ez + 0.004, rgba, False))
+    return parts
+
+
+def _front(
+    a: float,
+    b: float,
+    zb: float,
+    zt: float,
+    y: float,
+    kind: str,
+    face: RGBA,
+    handle: RGBA,
+    knobs: bool,
+    side: int,
+    gap: float = 0.004,
+    t: float = 0.018,
+) -> list[Part]:
+    """One door or drawer front on the +y face at ``y`` covering ``[a, b] x [zb, zt]``."""
+    parts = [_bx(a + gap, b - gap, y, y + t, zb + gap, zt - gap, face, False)]
+    yf = y + t
+    if kind == "drawer":
+        zc = (zb + zt) / 2 if zt - zb < 0.22 else zt - 0.07
+        if knobs:
+            parts.append(_knob((a + b) / 2, yf, zc, handle))
+        else:
+            parts += _bar((a + b) / 2, zc, yf, min(0.32, 0.45 * (b - a)), handle)
+    else:
+        xc = b - 0.045 if side > 0 else a + 0.045
+        zc = max(zb + 0.12, min(zt - 0.1, 1.05))
+        if knobs:
+            parts.append(_knob(xc, yf, zc, handle))
+        else:
+            parts += _bar(xc, zc, yf, min(0.2, 0.5 * (zt - zb)), handle, vertical=True)
+    return parts
+
+
+def _fronts(
+    x0: float,
+    x1: float,
+    z0: float,
+    z1: float,
+    y: float,
+    cols: int,
+    rows: list[tuple[float, str]],
+    face: RGBA,
+    handle: RGBA,
+    knobs: bool = False,
+) -> list[Part]:
+    """Tile ``[x0, x1] x [z0, z1]`` of a +y face with fronts.
+
+    ``rows`` lists ``(relative height, "door" | "drawer")`` from the top down; every row is
+    split into ``cols`` equal columns. Door handles sit on the edges where door pairs meet.
+    """
+    parts: list[Part] = []
+    total = sum(f for f, _ in rows)
+    cw = (x1 - x0) / cols
+    zt = z1
+    for frac, kind in rows:
+        zb = zt - (z1 - z0) * frac / total
+        for i in range(cols):
+            side = 1 if (i % 2 == 0 and not (cols % 2 == 1 and i == cols - 1 and cols > 1)) else -1
+            parts += _front(x0 + i * cw, x0 + (i + 1) * cw, zb, zt, y, kind, face, handle, knobs, side)
+        zt = zb
+    return parts
+
+
+def _legs(
+    hx: float, hy: float, z0: float, z1: float, s: float, rgba: RGBA, round_: bool = False
+) -> list[Part]:
+    """Four legs with centres at ``(+-hx, +-hy)`` (square side or diameter ``s``)."""
+    out = []
+    for sx in (-1, 1):
+        for sy in (-1, 1):
+            x, y = sx * hx, sy * hy
+            if round_:
+                out.append(_cyl(s / 2, z0, z1, x, y, rgba))
+            else:
+                out.append(_bx(x - s / 2, x + s / 2, y - s / 2, y + s / 2, z0, z1, rgba))
+    return out
+
+
+def _surf(
+    name: str,
+    z: float,
+    x0: float,
+    x1: float,
+    y0: float,
+    y1: float,
+    clearance: float | None = None,
+    inset: float = INSET,
+) -> Surface:
+    """Make a surface over ``[x0, x1] x [y0, y1]`` inset ``inset`` from its edges."""
+    return Surface(name, z, x0 + inset, x1 - inset, y0 + inset, y1 - inset, clearance)
+
+
+def _xform(
+    mesh: Mesh,
+    sx: float = 1.0,
+    sy: float = 1.0,
+    sz: float = 1.0,
+    dx: float = 0.0,
+    dy: float = 0.0,
+    dz: float = 0.0,
+    roll: float = 0.0,
+    pivot: tuple[float, float] = (0.0, 0.0),
+) -> Mesh:
+    """Scale ``mesh`` about the origin, rotate it about the x axis at ``pivot`` (y, z), shift it."""
+    c, s = math.cos(roll), math.sin(roll)
+    verts = []
+    for x, y, z in mesh.vertices:
+        x, y, z = x * sx, y * sy, z * sz
+        if roll:
+            yy, zz = y - pivot[0], z - pivot[1]
+            y, z = pivot[0] + yy * c - zz * s, pivot[1] + yy * s + zz * c
+        verts.append((x + dx, y + dy, z + dz))
+    return Mesh(tuple(verts), mesh.faces)
+
+
+def _rng(kind: str, variant: int) -> np.random.Generator:
+    """Deterministic random numbers for one variant of one kind."""
+    return np.random.default_rng(sum(ord(ch) * (i + 1) for i, ch in enumerate(kind)) * 100 + variant)
+
+
+def _spec(kind: str, v: int, placement: Placement, parts: list[Part], mass: float, **kw) -> AssetSpec:
+    return AssetSpec(kind=kind, variant=v, placement=placement, parts=parts, mass=mass, **kw)
+
+
+# --- kitchen ---------------------------------------------------------------------------------
+
+COUNTER_H = 0.9
+
+
+@register("CounterCabinet", 6)
+def counter_cabinet(v: int) -> AssetSpec:
+    """Build a base cabinet with a countertop, lined up side by side along a wall into a counter run."""
+    w = [0.6, 0.8, 1.0, 0.6, 0.8, 1.0][v]
+    style = v // 3
+    face, handle, top = [(WHITE, STEEL, STONE), (OAK, BLACK, GRANITE)][style]
+    hw = w / 2
+    parts = [
+        _bx(-hw, hw, -0.30, 0.28, 0.10, 0.86, _shade(face, 0.8)),  # carcass
+        _bx(-hw, hw, -0.30, 0.22, 0.0, 0.10, CHARCOAL),  # recessed toe kick
+        _bx(-hw, hw, -0.30, 0.32, 0.86, COUNTER_H, top),  # countertop, 2 cm front overhang
+    ]
+    cols = 1 if w < 0.7 else 2
+    if style == 0:
+        rows = [(0.14, "drawer"), (0.58, "door")]
+        parts += _fronts(-hw, hw, 0.10, 0.86, 0.28, cols, rows, face, handle)
+    elif cols == 1:
+        parts += _fronts(-hw, hw, 0.10, 0.86, 0.28, 1, [(1, "drawer")] * 3, face, handle, knobs=True)
+    else:
+        parts += _fronts(-hw, hw, 0.10, 0.86, 0.28, cols, [(1, "door")], face, handle, knobs=True)
+    anchors = {"Sink": [(0.0, 0.0, COUNTER_H)]} if w >= 0.8 else {}
+    return _spec(
+        "CounterCabinet",
+        v,
+        Placement.FLOOR_WALL,
+        parts,
+        40.0 + 30 * w,
+        surfaces=[_surf("top", COUNTER_H, -hw, hw, -0.30, 0.32)],
+        anchors=anchors,
+    )
+
+
+@register("Stove", 3)
+def stove(v: int) -> AssetSpec:
+    """Free-standing range: oven door with a window, knobs, a dark cooktop at counter height."""
+    w = [0.76, 0.6, 0.76][v]
+    body, trim = [(STEEL, BLACK), (WHITE, CHARCOAL), (BLACK, STEEL)][v]
+    hw = w / 2
+    parts = [
+        _bx(-hw, hw, -0.30, 0.28, 0.0, 0.87, body),
+        _bx(-hw, hw, -0.30, 0.30, 0.87, COUNTER_H, GLASS_DARK),  # cooktop slab
+        _bx(-hw + 0.02, hw - 0.02, 0.28, 0.30, 0.14, 0.70, _shade(body, 0.93), False),  # oven door
+        _bx(-hw + 0.09, hw - 0.09, 0.30, 0.303, 0.27, 0.56, GLASS_DARK, False),  # door window
+        _bx(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.025, 0.125, _shade(body, 0.88), False),  # drawer
+    ]
+    parts += _bar(0.0, 0.65, 0.30, w - 0.16, trim)
+    parts += _bar(0.0, 0.10, 0.295, 0.3, trim, out=0.015)
+    n_knobs = 4 if w < 0.7 else 5
+    xs = [(-hw + 0.08) + i * (w - 0.16) / (n_knobs - 1) for i in range(n_knobs)]
+    anchors_y = (-0.13, 0.13)
+    top_y0 = -0.30
+    if v == 1:  # back guard with the knobs on it
+        parts.append(_bx(-hw, hw, -0.30, -0.24, COUNTER_H, 1.02, body))
+        parts += [_knob(x, -0.24, 0.96, trim, r=0.016) for x in xs if abs(x) > 0.05]
+        parts.append(_bx(-0.05, 0.05, -0.24, -0.238, 0.94, 0.98, GLASS_DARK, False))  # clock
+        parts.append(_bx(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.73, 0.85, _shade(body, 0.9), False))
+        anchors_y = (-0.11, 0.14)
+        top_y0 = -0.24
+    else:  # control strip on the front
+        parts.append(_bx(-hw + 0.01, hw - 0.01, 0.28, 0.29, 0.73, 0.86, trim, False))
+        parts += [
+            _knob(x, 0.29, 0.795, body if v == 2 else STEEL, r=0.018, length=0.025)
+            for x in xs
+            if abs(x) > 0.05
+        ]
+        parts.append(_bx(-0.06, 0.06, 0.29, 0.292, 0.775, 0.815, (0.2, 0.5, 0.55, 1.0), False))  # display
+    ax = 0.18 * w / 0.76
+    anchors = {"StoveBurner": [(sx * ax, sy, COUNTER_H) for sy in anchors_y for sx in (-1, 1)]}
+    return _spec(
+        "Stove",
+        v,
+        Placement.FLOOR_WALL,
+        parts,
+        60.0,
+        surfaces=[_surf("top", COUNTER_H, -hw, hw, top_y0, 0.30)],
+        anchors=anchors,
+    )
+
+
+@register("KitchenIsland", 3)
+def kitchen_island(v: int) -> AssetSpec:
+    """Free-standing cabinet block with a countertop; drawers and doors on the +y face."""
+    w, d = [(1.2, 0.8), (1.5, 0.9), (1.8, 0.9)][v]
+    face, handle, top = [(BLUE, STEEL, STONE), (WHITE, BLACK, WALNUT), (GREEN, STEEL, GRANITE)][v]
+    overhang = [0.03, 0.2, 0.25][v]  # seating overhang at the back for stools
+    hw, hd = w / 2, d / 2
+    y0, y1 = -hd + overhang, hd - 0.03
+    parts = [
+        _bx(-hw + 0.03, hw - 0.03, y0, y1 - 0.018, 0.10, 0.86, _shade(face, 0.8)),
+        _bx(-hw + 0.06, hw - 0.06, y0 + 0.03, y1 - 0.08, 0.0, 0.10, CHARCOAL),
+        _bx(-hw, hw, -hd, hd, 0.86, COUNTER_H, top),
+    ]
+    cols = 2 * round((w - 0.06) / 0.9)
+    parts += _fronts(
+        -hw + 0.03, hw - 0.03, 0.10, 0.86, y1 - 0.018, cols, [(0.15, "drawer"), (0.57, "door")], face, handle
+    )
+    # back panelling
+    n = max(2, round(w / 0.5))
+    for i in range(n):
+        a = -hw + 0.03 + i * (w - 0.06) / n
+        parts.append(
+            _bx(a + 0.02, a + (w - 0.06) / n - 0.02, y0 - 0.01, y0, 0.16, 0.80, _shade(face, 0.95), False)
+        )
+    return _spec(
+        "KitchenIsland",
+        v,
+        Placement.FLOOR_FREE,
+        parts,
+        80.0 + 40 * w,
+        surfaces=[_surf("top", COUNTER_H, -hw, hw, -hd, hd)],
+    )
+
+
+# --- tables ----------------------------------------------------------------------------------
+
+
+@register("DiningTable", 4)
+def dining_table(v: int) -> AssetSpec:
+    """Four-legged rectangular table, or a round pedestal table."""
+    h, t = 0.75, 0.035
+    if v == 2:  # round pedestal
+        r = 0.5
+        parts = [
+            _cyl(r, h - t, h, 0, 0, WALNUT),
+            _cyl(0.42, h - t - 0.05, h - t, 0, 0, _shade(WALNUT, 0.85), False),
+            _cyl(0.06, 0.06, h - t - 0.05, 0, 0, WALNUT),
+            _cyl(0.26, 0.0, 0.03, 0, 0, _shade(WALNUT, 0.8)),
+            _cyl(0.12, 0.03, 0.08, 0, 0, _shade(WALNUT, 0.8), False),
+        ]
+        half = r / math.sqrt(2)
+        return _spec(
+            "DiningTable",
+            v,
+            Placement.FLOOR_FREE,
+            parts,
+            35.0,
+            surfaces=[_surf("top", h, -half, half, -half, half)],
+        )
+    w, d = [(1.2, 0.8), (1.6, 0.9), None, (1.4, 0.85)][v]
+    top_c, leg_c, leg_s, round_legs = [
+        (OAK, OAK, 0.06, False),
+        (WHITE, BLACK, 0.04, False),
+        None,
+        (CREAM, WALNUT, 0.065, True),
+    ][v]
+    hw, hd = w / 2, d / 2
+    inset = 0.07
+    parts = [_bx(-hw, hw, -hd, hd, h - t, h, top_c)]
+    parts += _legs(hw - inset, hd - inset, 0.0, h - t, leg_s, leg_c, round_legs)
+    ap = 0.08 if v != 1 else 0.04
+    a = leg_s / 2
+    parts += [  # apron
+        _bx(-hw + inset, hw - inset, hd - inset - a, hd - inset + a - 0.01, h - t - ap, h - t, leg_c, False),
+        _bx(
+            -hw + inset, hw - inset, -hd + inset - a + 0.01, -hd + inset + a, h - t - ap, h - t, leg_c, False
+        ),
+        _bx(hw - inset - a, hw - inset + a - 0.01, -hd + inset, hd - inset, h - t - ap, h - t, leg_c, False),
+        _bx(
+            -hw + inset - a + 0.01, -hw + inset + a, -hd + inset, hd - inset, h - t - ap, h - t, leg_c, False
+        ),
+    ]
+    return _spec(
+        "DiningTable",
+        v,
+        Placement.FLOOR_FREE,
+        parts,
+        30.0 + 10 * w,
+        surfaces=[_surf("top", h, -hw, hw, -hd, hd)],
+    )
+
+
+@register("CoffeeTable", 3)
+def coffee_table(v: int) -> AssetSpec:
+    """Low table: wood with a lower shelf, glass top on a steel frame, or a white block."""
+    w, d, h = [(1.0, 0.55, 0.42), (1.1, 0.6, 0.40), (1.2, 0.6, 0.45)][v]
+    hw, hd = w / 2, d / 2
+    surfaces = [_surf("top", h, -hw, hw, -hd, hd)]
+    if v == 0:
+        parts = [_bx(-hw, hw, -hd, hd, h - 0.035, h, OAK)]
+        parts += _legs(hw - 0.05, hd - 0.05, 0.0, h - 0.035, 0.05, _shade(OAK, 0.85))
+        parts.append(_bx(-hw + 0.075, hw - 0.075, -hd + 0.04, hd - 0.04, 0.10, 0.12, _shade(OAK, 0.92)))
+        surfaces.append(
+            _surf(
+                "shelf",
+                0.12,
+                -hw + 0.075,
+                hw - 0.075,
+                -hd + 0.04,
+                hd - 0.04,
+                clearance=h - 0.035 - 0.12,
+                inset=0.02,
+            )
+        )
+    elif v == 1:
+        ft = 0.025
+        parts = [_bx(-hw, hw, -hd, hd, h - 0.012, h, GLASS_LIGHT)]
+        parts += _legs(hw - ft / 2, hd - ft / 2, 0.0, h - 0.012, ft, STEEL)
+        for z in (h - 0.012 - ft, 0.08):
+            parts += [
+                _bx(-hw, hw, hd - ft, hd, z, z + ft, STEEL, False),
+                _bx(-hw, hw, -hd, -hd + ft, z, z + ft, STEEL, False),
+                _bx(hw - ft, hw, -hd, hd, z, z + ft, STEEL, False),
+                _bx(-hw, -hw + ft, -hd, hd, z, z + ft, STEEL, False),
+            ]
+        parts.append(_bx(-hw + ft, hw - ft, -hd + ft, hd - ft, 0.08 + ft - 0.015, 0.08 + ft, WALNUT))
+        surfaces.append(
+            _surf(
+                "shelf",
+                0.08 + ft,
+                -hw + ft,
+                hw - ft,
+                -hd + ft,
+                hd - ft,
+                clearance=h - 0.012 - ft - (0.08 + ft),
+                inset=0.02,
+            )
+        )
+    else:
+        parts = [
+            _bx(-hw, hw, -hd, hd, h - 0.04, h, WHITE),
+            _bx(-hw + 0.04, hw - 0.04, -hd + 0.04, hd - 0.04, 0.05, h - 0.04, _shade(WHITE, 0.85)),
+            _bx(-hw + 0.08, hw - 0.08, -hd + 0.08, hd - 0.08, 0.0, 0.05, CHARCOAL),
+        ]
+        parts += _fronts(
+            -hw + 0.06, hw - 0.06, 0.12, h - 0.06, hd - 0.04, 2, [(1, "drawer")], WALNUT, BLACK, knobs=True
+        )
+    return _spec("CoffeeTable", v, Placement.FLOOR_FREE, parts, 20.0, surfaces=surfaces)
+
+
+@register("SideTable", 3)
+def side_table(v: int) -> AssetSpec:
+    """Small table: square on legs, round pedestal, or a cube with a drawer and open shelf."""
+    if v == 0:
+        s, h = 0.45, 0.55
+        parts = [_bx(-s / 2, s / 2, -s / 2, s / 2, h - 0.03, h, PINE)]
+        parts += _legs(s / 2 - 0.035, s / 2 - 0.035, 0.0, h - 0.03, 0.04, _shade(PINE, 0.85))
+        parts.append(
+            _bx(-s / 2 + 0.05, s / 2 - 0.05, -s / 2 + 0.05, s / 2 - 0.05, 0.14, 0.16, _shade(PINE, 0.92))
+        )
+        half = s / 2
+    elif v == 1:
+        r, h = 0.23, 0.6
+        parts = [
+            _cyl(r, h - 0.025, h, 0, 0, STONE),
+            _cyl(0.02, 0.02, h - 0.025, 0, 0, BLACK),
+            _cyl(0.17, 0.0, 0.02, 0, 0, BLACK),
+        ]
+        half = r / math.sqrt(2)
+    else:
+        s, h = 0.42, 0.5
+        parts = [
+            _bx(-s / 2, s / 2, -s / 2, s / 2, 0.0, h - 0.025, _shade(WHITE, 0.85)),
+            _bx(-s / 2, s / 2, -s / 2, s / 2, h - 0.025, h, WHITE),
+        ]
+        parts.append(
+            _bx(-s / 2 + 0.03, s / 2 - 0.03, s / 2, s / 2 + 0.002, 0.05, 0.27, CHARCOAL, False)
+        )  # niche
+        parts += _fronts(
+            -s / 2 + 0.02, s / 2 - 0.02, 0.30, h - 0.03, s / 2, 1, [(1, "drawer")], WHITE, OAK, knobs=True
+        )
+        half = s / 2
+    return _spec(
+        "SideTable", v, Placement.FLOOR_FREE, parts, 8.0, surfaces=[_surf("top", h, -half, half, -half, half)]
+    )
+
+
+@register("Desk", 3)
+def desk(v: int) -> AssetSpec:
+    """Build a writing desk; the knee space at +y stays open for a chair."""
+    w, d, h = [(1.2, 0.6, 0.75), (1.4, 0.7, 0.75), (1.1, 0.55, 0.75)][v]
+    hw, hd = w / 2, d / 2
+    t = 0.03
+    if v == 0:
+        parts = [_bx(-hw, hw, -hd, hd, h - t, h, OAK)]
+        parts += _legs(hw - 0.04, hd - 0.04, 0.0, h - t, 0.05, OAK)
+        parts.append(
+            _bx(-hw + 0.065, hw - 0.065, -hd + 0.02, -hd + 0.04, h - t - 0.25, h - t, _shade(OAK, 0.9))
+        )
+        parts += _fronts(
+            -0.25, 0.25, h - t - 0.08, h - t, hd - 0.06, 1, [(1, "drawer")], OAK, BLACK, knobs=True
+        )
+        parts.append(_bx(-0.25, 0.25, -hd + 0.04, hd - 0.06, h - t - 0.08, h - t, _shade(OAK, 0.8), False))
+    elif v == 1:
+        pw = 0.42
+        parts = [
+            _bx(-hw, hw, -hd, hd, h - t, h, WHITE),
+            _bx(hw - pw, hw - 0.01, -hd + 0.01, hd - 0.04, 0.0, h - t, _shade(WHITE, 0.85)),  # pedestal
+            _bx(-hw + 0.01, -hw + 0.04, -hd + 0.01, hd - 0.02, 0.0, h - t, WHITE),  # panel leg
+            _bx(-hw + 0.04, hw - pw, -hd + 0.01, -hd + 0.03, 0.35, h - t, _shade(WHITE, 0.9)),
+        ]  # modesty
+        parts += _fronts(hw - pw, hw - 0.01, 0.02, h - t, hd - 0.04, 1, [(1, "drawer")] * 3, WHITE, STEEL)
+    else:
+        parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, WALNUT)]
+        ft = 0.03
+        for sx in (-1, 1):  # sled frame legs
+            x = sx * (hw - 0.05)
+            parts += [
+                _bx(x - ft / 2, x + ft / 2, -hd + 0.04, -hd + 0.04 + ft, 0.0, h - 0.025, BLACK),
+                _bx(x - ft / 2, x + ft / 2, hd - 0.04 - ft, hd - 0.04, 0.0, h - 0.025, BLACK),
+                _bx(x - ft / 2, x + ft / 2, -hd + 0.04, hd - 0.04, 0.0, 0.02, BLACK),
+                _bx(x - ft / 2, x + ft / 2, -hd + 0.04, hd - 0.04, h - 0.025 - ft, h - 0.025, BLACK, False),
+            ]
+        parts.append(
+            _bx(-hw + 0.05, hw - 0.05, -hd + 0.04, -hd + 0.04 + ft, h - 0.025 - 0.06, h - 0.025, BLACK, False)
+        )
+    return _spec("Desk", v, Placement.FLOOR_WALL, parts, 30.0, surfaces=[_surf("top", h, -hw, hw, -hd, hd)])
+
+
+# --- seating ---------------------------------------------------------------------------------
+
+SEAT_Z = 0.45
+
+
+def _seating(
+    w: float,
+    d: float,
+    h: float,
+    seats: int,
+    fabric: RGBA,
+    feet: RGBA,
+    arm_w: float,
+    leg_h: float,
+    round_arms: bool,
+) -> tuple[list[Part], Surface]:
+    """Upholstered sofa or armchair: base, arms, back, seat and back cushions."""
+    hw, hd = w / 2, d / 2
+    back_t, cush_d = 0.16, 0.17
+    seat_z0 = SEAT_Z - 0.14
+    arm_top = SEAT_Z + 0.18
+    frame = _shade(fabric, 0.85)
+    cushion = _shade(fabric, 1.08)
+    parts: list[Part] = []
+    foot = 0.045
+    for sx in (-1, 1):
+        for sy in (-1, 1):
+            x, y = sx * (hw - 0.07), sy * (hd - 0.07)
+            parts.append(_bx(x - foot / 2, x + foot / 2, y - foot / 2, y + foot / 2, 0.0, leg_h, feet))
+    parts += [
+        _bx(-hw + arm_w, hw - arm_w, -hd, hd - 0.02, leg_h, seat_z0, frame),  # base
+        _bx(-hw, hw, -hd, -hd + back_t, leg_h, h, frame),  # back frame
+    ]
+    atop = arm_top - (arm_w / 2 if round_arms else 0.0)
+    for sx in (-1, 1):
+        x0, x1 = (hw - arm_w, hw) if sx > 0 else (-hw, -hw + arm_w)
+        parts.append(_bx(x0, x1, -hd, hd, leg_h, atop, frame))
+        if round_arms:
+            parts.append(
+                Part("cylinder", (arm_w / 2, d), ((x0 + x1) / 2, 0.0, atop), frame, rpy=(math.pi / 2, 0, 0))
+            )
+    inner = w - 2 * arm_w
+    cw = inner / seats
+    gap = 0.008
+    for i in range(seats):
+        a = -hw + arm_w + i * cw
+        parts.append(_bx(a + gap / 2, a + cw - gap / 2, -hd + back_t, hd, seat_z0, SEAT_Z, cushion))
+        parts.append(
+            _bx(
+                a + gap / 2,
+                a + cw - gap / 2,
+                -hd + back_t,
+                -hd + back_t + cush_d,
+                SEAT_Z,
+                h - 0.05,
+                cushion,
+                rpy=(0.08, 0.0, 0.0),
+            )
+        )
+    seat = _surf("seat", SEAT_Z, -hw + arm_w, hw - arm_w, -hd + back_t + cush_d + 0.03, hd)
+    return parts, seat
+
+
+@register("Sofa", 4)
+def sofa(v: int) -> AssetSpec:
+    """Two- or three-seat sofa, back against the wall."""
+    w, d, h, seats = [(2.0, 0.9, 0.85, 3), (1.8, 0.85, 0.8, 2), (2.3, 0.95, 0.9, 3), (2.1, 0.9, 0.82, 2)][v]
+    fabric, feet, arm_w, leg_h, round_arms = [
+        (BLUE, WALNUT, 0.18, 0.08, False),
+        (GREY, BLACK, 0.14, 0.12, False),
+        (GREEN, OAK, 0.22, 0.06, True),
+        (CREAM, WALNUT, 0.2, 0.08, True),
+    ][v]
+    parts, seat = _seating(w, d, h, seats, fabric, feet, arm_w, leg_h, round_arms)
+    return _spec("Sofa", v, Placement.FLOOR_WALL, parts, 60.0, surfaces=[seat])
+
+
+@register("Armchair", 3)
+def armchair(v: int) -> AssetSpec:
+    """Single-seat upholstered chair."""
+    w, d, h = [(0.8, 0.8, 0.85), (0.75, 0.8, 0.82), (0.85, 0.85, 0.88)][v]
+    fabric, feet, arm_w, leg_h, round_arms = [
+        (RED, WALNUT, 0.14, 0.1, False),
+        (GREY, OAK, 0.12, 0.16, False),
+        (CREAM, BLACK, 0.16, 0.06, True),
+    ][v]
+    parts, seat = _seating(w, d, h, 1, fabric, feet, arm_w, leg_h, round_arms)
+    return _spec("Armchair", v, Placement.FLOOR_FREE, parts, 25.0, surfaces=[seat])
+
+
+# --- storage ---------------------------------------------------------------------------------
+
+
+@register("TVStand", 3)
+def tv_stand(v: int) -> AssetSpec:
+    """Low media cabinet: doors with an open shelf, drawers on legs, or open cubbies."""
+    w, d, h = [(1.4, 0.42, 0.5), (1.6, 0.4, 0.45), (1.2, 0.45, 0.55)][v]
+    body, face, handle = [(WALNUT, WALNUT, BLACK), (WHITE, WHITE, OAK), (BLACK, CHARCOAL, STEEL)][v]
+    hw, hd = w / 2, d / 2
+    yf = hd - 0.018
+    base = 0.12 if v == 1 else 0.04
+    t = 0.022
+    parts = [
+        _bx(-hw, hw, -hd, hd, h - t, h, body),  # top
+        _bx(-hw, hw, -hd, -hd + 0.02, base, h - t, _shade(body, 0.7)),  # back
+        _bx(-hw, -hw + t, -hd, yf, base, h - t, body),  # sides
+        _bx(hw - t, hw, -hd, yf, base, h - t, body),
+        _bx(-hw, hw, -hd, yf, base, base + t, body),  # bottom
+    ]
+    surfaces = [_surf("top", h, -hw, hw, -hd, hd)]
+    if v == 1:
+        parts += _legs(hw - 0.06, hd - 0.06, 0.0, base, 0.035, OAK, round_=True)
+    else:
+        parts.append(_bx(-hw + 0.04, hw - 0.04, -hd + 0.04, hd - 0.06, 0.0, base, CHARCOAL))
+    inner_w = w - 2 * t
+    if v == 0:  # door | open shelf | door
+        third = inner_w / 3
+        zb = base + t
+        parts += _fronts(-hw + t, -hw + t + third, zb, h - t, yf, 1, [(1, "door")], face, handle)
+        parts += _fronts(hw - t - third, hw - t, zb, h - t, yf, 1, [(1, "door")], face, handle)
+        for x in (-hw + t + third, hw - t - third):
+            parts.append(_bx(x - 0.01, x + 0.01, -hd + 0.02, yf, zb, h - t, body))
+        mid = (zb + h - t) / 2
+        parts.append(_bx(-third / 2 + 0.01, third / 2 - 0.01, -hd + 0.02, yf, mid - 0.01, mid + 0.01, body))
+        for z0, z1 in ((zb, mid - 0.01), (mid + 0.01, h - t)):
+            surfaces.append(
+                _surf(
+                    "shelf",
+                    z0,
+                    -third / 2 + 0.01,
+                    third / 2 - 0.01,
+                    -hd + 0.02,
+                    yf,
+                    clearance=z1 - z0,
+                    inset=0.02,
+                )
+            )
+    elif v == 1:  # three drawers
+        parts += _fronts(-hw + t, hw - t, base + t, h - t, yf, 3, [(1, "drawer")], face, handle)
+    else:  # open cubbies
+        zb = base + t
+        for i in (1, 2):
+            x = -hw + t + i * inner_w / 3
+            parts.append(_bx(x - 0.01, x + 0.01, -hd + 0.02, yf, zb, h - t, body))
+        for i in range(3):
+            a = -hw + t + i * inner_w / 3 + (0.01 if i else 0.0)
+            b = -hw + t + (i + 1) * inner_w / 3 - (0.01 if i < 2 else 0.0)
+            surfaces.append(_surf("shelf", zb, a, b, -hd + 0.02, yf, clearance=h - t - zb, inset=0.02))
+        parts.append(_bx(-hw + t, hw - t, yf, yf + 0.004, zb - 0.02, zb, STEEL, False))  # lip
+    return _spec("TVStand", v, Placement.FLOOR_WALL, parts, 35.0, surfaces=surfaces)
+
+
+@register("Bookshelf", 3)
+def bookshelf(v: int) -> AssetSpec:
+    """Open bookcase: side panels, back panel, evenly spaced shelves; one surface per shelf."""
+    w, d, h, n = [(0.8, 0.3, 1.8, 5), (0.9, 0.32, 1.6, 4), (1.0, 0.35, 2.0, 5)][v]
+    wood = [OAK, WHITE, BLACK][v]
+    hw, hd = w / 2, d / 2
+    side, board, plinth = 0.02, 0.022, 0.07
+    parts = [
+        _bx(-hw, -hw + side, -hd, hd, 0.0, h, wood),
+        _bx(hw - side, hw, -hd, hd, 0.0, h, wood),
+        _bx(-hw + side, hw - side, -hd, -hd + 0.012, 0.0, h - board, _shade(wood, 0.75)),  # back
+        _bx(-hw + side, hw - side, -hd + 0.012, hd - 0.02, 0.0, plinth, _shade(wood, 0.9)),  # plinth
+        _bx(-hw, hw, -hd, hd, h - board, h, wood),  # top
+    ]
+    x0, x1 = -hw + side, hw - side
+    y0, y1 = -hd + 0.012, hd
+    tops = [plinth + board + i * (h - board - plinth - board) / n for i in range(n)]
+    surfaces = []
+    for i, z in enumerate(tops):
+        parts.append(_bx(x0, x1, y0, y1 - 0.005, z - board, z, wood))
+        nxt = tops[i + 1] - board if i + 1 < n else h - board
+        surfaces.append(_surf(f"shelf{i}", z, x0, x1, y0, y1, clearance=nxt - z, inset=0.02))
+    surfaces.append(_surf("top", h, -hw, hw, -hd, hd))
+    return _spec("Bookshelf", v, Placement.FLOOR_WALL, parts, 45.0, surfaces=surfaces)
+
+
+@register("Nightstand", 3)
+def nightstand(v: int) -> AssetSpec:
+    """Bedside cabinet with a drawer and knob."""
+    w, d, h = [(0.45, 0.38, 0.55), (0.4, 0.35, 0.5), (0.5, 0.4, 0.6)][v]
+    body, knob = [(OAK, BLACK), (WHITE, STEEL), (WALNUT, STEEL)][v]
+    hw, hd = w / 2, d / 2
+    yf = hd - 0.018
+    parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, body)]
+    if v == 0:  # drawer over an open shelf, on legs
+        parts += _legs(hw - 0.02, hd - 0.02, 0.0, h - 0.025, 0.035, body)
+        parts.append(_bx(-hw + 0.035, hw - 0.035, -hd + 0.035, yf, h - 0.2, h - 0.025, _shade(body, 0.8)))
+        parts += _fronts(
+            -hw + 0.035, hw - 0.035, h - 0.2, h - 0.025, yf, 1, [(1, "drawer")], body, knob, knobs=True
+        )
+        parts.append(_bx(-hw + 0.035, hw - 0.035, -hd + 0.035, hd - 0.035, 0.12, 0.14, body))
+    else:
+        parts.append(_bx(-hw, hw, -hd, yf, 0.0, h - 0.025, _shade(body, 0.82)))
+        rows = [(1, "drawer"), (1, "drawer")] if v == 1 else [(0.35, "drawer"), (0.65, "door")]
+        parts += _fronts(-hw + 0.01, hw - 0.01, 0.05, h - 0.03, yf, 1, rows, body, knob, knobs=True)
+        parts.append(_bx(-hw + 0.01, hw - 0.01, yf, yf + 0.01, 0.0, 0.05, _shade(body, 0.6), False))
+    return _spec(
+        "Nightstand", v, Placement.FLOOR_WALL, parts, 12.0, surfaces=[_surf("top", h, -hw, hw, -hd, hd)]
+    )
+
+
+@register("Dresser", 3)
+def dresser(v: int) -> AssetSpec:
+    """Chest of drawers: 2-3 rows with handles."""
+    w, d, h = [(1.2, 0.48, 0.85), (1.0, 0.45, 0.92), (1.4, 0.5, 0.8)][v]
+    body, handle, cols, rows, leg_h = [
+        (WHITE, STEEL, 2, 3, 0.06),
+        (WALNUT, STEEL, 1, 3, 0.08),
+        (PINE, BLACK, 3, 2, 0.18),
+    ][v]
+    hw, hd = w / 2, d / 2
+    yf = hd - 0.018
+    parts = [
+        _bx(-hw, hw, -hd, hd, h - 0.03, h, body),
+        _bx(-hw, hw, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8)),
+    ]
+    if v == 2:
+        parts += _legs(hw - 0.05, hd - 0.05, 0.0, leg_h, 0.04, BLACK, round_=True)
+    else:
+        parts.append(_bx(-hw + 0.03, hw - 0.03, -hd + 0.03, yf - 0.02, 0.0, leg_h, _shade(body, 0.6)))
+    parts += _fronts(
+        -hw + 0.01, hw - 0.01, leg_h + 0.01, h - 0.035, yf, cols, [(1, "drawer")] * rows, body, handle
+    )
+    return _spec(
+        "Dresser", v, Placement.FLOOR_WALL, parts, 50.0, surfaces=[_surf("top", h, -hw, hw, -hd, hd)]
+    )
+
+
+@register("Wardrobe", 3)
+def wardrobe(v: int) -> AssetSpec:
+    """Tall two-door wardrobe (one variant with a mirror door, one with drawers below)."""
+    w, d, h = [(1.0, 0.58, 2.0), (1.2, 0.6, 2.1), (1.3, 0.55, 1.9)][v]
+    body, handle = [(WHITE, DARK_STEEL), (WALNUT, STEEL), (OAK, BLACK)][v]
+    hw, hd = w / 2, d / 2
+    yf = hd - 0.02
+    parts = [
+        _bx(-hw, hw, -hd, yf, 0.08, h - 0.04, _shade(body, 0.8)),
+        _bx(-hw + 0.02, hw - 0.02, -hd, yf - 0.03, 0.0, 0.08, _shade(body, 0.6)),
+        _bx(-hw - 0.015, hw + 0.015, -hd, hd + 0.015, h - 0.04, h, body),  # crown
+    ]
+    if v == 2:
+        parts += _fronts(-hw, hw, 0.08, h - 0.04, yf, 2, [(0.78, "door"), (0.22, "drawer")], body, handle)
+    else:
+        parts += _fronts(-hw, hw, 0.08, h - 0.04, yf, 2, [(1, "door")], body, handle)
+    if v == 1:  # mirror on the left door
+        parts.append(_bx(-hw + 0.06, -0.06, yf + 0.018, yf + 0.021, 0.25, h - 0.2, MIRROR, False))
+    return _spec("Wardrobe", v, Placement.FLOOR_WALL, parts, 90.0)
+
+
+# --- bedroom ---------------------------------------------------------------------------------
+
+
+@register("Bed", 3)
+def bed(v: int) -> AssetSpec:
+    """Double bed: frame, mattress, headboard at -y, two pillows and a duvet over the foot part."""
+    w, length, head_h = [(1.4, 2.0, 1.0), (1.6, 2.05, 1.15), (1.8, 2.1, 1.1)][v]
+    frame, duvet, pillow = [(WALNUT, BLUE, WHITE), (WHITE, SAND, WHITE), (GREY, GREEN, CREAM)][v]
+    hw, hl = w / 2, length / 2
+    rail_z, mat_z = 0.32, 0.54
+    head_t = 0.06
+    parts = [
+        _bx(-hw, hw, -hl + head_t, hl, 0.10, rail_z, frame),  # frame box
+        _bx(-hw, hw, -hl, -hl + head_t, 0.0, head_h, frame),  # headboard
+        _bx(-hw + 0.03, hw - 0.03, -hl + head_t, hl - 0.02, rail_z, mat_z, _shade(STONE, 0.95)),  # mattress
+    ]
+    parts += _legs(hw - 0.04, hl - 0.04, 0.0, 0.10, 0.06, _shade(frame, 0.7))
+    if v == 1:  # upholstered headboard panel
+        parts.append(
+            _bx(
+                -hw + 0.06,
+                hw - 0.06,
+                -hl + head_t,
+                -hl + head_t + 0.01,
+                0.62,
+                head_h - 0.06,
+                _shade(frame, 0.9),
+                False,
+            )
+        )
+    if v == 2:  # footboard
+        parts.append(_bx(-hw, hw, hl - 0.04, hl, 0.0, 0.62, frame))
+        hl_in = hl - 0.04
+    else:
+        hl_in = hl
+    pillow_y0 = -hl + head_t + 0.04
+    pw = (w - 0.2) / 2
+    for sx in (-1, 1):
+        xc = sx * (pw / 2 + 0.04)
+        parts.append(
+            _bx(
+                xc - pw / 2,
+                xc + pw / 2,
+                pillow_y0,
+                pillow_y0 + 0.36,
+                mat_z,
+                mat_z + 0.14,
+                pillow,
+                rpy=(0.15, 0.0, 0.0),
+            )
+        )
+    d_y0 = pillow_y0 + 0.45
+    d_top = mat_z + 0.04
+    drape = 0.015
+    parts += [
+        _bx(-hw + 0.03 - drape, hw - 0.03 + drape, d_y0, hl_in - 0.02 + drape, mat_z, d_top, duvet),
+        _bx(-hw + 0.03 - drape, -hw + 0.03, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
+        _bx(hw - 0.03, hw - 0.03 + drape, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
+        _bx(
+            -hw + 0.03 - drape,
+            hw - 0.03 + drape,
+            d_y0 + 0.05,
+            d_y0 + 0.3,
+            d_top,
+            d_top + 0.008,
+            _shade(duvet, 1.15),
+            False,
+        ),  # folded-back band
+    ]
+    if v != 2:
+        parts.append(
+            _bx(-hw + 0.03, hw - 0.03, hl_in - 0.02, hl_in - 0.02 + drape, 0.38, mat_z, duvet, False)
+        )
+    surf = _surf("mattress", d_top, -hw + 0.03, hw - 0.03, d_y0, hl_in - 0.02)
+    return _spec("Bed", v, Placement.FLOOR_WALL, parts, 70.0, surfaces=[surf])
+
+
+# --- bathroom --------------------------------------------------------------------------------
+
+
+@register("Toilet", 3)
+def toilet(v: int) -> AssetSpec:
+    """Toilet: tank at -y, pedestal bowl with seat ring and lid at +y (lid up on variant 1)."""
+    w, d, h = [(0.38, 0.68, 0.78), (0.40, 0.70, 0.76), (0.42, 0.72, 0.80)][v]
+    china = [WHITE, WHITE, CREAM][v]
+    seat_c = [WHITE, _shade(WHITE, 0.97), BLACK][v]
+    hw, hd = w / 2, d / 2
+    tank_d = 0.19
+    ax, ay = hw - 0.01, 0.25
+    yc = hd - ay
+    bowl_top = 0.40
+    prof = [(0.52, 0.0), (0.50, 0.04), (0.46, 0.16), (0.62, 0.28), (0.92, 0.36), (1.0, bowl_top)]
+    meshes = {
+        "bowl": _xform(lathe(prof, 28), ax, ay, 1.0, dy=yc),
+        "ring": _xform(torus(0.86, 0.14, 0.0, 28, 8), ax, ay, 0.09, dy=yc, dz=bowl_top + 0.013),
+        "water": _xform(lathe([(0.7, 0.0), (0.7, 0.004)], 28), ax, ay, 1.0, dy=yc, dz=bowl_top - 0.01),
+    }
+    lid = _xform(lathe([(0.98, 0.0), (0.98, 0.018)], 28), ax, ay, 1.0, dy=yc, dz=bowl_top + 0.026)
+    if v == 1:  # lid up, leaning against the tank
+        hinge = (yc - ay + 0.02, bowl_top + 0.03)
+        lid = _xform(lid, roll=math.radians(100), pivot=hinge)
+    meshes["lid"] = lid
+    parts = [
+        Part("mesh", (), (0, 0, 0), china, mesh="bowl"),
+        Part("mesh", (), (0, 0, 0), seat_c, mesh="ring", collide=False),
+        Part("mesh", (), (0, 0, 0), (0.78, 0.84, 0.86, 1.0), mesh="water", collide=False),
+        Part("mesh", (), (0, 0, 0), seat_c, mesh="lid", collide=v != 1),
+        _bx(-hw, hw, -hd, -hd + tank_d, bowl_top - 0.02, h - 0.03, china),  # tank
+        _bx(-hw - 0.005, hw + 0.005, -hd, -hd + tank_d + 0.01, h - 0.03, h, _shade(china, 0.97)),  # tank lid
+        _bx(-0.1, 0.1, -hd + 0.05, yc - ay + 0.1, 0.0, bowl_top, _shade(china, 0.97)),  # base under the tank
+    ]
+    if v == 0:
+        parts.append(_cyl(0.025, h, h + 0.006, 0, -hd + tank_d / 2, STEEL, False))  # push button
+    else:
+        parts.append(
+            _bx(
+                -hw + 0.02,
+                -hw + 0.09,
+                -hd + tank_d + 0.0,
+                -hd + tank_d + 0.015,
+                h - 0.09,
+                h - 0.075,
+                STEEL,
+                False,
+            )
+        )  # lever
+    return _spec("Toilet", v, Placement.FLOOR_WALL, parts, 30.0, meshes=meshes)
+
+
+@register("Bathtub", 3)
+def bathtub(v: int) -> AssetSpec:
+    """Built-in or claw-foot tub: outer walls, lighter inner basin, faucet at the -x end."""
+    length, width, h = [(1.6, 0.75, 0.55), (1.5, 0.7, 0.5), (1.7, 0.8, 0.6)][v]
+    shell = WHITE
+    apron = [WHITE, BLUE, BLACK][v]
+    basin = (0.86, 0.90, 0.92, 1.0)
+    hl, hw = length / 2, width / 2
+    z0 = 0.1 if v == 2 else 0.0  # claw-foot tub stands on feet
+    t = 0.08
+    parts = [
+        _bx(-hl, hl, -hw, hw, z0, z0 + 0.07, shell),  # bottom
+        _bx(-hl + t, hl - t, -hw + t, hw - t, z0 + 0.07, z0 + 0.09, basin),  # basin floor
+        _bx(-hl, hl, hw - t, hw, z0, h, shell),  # walls
+        _bx(-hl, hl, -hw, -hw + t, z0, h, shell),
+        _bx(-hl, -hl + t, -hw + t, hw - t, z0, h, shell),
+        _bx(hl - t, hl, -hw + t, hw - t, z0, h, shell),
+        _bx(-hl + t, hl - t, hw - t - 0.004, hw - t, z0 + 0.09, h - 0.015, basin, False),  # inner liners
+        _bx(-hl + t, hl - t, -hw + t, -hw + t + 0.004, z0 + 0.09, h - 0.015, basin, False),
+        _bx(hl - t - 0.004, hl - t, -hw + t, hw - t, z0 + 0.09, h - 0.015, basin, False),
+        _bx(-hl + t, -hl + t + 0.004, -hw + t, hw - t, z0 + 0.09, h - 0.015, basin, False),
+        _bx(-hl + 0.01, hl - 0.01, hw, hw + 0.004, z0 + 0.01, h - 0.03, apron, False),  # front apron
+        _cyl(0.025, z0 + 0.09, z0 + 0.093, -hl + t + 0.12, 0, CHARCOAL, False),  # drain
+    ]
+    if v == 2:
+        for sx in (-1, 1):
+            for sy in (-1, 1):
+                x, y = sx * (hl - 0.15), sy * (hw - 0.1)
+                parts.append(_cyl(0.035, 0.0, z0, x, y, STEEL))
+                parts.append(Part("sphere", (0.04,), (x, y, 0.04), STEEL, collide=False))
+    fx = -hl + t / 2
+    parts += [
+        _cyl(0.02, h, h + 0.11, fx, 0.0, STEEL, False),
+        Part(
+            "cylinder",
+            (0.017, 0.15),
+            (fx + 0.075, 0.0, h + 0.095),
+            STEEL,
+            rpy=(0, math.pi / 2, 0),
+            collide=False,
+        ),
+        _cyl(0.02, h, h + 0.05, fx, -0.1, STEEL, False),
+        _cyl(0.02, h, h + 0.05, fx, 0.1, STEEL, False),
+        _bx(fx - 0.005, fx + 0.005, -0.13, -0.07, h + 0.045, h + 0.055, STEEL, False),
+        _bx(fx - 0.005, fx + 0.005, 0.07, 0.13, h + 0.045, h + 0.055, STEEL, False),
+    ]
+    return _spec("Bathtub", v, Placement.FLOOR_WALL, parts, 60.0)
+
+
+@register("Vanity", 3)
+def vanity(v: int) -> AssetSpec:
+    """Bathroom sink cabinet with a top slab; the Sink goes on its anchor."""
+    w, d, h = [(0.6, 0.46, 0.82), (0.8, 0.48, 0.85), (1.0, 0.5, 0.80)][v]
+    body, handle, top = [(WHITE, DARK_STEEL, STONE), (GREY, STEEL, WHITE), (OAK, BLACK, GRANITE)][v]
+    hw, hd = w / 2, d / 2
+    yf = hd - 0.04
+    leg_h = 0.2 if v == 2 else 0.08
+    parts = [
+        _bx(-hw + 0.01, hw - 0.01, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8)),
+        _bx(-hw, hw, -hd, hd, h - 0.03, h, top),
+    ]
+    if v == 2:
+        parts += _legs(hw - 0.04, hd - 0.06, 0.0, leg_h, 0.04, BLACK)
+        parts.append(_bx(-hw + 0.04, hw - 0.04, -hd + 0.06, yf - 0.04, 0.30, 0.32, body))
+    else:
+        parts.append(_bx(-hw + 0.04, hw - 0.04, -hd + 0.02, yf - 0.05, 0.0, leg_h, CHARCOAL))
+    if v == 0:
+        parts += _fronts(-hw + 0.01, hw - 0.01, leg_h, h - 0.03, yf, 1, [(1, "door")], body, handle)
+    elif v == 1:
+        parts += _fronts(
+            -hw + 0.01, hw - 0.01, leg_h, h - 0.03, yf, 2, [(0.25, "drawer"), (0.75, "door")], body, handle
+        )
+    else:
+        parts += _fronts(-hw + 0.01, hw - 0.01, h - 0.25, h - 0.03, yf, 2, [(1, "drawer")], body, handle)
+    return _spec(
+        "Vanity",
+        v,
+        Placement.FLOOR_WALL,
+        parts,
+        35.0,
+        surfaces=[_surf("top", h, -hw, hw, -hd, hd)],
+        anchors={"Sink": [(0.0, 0.0, h)]},
+    )
+
+
+# --- decoration ------------------------------------------------------------------------------
+
+
+def _pot(r: float, ph: float, rgba: RGBA, tapered: bool) -> tuple[dict[str, Mesh], list[Part]]:
+    """Make a flower pot (lathe) with a soil disc; return its meshes and parts."""
+    r0 = 0.72 * r if tapered else 0.95 * r
+    prof = (
+        [(r0, 0.0), (r, ph - 0.03), (r * 1.06, ph - 0.03), (r * 1.06, ph)]
+        if tapered
+        else [(r0, 0.0), (r, 0.02), (r, ph)]
+    )
+    meshes = {"pot": lathe(prof, 24)}
+    parts = [
+        Part("mesh", (), (0, 0, 0), rgba, mesh="pot"),
+        _cyl(r * 0.95, ph - 0.03, ph - 0.015, 0, 0, SOIL, False),
+    ]
+    return meshes, parts
+
+
+@register("HousePlant", 4)
+def house_plant(v: int) -> AssetSpec:
+    """Potted plant: leafy bush, snake plant, small tree or a spiky rosette."""
+    rng = _rng("HousePlant", v)
+    if v == 0:  # bushy
+        meshes, parts = _pot(0.14, 0.3, TERRACOTTA, True)
+        for i in range(11):
+            a = rng.uniform(0, 2 * math.pi)
+            rr = rng.uniform(0.0, 0.1)
+            rad = rng.uniform(0.07, 0.1)
+            z = rng.uniform(0.4, 0.58)
+            parts.append(
+                Part("sphere", (rad,), (rr * math.cos(a), rr * math.sin(a), z), LEAF[i % 3], collide=False)
+            )
+    elif v == 1:  # snake plant: tall leaves as thin tilted boxes
+        meshes, parts = _pot(0.13, 0.3, WHITE, False)
+        for i in range(9):
+            a = 2 * math.pi * i / 9 + rng.uniform(-0.2, 0.2)
+            tilt = rng.uniform(0.05, 0.22)
+            ln = rng.uniform(0.5, 0.75)
+            cx = math.cos(a) * (0.04 + math.sin(tilt) * ln / 2)
+            cy = math.sin(a) * (0.04 + math.sin(tilt) * ln / 2)
+            parts.append(
+                Part(
+                    "box",
+                    (0.06, 0.012, ln),
+                    (cx, cy, 0.28 + ln / 2 * math.cos(tilt)),
+                    LEAF[i % 3],
+                    rpy=(0.0, tilt, a),
+                    collide=False,
+                )
+            )
+    elif v == 2:  # small tree
+        meshes, parts = _pot(0.17, 0.36, CHARCOAL, True)
+        parts.append(_cyl(0.022, 0.33, 0.9, 0, 0, WALNUT, False))
+        for i in range(12):
+            a = rng.uniform(0, 2 * math.pi)
+            rr = rng.uniform(0.0, 0.1)
+            parts.append(
+                Part(
+                    "sphere",
+                    (rng.uniform(0.08, 0.11),),
+                    (rr * math.cos(a), rr * math.sin(a), rng.uniform(0.92, 1.18)),
+                    LEAF[i % 3],
+                    collide=False,
+                )
+            )
+    else:  # rosette of arching leaves
+        meshes, parts = _pot(0.15, 0.26, BLUE, False)
+        for i in range(12):
+            a = 2 * math.pi * i / 12
+            tilt = 0.55 if i % 2 else 0.3
+            ln = 0.36 if i % 2 else 0.44
+            cx = math.cos(a) * (math.sin(tilt) * ln / 2)
+            cy = math.sin(a) * (math.sin(tilt) * ln / 2)
+            parts.append(
+                Part(
+                    "box",
+                    (0.07, 0.01, ln),
+                    (cx, cy, 0.24 + ln / 2 * math.cos(tilt)),
+                    LEAF[i % 3],
+                    rpy=(0.0, tilt, a),
+                    collide=False,
+                )
+            )
+    return _spec("HousePlant", v, Placement.FLOOR_FREE, parts, 6.0, meshes=meshes)
+
+
+def _carton(sx: float, sy: float, sz: float, z0: float, yaw: float = 0.0) -> list[Part]:
+    """Make a taped cardboard carton with its bottom at ``z0``, rotated ``yaw`` about z."""
+    c, s = math.cos(yaw), math.sin(yaw)
+
+    def at(x: float, y: float, z: float) -> tuple[float, float, float]:
+        return (x * c - y * s, x * s + y * c, z0 + z)
+
+    rpy = (0.0, 0.0, yaw)
+    tape = (0.80, 0.70, 0.52, 1.0)
+    line = _shade(CARDBOARD, 0.7)
+    return [
+        Part("box", (sx, sy, sz), at(0, 0, sz / 2), CARDBOARD, rpy=rpy),
+        Part(
+            "box", (0.05, sy + 0.002, 0.002), at(0, 0, sz + 0.001), tape, rpy=rpy, collide=False
+        ),  # top seam
+        Part("box", (0.05, 0.002, 0.08), at(0, sy / 2 + 0.001, sz - 0.04), tape, rpy=rpy, collide=False),
+        Part("box", (0.05, 0.002, 0.08), at(0, -sy / 2 - 0.001, sz - 0.04), tape, rpy=rpy, collide=False),
+        Part(
+            "box",
+            (0.004, sy + 0.002, 0.003),
+            at(sx / 2 - 0.002, 0, sz - 0.0005),
+            line,
+            rpy=rpy,
+            collide=False,
+        ),  # flap folds
+        Part(
+            "box",
+            (0.004, sy + 0.002, 0.003),
+            at(-sx / 2 + 0.002, 0, sz - 0.0005),
+            line,
+            rpy=rpy,
+            collide=False,
+        ),
+        Part(
+            "box",
+            (0.12, 0.002, 0.07),
+            at(sx / 2 - 0.1, sy / 2 + 0.001, sz - 0.09),
+            WHITE,
+            rpy=rpy,
+            collide=False,
+        ),  # label
+    ]
+
+
+@register("Box", 3)
+def box(v: int) -> AssetSpec:
+    """Build cardboard moving boxes with tape and flap lines; variant 2 is a stack of two."""
+    if v == 0:
+        parts = _carton(0.5, 0.4, 0.36, 0.0)
+    elif v == 1:
+        parts = _carton(0.6, 0.45, 0.45, 0.0, 0.0)
+    else:
+        parts = _carton(0.55, 0.45, 0.4, 0.0) + _carton(0.4, 0.35, 0.32, 0.4, 0.25)
+    return _spec("Box", v, Placement.FLOOR_FREE, parts, 5.0 * (2 if v == 2 else 1))
