@@ -65,7 +65,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     from acrg_bullet.scenes.store import scenes_dir
 
-    ap = argparse.ArgumentParser(prog="acrg-bench", description=__doc__.splitlines()[0].strip())
+    ap = argparse.ArgumentParser(prog="acrg-bench", description="acrg-bench: rooms, simulator and benchmark for object-goal visual navigation.")
     ap.add_argument("-v", "--verbose", action="store_true", help="log each stage (rejections and why)")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
 

@@ -79,10 +79,9 @@ def _moved(mesh: Mesh, rpy: Vec3 = ZERO, xyz: Vec3 = ZERO, scale: Vec3 = (1.0, 1
     return Mesh(tuple(verts), mesh.faces)
 
 
-def _profile(
-    r0: float, r1: float, z0: float, z1: float, power: float, n: int = 8
-) -> list[tuple[float, float]]:
-    """Return the wall of a vessel from radius ``r0`` at ``z0`` to ``r1`` at ``z1``; power > 1 bulges outward."""
+def _profile(r0: float, r1: float, z0: float, z1: float, power: float,
+             n: int = 8) -> list[tuple[float, float]]:
+    """Return a vessel wall from radius ``r0`` at ``z0`` to ``r1`` at ``z1``; power > 1 bulges out."""
     pts = []
     for i in range(n + 1):
         s = i / n
@@ -90,9 +89,8 @@ def _profile(
     return pts
 
 
-def _vessel(
-    r_base: float, r_rim: float, height: float, wall: float, power: float = 2.0, foot: float = 0.0
-) -> list[tuple[float, float]]:
+def _vessel(r_base: float, r_rim: float, height: float, wall: float, power: float = 2.0,
+            foot: float = 0.0) -> list[tuple[float, float]]:
     """Return the closed lathe profile of an open vessel (bowl, basin, pan) with a hollow inside."""
     outer = [(0.0, 0.0), (r_base, 0.0)]
     if foot:
@@ -112,9 +110,8 @@ class _Asset:
     def box(self, size: Vec3, xyz: Vec3, rgba: RGBA, collide: bool = True, rpy: Vec3 = ZERO) -> None:
         self.parts.append(Part("box", tuple(size), tuple(xyz), rgba, tuple(rpy), collide=collide))
 
-    def cyl(
-        self, r: float, length: float, xyz: Vec3, rgba: RGBA, collide: bool = True, rpy: Vec3 = ZERO
-    ) -> None:
+    def cyl(self, r: float, length: float, xyz: Vec3, rgba: RGBA, collide: bool = True,
+            rpy: Vec3 = ZERO) -> None:
         self.parts.append(Part("cylinder", (r, length), tuple(xyz), rgba, tuple(rpy), collide=collide))
 
     def sphere(self, r: float, xyz: Vec3, rgba: RGBA, collide: bool = True) -> None:
@@ -148,29 +145,12 @@ class _Asset:
         self.meshes[name] = mesh
         self.parts.append(Part("mesh", (), ZERO, rgba, mesh=name, collide=collide))
 
-    def lathe(
-        self,
-        name: str,
-        profile: list[tuple[float, float]],
-        rgba: RGBA,
-        collide: bool = True,
-        xy: tuple[float, float] = (0.0, 0.0),
-        z0: float = 0.0,
-        segments: int = 32,
-    ) -> None:
+    def lathe(self, name: str, profile: list[tuple[float, float]], rgba: RGBA, collide: bool = True,
+              xy: tuple[float, float] = (0.0, 0.0), z0: float = 0.0, segments: int = 32) -> None:
         self.mesh(name, lathe(profile, segments, z0, xy), rgba, collide)
 
-    def ring(
-        self,
-        name: str,
-        major: float,
-        minor: float,
-        z: float,
-        rgba: RGBA,
-        collide: bool = False,
-        xy: tuple[float, float] = (0.0, 0.0),
-        segments: int = 32,
-    ) -> None:
+    def ring(self, name: str, major: float, minor: float, z: float, rgba: RGBA, collide: bool = False,
+             xy: tuple[float, float] = (0.0, 0.0), segments: int = 32) -> None:
         self.mesh(name, torus(major, minor, z, segments, 8, xy), rgba, collide)
 
     def rounded_box(self, size: Vec3, xyz: Vec3, r: float, rgba: RGBA) -> None:
@@ -182,17 +162,14 @@ class _Asset:
         for s in (-1, 1):
             self.cyl(r, sx, (x, y + s * (sy / 2 - r), z + sz - r), rgba, rpy=ALONG_X)
 
-    def spec(self, kind: str, variant: int, placement: Placement, mass: float, **kw) -> AssetSpec:
+    def spec(self, kind: str, variant: int, placement: Placement, mass: float,
+             **kw) -> AssetSpec:
         """Return the asset, moved so that its footprint is centred and its lowest point is at z = 0."""
         raw = AssetSpec(kind, variant, placement, self.parts, self.meshes)
         lo, hi = raw.bounds()
         off = (-(lo[0] + hi[0]) / 2, -(lo[1] + hi[1]) / 2, -lo[2])
-        parts = [
-            p
-            if p.shape == "mesh"
-            else Part(p.shape, p.size, _add(p.xyz, off), p.rgba, p.rpy, p.mesh, p.collide)
-            for p in self.parts
-        ]
+        parts = [p if p.shape == "mesh" else Part(p.shape, p.size, _add(p.xyz, off), p.rgba, p.rpy, p.mesh,
+                                                  p.collide) for p in self.parts]
         meshes = {k: _moved(m, xyz=off) for k, m in self.meshes.items()}
         return AssetSpec(kind, variant, placement, parts, meshes, mass=mass, **kw)
 
@@ -203,18 +180,8 @@ def _add(a: Vec3, b: Vec3) -> Vec3:
 
 # --- shared details -----------------------------------------------------------------------------
 
-_SEGMENTS = {
-    "0": "abcdef",
-    "1": "bc",
-    "2": "abdeg",
-    "3": "abcdg",
-    "4": "bcfg",
-    "5": "acdfg",
-    "6": "acdefg",
-    "7": "abc",
-    "8": "abcdefg",
-    "9": "abcdfg",
-}
+_SEGMENTS = {"0": "abcdef", "1": "bc", "2": "abdeg", "3": "abcdg", "4": "bcfg", "5": "acdfg",
+             "6": "acdefg", "7": "abc", "8": "abcdefg", "9": "abcdfg"}
 
 
 def _digits(a: _Asset, text: str, cx: float, y: float, cz: float, h: float, rgba: RGBA) -> None:
@@ -222,15 +189,8 @@ def _digits(a: _Asset, text: str, cx: float, y: float, cz: float, h: float, rgba
     w, t = 0.5 * h, 0.14 * h
     step = 0.75 * h
     x = cx + step * (len(text) - 1) / 2  # the viewer at +y sees -x on the right
-    seg = {
-        "a": (0, h / 2, 1),
-        "d": (0, -h / 2, 1),
-        "g": (0, 0, 1),
-        "f": (-w / 2, h / 4, 0),
-        "b": (w / 2, h / 4, 0),
-        "e": (-w / 2, -h / 4, 0),
-        "c": (w / 2, -h / 4, 0),
-    }
+    seg = {"a": (0, h / 2, 1), "d": (0, -h / 2, 1), "g": (0, 0, 1), "f": (-w / 2, h / 4, 0),
+           "b": (w / 2, h / 4, 0), "e": (-w / 2, -h / 4, 0), "c": (w / 2, -h / 4, 0)}
     for ch in text:
         if ch == ":":
             for dz in (-h / 4, h / 4):
@@ -242,16 +202,8 @@ def _digits(a: _Asset, text: str, cx: float, y: float, cz: float, h: float, rgba
         x -= step
 
 
-def _dial(
-    a: _Asset,
-    name: str,
-    centre: Vec3,
-    r: float,
-    face: RGBA,
-    ink: RGBA,
-    bezel: RGBA,
-    time: tuple[float, float] = (10.1, 2.0),
-) -> None:
+def _dial(a: _Asset, name: str, centre: Vec3, r: float, face: RGBA, ink: RGBA, bezel: RGBA,
+          time: tuple[float, float] = (10.1, 2.0)) -> None:
     """Add a round clock dial facing +y: face disc, bezel ring, hour marks and two hands.
 
     Seen from the front (+y) the viewer's right is -x, so clockwise angles go towards -x.
@@ -261,28 +213,19 @@ def _dial(
     a.mesh(name, _moved(torus(r, 0.004, 0.0, 32, 8), rpy=ALONG_Y, xyz=(x, y + 0.002, z)), bezel, False)
     for k in range(12):
         ang = 2 * math.pi * k / 12
-        a.box(
-            (0.0025, 0.001, 0.008 if k % 3 == 0 else 0.004),
-            (x - 0.82 * r * math.sin(ang), y + 0.0025, z + 0.82 * r * math.cos(ang)),
-            ink,
-            collide=False,
-            rpy=(0.0, -ang, 0.0),
-        )
+        a.box((0.0025, 0.001, 0.008 if k % 3 == 0 else 0.004),
+              (x - 0.82 * r * math.sin(ang), y + 0.0025, z + 0.82 * r * math.cos(ang)), ink,
+              collide=False, rpy=(0.0, -ang, 0.0))
     for hours, length, width in ((time[0] / 12, 0.5 * r, 0.004), (time[1] / 12, 0.75 * r, 0.0025)):
         ang = 2 * math.pi * hours
-        a.box(
-            (width, 0.001, length),
-            (x - length / 2 * math.sin(ang), y + 0.003, z + length / 2 * math.cos(ang)),
-            ink,
-            collide=False,
-            rpy=(0.0, -ang, 0.0),
-        )
+        a.box((width, 0.001, length),
+              (x - length / 2 * math.sin(ang), y + 0.003, z + length / 2 * math.cos(ang)), ink,
+              collide=False, rpy=(0.0, -ang, 0.0))
     a.cyl(0.003, 0.003, (x, y + 0.003, z), ink, collide=False, rpy=ALONG_Y)
 
 
-def _buttons(
-    a: _Asset, x0: float, y0: float, z: float, nx: int, ny: int, dx: float, dy: float, r: float, rgba: RGBA
-) -> None:
+def _buttons(a: _Asset, x0: float, y0: float, z: float, nx: int, ny: int, dx: float, dy: float,
+             r: float, rgba: RGBA) -> None:
     """Add a grid of round buttons on a horizontal face at height ``z``."""
     for i in range(nx):
         for j in range(ny):
@@ -304,9 +247,8 @@ def alarm_clock(v: int) -> AssetSpec:
     """Build digital clocks (lit seven-segment digits), a twin-bell clock and an arched mantel clock."""
     a = _Asset()
     if v in (0, 3):
-        w, d, h, body, lit = ((0.15, 0.07, 0.10, WHITE, LIT_RED), (0.13, 0.08, 0.11, WOOD_MID, LIT_GREEN))[
-            v // 3
-        ]
+        w, d, h, body, lit = ((0.15, 0.07, 0.10, WHITE, LIT_RED),
+                              (0.13, 0.08, 0.11, WOOD_MID, LIT_GREEN))[v // 3]
         a.rounded_box((w, d, h), ZERO, 0.012, body)
         fw, fh = w - 0.022, h * 0.58
         a.box((fw, 0.002, fh), (0, d / 2 + 0.001, h * 0.47), BLACK, collide=False)
@@ -314,41 +256,33 @@ def alarm_clock(v: int) -> AssetSpec:
         a.box((w * 0.45, 0.025, 0.006), (0, -0.005, h + 0.003), _tint(body, 0.8), collide=False)  # snooze
         a.cyl(0.005, 0.004, (w * 0.35, -0.01, h + 0.002), CHARCOAL, collide=False)
     elif v == 1:
-        r, foot = 0.043, 0.012
+        r, foot = 0.04, 0.012
         cz = foot + r
         for s in (-1, 1):  # feet and bells
             a.box((0.02, 0.065, foot), (s * 0.03, 0, foot / 2), CHARCOAL)
             a.rod((s * 0.022, 0, cz - r * 0.8), (s * 0.03, 0, foot), 0.004, STEEL)
             bell = lathe([(0.0, 0.026), (0.012, 0.024), (0.02, 0.016), (0.024, 0.006), (0.025, 0.0)], 20)
-            a.mesh(
-                f"bell{s + 1}",
-                _moved(bell, rpy=(0.0, s * 0.5, 0.0), xyz=(s * 0.032, 0, cz + r * 0.82)),
-                STEEL,
-                collide=False,
-            )
+            a.mesh(f"bell{s + 1}", _moved(bell, rpy=(0.0, s * 0.5, 0.0), xyz=(s * 0.032, 0, cz + r * 0.82)),
+                   STEEL, collide=False)
         a.cyl(r, 0.04, (0, 0, cz), RED, rpy=ALONG_Y)
         a.rod((-0.034, 0, cz + r + 0.018), (0.034, 0, cz + r + 0.018), 0.0025, STEEL)  # bell bridge
         a.rod((0, 0, cz + r), (0, 0, cz + r + 0.024), 0.002, STEEL)
         a.sphere(0.005, (0, 0, cz + r + 0.026), STEEL, collide=False)  # hammer
         _dial(a, "bezel", (0, 0.02, cz), r * 0.88, WHITE, BLACK, STEEL)
     else:
-        w, d, hb = 0.13, 0.065, 0.045
+        w, d, hb = 0.11, 0.065, 0.055  # the arch (radius w / 2) rests on a box as tall as hb
         a.box((w + 0.014, d + 0.01, 0.01), (0, 0, 0.005), WOOD_DARK)
         a.box((w, d, hb), (0, 0, 0.01 + hb / 2), WOOD_LIGHT)
         a.cyl(w / 2, d, (0, 0, 0.01 + hb), WOOD_LIGHT, rpy=ALONG_Y)
-        _dial(a, "bezel", (0, d / 2, 0.01 + hb), 0.046, CREAM, BLACK, MUSTARD, time=(4.0, 9.0))
+        _dial(a, "bezel", (0, d / 2, 0.01 + hb), 0.04, CREAM, BLACK, MUSTARD, time=(4.0, 9.0))
     return a.spec("AlarmClock", v, Placement.SURFACE, mass=0.3)
 
 
 @register("Book", 4)
 def book(v: int) -> AssetSpec:
     """Build a closed book lying flat: cover slabs, spine at -x, off-white page block on three sides."""
-    w, d, t, cover, band = (
-        (0.16, 0.24, 0.032, RED, MUSTARD),
-        (0.19, 0.27, 0.045, BLUE, OFF_WHITE),
-        (0.15, 0.23, 0.02, GREEN, CREAM),
-        (0.175, 0.25, 0.036, CHARCOAL, RED),
-    )[v]
+    w, d, t, cover, band = ((0.16, 0.24, 0.032, RED, MUSTARD), (0.19, 0.27, 0.045, BLUE, OFF_WHITE),
+                            (0.15, 0.23, 0.02, GREEN, CREAM), (0.175, 0.25, 0.036, CHARCOAL, RED))[v]
     a = _Asset()
     c, lip = 0.003, 0.004
     for z in (c / 2, t - c / 2):
@@ -364,26 +298,16 @@ def book(v: int) -> AssetSpec:
 @register("Bowl", 4)
 def bowl(v: int) -> AssetSpec:
     """Build a lathed bowl with a foot ring, a hollow inside and a rounded rim."""
-    r, h, power, colour, inside = (
-        (0.08, 0.075, 2.2, WHITE, WHITE),
-        (0.10, 0.065, 1.5, BLUE, OFF_WHITE),
-        (0.07, 0.085, 2.8, CREAM, CREAM),
-        (0.09, 0.07, 1.8, GREEN, WHITE),
-    )[v]
+    r, h, power, colour, inside = ((0.08, 0.075, 2.2, WHITE, WHITE), (0.10, 0.065, 1.5, BLUE, OFF_WHITE),
+                                   (0.07, 0.085, 2.8, CREAM, CREAM), (0.09, 0.07, 1.8, GREEN, WHITE))[v]
     a = _Asset()
     base, wall, foot = r * 0.42, 0.005, 0.008
     a.lathe("body", _vessel(base, r, h, wall, power, foot), colour)
     if inside != colour:  # a differently glazed inside
-        a.lathe(
-            "glaze",
-            [(0.0, foot + wall + 0.0008)]
-            + [
-                (max(q - wall - 0.0008, 0), max(z, foot + wall + 0.0008))
-                for q, z in _profile(base * 1.08, r, foot, h - 0.002, power)
-            ][1:],
-            inside,
-            collide=False,
-        )
+        gap = wall + 0.0008
+        wall_pts = _profile(base * 1.08, r, foot, h - 0.002, power)[1:]
+        a.lathe("glaze", [(0.0, foot + gap)] + [(max(q - gap, 0), max(z, foot + gap)) for q, z in wall_pts],
+                inside, collide=False)
     a.ring("rim", r - wall / 2, wall / 2, h, colour)
     return a.spec("Bowl", v, Placement.SURFACE, mass=0.3)
 
@@ -391,12 +315,10 @@ def bowl(v: int) -> AssetSpec:
 @register("CellPhone", 4)
 def cell_phone(v: int) -> AssetSpec:
     """Build a phone lying flat: screen up (dark glass, bezel, front camera) or face down (camera island)."""
-    w, d, t, body, bezel, style = (
-        (0.07, 0.15, 0.008, BLACK, 0.003, "up"),
-        (0.067, 0.138, 0.009, WHITE, 0.006, "home"),
-        (0.072, 0.152, 0.008, DARK_STEEL, 0.0025, "down"),
-        (0.078, 0.162, 0.0085, BLUE, 0.003, "up"),
-    )[v]
+    w, d, t, body, bezel, style = ((0.07, 0.15, 0.008, BLACK, 0.003, "up"),
+                                   (0.067, 0.138, 0.009, WHITE, 0.006, "home"),
+                                   (0.072, 0.152, 0.008, DARK_STEEL, 0.0025, "down"),
+                                   (0.078, 0.162, 0.0085, BLUE, 0.003, "up"))[v]
     a = _Asset()
     a.box((w, d, t), (0, 0, t / 2), body)
     a.box((0.0008, 0.022, 0.003), (w / 2 + 0.0004, 0.03, t / 2), _tint(body, 0.7), collide=False)
@@ -410,17 +332,9 @@ def cell_phone(v: int) -> AssetSpec:
     else:
         ends = 0.018 if style == "home" else bezel  # bezel above and below the screen
         a.box((w - 2 * bezel, d - 2 * ends, 0.0006), (0, 0, t + 0.0003), SCREEN, collide=False)
-        a.cyl(
-            0.0018,
-            0.001,
-            (
-                0.012 if style == "home" else 0,
-                d / 2 - ends / 2 - 0.0008 - (0.004 if ends < 0.01 else 0),
-                t + 0.0008,
-            ),
-            CHARCOAL,
-            collide=False,
-        )
+        cam = (0.012, d / 2 - ends / 2) if style == "home" else (0.0, d / 2 - bezel - 0.005)
+        cam = (cam[0], cam[1], t + 0.0008)
+        a.cyl(0.0018, 0.001, cam, CHARCOAL, collide=False)
         if style == "home":
             a.box((0.012, 0.0015, 0.0006), (0, d / 2 - 0.009, t + 0.0003), CHARCOAL, collide=False)
             a.cyl(0.0055, 0.0008, (0, -d / 2 + 0.009, t + 0.0004), _tint(body, 0.85), collide=False)
@@ -452,29 +366,19 @@ def chair(v: int) -> AssetSpec:
         for z in (seat - 0.06, 0.16):  # apron and stretchers
             a.box((sw - 2 * t, 0.02, 0.05 if z > 0.3 else 0.02), (0, sd / 2 - t / 2, z), wood, collide=False)
             for sx in (-1, 1):
-                a.box(
-                    (0.02, sd - 2 * t, 0.05 if z > 0.3 else 0.02),
-                    (sx * (sw / 2 - t / 2), 0, z),
-                    wood,
-                    collide=False,
-                )
+                a.box((0.02, sd - 2 * t, 0.05 if z > 0.3 else 0.02), (sx * (sw / 2 - t / 2), 0, z), wood,
+                      collide=False)
         yb = -sd / 2 + t / 2
         a.box((sw, 0.03, 0.07), (0, yb, top - 0.045), wood)
         a.box((sw - 2 * t, 0.025, 0.03), (0, yb, seat + 0.1), wood, collide=False)
         for i in range(4):
-            a.box(
-                (0.035, 0.015, top - seat - 0.2),
-                (-0.12 + i * 0.08, yb, (top + seat + 0.05) / 2 - 0.03),
-                wood,
-                collide=False,
-            )
+            a.box((0.035, 0.015, top - seat - 0.2), (-0.12 + i * 0.08, yb, (top + seat + 0.05) / 2 - 0.03),
+                  wood, collide=False)
     elif v == 1:  # upholstered dining chair on round tapered legs
         sw, sd, seat, fabric, wood = 0.46, 0.45, 0.46, GREEN, WOOD_DARK
         for sx in (-1, 1):
             for sy in (-1, 1):
-                a.rod(
-                    (sx * 0.19, sy * 0.18, 0.0), (sx * 0.2, sy * 0.19, seat - 0.08), 0.016, wood, collide=True
-                )
+                a.rod((sx * 0.19, sy * 0.18, 0.0), (sx * 0.2, sy * 0.19, seat - 0.08), 0.016, wood, True)
         a.box((sw - 0.02, sd - 0.02, 0.04), (0, 0, seat - 0.1), wood, collide=False)
         a.box((sw, sd, 0.08), (0, 0, seat - 0.04), fabric)
         a.box((sw - 0.02, sd - 0.02, 0.008), (0, 0, seat + 0.002), _tint(fabric, 1.1), collide=False)
@@ -483,13 +387,9 @@ def chair(v: int) -> AssetSpec:
         y0, z0 = -sd / 2 + 0.03, seat - 0.02
         centre = (0.0, y0 - math.sin(tilt) * back_h / 2, z0 + math.cos(tilt) * back_h / 2)
         a.box((sw - 0.02, 0.06, back_h), centre, fabric, rpy=(tilt, 0, 0))
-        a.box(
-            (sw - 0.06, 0.005, back_h - 0.06),
-            (0, centre[1] + 0.03 * math.cos(tilt), centre[2] + 0.03 * math.sin(tilt)),
-            _tint(fabric, 1.1),
-            collide=False,
-            rpy=(tilt, 0, 0),
-        )
+        a.box((sw - 0.06, 0.005, back_h - 0.06), (0, centre[1] + 0.03 * math.cos(tilt),
+                                                  centre[2] + 0.03 * math.sin(tilt)), _tint(fabric, 1.1),
+              collide=False, rpy=(tilt, 0, 0))
     elif v == 2:  # office chair: five-star base, gas column, cushioned seat and back, armrests
         frame, cushion = BLACK, CHARCOAL
         for k in range(5):
@@ -511,13 +411,7 @@ def chair(v: int) -> AssetSpec:
         shell, seat = (RED, 0.45)
         for sx in (-1, 1):
             for sy in (-1, 1):
-                a.rod(
-                    (sx * 0.22, sy * 0.21, 0.0),
-                    (sx * 0.15, sy * 0.14, seat - 0.035),
-                    0.011,
-                    STEEL,
-                    collide=True,
-                )
+                a.rod((sx * 0.22, sy * 0.21, 0.0), (sx * 0.15, sy * 0.14, seat - 0.035), 0.011, STEEL, True)
             a.rod((sx * 0.15, -0.14, seat - 0.035), (sx * 0.15, 0.14, seat - 0.035), 0.01, STEEL)
             a.rod((sx * 0.14, -0.19, seat - 0.02), (sx * 0.15, -0.24, seat + 0.2), 0.01, STEEL)
         a.box((0.45, 0.43, 0.025), (0, 0, seat - 0.0125), shell)
@@ -532,11 +426,8 @@ def coffee_machine(v: int) -> AssetSpec:
 
     Each has a base with a drip tray, a tower at the back (-y) and a head overhanging the front.
     """
-    w, d, h, body, trim = (
-        (0.24, 0.32, 0.38, BLACK, STEEL),
-        (0.28, 0.30, 0.36, STEEL, BLACK),
-        (0.20, 0.33, 0.35, WHITE, RED),
-    )[v]
+    w, d, h, body, trim = ((0.24, 0.32, 0.38, BLACK, STEEL), (0.28, 0.30, 0.36, STEEL, BLACK),
+                           (0.20, 0.33, 0.35, WHITE, RED))[v]
     a = _Asset()
     tower_d, base_h, head_h = 0.14, 0.035, 0.085
     a.box((w, d, base_h), (0, 0, base_h / 2), body)
@@ -553,32 +444,13 @@ def coffee_machine(v: int) -> AssetSpec:
     cup_y = tray_y + 0.005
     under = h - head_h  # free height under the head
     if v == 0:  # glass carafe on a warming plate, filter basket in the head
-        a.lathe(
-            "carafe",
-            [
-                (0.0, 0.0),
-                (0.055, 0.0),
-                (0.065, 0.04),
-                (0.06, 0.09),
-                (0.045, 0.12),
-                (0.048, 0.13),
-                (0.0, 0.13),
-            ],
-            GLASS,
-            collide=False,
-            xy=(0, cup_y),
-            z0=base_h + 0.012,
-        )
+        carafe = [(0.0, 0.0), (0.055, 0.0), (0.065, 0.04), (0.06, 0.09), (0.045, 0.12), (0.048, 0.13),
+                  (0.0, 0.13)]
+        a.lathe("carafe", carafe, GLASS, collide=False, xy=(0, cup_y), z0=base_h + 0.012)
         a.cyl(0.05, 0.025, (0, cup_y, base_h + 0.012 + 0.12), BLACK, collide=False)
         a.bar((0, cup_y + 0.06, base_h + 0.13), (0, cup_y + 0.09, base_h + 0.05), 0.018, 0.012, BLACK)
-        a.lathe(
-            "basket",
-            [(0.0, 0.0), (0.03, 0.0), (0.07, 0.05), (0.0, 0.05)],
-            CHARCOAL,
-            collide=False,
-            xy=(0, cup_y),
-            z0=under - 0.045,
-        )
+        a.lathe("basket", [(0.0, 0.0), (0.03, 0.0), (0.07, 0.05), (0.0, 0.05)], CHARCOAL, collide=False,
+                xy=(0, cup_y), z0=under - 0.045)
         a.box((0.06, 0.02, 0.2), (w / 2 + 0.005, -d / 2 + tower_d / 2, base_h + 0.15), GLASS, collide=False)
         _front_buttons(a, [-0.06, -0.03, 0.06], [h - head_h / 2], head_y + head_d / 2, 0.016, STEEL)
         _digits(a, "8:00", 0.01, head_y + head_d / 2 + 0.001, h - head_h / 2, 0.014, LIT_GREEN)
@@ -586,79 +458,38 @@ def coffee_machine(v: int) -> AssetSpec:
         a.cyl(0.035, 0.03, (0, cup_y, under - 0.015), trim, collide=False)
         a.cyl(0.033, 0.02, (0, cup_y, under - 0.04), DARK_STEEL, collide=False)
         a.rod((0, cup_y + 0.02, under - 0.04), (0, cup_y + 0.13, under - 0.045), 0.01, BLACK)
-        a.lathe(
-            "cup",
-            [(0.0, 0.0), (0.022, 0.0), (0.03, 0.055), (0.0, 0.055)],
-            WHITE,
-            collide=False,
-            xy=(0, cup_y),
-            z0=base_h + 0.013,
-        )
+        a.lathe("cup", [(0.0, 0.0), (0.022, 0.0), (0.03, 0.055), (0.0, 0.055)], WHITE, collide=False,
+                xy=(0, cup_y), z0=base_h + 0.013)
         a.cyl(0.028, 0.012, (-0.055, -d / 2 + tower_d + 0.002, h - 0.15), WHITE, collide=False, rpy=ALONG_Y)
-        a.rod(
-            (w / 2 - 0.03, -d / 2 + tower_d + 0.02, under - 0.01),
-            (w / 2 - 0.02, cup_y + 0.05, base_h + 0.08),
-            0.005,
-            trim,
-        )
+        a.rod((w / 2 - 0.03, -d / 2 + tower_d + 0.02, under - 0.01),
+              (w / 2 - 0.02, cup_y + 0.05, base_h + 0.08), 0.005, trim)  # steam wand
         for sx in (-1, 1):
-            a.rod(
-                (sx * (w / 2 - 0.01), -d / 2 + 0.01, h + 0.01),
-                (sx * (w / 2 - 0.01), d / 2 - 0.03, h + 0.01),
-                0.004,
-                trim,
-            )
+            x = sx * (w / 2 - 0.01)
+            a.rod((x, -d / 2 + 0.01, h + 0.01), (x, d / 2 - 0.03, h + 0.01), 0.004, trim)  # cup rail
         _front_buttons(a, [-0.06, -0.02, 0.02, 0.06], [h - head_h / 2], head_y + head_d / 2, 0.018, trim)
     else:  # pod machine: mug under a rounded head with a lever, water tank at the back
-        a.lathe(
-            "mug",
-            [(0.0, 0.0), (0.035, 0.0), (0.037, 0.09), (0.0, 0.09)],
-            MUSTARD,
-            collide=False,
-            xy=(0, cup_y),
-            z0=base_h + 0.013,
-        )
+        a.lathe("mug", [(0.0, 0.0), (0.035, 0.0), (0.037, 0.09), (0.0, 0.09)], MUSTARD, collide=False,
+                xy=(0, cup_y), z0=base_h + 0.013)
         a.bar((0, cup_y + 0.03, base_h + 0.07), (0, cup_y + 0.06, base_h + 0.04), 0.012, 0.02, MUSTARD)
         a.cyl(head_h / 2, w, (0, head_y + head_d / 2, h - head_h / 2), body, collide=False, rpy=ALONG_X)
         a.box((0.05, 0.12, 0.015), (0, head_y, h + 0.007), trim, collide=False)
-        a.cyl(
-            0.012,
-            0.004,
-            (0, head_y + head_d / 2 + head_h / 2, h - head_h / 2),
-            trim,
-            collide=False,
-            rpy=ALONG_Y,
-        )
+        a.cyl(0.012, 0.004, (0, head_y + head_d / 2 + head_h / 2, h - head_h / 2), trim, collide=False,
+              rpy=ALONG_Y)
         a.box((w - 0.03, 0.05, h * 0.7), (0, -d / 2 + 0.02, base_h + h * 0.35), GLASS, collide=False)
     return a.spec("CoffeeMachine", v, Placement.SURFACE, mass=3.0)
 
 
-def _shade(
-    name: str,
-    a: _Asset,
-    tip: Vec3,
-    tilt: float,
-    r_mouth: float,
-    length: float,
-    rgba: RGBA,
-    dome: bool = False,
-) -> None:
+def _shade(name: str, a: _Asset, tip: Vec3, tilt: float, r_mouth: float, length: float, rgba: RGBA,
+           dome: bool = False) -> None:
     """Add a hollow lamp shade hanging from ``tip``, its mouth tilted ``tilt`` rad towards +y."""
     if dome:
-        outer = [
-            (r_mouth * math.sin(k * math.pi / 12), -length * (1 - math.cos(k * math.pi / 12)))
-            for k in range(6, -1, -1)
-        ]
+        outer = [(r_mouth * math.sin(k * math.pi / 12), -length * (1 - math.cos(k * math.pi / 12)))
+                 for k in range(6, -1, -1)]
         outer = [(r_mouth, -length)] + [(r, -length + (length + z) * 1.0) for r, z in outer[1:]]
         prof = [(0.0, -0.01), (r_mouth - 0.003, -length)] + outer
     else:
-        prof = [
-            (0.0, -0.012),
-            (r_mouth - 0.003, -length),
-            (r_mouth, -length),
-            (r_mouth * 0.35, 0.0),
-            (0.0, 0.0),
-        ]
+        prof = [(0.0, -0.012), (r_mouth - 0.003, -length), (r_mouth, -length), (r_mouth * 0.35, 0.0),
+                (0.0, 0.0)]
     a.mesh(name, _moved(lathe(prof, 32), rpy=(tilt, 0.0, 0.0), xyz=tip), rgba, collide=False)
     axis = _rotate((0.0, 0.0, -length * 0.6), (tilt, 0.0, 0.0))
     a.sphere(r_mouth * 0.35, _add(tip, axis), WARM_LIGHT, collide=False)
@@ -670,11 +501,8 @@ def desk_lamp(v: int) -> AssetSpec:
 
     Only the base disc and the stub of the stem collide, so the lamp always lands upright.
     """
-    base_r, base_h, colour, shade_c = (
-        (0.08, 0.025, BLACK, BLACK),
-        (0.085, 0.03, DARK_STEEL, GREEN),
-        (0.075, 0.022, WHITE, RED),
-    )[v]
+    base_r, base_h, colour, shade_c = ((0.08, 0.025, BLACK, BLACK), (0.085, 0.03, DARK_STEEL, GREEN),
+                                       (0.075, 0.022, WHITE, RED))[v]
     a = _Asset()
     a.cyl(base_r, base_h, (0, 0, base_h / 2), colour)
     a.cyl(0.014, 0.05, (0, -0.02, base_h + 0.025), colour)
@@ -708,22 +536,15 @@ def floor_lamp(v: int) -> AssetSpec:
         apex = 1.0
         for k in range(3):
             ang = 2 * math.pi * k / 3 + math.pi / 2
-            a.rod(
-                (0.3 * math.cos(ang), 0.3 * math.sin(ang), 0.0),
-                (0.03 * math.cos(ang), 0.03 * math.sin(ang), apex),
-                0.016,
-                WOOD_LIGHT,
-                collide=True,
-            )
+            a.rod((0.3 * math.cos(ang), 0.3 * math.sin(ang), 0.0),
+                  (0.03 * math.cos(ang), 0.03 * math.sin(ang), apex), 0.016, WOOD_LIGHT, collide=True)
         a.cyl(0.035, 0.06, (0, 0, apex), STEEL)
         a.cyl(0.011, 0.35, (0, 0, apex + 0.2), STEEL)
         a.lathe("shade", [(0.0, 1.32), (0.2, 1.32), (0.2, 1.62), (0.0, 1.62)], WHITE)
     else:
         a.box((0.32, 0.32, 0.05), (0, 0, 0.025), WHITE)
-        arc = [(0, 0, 0.05)] + [
-            (0.45 - 0.45 * math.cos(t), 0, 1.3 + 0.55 * math.sin(t))
-            for t in (0.0, 0.35, 0.7, 1.05, 1.4, 1.75, 2.1, 2.45)
-        ]
+        arc = [(0, 0, 0.05)] + [(0.45 - 0.45 * math.cos(t), 0, 1.3 + 0.55 * math.sin(t))
+                                for t in (0.0, 0.35, 0.7, 1.05, 1.4, 1.75, 2.1, 2.45)]
         a.cyl(0.016, 1.25, (0, 0, 0.05 + 0.625), STEEL)
         a.path(arc[1:], 0.012, STEEL)
         tip = arc[-1]
@@ -732,9 +553,8 @@ def floor_lamp(v: int) -> AssetSpec:
     return a.spec("FloorLamp", v, Placement.FLOOR_FREE, mass=5.0)
 
 
-def _handle(
-    a: _Asset, x: float, y: float, z0: float, z1: float, rgba: RGBA, horizontal: bool = False
-) -> None:
+def _handle(a: _Asset, x: float, y: float, z0: float, z1: float, rgba: RGBA,
+            horizontal: bool = False) -> None:
     """Add a bar handle on two stand-offs, in front of a face at depth ``y``."""
     if horizontal:
         a.box((z1 - z0, 0.02, 0.02), ((z0 + z1) / 2, y + 0.035, x), rgba, collide=False)
@@ -749,12 +569,10 @@ def _handle(
 @register("Fridge", 4)
 def fridge(v: int) -> AssetSpec:
     """Build a top-freezer, bottom-freezer, side-by-side and a compact retro fridge (doors on +y)."""
-    w, d, h, body, handle, layout = (
-        (0.70, 0.70, 1.80, WHITE, STEEL, "top"),
-        (0.75, 0.72, 1.85, STEEL, DARK_STEEL, "bottom"),
-        (0.90, 0.74, 1.78, DARK_STEEL, STEEL, "side"),
-        (0.62, 0.66, 1.70, _tint(GREEN, 1.35), STEEL, "top"),
-    )[v]
+    w, d, h, body, handle, layout = ((0.70, 0.70, 1.80, WHITE, STEEL, "top"),
+                                     (0.75, 0.72, 1.85, STEEL, DARK_STEEL, "bottom"),
+                                     (0.90, 0.74, 1.78, DARK_STEEL, STEEL, "side"),
+                                     (0.62, 0.66, 1.70, _tint(GREEN, 1.35), STEEL, "top"))[v]
     a = _Asset()
     door_t, toe = 0.05, 0.09
     if v == 3:  # retro: rounded top
@@ -763,12 +581,8 @@ def fridge(v: int) -> AssetSpec:
         a.box((w, d - door_t, h), (0, -door_t / 2, h / 2), body)
     a.box((w - 0.06, 0.01, toe - 0.02), (0, d / 2 - door_t - 0.004, toe / 2), CHARCOAL, collide=False)
     for i in range(6):  # toe grille slats
-        a.box(
-            (0.008, 0.004, toe - 0.035),
-            (-w / 2 + 0.08 + i * (w - 0.16) / 5, d / 2 - door_t + 0.003, toe / 2),
-            GREY,
-            collide=False,
-        )
+        x = -w / 2 + 0.08 + i * (w - 0.16) / 5
+        a.box((0.008, 0.004, toe - 0.035), (x, d / 2 - door_t + 0.003, toe / 2), GREY, collide=False)
     yd = d / 2 - door_t / 2
     yf = d / 2
     gap = 0.006
@@ -811,11 +625,8 @@ def garbage_can(v: int) -> AssetSpec:
         r, h, body = 0.14, 0.40, STEEL
         a.cyl(r + 0.004, 0.025, (0, 0, 0.0125), BLACK)
         a.cyl(r, h - 0.025, (0, 0, 0.025 + (h - 0.025) / 2), body)
-        a.lathe(
-            "lid",
-            [(0.0, h), (r + 0.004, h), (r + 0.004, h + 0.012), (r * 0.7, h + 0.03), (0.0, h + 0.035)],
-            body,
-        )
+        rl = r + 0.004
+        a.lathe("lid", [(0.0, h), (rl, h), (rl, h + 0.012), (r * 0.7, h + 0.03), (0.0, h + 0.035)], body)
         a.ring("rim", r + 0.002, 0.004, h + 0.004, DARK_STEEL)
         a.box((0.1, 0.06, 0.015), (0, r + 0.02, 0.02), BLACK, collide=False)  # pedal
         a.box((0.06, 0.025, 0.03), (0, -r - 0.005, h), BLACK, collide=False)  # hinge
@@ -824,13 +635,8 @@ def garbage_can(v: int) -> AssetSpec:
         a.box((s, s, h), (0, 0, h / 2), body)
         a.box((s + 0.008, s + 0.008, 0.03), (0, 0, h + 0.015), lid)
         a.box((s - 0.04, s * 0.55, 0.05), (0, -s * 0.2, h + 0.055), lid)
-        a.box(
-            (s - 0.08, 0.006, 0.04),
-            (0, s * 0.075 + 0.004, h + 0.055),
-            CHARCOAL,
-            collide=False,
-            rpy=(0.15, 0, 0),
-        )
+        a.box((s - 0.08, 0.006, 0.04), (0, s * 0.075 + 0.004, h + 0.055), CHARCOAL, collide=False,
+              rpy=(0.15, 0, 0))  # the swing flap
         for z in (0.05, h - 0.06):
             a.box((s + 0.002, s + 0.002, 0.012), (0, 0, z), _tint(body, 0.9), collide=False)
     elif v == 2:
@@ -839,17 +645,13 @@ def garbage_can(v: int) -> AssetSpec:
         n = 18
         for k in range(n):
             ang = 2 * math.pi * k / n
-            a.rod(
-                (r0 * math.cos(ang), r0 * math.sin(ang), 0.0),
-                (r1 * math.cos(ang), r1 * math.sin(ang), h),
-                0.0025,
-                wire,
-            )
+            a.rod((r0 * math.cos(ang), r0 * math.sin(ang), 0.0), (r1 * math.cos(ang), r1 * math.sin(ang), h),
+                  0.0025, wire)
         for i, z in enumerate((0.09, 0.18, 0.27)):
             a.ring(f"ring{i}", r0 + (r1 - r0) * z / h, 0.003, z, wire, collide=True)
         a.ring("top", r1, 0.007, h, wire, collide=True)
     else:
-        w, d, h, body = 0.25, 0.33, 0.60, CHARCOAL
+        w, d, h, body = 0.25, 0.33, 0.56, CHARCOAL
         a.rounded_box((w, d, h), ZERO, 0.03, body)
         a.box((w - 0.01, d - 0.01, 0.03), (0, 0, h + 0.015), DARK_STEEL)
         a.box((w * 0.5, 0.05, 0.018), (0, d / 2 + 0.02, 0.02), BLACK, collide=False)
@@ -859,16 +661,13 @@ def garbage_can(v: int) -> AssetSpec:
 
 @register("Kettle", 3)
 def kettle(v: int) -> AssetSpec:
-    """Build an electric jug kettle on a base plate, stove-top whistling kettle, gooseneck pour-over kettle."""
+    """Build an electric jug kettle on a base, a stove-top whistling kettle, a gooseneck kettle."""
     a = _Asset()
     if v == 0:
         body, trim = WHITE, CHARCOAL
         a.lathe("plate", [(0.0, 0.0), (0.095, 0.0), (0.09, 0.02), (0.0, 0.02)], trim)
-        a.lathe(
-            "body",
-            [(0.0, 0.02), (0.082, 0.02), (0.082, 0.05), (0.075, 0.16), (0.062, 0.215), (0.0, 0.215)],
-            body,
-        )
+        a.lathe("body", [(0.0, 0.02), (0.082, 0.02), (0.082, 0.05), (0.075, 0.16), (0.062, 0.215),
+                         (0.0, 0.215)], body)
         a.lathe("lid", [(0.0, 0.214), (0.055, 0.214), (0.03, 0.225), (0.0, 0.226)], trim, collide=False)
         a.bar((0, 0.05, 0.19), (0, 0.11, 0.215), 0.04, 0.025, body)  # spout lip
         a.box((0.025, 0.03, 0.03), (0, -0.078, 0.2), trim, collide=False)
@@ -878,11 +677,8 @@ def kettle(v: int) -> AssetSpec:
         a.box((0.012, 0.006, 0.09), (0.06, 0.052, 0.11), GLASS, collide=False, rpy=(0, 0, 0.7))  # window
     elif v == 1:
         body, trim = RED, BLACK
-        a.lathe(
-            "body",
-            [(0.0, 0.0), (0.09, 0.0), (0.1, 0.03), (0.095, 0.08), (0.07, 0.135), (0.04, 0.155), (0.0, 0.155)],
-            body,
-        )
+        a.lathe("body", [(0.0, 0.0), (0.09, 0.0), (0.1, 0.03), (0.095, 0.08), (0.07, 0.135), (0.04, 0.155),
+                         (0.0, 0.155)], body)
         a.sphere(0.012, (0, 0, 0.165), trim, collide=False)
         a.rod((0, 0.06, 0.05), (0, 0.15, 0.14), 0.016, body)
         a.cyl(0.013, 0.025, (0, 0.155, 0.145), trim, collide=False, rpy=(-0.78, 0, 0))  # whistle
@@ -892,14 +688,12 @@ def kettle(v: int) -> AssetSpec:
     else:
         body, trim = CHARCOAL, WOOD_MID
         a.lathe("plate", [(0.0, 0.0), (0.085, 0.0), (0.082, 0.015), (0.0, 0.015)], BLACK)
-        a.lathe(
-            "body",
-            [(0.0, 0.015), (0.075, 0.015), (0.078, 0.03), (0.078, 0.12), (0.06, 0.15), (0.0, 0.15)],
-            body,
-        )
+        a.lathe("body", [(0.0, 0.015), (0.075, 0.015), (0.078, 0.03), (0.078, 0.12), (0.06, 0.15),
+                         (0.0, 0.15)], body)
         a.lathe("lid", [(0.0, 0.149), (0.045, 0.149), (0.03, 0.16), (0.0, 0.16)], body, collide=False)
         a.sphere(0.01, (0, 0, 0.168), trim, collide=False)
-        a.path([(0, 0.06, 0.04), (0, 0.12, 0.1), (0, 0.13, 0.17), (0, 0.17, 0.19)], 0.007, body)
+        a.path([(0, 0.06, 0.035), (0, 0.1, 0.05), (0, 0.125, 0.1), (0, 0.135, 0.16), (0, 0.15, 0.185),
+                (0, 0.185, 0.195)], 0.008, body)  # gooseneck spout
         a.bar((0, -0.06, 0.14), (0, -0.11, 0.135), 0.02, 0.02, trim)
         a.bar((0, -0.11, 0.14), (0, -0.1, 0.05), 0.02, 0.02, trim)
         a.bar((0, -0.1, 0.05), (0, -0.07, 0.04), 0.02, 0.02, trim)
@@ -909,22 +703,15 @@ def kettle(v: int) -> AssetSpec:
 @register("Laptop", 3)
 def laptop(v: int) -> AssetSpec:
     """Build an open laptop: base with keyboard and touchpad, screen hinged at the back edge (-y)."""
-    w, d, angle, shell, keys = (
-        (0.33, 0.23, 110, STEEL, CHARCOAL),
-        (0.36, 0.25, 105, BLACK, CHARCOAL),
-        (0.30, 0.21, 115, WHITE, GREY),
-    )[v]
+    w, d, angle, shell, keys = ((0.33, 0.23, 110, STEEL, CHARCOAL), (0.36, 0.25, 105, BLACK, CHARCOAL),
+                                (0.30, 0.21, 115, WHITE, GREY))[v]
     a = _Asset()
     t, st = 0.018, 0.007
     a.box((w, d, t), (0, 0, t / 2), shell)
     a.box((w - 0.04, d * 0.42, 0.001), (0, -d * 0.1, t + 0.0005), keys, collide=False)
     for i in range(5):  # key rows
-        a.box(
-            (w - 0.05, d * 0.055, 0.0012),
-            (0, -d * 0.1 - d * 0.16 + i * d * 0.08, t + 0.0008),
-            _tint(keys, 0.6),
-            collide=False,
-        )
+        a.box((w - 0.05, d * 0.055, 0.0012), (0, -d * 0.1 - d * 0.16 + i * d * 0.08, t + 0.0008),
+              _tint(keys, 0.6), collide=False)
     a.box((w * 0.3, d * 0.24, 0.0008), (0, d * 0.3, t + 0.0004), _tint(shell, 0.9), collide=False)
     roll = math.radians(angle - 90)
     sh = d - 0.01
@@ -956,13 +743,8 @@ def light_switch(v: int) -> AssetSpec:
         rw = 0.03 if style == 1 else 0.024
         for k in range(style):
             x = 0.0 if style == 1 else (k - 0.5) * (rw + 0.004)
-            a.box(
-                (rw, 0.005, 0.052),
-                (x, pd / 2 + 0.0025, ph / 2),
-                rocker,
-                collide=False,
-                rpy=(0.08 if k == 0 else -0.08, 0, 0),
-            )
+            a.box((rw, 0.005, 0.052), (x, pd / 2 + 0.0025, ph / 2), rocker, collide=False,
+                  rpy=(0.08 if k == 0 else -0.08, 0, 0))
     for z in (0.012, ph - 0.012):
         a.cyl(0.0025, 0.001, (0, pd / 2 + 0.0012, z), _tint(plate, 0.75), collide=False, rpy=ALONG_Y)
     return a.spec("LightSwitch", v, Placement.WALL, mass=0.1, mount_height=1.14)
@@ -970,12 +752,9 @@ def light_switch(v: int) -> AssetSpec:
 
 @register("Microwave", 3)
 def microwave(v: int) -> AssetSpec:
-    """Build a microwave oven: door with a dark window on the left, control panel with display on the right."""
-    w, d, h, body, door = (
-        (0.50, 0.38, 0.30, WHITE, WHITE),
-        (0.52, 0.40, 0.31, BLACK, STEEL),
-        (0.46, 0.36, 0.28, STEEL, DARK_STEEL),
-    )[v]
+    """Build a microwave oven: door with a dark window on the left, control panel on the right."""
+    w, d, h, body, door = ((0.50, 0.38, 0.30, WHITE, WHITE), (0.52, 0.40, 0.31, BLACK, STEEL),
+                           (0.46, 0.36, 0.28, STEEL, DARK_STEEL))[v]
     a = _Asset()
     feet = 0.01
     for sx in (-1, 1):
@@ -988,17 +767,12 @@ def microwave(v: int) -> AssetSpec:
     # seen from the front the door is on the left (+x) and the panel on the right (-x)
     a.box((dw - 0.006, 0.02, h - feet - 0.012), (w / 2 - dw / 2, yf, zc), door, collide=False)
     a.box((dw - 0.1, 0.003, h - feet - 0.08), (w / 2 - dw / 2 + 0.015, yf + 0.011, zc), SCREEN, collide=False)
-    a.box(
-        (0.018, 0.025, h - feet - 0.08), (w / 2 - dw + 0.03, yf + 0.02, zc), _tint(door, 0.8), collide=False
-    )
+    a.box((0.018, 0.025, h - feet - 0.08), (w / 2 - dw + 0.03, yf + 0.02, zc), _tint(door, 0.8),
+          collide=False)  # handle
     px = -w / 2 + (w - dw) / 2
     pw = w - dw - 0.01
-    a.box(
-        (pw, 0.012, h - feet - 0.012),
-        (px, yf - 0.004, zc),
-        _tint(body, 0.85 if v != 1 else 1.6),
-        collide=False,
-    )
+    a.box((pw, 0.012, h - feet - 0.012), (px, yf - 0.004, zc), _tint(body, 0.85 if v != 1 else 1.6),
+          collide=False)
     a.box((pw - 0.02, 0.003, 0.035), (px, yf + 0.003, h - 0.045), SCREEN, collide=False)
     _digits(a, "12:00", px, yf + 0.0048, h - 0.045, 0.015, LIT_GREEN)
     bx = [px - pw / 4, px, px + pw / 4]
@@ -1006,9 +780,8 @@ def microwave(v: int) -> AssetSpec:
     if v == 2:
         a.cyl(0.022, 0.015, (px, yf + 0.008, feet + 0.05), BLACK, collide=False, rpy=ALONG_Y)
     else:
-        a.box(
-            (pw - 0.03, 0.004, 0.025), (px, yf + 0.002, feet + 0.04), GREEN if v == 0 else GREY, collide=False
-        )
+        a.box((pw - 0.03, 0.004, 0.025), (px, yf + 0.002, feet + 0.04), GREEN if v == 0 else GREY,
+              collide=False)  # start button
     return a.spec("Microwave", v, Placement.SURFACE, mass=12.0)
 
 
@@ -1018,12 +791,10 @@ def microwave(v: int) -> AssetSpec:
 @register("Pan", 4)
 def pan(v: int) -> AssetSpec:
     """Build a frying pan with a long horizontal handle (+x); the light handle does not collide."""
-    r, h, handle_l, body, inside, grip = (
-        (0.13, 0.045, 0.2, CHARCOAL, BLACK, BLACK),
-        (0.14, 0.05, 0.21, STEEL, _tint(STEEL, 0.85), STEEL),
-        (0.12, 0.04, 0.18, BLACK, _tint(BLACK, 1.15), BLACK),
-        (0.15, 0.055, 0.22, COPPER, STEEL, WOOD_MID),
-    )[v]
+    r, h, handle_l, body, inside, grip = ((0.13, 0.045, 0.2, CHARCOAL, BLACK, BLACK),
+                                          (0.14, 0.05, 0.21, STEEL, _tint(STEEL, 0.85), STEEL),
+                                          (0.12, 0.04, 0.18, BLACK, _tint(BLACK, 1.15), BLACK),
+                                          (0.15, 0.055, 0.22, COPPER, STEEL, WOOD_MID))[v]
     a = _Asset()
     base, wall = r * 0.78, 0.004
     a.lathe("body", _vessel(base, r, h, wall, 1.4), body)
@@ -1042,27 +813,13 @@ def pan(v: int) -> AssetSpec:
 @register("Plate", 4)
 def plate(v: int) -> AssetSpec:
     """Build a dinner plate: foot ring, raised rim and a recessed centre, some with a coloured band."""
-    r, h, colour, band = (
-        (0.13, 0.022, WHITE, None),
-        (0.12, 0.02, CREAM, GREEN),
-        (0.135, 0.025, BLUE, WHITE),
-        (0.115, 0.02, WHITE, BLUE),
-    )[v]
+    r, h, colour, band = ((0.13, 0.022, WHITE, None), (0.12, 0.02, CREAM, GREEN), (0.135, 0.025, BLUE, WHITE),
+                          (0.115, 0.02, WHITE, BLUE))[v]
     a = _Asset()
     rf, well = r * 0.45, r * 0.62
-    prof = [
-        (0.0, 0.003),
-        (rf - 0.005, 0.003),
-        (rf, 0.0),
-        (rf + 0.004, 0.0),
-        (well, 0.004),
-        (r * 0.92, h - 0.006),
-        (r, h - 0.002),
-        (r - 0.002, h),
-        (r - 0.008, h - 0.001),
-        (well, 0.008),
-        (0.0, 0.008),
-    ]
+    prof = [(0.0, 0.003), (rf - 0.005, 0.003), (rf, 0.0), (rf + 0.004, 0.0), (well, 0.004),
+            (r * 0.92, h - 0.006), (r, h - 0.002), (r - 0.002, h), (r - 0.008, h - 0.001), (well, 0.008),
+            (0.0, 0.008)]
     a.lathe("plate", prof, colour, segments=40)
     if band:
         a.ring("band", r * 0.9, 0.0015, h - 0.0035, band, segments=40)
@@ -1072,11 +829,8 @@ def plate(v: int) -> AssetSpec:
 @register("Pot", 3)
 def pot(v: int) -> AssetSpec:
     """Build a cooking pot with a lid and knob and two side handles (loops or lugs at +-x)."""
-    r, h, body, lid, knob = (
-        (0.11, 0.15, STEEL, STEEL, BLACK),
-        (0.12, 0.12, RED, RED, BLACK),
-        (0.10, 0.11, BLACK, GLASS, BLACK),
-    )[v]
+    r, h, body, lid, knob = ((0.11, 0.15, STEEL, STEEL, BLACK), (0.12, 0.12, RED, RED, BLACK),
+                             (0.10, 0.11, BLACK, GLASS, BLACK))[v]
     a = _Asset()
     if v == 1:  # enamelled cast iron: rounded belly
         prof = [(0.0, 0.0), (r - 0.02, 0.0), (r - 0.004, 0.012), (r, 0.04), (r, h), (0.0, h)]
@@ -1085,12 +839,8 @@ def pot(v: int) -> AssetSpec:
     a.lathe("body", prof, body)
     a.ring("rim", r, 0.003, h - 0.002, _tint(body, 0.85) if v != 2 else STEEL)
     rl = r + 0.004
-    a.lathe(
-        "lid",
-        [(0.0, h), (rl, h), (rl, h + 0.006), (r * 0.8, h + 0.02), (r * 0.3, h + 0.03), (0.0, h + 0.031)],
-        lid,
-        collide=False,
-    )
+    a.lathe("lid", [(0.0, h), (rl, h), (rl, h + 0.006), (r * 0.8, h + 0.02), (r * 0.3, h + 0.03),
+                    (0.0, h + 0.031)], lid, collide=False)
     a.ring("lidrim", rl, 0.003, h + 0.004, STEEL if v != 1 else RED)
     a.cyl(0.008, 0.018, (0, 0, h + 0.038), knob, collide=False)
     a.cyl(0.016, 0.012, (0, 0, h + 0.052), knob, collide=False)
@@ -1098,24 +848,16 @@ def pot(v: int) -> AssetSpec:
         if v == 0:
             a.ring(f"handle{s + 1}", 0.032, 0.005, h - 0.03, STEEL, xy=(s * r, 0))
         else:
-            a.bar(
-                (s * (r - 0.01), 0, h - 0.025),
-                (s * (r + 0.035), 0, h - 0.02),
-                0.06,
-                0.014,
-                body if v == 1 else knob,
-            )
+            a.bar((s * (r - 0.01), 0, h - 0.025), (s * (r + 0.035), 0, h - 0.02), 0.06, 0.014,
+                  body if v == 1 else knob)
     return a.spec("Pot", v, Placement.SURFACE, mass=1.5)
 
 
 @register("RemoteControl", 3)
 def remote_control(v: int) -> AssetSpec:
     """Build a TV remote lying flat, pointing +y: power button, navigation ring, number grid, rockers."""
-    w, d, t, body, keys = (
-        (0.05, 0.19, 0.02, BLACK, GREY),
-        (0.045, 0.17, 0.018, DARK_STEEL, BLACK),
-        (0.055, 0.21, 0.022, WHITE, CHARCOAL),
-    )[v]
+    w, d, t, body, keys = ((0.05, 0.19, 0.02, BLACK, GREY), (0.045, 0.17, 0.018, DARK_STEEL, BLACK),
+                           (0.055, 0.21, 0.022, WHITE, CHARCOAL))[v]
     a = _Asset()
     a.box((w, d, t * 0.75), (0, 0, t * 0.375), body)
     a.box((w - 0.01, d - 0.01, t * 0.25), (0, 0, t * 0.875), body)
@@ -1137,10 +879,8 @@ def _faucet(a: _Asset, y: float, z: float, reach: float, rise: float, rgba: RGBA
     a.cyl(0.025, 0.02, (0, y, z + 0.01), rgba, collide=False)
     if goose:
         rad = reach / 2
-        pts = [(0, y, z + 0.02)] + [
-            (0, y + rad - rad * math.cos(t), z + rise + rad * math.sin(t))
-            for t in (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, math.pi)
-        ]
+        pts = [(0, y, z + 0.02)] + [(0, y + rad - rad * math.cos(t), z + rise + rad * math.sin(t))
+                                    for t in (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, math.pi)]
         pts.append((0, y + reach, z + rise - 0.04))
         a.path(pts, 0.012, rgba)
     else:
@@ -1157,12 +897,10 @@ def sink(v: int) -> AssetSpec:
     kitchen = v < 3
     a = _Asset()
     if v in (0, 1, 2, 3):
-        w, d, h, colour, tap, goose, double = (
-            (0.60, 0.48, 0.20, STEEL, STEEL, True, False),
-            (0.75, 0.50, 0.20, STEEL, DARK_STEEL, False, True),
-            (0.55, 0.46, 0.22, CHARCOAL, STEEL, True, False),
-            (0.46, 0.40, 0.14, WHITE, STEEL, False, False),
-        )[v]
+        w, d, h, colour, tap, goose, double = ((0.60, 0.48, 0.20, STEEL, STEEL, True, False),
+                                               (0.75, 0.50, 0.20, STEEL, DARK_STEEL, False, True),
+                                               (0.55, 0.46, 0.22, CHARCOAL, STEEL, True, False),
+                                               (0.46, 0.40, 0.14, WHITE, STEEL, False, False))[v]
         t, deck = 0.02, (0.07 if kitchen else 0.08)
         a.box((w, d, t), (0, 0, t / 2), colour)
         a.box((w, t, h), (0, d / 2 - t / 2, h / 2), colour)
@@ -1173,12 +911,8 @@ def sink(v: int) -> AssetSpec:
         for dy, depth in ((d / 2 - t / 2 + lip / 2, t + lip), (-d / 2 + deck / 2 - lip / 2, deck + lip)):
             a.box((w + 2 * lip, depth, 0.006), (0, dy, h - 0.003), rim, collide=False)
         for sx in (-1, 1):
-            a.box(
-                (t + lip, d - t - deck, 0.006),
-                (sx * (w / 2 - t / 2 + lip / 2), (deck - t) / 2, h - 0.003),
-                rim,
-                collide=False,
-            )
+            a.box((t + lip, d - t - deck, 0.006), (sx * (w / 2 - t / 2 + lip / 2), (deck - t) / 2, h - 0.003),
+                  rim, collide=False)
         inner_y = (deck - t) / 2
         drains = [(-w / 4 + t / 4, inner_y), (w / 4 - t / 4, inner_y)] if double else [(0, inner_y)]
         if double:
@@ -1187,13 +921,11 @@ def sink(v: int) -> AssetSpec:
             a.cyl(0.035, 0.002, (x, y, t + 0.001), GREY, collide=False)
             a.cyl(0.018, 0.003, (x, y, t + 0.001), BLACK, collide=False)
         y_tap = -d / 2 + deck / 2
-        _faucet(
-            a, y_tap, h, (0.2 if kitchen else 0.1), (0.3 if goose else (0.2 if kitchen else 0.1)), tap, goose
-        )
+        rise = 0.3 if goose else (0.2 if kitchen else 0.1)
+        _faucet(a, y_tap, h, 0.2 if kitchen else 0.1, rise, tap, goose)
     else:  # vessel basins: lathe bowls with the faucet behind on a deck plate
-        r, h, colour, scale = ((0.2, 0.15, WHITE, (1.0, 0.82, 1.0)), (0.215, 0.13, CREAM, (1.0, 0.72, 1.0)))[
-            v - 4
-        ]
+        r, h, colour, scale = ((0.2, 0.15, WHITE, (1.0, 0.82, 1.0)),
+                               (0.215, 0.13, CREAM, (1.0, 0.72, 1.0)))[v - 4]
         bowl = lathe(_vessel(r * 0.55, r, h, 0.012, 2.0), 40)
         a.mesh("basin", _moved(bowl, scale=scale), colour)
         a.mesh("rim", _moved(torus(r - 0.006, 0.006, h, 40, 8), scale=scale), colour, collide=False)
@@ -1242,22 +974,16 @@ def stove_burner(v: int) -> AssetSpec:
 @register("Television", 4)
 def television(v: int) -> AssetSpec:
     """Build a flat TV standing on a pedestal or two feet, dark display facing +y."""
-    w, d, h, lift, bezel, stand = (
-        (1.00, 0.05, 0.60, 0.08, BLACK, "pedestal"),
-        (1.25, 0.045, 0.73, 0.07, CHARCOAL, "feet"),
-        (1.10, 0.06, 0.65, 0.09, STEEL, "bar"),
-        (0.92, 0.07, 0.56, 0.06, BLACK, "feet"),
-    )[v]
+    w, d, h, lift, bezel, stand = ((1.00, 0.05, 0.60, 0.08, BLACK, "pedestal"),
+                                   (1.25, 0.045, 0.73, 0.07, CHARCOAL, "feet"),
+                                   (1.10, 0.06, 0.65, 0.09, STEEL, "bar"),
+                                   (0.92, 0.07, 0.56, 0.06, BLACK, "feet"))[v]
     a = _Asset()
     zc = lift + h / 2
     a.box((w, d, h), (0, 0, zc), bezel)
     border, chin = 0.012, (0.03 if v == 3 else 0.012)
-    a.box(
-        (w - 2 * border, 0.002, h - border - chin),
-        (0, d / 2 + 0.001, zc + (chin - border) / 2),
-        SCREEN,
-        collide=False,
-    )
+    a.box((w - 2 * border, 0.002, h - border - chin), (0, d / 2 + 0.001, zc + (chin - border) / 2), SCREEN,
+          collide=False)
     a.box((0.05, 0.001, 0.006), (0, d / 2 + 0.0005, lift + chin / 2), GREY, collide=False)  # logo
     if v == 3:  # older set: a bulge at the back
         a.box((w * 0.6, 0.05, h * 0.5), (0, -d / 2 - 0.025, zc - 0.05), bezel)
@@ -1270,22 +996,16 @@ def television(v: int) -> AssetSpec:
     else:
         bw = 0.34 if stand == "pedestal" else 0.6
         a.box((bw, 0.23, 0.015), (0, -0.01, 0.0075), bezel if stand == "pedestal" else DARK_STEEL)
-        a.box(
-            (0.08 if stand == "pedestal" else 0.05, 0.03, lift + 0.15),
-            (0, -d / 2 - 0.01, (lift + 0.15) / 2),
-            DARK_STEEL,
-        )
+        neck = lift + 0.15
+        a.box((0.08 if stand == "pedestal" else 0.05, 0.03, neck), (0, -d / 2 - 0.01, neck / 2), DARK_STEEL)
     return a.spec("Television", v, Placement.SURFACE, mass=12.0)
 
 
 @register("Toaster", 3)
 def toaster(v: int) -> AssetSpec:
     """Build a two-slot toaster: rounded body, two dark slots on top, a lever and a browning knob."""
-    w, d, h, r, body, trim = (
-        (0.27, 0.16, 0.19, 0.035, STEEL, BLACK),
-        (0.26, 0.17, 0.20, 0.06, CREAM, STEEL),
-        (0.30, 0.15, 0.18, 0.025, RED, CHARCOAL),
-    )[v]
+    w, d, h, r, body, trim = ((0.27, 0.16, 0.19, 0.035, STEEL, BLACK), (0.26, 0.17, 0.20, 0.06, CREAM, STEEL),
+                              (0.30, 0.15, 0.18, 0.025, RED, CHARCOAL))[v]
     a = _Asset()
     a.box((w + 0.008, d + 0.008, 0.015), (0, 0, 0.0075), trim)
     a.rounded_box((w, d, h - 0.015), (0, 0, 0.015), r, body)

@@ -1,0 +1,58 @@
+<?xml version="1.0"?>
+<!-- acrg-bench asset CounterCabinet_4; written by acrg-bench build-assets -->
+<robot name="CounterCabinet_4">
+  <link name="base">
+    <inertial>
+      <origin xyz="0.0000 -0.0121 0.4560" rpy="0 0 0"/>
+      <mass value="64.0000"/>
+      <inertia ixx="6.3701" ixy="0" ixz="0" iyy="7.7333" iyz="0" izz="5.4635"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.0000 -0.0100 0.4800" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.8000 0.5800 0.7600"/></geometry>
+      <material name="CounterCabinet_4_m0"><color rgba="0.5760 0.4320 0.2720 1.0000"/></material>
+    </visual>
+    <collision>
+      <origin xyz="0.0000 -0.0100 0.4800" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.8000 0.5800 0.7600"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.0000 -0.0400 0.0500" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.8000 0.5200 0.1000"/></geometry>
+      <material name="CounterCabinet_4_m1"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
+    </visual>
+    <collision>
+      <origin xyz="0.0000 -0.0400 0.0500" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.8000 0.5200 0.1000"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.0000 0.0100 0.8800" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.8000 0.6200 0.0400"/></geometry>
+      <material name="CounterCabinet_4_m2"><color rgba="0.2000 0.2000 0.2200 1.0000"/></material>
+    </visual>
+    <collision>
+      <origin xyz="0.0000 0.0100 0.8800" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.8000 0.6200 0.0400"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="-0.2000 0.2890 0.4800" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.3920 0.0180 0.7520"/></geometry>
+      <material name="CounterCabinet_4_m3"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
+    </visual>
+    <visual>
+      <origin xyz="-0.0450 0.3080 0.7600" rpy="1.5708 0.0000 0.0000"/>
+      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <material name="CounterCabinet_4_m4"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.2000 0.2890 0.4800" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><box size="0.3920 0.0180 0.7520"/></geometry>
+      <material name="CounterCabinet_4_m5"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
+    </visual>
+    <visual>
+      <origin xyz="0.0450 0.3080 0.7600" rpy="1.5708 0.0000 0.0000"/>
+      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <material name="CounterCabinet_4_m6"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
+    </visual>
+  </link>
+</robot>

@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<!-- acrg-bench asset Plate_2; written by acrg-bench build-assets -->
+<robot name="Plate_2">
+  <link name="base">
+    <inertial>
+      <origin xyz="0.0000 0.0000 0.0125" rpy="0 0 0"/>
+      <mass value="0.4000"/>
+      <inertia ixx="0.0025" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0049"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><mesh filename="meshes/Plate_2_plate.obj" scale="1 1 1"/></geometry>
+      <material name="Plate_2_m0"><color rgba="0.2600 0.3600 0.5500 1.0000"/></material>
+    </visual>
+    <collision>
+      <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><mesh filename="meshes/Plate_2_plate.obj" scale="1 1 1"/></geometry>
+    </collision>
+    <visual>
+      <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
+      <geometry><mesh filename="meshes/Plate_2_band.obj" scale="1 1 1"/></geometry>
+      <material name="Plate_2_m1"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
+    </visual>
+  </link>
+</robot>
