@@ -1,0 +1,61 @@
+"""Room generation figures: time per room, rejections, and per room type the room contents.
+
+    python bench/bench_generation.py [--rooms Kitchen Bathroom_03 ...] [--workers 2]
+
+Regenerates the chosen rooms (all 120 by default) into a temporary folder, checks they are
+byte-identical to the committed specs, and prints the table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import machine  # noqa: E402
+
+from acrg_bullet.config import ROOM_TYPES  # noqa: E402
+from acrg_bullet.scenes.build import build_specs, resolve_rooms  # noqa: E402
+from acrg_bullet.scenes.store import scenes_dir  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rooms", nargs="*", help="room names or types (default: all 120)")
+    ap.add_argument("--workers", type=int, default=1, help="parallel processes (timings are per room)")
+    args = ap.parse_args()
+    print(machine())
+    rooms = resolve_rooms(args.rooms)
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        stats = build_specs(Path(tmp), rooms, workers=args.workers, progress=False)
+        wall = time.perf_counter() - t0
+        same = sum((Path(tmp) / f"{r}.json").read_text() == (scenes_dir() / f"{r}.json").read_text() for r in rooms)
+    times = np.array([s.seconds for s in stats])
+    print(f"rooms: {len(stats)} in {wall:.1f} s wall with {args.workers} worker(s); "
+          f"byte-identical to committed specs: {same}/{len(rooms)}")
+    print(f"generation time per room: median {np.median(times):.2f} s, mean {times.mean():.2f} s, max {times.max():.2f} s "
+          f"({stats[int(times.argmax())].name})")
+    rej = [s.rejections for s in stats]
+    print(f"rejections: total {sum(rej)}, rooms with any {sum(r > 0 for r in rej)}, max {max(rej)}")
+    reasons = collections.Counter(r.split(" (")[0].split(";")[0].rstrip("0123456789_ ") for s in stats for r in s.reasons)
+    for reason, n in reasons.most_common(8):
+        print(f"  {n:4d}  {reason}")
+    print(f"\n{'room type':<11} {'rooms':>5} {'walkable cells':>15} {'bodies/room':>13} {'target cats/room':>17} {'s/room':>7}")
+    for t in ROOM_TYPES:
+        mine = [s for s in stats if s.name.startswith(t + "_")]
+        if not mine:
+            continue
+        w = [s.walkable for s in mine]
+        print(f"{t:<11} {len(mine):>5} {np.mean(w):>8.1f} ({min(w)}-{max(w)}) {np.mean([s.objects for s in mine]):>13.1f} "
+              f"{np.mean([s.target_categories for s in mine]):>17.1f} {np.mean([s.seconds for s in mine]):>7.2f}")
+
+
+if __name__ == "__main__":
+    main()

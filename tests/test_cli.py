@@ -1,0 +1,42 @@
+import subprocess
+import sys
+
+import pytest
+
+from acrg_bullet.cli import build_parser, main
+
+COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "demo"]
+
+
+def test_help_lists_every_command(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    for c in COMMANDS:
+        assert c in out
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_each_command_has_help(command, capsys):
+    with pytest.raises(SystemExit) as e:
+        main([command, "--help"])
+    assert e.value.code == 0
+    assert "usage: acrg-bench " + command in capsys.readouterr().out
+
+
+def test_show_scene_draws_a_png(tmp_path):
+    out = tmp_path / "k.png"
+    assert main(["show-scene", "Kitchen_07", "--out", str(out), "--views", "2", "--size", "96"]) == 0
+    assert out.stat().st_size > 10_000
+
+
+def test_bad_room_is_a_clear_error(tmp_path, capsys):
+    assert main(["show-scene", "Kitchen_77", "--out", str(tmp_path / "x.png")]) == 2
+    assert "unknown room 'Kitchen_77'" in capsys.readouterr().err
+    assert main(["build-scenes", "--specs-only", "--rooms", "Attic_01", "--scenes-dir", str(tmp_path)]) == 2
+
+
+def test_console_script_runs():
+    r = subprocess.run([sys.executable, "-m", "acrg_bullet.cli", "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "build-scenes" in r.stdout
+    assert build_parser().prog == "acrg-bench"

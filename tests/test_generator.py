@@ -1,0 +1,72 @@
+"""Room generation: determinism, seeds, stages, rejection."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE
+from acrg_bullet.scenes import recipes
+from acrg_bullet.scenes.build import build_specs, resolve_rooms
+from acrg_bullet.scenes.generator import RoomRejected, attempt_room, generate_room, room_seed, split_slot
+from acrg_bullet.scenes.spec import dumps
+from acrg_bullet.scenes.store import load_spec, scenes_dir
+
+# a deterministic sample: one train, one val and one test room of each type
+SAMPLE = [f"{t}_{i:02d}" for t in ROOM_TYPES for i in (3, 21, 30)]
+
+
+@pytest.mark.parametrize("name", SAMPLE)
+def test_regeneration_is_byte_identical(name, catalog):
+    fresh = generate_room(name, catalog).spec
+    assert dumps(fresh) == (scenes_dir() / f"{name}.json").read_text()
+
+
+@pytest.mark.slow
+def test_full_room_set_regenerates_byte_identical(tmp_path):
+    build_specs(tmp_path, resolve_rooms(None), workers=2, progress=False)
+    for f in sorted(scenes_dir().glob("*.json")):
+        assert (tmp_path / f.name).read_text() == f.read_text(), f.name
+
+
+def test_build_writes_spec_and_manifest_and_resumes(tmp_path, catalog):
+    stats = build_specs(tmp_path, ["Bathroom_05", "Bedroom_22"], progress=False)
+    assert [s.name for s in stats] == ["Bathroom_05", "Bedroom_22"]
+    assert load_spec("Bathroom_05", tmp_path).name == "Bathroom_05"
+    assert (tmp_path / "Bathroom_05.json").read_text() == (scenes_dir() / "Bathroom_05.json").read_text()
+    assert build_specs(tmp_path, ["Bathroom_05", "Bedroom_22"], progress=False) == []  # nothing left to do
+    (tmp_path / "Bedroom_22.json").write_text("{")  # a corrupted spec is rebuilt
+    assert [s.name for s in build_specs(tmp_path, ["Bathroom_05", "Bedroom_22"], progress=False)] == ["Bedroom_22"]
+
+
+def test_seed_comes_from_the_name_only():
+    assert room_seed("Kitchen_01") == room_seed("Kitchen_01") != room_seed("Kitchen_02")
+
+
+def test_a_rejected_attempt_moves_on_to_the_next_seed(room_set, catalog):
+    spec = next(s for s in room_set if s.rejections > 0)
+    with pytest.raises(RoomRejected):  # the first seed of its stream was rejected
+        attempt_room(spec.name, 0, catalog)
+    assert dumps(attempt_room(spec.name, spec.rejections, catalog)[0]) == dumps(spec)
+
+
+def test_round_robin_covers_every_category():
+    for t in ROOM_TYPES:
+        for window in range(20):
+            picks = [recipes.choose_categories(t, slot, np.random.default_rng(slot)) for slot in range(window, window + 5)]
+            for cat in TARGETS_BY_ROOM_TYPE[t]:
+                assert sum(cat in p for p in picks) >= 2, (t, cat)
+
+
+def test_split_slots():
+    assert [split_slot(i) for i in (1, 20, 21, 29, 22, 30)] == [0, 19, 0, 4, 0, 4]
+
+
+def test_layout_is_on_the_lattice_and_counter_clockwise():
+    rng = np.random.default_rng(0)
+    for t in ROOM_TYPES:
+        for _ in range(20):
+            poly, h = recipes.layout(t, rng)
+            assert all((x * 4).is_integer() and (y * 4).is_integer() for x, y in poly)
+            area = 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(poly, poly[1:] + poly[:1]))
+            assert area > 0 and 2.4 <= h <= 2.9

@@ -1,0 +1,94 @@
+"""The committed 120-room set: splits, semantics, coverage, and every room's validity checks."""
+
+from __future__ import annotations
+
+import collections
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from acrg_bullet.config import (
+    MIN_TARGET_CATEGORIES_PER_ROOM, ROOM_TYPES, TARGET_CATEGORIES, TARGETS_BY_ROOM_TYPE, all_room_names,
+)
+from acrg_bullet.scenes.checks import check_room
+from acrg_bullet.world import connect, load_room
+
+
+def _area(poly):
+    return 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(poly, poly[1:] + poly[:1]))
+
+
+def test_all_rooms_present_with_their_split(room_set):
+    assert [s.name for s in room_set] == all_room_names()
+    for s in room_set:
+        want = "train" if s.index <= 20 else "val" if s.index % 2 else "test"
+        assert s.split == want
+
+
+def test_room_footprints(room_set):
+    area = {t: np.mean([_area(s.polygon) for s in room_set if s.room_type == t]) for t in ROOM_TYPES}
+    assert min(area["Kitchen"], area["LivingRoom"]) > area["Bedroom"] > area["Bathroom"]
+    assert 4 <= area["Bathroom"] and area["LivingRoom"] < 50
+    assert sum(len(s.polygon) == 6 for s in room_set) >= 15, "some rooms should be L-shaped"
+    assert len({s.materials["floor"] for s in room_set}) >= 8 and len({s.materials["wall"] for s in room_set}) >= 6
+
+
+def test_targets_per_room_and_coverage(room_set):
+    for s in room_set:
+        cats = {b.kind for b in s.bodies} & set(TARGET_CATEGORIES)
+        assert cats <= set(TARGETS_BY_ROOM_TYPE[s.room_type]), s.name
+        assert len(cats) >= MIN_TARGET_CATEGORIES_PER_ROOM, s.name
+    for t in ROOM_TYPES:
+        for split in ("train", "test"):
+            rooms = [s for s in room_set if s.room_type == t and s.split == split]
+            for cat in TARGETS_BY_ROOM_TYPE[t]:
+                n = sum(any(b.kind == cat for b in s.bodies) for s in rooms)
+                assert n * 3 >= len(rooms), f"{cat} in only {n} of {len(rooms)} {t} {split} rooms"
+    doubles = sum(any(c >= 2 for k, c in collections.Counter(b.kind for b in s.bodies).items()
+                      if k in TARGET_CATEGORIES) for s in room_set)
+    assert doubles >= 30, "some rooms should hold two instances of a category"
+
+
+def _parent(spec, body):
+    return spec.body(body.parent).kind if body.parent else None
+
+
+def test_kitchen_semantics(room_set):
+    for s in (s for s in room_set if s.room_type == "Kitchen"):
+        kinds = {b.kind for b in s.bodies}
+        assert {"Stove", "CounterCabinet", "Sink", "StoveBurner"} <= kinds, s.name
+        for b in s.bodies:
+            if b.kind == "Sink":
+                assert _parent(s, b) == "CounterCabinet"
+            if b.kind == "StoveBurner":
+                assert _parent(s, b) == "Stove"
+            if b.kind in ("Microwave", "Toaster", "CoffeeMachine"):
+                assert _parent(s, b) in ("CounterCabinet", "KitchenIsland"), (s.name, b.id)
+            if b.kind in ("Pot", "Pan"):
+                assert _parent(s, b) in ("StoveBurner", "CounterCabinet"), (s.name, b.id)
+
+
+def test_other_room_semantics(room_set):
+    for s in room_set:
+        for b in s.bodies:
+            if b.kind == "Television":
+                assert _parent(s, b) == "TVStand"
+            if b.kind == "Sink" and s.room_type == "Bathroom":
+                assert _parent(s, b) == "Vanity"
+            if b.kind == "AlarmClock":
+                assert _parent(s, b) in ("Nightstand", "Desk", "Dresser")
+            if b.kind == "GarbageCan" or b.kind == "Chair":
+                assert b.parent is None and abs(b.pose.xyz[2]) < 0.01
+
+
+@pytest.mark.parametrize("room_type", ROOM_TYPES)
+def test_every_room_passes_its_checks(room_set, catalog, room_type):
+    """Interpenetration, support, one walkable region of >= 40 cells, every target seen: all 120 rooms."""
+    for spec in (s for s in room_set if s.room_type == room_type):
+        client = connect()
+        try:
+            report = check_room(load_room(spec, client, catalog))
+        finally:
+            p.disconnect(client)
+        assert report.ok, f"{spec.name}: {report.failures}"
