@@ -15,8 +15,8 @@ def machine() -> str:
                 break
     except OSError:
         pass
-    import pybullet  # noqa: F401  (version printed below)
     import numpy as np
+    import pybullet  # noqa: F401  (version printed below)
 
     return (f"machine: {cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, "
             f"Python {platform.python_version()}, numpy {np.__version__}")

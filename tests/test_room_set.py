@@ -9,7 +9,11 @@ import pybullet as p
 import pytest
 
 from acrg_bullet.config import (
-    MIN_TARGET_CATEGORIES_PER_ROOM, ROOM_TYPES, TARGET_CATEGORIES, TARGETS_BY_ROOM_TYPE, all_room_names,
+    MIN_TARGET_CATEGORIES_PER_ROOM,
+    ROOM_TYPES,
+    TARGET_CATEGORIES,
+    TARGETS_BY_ROOM_TYPE,
+    all_room_names,
 )
 from acrg_bullet.scenes.checks import check_room
 from acrg_bullet.world import connect, load_room

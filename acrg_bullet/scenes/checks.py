@@ -16,7 +16,11 @@ from dataclasses import dataclass, field
 import pybullet as p
 
 from acrg_bullet.config import (
-    CAMERA_HEIGHT, MAX_PENETRATION, MIN_WALKABLE_CELLS, TARGET_CATEGORIES, VISIBILITY_DISTANCE,
+    CAMERA_HEIGHT,
+    MAX_PENETRATION,
+    MIN_WALKABLE_CELLS,
+    TARGET_CATEGORIES,
+    VISIBILITY_DISTANCE,
 )
 from acrg_bullet.grid import Cell, cell_xy, components, walkable_cells
 from acrg_bullet.world import LoadedRoom

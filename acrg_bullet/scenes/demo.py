@@ -12,9 +12,9 @@ import numpy as np
 from acrg_bullet.catalog import load_catalog
 from acrg_bullet.config import ROOM_TYPES, TARGET_CATEGORIES
 from acrg_bullet.scenes.generator import generate_room
+from acrg_bullet.scenes.show import show_scene
 from acrg_bullet.scenes.spec import dumps
 from acrg_bullet.scenes.store import load_room_set, scenes_dir
-from acrg_bullet.scenes.show import show_scene
 
 DEMO_ROOMS = ("Kitchen_07", "LivingRoom_03", "Bedroom_12", "Bathroom_22")
 

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from acrg_bullet.catalog import AssetInfo, SurfaceInfo
+from acrg_bullet.catalog import AssetInfo
 from acrg_bullet.config import TARGETS_BY_ROOM_TYPE
 from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, Wall
 from acrg_bullet.scenes.spec import Door

@@ -6,9 +6,14 @@ import math
 from collections.abc import Callable
 
 from acrg_bullet.catalog import AssetInfo
-from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, Wall, rect_in_polygon, footprint
+from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, Wall, footprint, rect_in_polygon
 from acrg_bullet.scenes.recipes import (
-    chair_at, chairs_around, extra_instances, hang, put_on, surface_objects,
+    chair_at,
+    chairs_around,
+    extra_instances,
+    hang,
+    put_on,
+    surface_objects,
 )
 
 Recipe = Callable[[Plan, set[str]], None]

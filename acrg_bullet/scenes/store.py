@@ -16,7 +16,14 @@ from acrg_bullet.catalog import Catalog, load_catalog
 from acrg_bullet.config import ROOM_TYPES, parse_room_name, split_of
 from acrg_bullet.scenes.materials import MATERIALS
 from acrg_bullet.scenes.spec import (
-    RoomSpec, SpecError, content_hash, dumps, from_dict, part_hashes, read_json, validate,
+    RoomSpec,
+    SpecError,
+    content_hash,
+    dumps,
+    from_dict,
+    part_hashes,
+    read_json,
+    validate,
 )
 
 MANIFEST = "manifest.json"
