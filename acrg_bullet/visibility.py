@@ -62,7 +62,11 @@ class LabelStats:
 
 
 def label_stats(labels: np.ndarray, depth: np.ndarray, n_labels: int, fov_deg: float = FOV_DEG) -> LabelStats:
-    """Statistics of each label in ``0 .. n_labels-1`` of an ``(H, W)`` label image (-1 = none)."""
+    """Statistics of each label in ``0 .. n_labels-1`` of an ``(H, W)`` label image (-1 = none).
+
+    Pixels with a non-finite depth count in ``pixels`` and ``boxes`` but not in the depth
+    statistics (a label with only such pixels gets NaN mean depth and infinite nearest distance).
+    """
     h, w = labels.shape
     if depth.shape != (h, w):
         raise ValueError(f"depth shape {depth.shape}; expected the label image's {(h, w)}")
@@ -73,10 +77,13 @@ def label_stats(labels: np.ndarray, depth: np.ndarray, n_labels: int, fov_deg: f
     vs, us = np.nonzero(mask)  # row-major, the order of labels[mask]
     d = depth[mask].astype(np.float64)
     pixels = np.bincount(lab, minlength=n_labels)
+    # TinyRenderer writes NaN depth on some edge-on faces: those pixels count, their depth not
+    fin = np.isfinite(d)
     with np.errstate(invalid="ignore", divide="ignore"):
-        mean_depth = np.bincount(lab, weights=d, minlength=n_labels) / pixels
+        mean_depth = (np.bincount(lab[fin], weights=d[fin], minlength=n_labels)
+                      / np.bincount(lab[fin], minlength=n_labels))
     nearest = np.full(n_labels, np.inf)
-    np.minimum.at(nearest, lab, d * ray_factors(h, w, fov_deg)[mask])
+    np.minimum.at(nearest, lab[fin], (d * ray_factors(h, w, fov_deg)[mask])[fin])
     rows = np.bincount(lab * h + vs, minlength=n_labels * h).reshape(n_labels, h) > 0
     cols = np.bincount(lab * w + us, minlength=n_labels * w).reshape(n_labels, w) > 0
     present = pixels > 0
@@ -151,7 +158,7 @@ class VisibilityTable:
 
     @property
     def visible(self) -> np.ndarray:
-        """bool [n_states, n_instances]."""
+        """Visible flags, bool [n_states, n_instances]."""
         return (self.pixels >= self.min_px) & (self.nearest <= self.max_distance)
 
     def goals(self, instance_kind: Mapping[str, str],

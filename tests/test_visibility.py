@@ -6,9 +6,7 @@ import pytest
 
 from acrg_bullet.config import FOV_DEG, VISIBILITY_DISTANCE
 from acrg_bullet.render import Frame, render, view_matrix
-from acrg_bullet.visibility import (
-    MIN_VISIBLE_PIXELS_300, label_stats, min_pixels, ray_factors, visible_instances,
-)
+from acrg_bullet.visibility import MIN_VISIBLE_PIXELS_300, label_stats, min_pixels, ray_factors, visible_instances
 from acrg_bullet.world import connect
 
 
@@ -25,11 +23,13 @@ def slow_stats(labels, depth, n, fov):
                     px += 1
                     xs.append(u)
                     ys.append(v)
+                    if not math.isfinite(depth[v, u]):
+                        continue
                     ds.append(float(depth[v, u]))
                     rs.append(float(depth[v, u]) * math.sqrt(1 + ((u + 0.5 - w / 2) / f) ** 2
                                                              + ((v + 0.5 - h / 2) / f) ** 2))
         box = (min(xs), min(ys), max(xs) + 1, max(ys) + 1) if px else (0, 0, 0, 0)
-        out.append((px, box, sum(ds) / px if px else math.nan, min(rs) if px else math.inf))
+        out.append((px, box, sum(ds) / len(ds) if ds else math.nan, min(rs) if rs else math.inf))
     return out
 
 
@@ -52,16 +52,17 @@ def test_label_stats_matches_slow_reference(seed):
     if seed % 2:  # blobs rather than noise
         labels = np.where(rng.random((h, w)) < 0.3, -1, np.repeat(np.repeat(labels[::5, ::5], 5, 0), 5, 1)[:h, :w])
     depth = rng.uniform(0.1, 5.0, size=(h, w)).astype(np.float32)
+    depth[rng.random((h, w)) < 0.05 * (seed % 3)] = np.nan  # the renderer's NaN pixels
     fov = float(rng.uniform(40, 120))
     st = label_stats(labels, depth, n + 1, fov)
     for lab, (px, box, md, near) in enumerate(slow_stats(labels, depth, n + 1, fov)):
         assert st.pixels[lab] == px
         assert tuple(st.boxes[lab]) == box
-        if px:
+        if math.isnan(md):
+            assert math.isnan(st.mean_depth[lab]) and st.nearest[lab] == math.inf
+        else:
             assert st.mean_depth[lab] == pytest.approx(md, rel=1e-9)
             assert st.nearest[lab] == pytest.approx(near, rel=1e-6)
-        else:
-            assert math.isnan(st.mean_depth[lab]) and st.nearest[lab] == math.inf
 
 
 def test_label_stats_errors():
@@ -99,7 +100,7 @@ def test_visible_instances_thresholds_and_mapping():
     assert vis["Bowl_1"].mean_depth == pytest.approx(1.2) and vis["Bowl_1"].nearest > 1.2
     assert vis["Sink_1"].pixels == 200 and vis["Sink_1"].box == (290, 0, 300, 300)
     assert "CellPhone_1" in visible_instances(frame, {8: "CellPhone_1"}, min_px=25)
-    assert "Fridge_1" in visible_instances(frame, {9: "Fridge_1"}, max_distance=2.5)
+    assert "Fridge_1" in visible_instances(frame, {9: "Fridge_1"}, max_distance=3.0)  # nearest ray 2.88 m
     assert visible_instances(frame, {}) == {}
 
 

@@ -1,0 +1,116 @@
+import time
+from collections import deque
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from acrg_bullet.graph import StateGraph, room_graph
+from acrg_bullet.paths import distances, optimal_actions, path_table
+from acrg_bullet.scenes.store import load_spec
+from acrg_bullet.states import DONE
+from acrg_bullet.visibility import room_visibility
+from acrg_bullet.world import connect, load_room
+
+
+def random_graph(rng, n=60, p_fail=0.4):
+    nxt = rng.integers(0, n, size=(n, 6)).astype(np.int32)
+    failed = rng.random((n, 6)) < p_fail
+    idx = np.arange(n)
+    nxt[failed] = np.broadcast_to(idx[:, None], (n, 6))[failed]
+    failed |= nxt == idx[:, None]  # a self-loop is a failed action
+    nxt[:, DONE], failed[:, DONE] = -1, False
+    return StateGraph(np.zeros((n, 4), np.int32), nxt, failed)
+
+
+def forward_bfs(g, start, goal):
+    """Slow reference: actions from ``start`` to the nearest goal, -1 if none."""
+    seen, queue = {start: 0}, deque([start])
+    while queue:
+        s = queue.popleft()
+        if goal[s]:
+            return seen[s]
+        for a in range(DONE):
+            t = int(g.next_state[s, a])
+            if not g.failed[s, a] and t not in seen:
+                seen[t] = seen[s] + 1
+                queue.append(t)
+    return -1
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_distances_and_actions_match_reference(seed):
+    rng = np.random.default_rng(seed)
+    g = random_graph(rng, n=int(rng.integers(5, 80)), p_fail=float(rng.uniform(0.2, 0.8)))
+    goal = rng.random(g.n_states) < 0.08
+    d = distances(g, goal)
+    assert d.dtype == np.int32
+    assert d.tolist() == [forward_bfs(g, s, goal) for s in range(g.n_states)]
+    assert np.array_equal(d, distances(g, np.flatnonzero(goal)))  # indices work as well
+    act = optimal_actions(g, d)
+    assert act.dtype == np.int8
+    for s in range(g.n_states):
+        if d[s] < 0:
+            assert act[s] == -1
+            continue
+        if d[s] == 0:
+            assert act[s] == DONE
+        else:  # lowest index among actions one step closer
+            best = [a for a in range(DONE) if not g.failed[s, a] and d[g.next_state[s, a]] == d[s] - 1]
+            assert act[s] == best[0]
+        k, steps = s, 0
+        while act[k] != DONE:
+            k, steps = int(g.next_state[k, act[k]]), steps + 1
+        assert goal[k] and steps == d[s]
+
+
+def test_no_goal_and_errors():
+    g = random_graph(np.random.default_rng(0), n=10)
+    d = distances(g, np.zeros(10, bool))
+    assert (d == -1).all() and (optimal_actions(g, d) == -1).all()
+    with pytest.raises(ValueError, match="goal mask shape"):
+        distances(g, np.zeros(9, bool))
+    with pytest.raises(ValueError, match="outside"):
+        distances(g, np.array([10]))
+
+
+def test_path_table():
+    rng = np.random.default_rng(3)
+    g = random_graph(rng, n=50)
+    goals = {"Sink": rng.random(50) < 0.1, "Bowl": np.zeros(50, bool)}
+    t = path_table(g, goals)
+    assert t.categories == ("Bowl", "Sink")
+    assert np.array_equal(t.distances("Sink"), distances(g, goals["Sink"]))
+    assert t.unreachable_fraction()["Bowl"] == 1.0
+    assert t.unreachable_fraction()["Sink"] == pytest.approx((t.distances("Sink") < 0).mean())
+    lo = t.l_opt("Sink")
+    assert np.array_equal(lo[t.distances("Sink") >= 0], t.distances("Sink")[t.distances("Sink") >= 0] + 1)
+    with pytest.raises(KeyError, match="Toaster"):
+        t.distances("Toaster")
+
+
+def test_real_room_end_to_end():
+    """Graph, visibility from 64 px frames of every state, distances and optimal paths."""
+    t0 = time.perf_counter()
+    spec = load_spec("Bathroom_01")
+    client = connect()
+    try:
+        room = load_room(spec, client)
+        g = room_graph(room)
+        vis = room_visibility(room, g, 64)
+    finally:
+        p.disconnect(client)
+    goals = vis.goals({b.id: b.kind for b in spec.bodies})
+    assert set(goals) == {"CellPhone", "GarbageCan", "LightSwitch", "Sink"}
+    table = path_table(g, goals)
+    for cat, frac in table.unreachable_fraction().items():
+        assert goals[cat].any() and frac < 0.1, (cat, frac)
+        d, act = table.distances(cat), table.actions[:, table.column(cat)]
+        for s in np.flatnonzero(d >= 0)[::5]:
+            k, steps = int(s), 0
+            while act[k] != DONE:
+                k, ok = g.step(k, int(act[k]))
+                assert ok
+                steps += 1
+            assert goals[cat][k] and steps == d[s]
+    assert time.perf_counter() - t0 < 30
