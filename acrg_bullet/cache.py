@@ -1,0 +1,310 @@
+"""Offline caches: every state of a room rendered once, with its graph, visibility and shortest paths.
+
+One HDF5 file per room and preset, ``<data>/<preset>/<Room>.h5``:
+
+* ``graph/{states,next_state,failed}``: the state graph (:mod:`acrg_bullet.graph`);
+* ``instances/{ids,kinds}``: the room's instances, in index order (sorted ids);
+* ``frames/rgb`` uint8 ``[n, H, W, 3]`` and ``frames/depth`` uint16 millimetres ``[n, H, W]``,
+  one gzip-compressed chunk per frame (lossless: live and offline observations are identical);
+* ``vis/{pixels,boxes,mean_depth,nearest}`` ``[n, n_instances(, 4)]``: the ground-truth detections
+  of every instance in every state (boxes x1, y1 inclusive, x2, y2 exclusive, in pixels);
+* ``paths/{categories,dist,actions}``: per target category present, actions to a state where it is
+  visible and the optimal first action (:mod:`acrg_bullet.paths`).
+
+Attributes hold the cache format, the settings and the room spec's content hash; a cache built
+for other settings is rebuilt by ``build-scenes`` and refused by readers. A build writes
+``<Room>.h5.part`` and renames it when complete; a killed build resumes from the frames done.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import multiprocessing as mp
+import os
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import h5py
+import numpy as np
+from tqdm import tqdm
+
+from acrg_bullet.catalog import load_catalog
+from acrg_bullet.config import FOV_DEG, GRID_SIZE, HORIZONS_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
+from acrg_bullet.graph import StateGraph, room_graph
+from acrg_bullet.grid import cell_xy
+from acrg_bullet.paths import path_table
+from acrg_bullet.render import connect_rendering, instance_ids, instance_mask, view_matrix
+from acrg_bullet.scenes.spec import RoomSpec, content_hash, dumps
+from acrg_bullet.visibility import VisibilityTable, label_stats, min_pixels
+from acrg_bullet.world import load_room
+
+import pybullet as p
+
+CACHE_FORMAT = 1
+DEPTH_SCALE = 1000  # depth stored in millimetres
+BLOCK = 32  # frames rendered between flushes (the resume granularity)
+UNREACHABLE_WARN = 0.5  # a category unreachable from more states than this is a generator bug
+
+log = logging.getLogger(__name__)
+
+
+class CacheError(ValueError):
+    """A cache that is missing, incomplete, or built for other settings."""
+
+
+@dataclass(frozen=True)
+class CacheSettings:
+    """What a cache depends on besides the room spec."""
+
+    size: int
+    fov_deg: float = FOV_DEG
+    grid: float = GRID_SIZE
+    horizons: tuple[int, ...] = HORIZONS_DEG
+    min_pixels: int = 0
+    visibility_distance: float = VISIBILITY_DISTANCE
+    format: int = CACHE_FORMAT
+
+    @classmethod
+    def for_size(cls, size: int) -> CacheSettings:
+        return cls(size=size, min_pixels=min_pixels(size))
+
+    def to_json(self) -> str:
+        return json.dumps(asdict(self), sort_keys=True)
+
+
+def cache_path(root: Path, room: str) -> Path:
+    return Path(root) / f"{room}.h5"
+
+
+def quantise_depth(depth: np.ndarray) -> np.ndarray:
+    """Metres -> uint16 millimetres (what the cache stores)."""
+    return np.clip(np.rint(depth * DEPTH_SCALE), 0, 65535).astype(np.uint16)
+
+
+def dequantise_depth(depth_mm: np.ndarray) -> np.ndarray:
+    return depth_mm.astype(np.float32) / DEPTH_SCALE
+
+
+def spec_hash(spec: RoomSpec) -> str:
+    return content_hash(dumps(spec))
+
+
+def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpec | None) -> None:
+    """Raise :class:`CacheError` naming what differs between a cache and what is expected."""
+    fmt = int(f.attrs.get("format", -1))
+    if fmt != CACHE_FORMAT:
+        raise CacheError(f"{path}: cache format {fmt}, this code reads format {CACHE_FORMAT}; rebuild it")
+    have = json.loads(f.attrs["settings"])
+    want = json.loads(settings.to_json())
+    diff = [f"{k}: cache {have.get(k)!r} vs expected {v!r}" for k, v in want.items() if have.get(k) != v]
+    if diff:
+        raise CacheError(f"{path}: built for different settings ({'; '.join(diff)}); "
+                         f"rebuild with `acrg-bench build-scenes`")
+    if spec is not None and f.attrs["spec_hash"] != spec_hash(spec):
+        raise CacheError(f"{path}: built from another version of room spec {spec.name}; rebuild it")
+
+
+# --- building -------------------------------------------------------------------------------------
+
+
+def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: StateGraph, ids: list[str],
+               kinds: list[str]) -> h5py.File:
+    """Open the partial file to resume, or start a fresh one."""
+    if part.exists():
+        try:
+            f = h5py.File(part, "a")
+            check_attrs(f, part, settings, spec)
+            if np.array_equal(f["graph/states"][()], graph.states):
+                return f
+            f.close()
+        except (OSError, KeyError, CacheError):
+            pass
+        part.unlink()
+    f = h5py.File(part, "w")
+    f.attrs.update(format=CACHE_FORMAT, settings=settings.to_json(), spec_hash=spec_hash(spec), room=spec.name,
+                   n_done=0, complete=False)
+    for k, v in graph.to_arrays().items():
+        f.create_dataset(f"graph/{k}", data=v)
+    f.create_dataset("instances/ids", data=np.array(ids, dtype="S"))
+    f.create_dataset("instances/kinds", data=np.array(kinds, dtype="S"))
+    n, s, m = graph.n_states, settings.size, len(ids)
+    f.create_dataset("frames/rgb", (n, s, s, 3), np.uint8, chunks=(1, s, s, 3), compression="gzip", compression_opts=4)
+    f.create_dataset("frames/depth", (n, s, s), np.uint16, chunks=(1, s, s), compression="gzip", compression_opts=4)
+    f.create_dataset("vis/pixels", (n, m), np.int32)
+    f.create_dataset("vis/boxes", (n, m, 4), np.int16)
+    f.create_dataset("vis/mean_depth", (n, m), np.float32)
+    f.create_dataset("vis/nearest", (n, m), np.float32)
+    return f
+
+
+def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, renderer: str | None = None,
+                     on_frames=None) -> dict:
+    """Render every state of ``spec`` and write its cache; returns a summary (states, seconds, warnings)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    final, part = cache_path(out_dir, spec.name), cache_path(out_dir, spec.name).with_suffix(".h5.part")
+    t0 = time.perf_counter()
+    client, rend = connect_rendering(renderer, settings.size)
+    try:
+        room = load_room(spec, client, load_catalog())
+        graph = room_graph(room, horizons=settings.horizons)
+        ids = instance_ids(room)
+        kinds = [spec.body(i).kind for i in ids]
+        expected = list(room.uids.values())
+        with _open_part(part, spec, settings, graph, ids, kinds) as f:
+            done = int(f.attrs["n_done"])
+            for start in range(done, graph.n_states, BLOCK):
+                stop = min(start + BLOCK, graph.n_states)
+                _render_block(f, room, rend, graph, ids, settings, start, stop, expected)
+                f.attrs["n_done"] = stop
+                f.flush()
+                if on_frames:
+                    on_frames(stop - start)
+            vis = VisibilityTable(tuple(ids), f["vis/pixels"][()], f["vis/boxes"][()], f["vis/mean_depth"][()],
+                                  f["vis/nearest"][()], settings.min_pixels, settings.visibility_distance)
+            goals = vis.goals(dict(zip(ids, kinds)), TARGET_CATEGORIES)
+            paths = path_table(graph, goals)
+            for k in ("categories", "dist", "actions"):
+                if f"paths/{k}" in f:
+                    del f[f"paths/{k}"]
+            f.create_dataset("paths/categories", data=np.array(paths.categories, dtype="S"))
+            f.create_dataset("paths/dist", data=paths.dist.astype(np.int16))
+            f.create_dataset("paths/actions", data=paths.actions)
+            unreachable = paths.unreachable_fraction()
+            f.attrs["unreachable"] = json.dumps(unreachable, sort_keys=True)
+            f.attrs["complete"] = True
+        os.replace(part, final)
+    finally:
+        rend.close()
+        p.disconnect(client)
+    missing = sorted({k for k in kinds if k in TARGET_CATEGORIES} - set(paths.categories))
+    warnings = [f"{spec.name}: {c} unreachable from {frac:.0%} of states (a generator bug)"
+                for c, frac in unreachable.items() if frac > UNREACHABLE_WARN]
+    warnings += [f"{spec.name}: {c} is never visible from any reachable state" for c in missing]
+    return {"room": spec.name, "states": graph.n_states, "edges": graph.n_edges,
+            "seconds": time.perf_counter() - t0, "bytes": final.stat().st_size, "warnings": warnings}
+
+
+def _render_block(f: h5py.File, room, rend, graph: StateGraph, ids: list[str], settings: CacheSettings,
+                  start: int, stop: int, expected: list[int]) -> None:
+    s, m = settings.size, len(ids)
+    rgb = np.empty((stop - start, s, s, 3), np.uint8)
+    depth = np.empty((stop - start, s, s), np.uint16)
+    stats = []
+    for k, (i, j, rot, hor) in enumerate(graph.states[start:stop]):
+        x, y = cell_xy((int(i), int(j)))
+        frame = rend.render(view_matrix(x, y, int(rot), int(hor)), s, settings.fov_deg, expected_uids=expected)
+        rgb[k] = frame.rgb
+        depth[k] = quantise_depth(frame.depth)
+        labels = instance_mask(frame.seg, room, ids)
+        stats.append(label_stats(labels, dequantise_depth(depth[k]), m, settings.fov_deg))
+    f["frames/rgb"][start:stop] = rgb
+    f["frames/depth"][start:stop] = depth
+    f["vis/pixels"][start:stop] = np.stack([st.pixels for st in stats])
+    f["vis/boxes"][start:stop] = np.stack([st.boxes for st in stats])
+    f["vis/mean_depth"][start:stop] = np.stack([st.mean_depth for st in stats])
+    f["vis/nearest"][start:stop] = np.stack([st.nearest for st in stats])
+
+
+def cache_is_current(path: Path, spec: RoomSpec, settings: CacheSettings) -> bool:
+    if not path.exists():
+        return False
+    try:
+        with h5py.File(path, "r") as f:
+            check_attrs(f, path, settings, spec)
+            return bool(f.attrs["complete"])
+    except (OSError, KeyError, CacheError):
+        return False
+
+
+def _build_one(args):
+    spec, out_dir, settings, renderer = args
+    return build_room_cache(spec, out_dir, settings, renderer)
+
+
+def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, workers: int = 1,
+                 renderer: str | None = None, progress: bool = True) -> list[dict]:
+    """Build (or resume) the caches of ``specs``; up-to-date ones are skipped."""
+    todo = [s for s in specs if not cache_is_current(cache_path(out_dir, s.name), s, settings)]
+    results: list[dict] = []
+    bar = tqdm(total=len(todo), unit="room", desc="caches", disable=not progress)
+    t0, frames = time.perf_counter(), 0
+    try:
+        if workers > 1 and len(todo) > 1:
+            with mp.get_context("spawn").Pool(workers) as pool:
+                for r in pool.imap_unordered(_build_one, [(s, out_dir, settings, renderer) for s in todo]):
+                    results.append(r)
+                    frames += r["states"]
+                    bar.set_postfix_str(f"{frames / (time.perf_counter() - t0):.0f} states/s")
+                    bar.update()
+        else:
+            for s in todo:
+                def tick(n: int) -> None:
+                    nonlocal frames
+                    frames += n
+                    bar.set_postfix_str(f"{s.name}: {frames / (time.perf_counter() - t0):.0f} states/s")
+                results.append(build_room_cache(s, out_dir, settings, renderer, on_frames=tick))
+                bar.update()
+    finally:
+        bar.close()
+    for r in results:
+        for w in r["warnings"]:
+            log.warning(w)
+    return sorted(results, key=lambda r: r["room"])
+
+
+# --- reading --------------------------------------------------------------------------------------
+
+
+class RoomCache:
+    """A built room cache, read-only: tables in memory, frames read on demand."""
+
+    def __init__(self, path: Path, settings: CacheSettings | None = None, spec: RoomSpec | None = None):
+        self.path = Path(path)
+        if not self.path.exists():
+            part = self.path.with_suffix(".h5.part")
+            hint = " (a partial build exists: rerun build-scenes to resume)" if part.exists() else ""
+            raise CacheError(f"{self.path}: no cache{hint}; build it with `acrg-bench build-scenes`")
+        self.file = h5py.File(self.path, "r")
+        f = self.file
+        if settings is not None:
+            check_attrs(f, self.path, settings, spec)
+        if not f.attrs.get("complete", False):
+            raise CacheError(f"{self.path}: incomplete cache; rerun `acrg-bench build-scenes` to finish it")
+        self.room = str(f.attrs["room"])
+        self.settings = CacheSettings(**{k: tuple(v) if isinstance(v, list) else v
+                                         for k, v in json.loads(f.attrs["settings"]).items()})
+        self.graph = StateGraph.from_arrays({k: f[f"graph/{k}"][()] for k in f["graph"]})
+        self.instances = [s.decode() for s in f["instances/ids"][()]]
+        self.kinds = [s.decode() for s in f["instances/kinds"][()]]
+        self.pixels = f["vis/pixels"][()]
+        self.boxes = f["vis/boxes"][()]
+        self.mean_depth = f["vis/mean_depth"][()]
+        self.nearest = f["vis/nearest"][()]
+        self.categories = [s.decode() for s in f["paths/categories"][()]]
+        self.dist = f["paths/dist"][()].astype(np.int32)
+        self.actions = f["paths/actions"][()]
+        self._rgb, self._depth = f["frames/rgb"], f["frames/depth"]
+
+    @property
+    def visible(self) -> np.ndarray:
+        """bool [n_states, n_instances] (the success rule's visibility)."""
+        s = self.settings
+        return (self.pixels >= s.min_pixels) & (self.nearest <= s.visibility_distance)
+
+    def category_column(self, category: str) -> int:
+        try:
+            return self.categories.index(category)
+        except ValueError:
+            raise KeyError(f"{self.path}: category {category!r} not reachable in room {self.room}; "
+                           f"present: {self.categories}") from None
+
+    def rgb(self, state: int) -> np.ndarray:
+        return self._rgb[state]
+
+    def depth(self, state: int) -> np.ndarray:
+        return dequantise_depth(self._depth[state])
+
+    def close(self) -> None:
+        self.file.close()

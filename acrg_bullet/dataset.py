@@ -1,0 +1,58 @@
+"""The offline dataset of a preset: the room caches plus the fixed val/test episode files."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from acrg_bullet.cache import CacheSettings, RoomCache, build_caches, cache_path
+from acrg_bullet.config import parse_room_name, split_of
+from acrg_bullet.episodes import RoomTable, make_episodes, save_episodes
+from acrg_bullet.presets import Preset, data_dir
+from acrg_bullet.scenes.store import load_spec
+
+EPISODE_SEED = 2023  # the fixed episodes are part of the benchmark: never change it silently
+
+log = logging.getLogger(__name__)
+
+
+def preset_root(preset: Preset, override: str | Path | None = None) -> Path:
+    return data_dir(override) / preset.name
+
+
+def room_table(cache: RoomCache) -> RoomTable:
+    counts = {c: sum(k == c for k in cache.kinds) for c in cache.categories}
+    return RoomTable(cache.room, cache.graph, {c: cache.dist[:, j] for j, c in enumerate(cache.categories)}, counts)
+
+
+def build_episode_files(preset: Preset, root: Path) -> dict[str, int]:
+    """Write ``episodes_val.json`` and ``episodes_test.json`` from the built caches."""
+    settings = CacheSettings.for_size(preset.size)
+    counts = {}
+    for split in ("val", "test"):
+        rooms = [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
+        caches = [RoomCache(cache_path(root, r), settings) for r in rooms]
+        try:
+            episodes = make_episodes([room_table(c) for c in caches], preset.episodes_per_room, EPISODE_SEED, split)
+        finally:
+            for c in caches:
+                c.close()
+        save_episodes(root / f"episodes_{split}.json", episodes, split, EPISODE_SEED)
+        counts[split] = len(episodes)
+    return counts
+
+
+def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int = 1, override: str | Path | None = None,
+                  renderer: str | None = None, progress: bool = True) -> tuple[list[dict], dict[str, int]]:
+    """Build the caches of ``rooms`` (default: the preset's) and, when all are there, the episode files."""
+    root = preset_root(preset, override)
+    wanted = rooms or list(preset.rooms)
+    outside = [r for r in wanted if r not in preset.rooms]
+    if outside:
+        log.warning("rooms %s are not in preset %r; building their caches anyway", outside, preset.name)
+    specs = [load_spec(r) for r in wanted]
+    results = build_caches(specs, root, CacheSettings.for_size(preset.size), workers, renderer, progress)
+    episodes: dict[str, int] = {}
+    if all(cache_path(root, r).exists() for r in preset.rooms):
+        episodes = build_episode_files(preset, root)
+    return results, episodes

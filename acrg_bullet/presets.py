@@ -1,0 +1,62 @@
+"""Scale presets sharing one code path: ``tiny`` (tests), ``mini`` (``make demo``), ``paper`` (all 120 rooms).
+
+A preset fixes the rooms, the frame size of the offline caches and the number of fixed
+evaluation episodes; everything else (actions, grid, camera, rewards) is the task's.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from acrg_bullet.config import ROOM_TYPES, all_room_names, room_name
+
+DATA_ENV = "ACRG_DATA_DIR"
+
+
+@dataclass(frozen=True)
+class Preset:
+    """One scale of the benchmark.
+
+    Attributes:
+        name: ``tiny`` | ``mini`` | ``paper``.
+        rooms: the rooms it covers (all splits).
+        size: square frame size of the cached observations, pixels.
+        episodes_per_room: fixed val / test episodes per room (paper: 50, i.e. 250 per room type).
+    """
+
+    name: str
+    rooms: tuple[str, ...]
+    size: int
+    episodes_per_room: int
+
+
+def _per_type(indices: tuple[int, ...], types: tuple[str, ...] = ROOM_TYPES) -> tuple[str, ...]:
+    return tuple(room_name(t, i) for t in types for i in indices)
+
+
+PRESETS: dict[str, Preset] = {
+    # two small room types, one room per split each: the whole build takes seconds
+    "tiny": Preset("tiny", _per_type((1, 21, 22), ("Bathroom",)) + _per_type((2,), ("Bedroom",)), 48, 6),
+    # about five rooms per type: 3 train, 1 val, 1 test
+    "mini": Preset("mini", _per_type((1, 2, 3, 21, 22)), 128, 20),
+    "paper": Preset("paper", tuple(all_room_names()), 300, 50),
+}
+
+
+def get_preset(name: str) -> Preset:
+    try:
+        return PRESETS[name]
+    except KeyError:
+        raise ValueError(f"unknown preset {name!r}; expected one of {sorted(PRESETS)}") from None
+
+
+def data_dir(override: str | os.PathLike | None = None) -> Path:
+    """Where caches live: ``override``, else ``$ACRG_DATA_DIR``, else the user cache directory."""
+    if override:
+        return Path(override)
+    if os.environ.get(DATA_ENV):
+        return Path(os.environ[DATA_ENV])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "acrg-bench"
