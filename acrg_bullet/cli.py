@@ -31,20 +31,47 @@ def _cmd_show_assets(args: argparse.Namespace) -> int:
 
 
 def _cmd_build_scenes(args: argparse.Namespace) -> int:
+    from acrg_bullet.presets import get_preset
     from acrg_bullet.scenes.build import build_specs, resolve_rooms
 
-    if not args.specs_only:
-        print("build-scenes: the offline observation caches are not part of this version yet; "
-              "run with --specs-only to build the room specifications", file=sys.stderr)
-        return 2
-    rooms = resolve_rooms(args.rooms)
+    preset = get_preset(args.preset)
+    if args.specs_only:
+        rooms = resolve_rooms(args.rooms)
+    else:
+        rooms = [r for r in resolve_rooms(args.rooms)] if args.rooms else list(preset.rooms)
     stats = build_specs(Path(args.scenes_dir), rooms, workers=args.workers, force=args.force)
     if stats:
         times = sorted(s.seconds for s in stats)
-        print(f"built {len(stats)} rooms: median {times[len(times) // 2]:.1f}s, max {times[-1]:.1f}s, "
+        print(f"specs: built {len(stats)} rooms: median {times[len(times) // 2]:.1f}s, max {times[-1]:.1f}s, "
               f"rejections {sum(s.rejections for s in stats)}")
     else:
-        print(f"all {len(rooms)} rooms up to date in {args.scenes_dir}")
+        print(f"specs: all {len(rooms)} rooms up to date in {args.scenes_dir}")
+    if args.specs_only:
+        return 0
+    from acrg_bullet.dataset import build_dataset, preset_root
+
+    if args.force:
+        for r in rooms:
+            (preset_root(preset, args.data_dir) / f"{r}.h5").unlink(missing_ok=True)
+    results, episodes = build_dataset(preset, rooms, args.workers, args.data_dir, args.renderer)
+    root = preset_root(preset, args.data_dir)
+    for r in results:
+        print(f"cache {r['room']}: {r['states']} states, {r['edges']} edges, {r['seconds']:.1f}s, "
+              f"{r['bytes'] / 1e6:.1f} MB")
+        for w in r["warnings"]:
+            print(f"  WARNING {w}")
+    print(f"caches: {len(results)} built, the rest up to date, in {root}")
+    if episodes:
+        print(f"episodes: {episodes} written to {root}")
+    else:
+        print("episodes: not written (some of the preset's rooms have no cache yet)")
+    return 0
+
+
+def _cmd_show_episode(args: argparse.Namespace) -> int:
+    from acrg_bullet.show_episode import show_episode
+
+    print(show_episode(args.preset, args.split, args.episode, args.out, args.data_dir))
     return 0
 
 
@@ -59,7 +86,7 @@ def _cmd_show_scene(args: argparse.Namespace) -> int:
 def _cmd_demo(args: argparse.Namespace) -> int:
     from acrg_bullet.scenes.demo import demo
 
-    return demo(Path(args.out))
+    return demo(Path(args.out), preset=args.preset, workers=args.workers, data_dir=args.data_dir)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -79,14 +106,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--size", type=int, default=160, help="tile size in pixels (default: %(default)s)")
     p.set_defaults(fn=_cmd_show_assets)
 
-    p = sub.add_parser("build-scenes", help="generate the room specifications (and, later, offline caches)")
+    p = sub.add_parser("build-scenes", help="build the room specs and the offline observation caches of a preset")
+    p.add_argument("--preset", default="mini", choices=["tiny", "mini", "paper"],
+                   help="which rooms and frame size: tiny (tests), mini (demo), paper (all 120 at 300 px); "
+                        "default %(default)s")
     p.add_argument("--specs-only", action="store_true", help="write only the JSON room specs and manifest")
-    p.add_argument("--rooms", nargs="*", help="room names (Kitchen_07) or room types (Kitchen); default all 120")
-    p.add_argument("--workers", type=int, default=1, help="parallel processes (default: %(default)s)")
-    p.add_argument("--force", action="store_true", help="regenerate rooms even when their spec is up to date")
+    p.add_argument("--rooms", nargs="*", help="room names (Kitchen_07) or room types (Kitchen); default: the "
+                                              "preset's rooms (all 120 with --specs-only)")
+    p.add_argument("--workers", type=int, default=1, help="parallel processes, one room each (default: %(default)s)")
+    p.add_argument("--force", action="store_true", help="rebuild specs and caches even when up to date")
     p.add_argument("--scenes-dir", default=str(scenes_dir()),
                    help="folder of the room specs (default: %(default)s; env ACRG_SCENES_DIR)")
+    p.add_argument("--data-dir", default=None,
+                   help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench); the preset's name is a subfolder")
+    p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
+                   help="rendering backend (default: $ACRG_RENDERER or auto; see `acrg-bench doctor`)")
     p.set_defaults(fn=_cmd_build_scenes)
+
+    p = sub.add_parser("show-episode", help="draw an episode's shortest path on the map beside first-person frames")
+    p.add_argument("--preset", default="mini", choices=["tiny", "mini", "paper"], help="preset (default: %(default)s)")
+    p.add_argument("--split", default="test", choices=["val", "test"], help="episode split (default: %(default)s)")
+    p.add_argument("--episode", type=int, default=0, help="episode index in the split's file (default: %(default)s)")
+    p.add_argument("--out", required=True, help="PNG file to write")
+    p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
+    p.set_defaults(fn=_cmd_show_episode)
 
     p = sub.add_parser("show-scene", help="draw a room: top-down map and camera views")
     p.add_argument("room", help="room name, e.g. Kitchen_07")
@@ -96,10 +139,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scenes-dir", default=str(scenes_dir()), help="folder of the room specs (default: %(default)s)")
     p.set_defaults(fn=_cmd_show_scene)
 
-    p = sub.add_parser("demo", help="what `make demo` runs: check the room set, regenerate a sample, draw rooms")
+    p = sub.add_parser("demo", help="what `make demo` runs: room set, caches, reference policies, pictures")
     p.add_argument("--out", default="out/demo", help="folder for the pictures (default: %(default)s)")
+    p.add_argument("--preset", default="mini", choices=["tiny", "mini", "paper"], help="preset (default: %(default)s)")
+    p.add_argument("--workers", type=int, default=2, help="parallel cache builders (default: %(default)s)")
+    p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
     p.set_defaults(fn=_cmd_demo)
 
+    from acrg_bullet.doctor import add_doctor_command
+
+    add_doctor_command(sub)
     for ep in entry_points(group="acrg_bench.commands"):
         ep.load()(sub)  # each plug-in adds its sub-parsers
     return ap
@@ -108,9 +157,11 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s")
+    from acrg_bullet.render import BadFrameError, RendererError
+
     try:
         return int(args.fn(args) or 0)
-    except (ValueError, KeyError, FileNotFoundError) as e:
+    except (ValueError, KeyError, FileNotFoundError, RendererError, BadFrameError) as e:
         print(f"acrg-bench {args.command}: error: {e}", file=sys.stderr)
         return 2
 

@@ -1,4 +1,10 @@
-"""``make demo`` on the built-in room set: verify it, regenerate a sample, draw one room per type."""
+"""``make demo``: the whole pipeline that exists so far, end to end on the ``mini`` preset.
+
+1. verify the committed room set against its manifest; 2. regenerate a sample of rooms and
+compare bytes; 3. build the mini preset's offline caches and episode files (resumable);
+4. evaluate the reference policies (random, shortest path) on the mini test episodes;
+5. draw one room per type and one episode.
+"""
 
 from __future__ import annotations
 
@@ -17,6 +23,7 @@ from acrg_bullet.scenes.spec import dumps
 from acrg_bullet.scenes.store import load_room_set, scenes_dir
 
 DEMO_ROOMS = ("Kitchen_07", "LivingRoom_03", "Bedroom_12", "Bathroom_22")
+STEPS = 5
 
 
 def stack_images(paths: list[Path], out: Path) -> Path:
@@ -29,12 +36,19 @@ def stack_images(paths: list[Path], out: Path) -> Path:
     return out
 
 
-def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS) -> int:
+def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS, preset: str = "mini", workers: int = 2,
+         data_dir: str | None = None) -> int:
+    from acrg_bullet.dataset import build_dataset
+    from acrg_bullet.env import ObjectNavEnv
+    from acrg_bullet.evaluate import evaluate, oracle_policy, random_policy
+    from acrg_bullet.presets import get_preset
+    from acrg_bullet.show_episode import show_episode
+
     catalog = load_catalog()
     # 1. the committed room set loads and verifies against its manifest
     t0 = time.perf_counter()
     specs = load_room_set()
-    print(f"[1/3] {len(specs)} room specs in {scenes_dir()} verified in {time.perf_counter() - t0:.1f}s")
+    print(f"[1/{STEPS}] {len(specs)} room specs in {scenes_dir()} verified in {time.perf_counter() - t0:.1f}s")
     for rt in ROOM_TYPES:
         mine = [s for s in specs if s.room_type == rt]
         cats = [len({b.kind for b in s.bodies} & set(TARGET_CATEGORIES)) for s in mine]
@@ -46,13 +60,33 @@ def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS) -> int:
         t0 = time.perf_counter()
         fresh = generate_room(name, catalog).spec
         same = name in by_name and dumps(fresh) == dumps(by_name[name])
-        print(f"[2/3] regenerated {name} in {time.perf_counter() - t0:.2f}s: "
+        print(f"[2/{STEPS}] regenerated {name} in {time.perf_counter() - t0:.2f}s: "
               f"{'byte-identical to the committed spec' if same else 'DIFFERS from the committed spec'}")
         if not same:
             return 1
-    # 3. pictures: top-down map and camera views per room, stacked into one sheet
+    # 3. the preset's offline caches and episode files
+    p = get_preset(preset)
+    t0 = time.perf_counter()
+    results, episodes = build_dataset(p, workers=workers, override=data_dir)
+    built = sum(r["states"] for r in results)
+    print(f"[3/{STEPS}] {preset} preset: {len(p.rooms)} rooms at {p.size} px; built {len(results)} caches "
+          f"({built} states) in {time.perf_counter() - t0:.0f}s; episodes {episodes}")
+    for r in results:
+        for w in r["warnings"]:
+            print(f"      WARNING {w}")
+    # 4. reference policies on the test episodes (a reduced-scale run: the mini preset)
+    env = ObjectNavEnv(preset, "test", observations=("detections",), data_dir=data_dir)
+    print(f"[4/{STEPS}] reference policies on {len(env.episodes)} {preset} test episodes (reduced scale):")
+    print(f"      {'policy':<14} {'SR':>6} {'SPL':>6} {'SR L>=5':>8} {'SPL L>=5':>9}")
+    for name, policy in (("Random", random_policy(0)), ("Shortest path", oracle_policy)):
+        t = evaluate(env, policy).table((1, 5))
+        print(f"      {name:<14} {t['all']['SR']:>6.3f} {t['all']['SPL']:>6.3f} {t['L>=5']['SR']:>8.3f} "
+              f"{t['L>=5']['SPL']:>9.3f}")
+    env.close()
+    # 5. pictures: top-down map and camera views per room, and one episode
     with tempfile.TemporaryDirectory() as tmp:
         pngs = [show_scene(n, Path(tmp) / f"{n}.png", catalog=catalog, views=4, size=224) for n in rooms]
         sheet = stack_images(pngs, out / "rooms.png")
-    print(f"[3/3] wrote {sheet}")
+    ep = show_episode(preset, "test", 0, out / "episode.png", data_dir)
+    print(f"[5/{STEPS}] wrote {sheet} and {ep}")
     return 0

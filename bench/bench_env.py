@@ -1,0 +1,73 @@
+"""Environment steps per second: offline (detections only, with RGB, with RGB + depth) and live.
+
+    python bench/bench_env.py [--sizes 128 300] [--steps 20000]
+
+Builds one room's cache (Bathroom_01, train split) per size into a temporary data folder, then
+steps random actions in one process. Episodes reset when they end (resets are counted as steps'
+cost, not as steps).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import machine  # noqa: E402
+
+import gymnasium as gym  # noqa: E402
+
+import acrg_bullet  # noqa: E402,F401
+from acrg_bullet.dataset import build_dataset  # noqa: E402
+from acrg_bullet.env import ObjectNavEnv  # noqa: E402
+from acrg_bullet.presets import PRESETS, Preset  # noqa: E402
+
+ROOM = "Bathroom_01"
+
+
+def rate(env, steps: int, seed: int = 0) -> float:
+    actions = np.random.default_rng(seed).integers(0, 5, size=steps)  # no Done: long episodes
+    env.reset(seed=seed)
+    t0 = time.perf_counter()
+    for a in actions:
+        _, _, term, trunc, _ = env.step(int(a))
+        if term or trunc:
+            env.reset()
+    return steps / (time.perf_counter() - t0)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=int, nargs="*", default=[128, 300])
+    ap.add_argument("--steps", type=int, default=20000)
+    ap.add_argument("--live-steps", type=int, default=300)
+    args = ap.parse_args()
+    print(machine())
+    print(f"room {ROOM}; random actions; one process\n")
+    print(f"{'size':>5} {'backend':<8} {'observations':<24} {'wrapper':<9} {'steps/s':>10}")
+    with tempfile.TemporaryDirectory() as tmp:
+        for size in args.sizes:
+            name = f"bench{size}"
+            PRESETS[name] = Preset(name, (ROOM,), size, 1)
+            build_dataset(PRESETS[name], override=tmp, renderer="tiny", progress=False)
+            for obs in (("detections",), ("rgb", "detections"), ("rgb", "depth", "detections")):
+                env = ObjectNavEnv(name, "train", observations=obs, data_dir=tmp)
+                n = args.steps if obs == ("detections",) else args.steps // 10
+                print(f"{size:>5} {'offline':<8} {'+'.join(obs):<24} {'none':<9} {rate(env, n):>10.0f}")
+                env.close()
+            env = gym.make("acrg_bullet/ObjectNav-v0", preset=name, split="train", observations=("detections",),
+                           data_dir=tmp)
+            print(f"{size:>5} {'offline':<8} {'detections':<24} {'gym.make':<9} {rate(env, args.steps):>10.0f}")
+            env.close()
+            env = ObjectNavEnv(name, "train", backend="live", renderer="tiny", data_dir=tmp)
+            print(f"{size:>5} {'live':<8} {'rgb+depth+detections':<24} {'none':<9} {rate(env, args.live_steps):>10.1f}")
+            env.close()
+
+
+if __name__ == "__main__":
+    main()
