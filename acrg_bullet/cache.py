@@ -173,6 +173,7 @@ def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, ren
             f.create_dataset("paths/actions", data=paths.actions)
             unreachable = paths.unreachable_fraction()
             f.attrs["unreachable"] = json.dumps(unreachable, sort_keys=True)
+            f.attrs["renderer"] = rend.backend  # live observations equal cached ones only with the same backend
             f.attrs["complete"] = True
         os.replace(part, final)
     finally:
@@ -273,6 +274,7 @@ class RoomCache:
         if not f.attrs.get("complete", False):
             raise CacheError(f"{self.path}: incomplete cache; rerun `acrg-bench build-scenes` to finish it")
         self.room = str(f.attrs["room"])
+        self.renderer = str(f.attrs.get("renderer", "tiny"))
         self.settings = CacheSettings(**{k: tuple(v) if isinstance(v, list) else v
                                          for k, v in json.loads(f.attrs["settings"]).items()})
         self.graph = StateGraph.from_arrays({k: f[f"graph/{k}"][()] for k in f["graph"]})

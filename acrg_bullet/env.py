@@ -115,7 +115,8 @@ class ObjectNavEnv(gym.Env):
         data_dir: cache folder (default: ``$ACRG_DATA_DIR`` or the user cache directory).
         rooms: restrict to these rooms of the split.
         max_steps: override the step limit.
-        renderer: ``auto`` | ``egl`` | ``tiny`` for the live backend.
+        renderer: ``auto`` | ``egl`` | ``tiny`` for the live backend (default: the one the cache was
+            rendered with, so that live and offline observations are identical).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
@@ -255,7 +256,8 @@ class ObjectNavEnv(gym.Env):
             from acrg_bullet.scenes.store import load_spec
             from acrg_bullet.world import load_room
 
-            client, rend = connect_rendering(self.renderer, self.size)
+            # by default the backend the cache was rendered with, so live frames equal cached ones
+            client, rend = connect_rendering(self.renderer or room.cache.renderer, self.size)
             room.live = (client, rend, load_room(load_spec(room.cache.room), client, load_catalog()))
         client, rend, loaded = room.live
         i, j, rot, hor = (int(v) for v in room.cache.graph.states[self._state])

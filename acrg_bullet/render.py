@@ -1,12 +1,38 @@
-"""Camera model and frame rendering (TinyRenderer; EGL where it loads).
+"""Camera model, frame rendering and the choice of rendering backend (TinyRenderer or EGL).
 
 Headings follow AI2-THOR: rotation 0 looks along world +y, 90 along +x (clockwise seen from
 above); horizon 30 looks 30 degrees down.
+
+Backends. ``tiny`` is PyBullet's CPU rasterizer (``ER_TINY_RENDERER``). ``egl`` is PyBullet's
+``eglRenderer`` plugin (OpenGL through EGL: a GPU where the driver offers one, Mesa's llvmpipe in
+software otherwise). Two PyBullet facts shape the API:
+
+* the plugin is loaded per physics client and only sees bodies created *after* it loads, so a
+  client's backend is chosen before its room is loaded (:class:`Renderer` refuses otherwise);
+* once loaded, the plugin serves every ``getCameraImage`` of that client, whatever ``renderer``
+  flag is passed, and unloading it leaves the client's existing bodies invisible to TinyRenderer;
+* the plugin keeps process-wide state: with two live EGL clients, unloading one can make the
+  other's next frame segfault, so :func:`load_egl` allows one live EGL client per process.
+
+``auto`` picks EGL only where it loads, renders a probe scene correctly and is either on a GPU or
+faster than TinyRenderer; the decision is made once per process (per frame size) and logged.
+The environment variable ``ACRG_RENDERER`` (auto | egl | tiny) forces a backend.
 """
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import functools
+import importlib.util
+import logging
 import math
+import os
+import re
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,7 +40,38 @@ import pybullet as p
 
 from acrg_bullet.config import CAMERA_HEIGHT, FOV_DEG
 
+log = logging.getLogger(__name__)
+
 NEAR, FAR = 0.05, 30.0
+# metres; its x and y differ so that no heading (multiple of 45 degrees) sees it as zero
+EYE_NUDGE = (1.3e-4, 0.7e-4, 0.0)
+BACKENDS: tuple[str, ...] = ("auto", "egl", "tiny")
+RENDERER_ENV = "ACRG_RENDERER"
+PROBE_SIZE = 128
+# Probe acceptance: EGL and TinyRenderer rasterize edges slightly differently (measured on the
+# committed rooms at 128 px: masks agree on 92-99 % of pixels, median depth gap ~8 mm).
+PROBE_MIN_MASK_AGREEMENT = 0.9
+PROBE_MAX_MEDIAN_DEPTH_GAP = 0.05  # metres, on pixels where both masks agree
+EGL_SPEED_MARGIN = 0.9  # EGL must take under 90 % of TinyRenderer's time per frame to be chosen
+SOFTWARE_GL = re.compile(r"llvmpipe|softpipe|swrast|swiftshader|lavapipe|software", re.IGNORECASE)
+_SEG_UID_BITS = (1 << 24) - 1  # seg = uid + (link + 1) << 24 with ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX
+_LIGHT = dict(lightDirection=[0.4, -0.6, 1.0], lightAmbientCoeff=0.6, lightDiffuseCoeff=0.5,
+              lightSpecularCoeff=0.05, shadow=0)
+
+
+_EGL_CLIENTS: set[int] = set()  # clients with the EGL plugin loaded (it prints on every frame)
+
+
+class RendererError(RuntimeError):
+    """A rendering backend that was asked for cannot be used here."""
+
+
+class EglBusyError(RendererError):
+    """Another live client of this process holds the EGL plugin (one at a time is safe)."""
+
+
+class BadFrameError(RuntimeError):
+    """A rendered frame shows a known PyBullet failure (empty mask, far-plane depth, unknown ids)."""
 
 
 @dataclass(frozen=True)
@@ -24,6 +81,8 @@ class Frame:
     seg: np.ndarray  # (H, W) int32 PyBullet body unique ids, -1 for background
 
 
+# --- camera model -------------------------------------------------------------------------------
+
 def heading(rotation_deg: float) -> tuple[float, float]:
     """Unit vector (x, y) of a THOR rotation."""
     a = math.radians(rotation_deg)
@@ -32,11 +91,17 @@ def heading(rotation_deg: float) -> tuple[float, float]:
 
 def view_matrix(x: float, y: float, rotation_deg: float, horizon_deg: float,
                 height: float = CAMERA_HEIGHT) -> list[float]:
+    """PyBullet view matrix of a camera at ``(x, y, height)`` with a THOR rotation and horizon.
+
+    The eye sits :data:`EYE_NUDGE` off the lattice point: from lattice-aligned cameras room geometry
+    puts vertices exactly on the camera plane (w = 0), where TinyRenderer writes NaN depth and
+    black pixels (0.2-0.8 % of a room's states); a tenth of a millimetre removes all of them.
+    """
     hx, hy = heading(rotation_deg)
     h = math.radians(horizon_deg)
     fwd = (hx * math.cos(h), hy * math.cos(h), -math.sin(h))
     up = (hx * math.sin(h), hy * math.sin(h), math.cos(h))
-    eye = (x, y, height)
+    eye = (x + EYE_NUDGE[0], y + EYE_NUDGE[1], height + EYE_NUDGE[2])
     return p.computeViewMatrix(eye, [eye[i] + fwd[i] for i in range(3)], up)
 
 
@@ -45,21 +110,443 @@ def projection_matrix(fov_deg: float = FOV_DEG) -> list[float]:
 
 
 def linear_depth(buffer: np.ndarray, near: float = NEAR, far: float = FAR) -> np.ndarray:
-    """Metric depth from PyBullet's non-linear depth buffer in [0, 1]."""
-    return (far * near / (far - (far - near) * buffer)).astype(np.float32)
+    """Metric depth from PyBullet's non-linear depth buffer in [0, 1].
+
+    Computed in float64: in float32 the denominator cancels badly near the far plane.
+    """
+    b = np.asarray(buffer, dtype=np.float64)
+    return (far * near / (far - (far - near) * b)).astype(np.float32)
+
+
+def _camera_image(client: int, view: list[float], size: int, renderer: int, fov_deg: float) -> Frame:
+    quiet = silenced_stdout() if client in _EGL_CLIENTS else contextlib.nullcontext()
+    with quiet:
+        _, _, rgba, depth, seg = p.getCameraImage(
+            size, size, viewMatrix=view, projectionMatrix=projection_matrix(fov_deg),
+            renderer=renderer, flags=0, physicsClientId=client, **_LIGHT,
+        )
+    rgba = np.asarray(rgba, dtype=np.uint8).reshape(size, size, 4)
+    depth = linear_depth(np.asarray(depth, dtype=np.float32).reshape(size, size))
+    seg = np.asarray(seg, dtype=np.int32).reshape(size, size)
+    # flags=0 already gives plain uids; the mask keeps that true should link bits ever be asked for
+    seg = np.where(seg < 0, -1, seg & _SEG_UID_BITS).astype(np.int32)
+    return Frame(rgba[..., :3].copy(), depth, seg)
 
 
 def render(client: int, view: list[float], size: int, renderer: int = p.ER_TINY_RENDERER,
            fov_deg: float = FOV_DEG) -> Frame:
-    """Render one square frame from ``view``."""
-    _, _, rgba, depth, seg = p.getCameraImage(
-        size, size, viewMatrix=view, projectionMatrix=projection_matrix(fov_deg),
-        renderer=renderer, lightDirection=[0.4, -0.6, 1.0], lightAmbientCoeff=0.6,
-        lightDiffuseCoeff=0.5, lightSpecularCoeff=0.05, shadow=0,
-        flags=p.ER_NO_SEGMENTATION_MASK * 0, physicsClientId=client,
-    )
-    rgba = np.asarray(rgba, dtype=np.uint8).reshape(size, size, 4)
-    depth = linear_depth(np.asarray(depth, dtype=np.float32).reshape(size, size))
-    seg = np.asarray(seg, dtype=np.int32).reshape(size, size)
-    seg = np.where(seg < 0, -1, seg & ((1 << 24) - 1))
-    return Frame(rgba[..., :3].copy(), depth, seg)
+    """Render one square frame from ``view``.
+
+    On a client with the EGL plugin loaded the plugin renders whatever ``renderer`` says.
+    """
+    return _camera_image(client, view, size, renderer, fov_deg)
+
+
+# --- frame validity -----------------------------------------------------------------------------
+
+def check_frame(frame: Frame, expected_uids: Iterable[int], expect_content: bool = True,
+                max_inconsistent: float = 0.01) -> None:
+    """Raise :class:`BadFrameError` on the known ways a PyBullet frame comes out wrong.
+
+    Args:
+        frame: the frame to check.
+        expected_uids: body uids loaded in the client; any other id in the mask is an error.
+        expect_content: bodies are in front of the camera (always true inside a closed room), so an
+            all-background mask or an all-far depth buffer is a failure, not an empty view.
+        max_inconsistent: largest fraction of pixels whose mask and depth disagree (a body pixel at
+            the far plane, or a background pixel nearer than it).
+    """
+    expected = {int(u) for u in expected_uids}
+    seg, depth = frame.seg, frame.depth
+    if seg.shape != depth.shape or frame.rgb.shape != seg.shape + (3,):
+        raise BadFrameError(f"frame shapes disagree: rgb {frame.rgb.shape}, depth {depth.shape}, seg {seg.shape}")
+    finite = np.isfinite(depth)
+    if not finite.all():
+        raise BadFrameError(f"depth is NaN or infinite on {int((~finite).sum())} of {depth.size} pixels "
+                            "(TinyRenderer does this where a vertex lies on the camera plane)")
+    if depth.min() < NEAR * 0.5:
+        raise BadFrameError(f"depth {depth.min():.4f} m is nearer than the near plane ({NEAR} m)")
+    ids = np.unique(seg)
+    unknown = sorted(int(u) for u in ids if u != -1 and u not in expected)
+    if unknown:
+        raise BadFrameError(f"segmentation ids {unknown[:10]} match no loaded body "
+                            f"(expected ids among {sorted(expected)[:10]}...)")
+    background = seg == -1
+    at_far = depth >= FAR * 0.999
+    if expect_content and background.all():
+        raise BadFrameError("segmentation mask is all background though bodies are in front of the camera "
+                            "(EGL plugin loaded after the bodies, or a renderer that lost the scene?)")
+    if expect_content and at_far.all():
+        raise BadFrameError(f"depth buffer is all at the far plane ({FAR} m) though bodies are in front of "
+                            "the camera")
+    bad = float((background != at_far).mean())
+    if bad > max_inconsistent:
+        raise BadFrameError(f"mask and depth disagree on {bad:.1%} of pixels (expected <= {max_inconsistent:.1%})")
+
+
+# --- instance masks -----------------------------------------------------------------------------
+
+def instance_ids(room) -> list[str]:
+    """The room's non-structural body ids, sorted: index ``k`` of an instance mask names ``ids[k]``."""
+    return sorted(n for n in room.uids if n not in room.structure)
+
+
+def instance_lut(room, ids: list[str] | None = None) -> np.ndarray:
+    """Lookup table ``lut[uid + 1]`` -> instance index; -1 for background and structure."""
+    ids = instance_ids(room) if ids is None else ids
+    lut = np.full(max(room.uids.values()) + 2, -1, dtype=np.int16)
+    for k, name in enumerate(ids):
+        lut[room.uids[name] + 1] = k
+    return lut
+
+
+def instance_mask(seg: np.ndarray, room, ids: list[str] | None = None) -> np.ndarray:
+    """Map a mask of PyBullet uids (``Frame.seg``) to instance indices into ``ids`` (int16).
+
+    Args:
+        seg: int array of body uids, -1 for background.
+        room: the ``LoadedRoom`` the uids belong to.
+        ids: instance ids in index order; default :func:`instance_ids` (sorted).
+
+    Returns:
+        int16 array shaped like ``seg``: the index of the instance, -1 for structure (floor,
+        ceiling, walls) and background.
+    """
+    lut = instance_lut(room, ids)
+    if seg.size and (seg.min() < -1 or seg.max() >= len(lut) - 1):
+        raise BadFrameError(f"segmentation ids in [{seg.min()}, {seg.max()}] outside the room's uids "
+                            f"[-1, {len(lut) - 2}]")
+    return lut[seg + 1]
+
+
+# --- the EGL plugin -----------------------------------------------------------------------------
+
+_libc = ctypes.CDLL(None)
+
+
+@contextlib.contextmanager
+def captured_output(fds: tuple[int, ...] = (1, 2)) -> Iterator[list[str]]:
+    """Capture what C code writes to file descriptors ``fds`` (the EGL plugin's banner) into a list."""
+    out: list[str] = []
+    sys.stdout.flush()
+    sys.stderr.flush()
+    _libc.fflush(None)  # pending C output belongs to the real streams, not to the capture
+    saved = [os.dup(fd) for fd in fds]
+    with tempfile.TemporaryFile() as tmp:
+        for fd in fds:
+            os.dup2(tmp.fileno(), fd)
+        try:
+            yield out
+        finally:
+            _libc.fflush(None)  # C stdio buffers a redirected stream; empty it before switching back
+            for fd, keep in zip(fds, saved):
+                os.dup2(keep, fd)
+                os.close(keep)
+            tmp.seek(0)
+            out.append(tmp.read().decode(errors="replace"))
+
+
+@functools.lru_cache(maxsize=1)
+def _devnull() -> int:
+    return os.open(os.devnull, os.O_WRONLY)
+
+
+@contextlib.contextmanager
+def silenced_stdout() -> Iterator[None]:
+    """Send fd 1 to /dev/null meanwhile: the EGL plugin prints a line on every frame it renders.
+
+    Cheap (a few system calls); output other threads write to fd 1 meanwhile is lost too.
+    """
+    _libc.fflush(None)
+    saved = os.dup(1)
+    os.dup2(_devnull(), 1)
+    try:
+        yield
+    finally:
+        _libc.fflush(None)
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+def egl_plugin_path() -> str | None:
+    """File of PyBullet's ``eglRenderer`` plugin, or None when this build has none."""
+    spec = importlib.util.find_spec("eglRenderer")  # what pkgutil.get_loader did; that goes in 3.14
+    return spec.origin if spec is not None else None
+
+
+@dataclass(frozen=True)
+class GlInfo:
+    vendor: str = ""
+    renderer: str = ""
+    version: str = ""
+    devices: int | None = None  # EGL devices the plugin enumerated
+
+    @property
+    def software(self) -> bool:
+        """True for a software rasterizer (Mesa llvmpipe and kin) or when nothing was reported."""
+        return not self.renderer or bool(SOFTWARE_GL.search(self.renderer))
+
+
+def parse_gl_banner(text: str) -> GlInfo:
+    """The ``GL_VENDOR`` / ``GL_RENDERER`` / ``GL_VERSION`` and device lines the plugin prints on loading."""
+    found = {k: m.group(1).strip() for k in ("VENDOR", "RENDERER", "VERSION")
+             if (m := re.search(rf"^GL_{k}=(.*)$", text, re.MULTILINE))}
+    devices = re.search(r"EGL device choice: -?\d+ of (\d+)", text)
+    return GlInfo(found.get("VENDOR", ""), found.get("RENDERER", ""), found.get("VERSION", ""),
+                  int(devices.group(1)) if devices else None)
+
+
+def load_egl(client: int) -> tuple[int, GlInfo]:
+    """Load the EGL plugin into ``client`` (which must hold no bodies yet); its id and GL strings."""
+    path = egl_plugin_path()
+    if path is None:
+        raise RendererError("this pybullet build has no eglRenderer plugin (pkgutil.get_loader('eglRenderer') "
+                            "is None); use ACRG_RENDERER=tiny")
+    _EGL_CLIENTS.difference_update({c for c in _EGL_CLIENTS if c == client or not p.isConnected(c)})  # stale ids
+    if _EGL_CLIENTS:
+        raise EglBusyError(f"client {sorted(_EGL_CLIENTS)} already holds the EGL plugin in this process; two "
+                           "live EGL clients can crash PyBullet (a segfault once the first is unloaded): close "
+                           "that Renderer or disconnect its client first")
+    bodies = p.getNumBodies(physicsClientId=client)
+    if bodies:
+        raise RendererError(f"client {client} already holds {bodies} bodies; the EGL plugin only sees bodies "
+                            "created after it loads, so attach the renderer before loading the room")
+    with captured_output() as banner:
+        plugin = p.loadPlugin(path, "_eglRendererPlugin", physicsClientId=client)
+    text = banner[0] if banner else ""
+    log.debug("eglRenderer plugin output:\n%s", text)
+    if plugin < 0:
+        raise RendererError(f"p.loadPlugin({path!r}, '_eglRendererPlugin') failed (returned {plugin}); "
+                            f"plugin output: {text.strip()[-300:]!r}")
+    _EGL_CLIENTS.add(client)
+    return plugin, parse_gl_banner(text)
+
+
+# --- a client's renderer ------------------------------------------------------------------------
+
+class Renderer:
+    """The rendering backend of one PyBullet client.
+
+    Create it on a fresh client, before the room is loaded (the EGL plugin misses earlier bodies).
+
+    Args:
+        client: PyBullet client id.
+        backend: ``"egl"`` or ``"tiny"`` (resolve ``"auto"`` first with :func:`resolve_backend`).
+    """
+
+    def __init__(self, client: int, backend: str = "tiny"):
+        if backend not in ("egl", "tiny"):
+            raise ValueError(f"backend {backend!r}: expected 'egl' or 'tiny' (resolve 'auto' first)")
+        self.client = client
+        self.backend = backend
+        self.plugin: int | None = None
+        self.gl = GlInfo()
+        if backend == "egl":
+            self.plugin, self.gl = load_egl(client)
+
+    @property
+    def flag(self) -> int:
+        return p.ER_BULLET_HARDWARE_OPENGL if self.backend == "egl" else p.ER_TINY_RENDERER
+
+    def render(self, view: list[float], size: int, fov_deg: float = FOV_DEG,
+               expected_uids: Iterable[int] | None = None) -> Frame:
+        """Render one square frame; with ``expected_uids`` it is checked by :func:`check_frame`."""
+        frame = _camera_image(self.client, view, size, self.flag, fov_deg)
+        if expected_uids is not None:
+            check_frame(frame, expected_uids)
+        return frame
+
+    def close(self) -> None:
+        """Unload the plugin (the client's bodies then render with neither backend: reload them)."""
+        if self.plugin is not None:
+            with captured_output():
+                p.unloadPlugin(self.plugin, physicsClientId=self.client)
+            _EGL_CLIENTS.discard(self.client)
+            self.plugin = None
+
+
+def connect_rendering(backend: str | None = None, size: int = PROBE_SIZE) -> tuple[int, Renderer]:
+    """A headless client with gravity and its renderer attached, ready for ``load_room``."""
+    choice = resolve_backend(backend, size)
+    client = p.connect(p.DIRECT)
+    p.setGravity(0, 0, -9.81, physicsClientId=client)
+    try:
+        return client, Renderer(client, choice.backend)
+    except Exception:
+        p.disconnect(client)
+        raise
+
+
+# --- the probe and the auto choice --------------------------------------------------------------
+
+def _probe_scene(client: int) -> list[int]:
+    """A closed 4 x 4 m room with a dozen coloured solids: what a backend must render right."""
+    def body(shape: int, pos, rgba, **kw) -> int:
+        col = p.createCollisionShape(shape, physicsClientId=client, **kw)
+        if "height" in kw:  # the visual call names a cylinder's height "length"
+            kw = {"radius": kw["radius"], "length": kw["height"]}
+        vis = p.createVisualShape(shape, rgbaColor=rgba, physicsClientId=client, **kw)
+        return p.createMultiBody(0, col, vis, pos, physicsClientId=client)
+
+    grey = [0.8, 0.8, 0.78, 1]
+    uids = [body(p.GEOM_BOX, [2, 2, -0.05], [0.6, 0.5, 0.4, 1], halfExtents=[2.1, 2.1, 0.05]),
+            body(p.GEOM_BOX, [2, 2, 2.55], grey, halfExtents=[2.1, 2.1, 0.05])]
+    for pos, half in (([2, -0.05, 1.25], [2.1, 0.05, 1.25]), ([2, 4.05, 1.25], [2.1, 0.05, 1.25]),
+                      ([-0.05, 2, 1.25], [0.05, 2.1, 1.25]), ([4.05, 2, 1.25], [0.05, 2.1, 1.25])):
+        uids.append(body(p.GEOM_BOX, pos, grey, halfExtents=half))
+    for k in range(12):
+        a = 2 * math.pi * k / 12
+        pos = [2 + 1.3 * math.cos(a), 2 + 1.3 * math.sin(a), 0.3 + 0.1 * (k % 3)]
+        rgba = [0.2 + 0.6 * ((k * 37) % 11) / 10, 0.2 + 0.6 * ((k * 53) % 7) / 6, 0.3 + 0.5 * (k % 4) / 3, 1]
+        if k % 3 == 0:
+            uids.append(body(p.GEOM_BOX, pos, rgba, halfExtents=[0.2, 0.15, 0.3]))
+        elif k % 3 == 1:
+            uids.append(body(p.GEOM_SPHERE, pos, rgba, radius=0.22))
+        else:
+            uids.append(body(p.GEOM_CYLINDER, pos, rgba, radius=0.15, height=0.6))
+    return uids
+
+
+_PROBE_VIEWS = ((1.0, 1.0, 45, 0), (3.0, 2.0, 270, 30), (2.0, 3.0, 180, 0), (2.0, 2.0, 90, 30))
+
+
+@dataclass(frozen=True)
+class Probe:
+    """What rendering the probe scene with both backends showed."""
+
+    size: int
+    egl_loads: bool
+    gl: GlInfo
+    egl_ok: bool  # frames valid and agreeing with TinyRenderer's
+    problem: str  # why EGL is unusable ("" when it is usable)
+    mask_agreement: float  # worst frame's fraction of pixels whose uid agrees, nan without EGL
+    depth_gap: float  # worst frame's median |depth difference| on agreeing pixels, metres
+    tiny_ms: float
+    egl_ms: float  # nan without EGL
+
+    @property
+    def egl_gpu(self) -> bool:
+        return self.egl_loads and not self.gl.software
+
+
+def _time_frames(client: int, flag: int, size: int, frames: int) -> tuple[list[Frame], float]:
+    views = [view_matrix(*v) for v in _PROBE_VIEWS]
+    out = [_camera_image(client, v, size, flag, FOV_DEG) for v in views]  # also warms up
+    start = time.perf_counter()
+    for k in range(frames):
+        _camera_image(client, views[k % len(views)], size, flag, FOV_DEG)
+    return out, (time.perf_counter() - start) * 1000 / frames
+
+
+def compare_frames(a: Frame, b: Frame) -> tuple[float, float]:
+    """Fraction of pixels whose uid agrees, and the median |depth gap| (m) on those pixels."""
+    same = a.seg == b.seg
+    gap = float(np.median(np.abs(a.depth - b.depth)[same])) if same.any() else math.inf
+    return float(same.mean()), gap
+
+
+def probe_egl(size: int = PROBE_SIZE, frames: int = 12,
+              scene: Callable[[int], list[int]] = _probe_scene) -> Probe:
+    """Render ``scene`` with both backends in two scratch clients; check EGL against TinyRenderer.
+
+    Args:
+        size: frame size in pixels (the speed comparison depends on it).
+        frames: frames timed per backend.
+        scene: builds the scene in a client and returns its body uids.
+    """
+    tiny_client = p.connect(p.DIRECT)
+    egl_client = p.connect(p.DIRECT)
+    try:
+        uids = scene(tiny_client)
+        tiny_frames, tiny_ms = _time_frames(tiny_client, p.ER_TINY_RENDERER, size, frames)
+        nan = float("nan")
+        try:
+            _, gl = load_egl(egl_client)
+        except EglBusyError:
+            raise  # in use, not incapable: not a result to cache
+        except RendererError as e:
+            return Probe(size, False, GlInfo(), False, str(e), nan, nan, tiny_ms, nan)
+        scene(egl_client)
+        egl_frames, egl_ms = _time_frames(egl_client, p.ER_BULLET_HARDWARE_OPENGL, size, frames)
+        problem, agree, gap = "", 1.0, 0.0
+        for k, (t, e) in enumerate(zip(tiny_frames, egl_frames)):
+            try:
+                check_frame(t, uids)
+                check_frame(e, uids)
+            except BadFrameError as err:
+                problem = problem or f"probe view {k}: {err}"
+            a, g = compare_frames(t, e)
+            agree, gap = min(agree, a), max(gap, g)
+        if not problem and agree < PROBE_MIN_MASK_AGREEMENT:
+            problem = f"EGL and TinyRenderer masks agree on only {agree:.1%} of pixels " \
+                      f"(expected >= {PROBE_MIN_MASK_AGREEMENT:.0%})"
+        if not problem and gap > PROBE_MAX_MEDIAN_DEPTH_GAP:
+            problem = f"EGL depth differs from TinyRenderer's by a median {gap:.3f} m " \
+                      f"(expected <= {PROBE_MAX_MEDIAN_DEPTH_GAP} m)"
+        return Probe(size, True, gl, not problem, problem, agree, gap, tiny_ms, egl_ms)
+    finally:
+        with captured_output():  # the plugin says goodbye on stdout
+            p.disconnect(egl_client)
+        _EGL_CLIENTS.discard(egl_client)
+        p.disconnect(tiny_client)
+
+
+@functools.lru_cache(maxsize=None)
+def cached_probe(size: int = PROBE_SIZE) -> Probe:
+    """:func:`probe_egl` once per process and frame size."""
+    return probe_egl(size)
+
+
+@dataclass(frozen=True)
+class Choice:
+    backend: str  # "egl" or "tiny"
+    reason: str
+
+
+def decide(probe: Probe) -> Choice:
+    """The ``auto`` rule: EGL only where it loads, renders right, and is on a GPU or faster."""
+    if not probe.egl_loads:
+        return Choice("tiny", f"EGL does not load ({probe.problem})")
+    where = "a GPU" if probe.egl_gpu else "software"
+    gl = f"{probe.gl.renderer or 'unknown GL renderer'} ({where})"
+    speed = f"{probe.egl_ms:.1f} vs {probe.tiny_ms:.1f} ms per {probe.size} px frame"
+    if not probe.egl_ok:
+        return Choice("tiny", f"EGL loads on {gl} but fails the probe: {probe.problem}")
+    if probe.egl_gpu:
+        return Choice("egl", f"EGL runs on {gl} and passes the probe; {speed}")
+    if probe.egl_ms < EGL_SPEED_MARGIN * probe.tiny_ms:
+        return Choice("egl", f"EGL on {gl} passes the probe and is faster than TinyRenderer: {speed}")
+    return Choice("tiny", f"EGL on {gl} passes the probe but is not faster than TinyRenderer: {speed}")
+
+
+def requested_backend(backend: str | None = None) -> str:
+    """``backend`` if given, else ``$ACRG_RENDERER``, else ``"auto"``; checked against :data:`BACKENDS`."""
+    value = backend if backend is not None else os.environ.get(RENDERER_ENV, "auto")
+    value = value.strip().lower()
+    if value not in BACKENDS:
+        source = "argument" if backend is not None else f"${RENDERER_ENV}"
+        raise ValueError(f"renderer {value!r} (from {source}): expected one of {BACKENDS}")
+    return value
+
+
+@functools.lru_cache(maxsize=None)
+def _auto_choice(size: int) -> Choice:
+    choice = decide(cached_probe(size))
+    log.info("renderer auto: chose %s: %s", choice.backend, choice.reason)
+    return choice
+
+
+def resolve_backend(backend: str | None = None, size: int = PROBE_SIZE) -> Choice:
+    """The concrete backend for ``backend`` (argument, else ``$ACRG_RENDERER``, else auto).
+
+    A forced ``egl`` that does not load or fails the probe raises :class:`RendererError`.
+    """
+    want = requested_backend(backend)
+    if want == "tiny":
+        return Choice("tiny", "forced")
+    if want == "auto":
+        return _auto_choice(size)
+    probe = cached_probe(size)
+    if not probe.egl_ok:
+        raise RendererError(f"renderer 'egl' was forced but cannot be used: {probe.problem}")
+    return Choice("egl", f"forced; {probe.gl.renderer or 'unknown GL renderer'}")

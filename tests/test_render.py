@@ -1,0 +1,376 @@
+"""Tests of the camera model, frame checks, instance masks and the EGL / TinyRenderer backends.
+
+Cross-backend tolerances, measured at 128 px on 6 committed rooms (24 states each, cells spread
+over the room, rotations 0/135/270, horizons 0/30) with PyBullet 3.2.7 and EGL on Mesa llvmpipe:
+worst frame's uid masks agree on 95.9 % of pixels, instance masks on 97.1 %; the median depth gap
+on pixels where both masks agree is at most 0.018 m, its 95th percentile at most 0.12 m (edges
+and grazing floor pixels land half a pixel apart); RGB mean absolute difference per frame at
+most 62 (mean 31) of 255, since the two shade differently. The bounds below leave a margin.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from acrg_bullet import render as R
+from acrg_bullet.grid import cell_xy, walkable_cells
+from acrg_bullet.render import (
+    FAR,
+    NEAR,
+    BadFrameError,
+    Frame,
+    GlInfo,
+    Probe,
+    Renderer,
+    RendererError,
+    check_frame,
+    decide,
+    heading,
+    instance_ids,
+    instance_mask,
+    linear_depth,
+    parse_gl_banner,
+    requested_backend,
+    resolve_backend,
+    view_matrix,
+)
+from acrg_bullet.scenes.store import load_spec
+from acrg_bullet.world import load_room
+
+ROOMS = ("Kitchen_01", "Bedroom_03", "LivingRoom_05")
+SIZE = 128
+MIN_MASK_AGREEMENT = 0.94  # measured worst 0.959
+MIN_INSTANCE_AGREEMENT = 0.95  # measured worst 0.971
+MAX_MEDIAN_DEPTH_GAP = 0.03  # metres; measured worst 0.018
+MAX_P95_DEPTH_GAP = 0.15  # metres; measured worst 0.12
+MAX_RGB_MAD = 70.0  # per frame, of 255; measured worst 62
+MAX_MEAN_RGB_MAD = 40.0  # over all frames; measured 31
+
+
+def egl_or_skip() -> None:
+    """Skip with the reason when this machine's PyBullet cannot load the EGL plugin."""
+    client = p.connect(p.DIRECT)
+    try:
+        Renderer(client, "egl").close()
+    except RendererError as e:
+        pytest.skip(f"EGL renderer unavailable here: {e}")
+    finally:
+        p.disconnect(client)
+
+
+def fresh(backend: str) -> tuple[int, Renderer]:
+    client = p.connect(p.DIRECT)
+    return client, Renderer(client, backend)
+
+
+def box(client: int, centre, half, rgba=(0.7, 0.7, 0.7, 1)) -> int:
+    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=client)
+    return p.createMultiBody(0, col, vis, centre, physicsClientId=client)
+
+
+def states(room) -> list[tuple[float, float, int, int]]:
+    cells = walkable_cells(room, [b.id for b in room.spec.bodies if b.kind == "Rug"])
+    picks = cells[:: max(1, len(cells) // 4)][:4]
+    return [(*cell_xy(c), rot, hor) for c in picks for rot in (0, 135, 270) for hor in (0, 30)]
+
+
+@pytest.fixture(scope="module")
+def both_rendered():
+    """Per room: the loaded tiny room and the (tiny, egl) frame pairs of its states."""
+    egl_or_skip()
+    out = {}
+    for name in ROOMS:
+        spec = load_spec(name)
+        (ct, rt), (ce, re_) = fresh("tiny"), fresh("egl")
+        try:
+            room_t, room_e = load_room(spec, ct), load_room(spec, ce)
+            assert room_t.uids == room_e.uids
+            uids = list(room_t.uids.values())
+            pairs = [(rt.render(view_matrix(*s), SIZE, expected_uids=uids),
+                      re_.render(view_matrix(*s), SIZE, expected_uids=uids)) for s in states(room_t)]
+            out[name] = (room_t, pairs)
+        finally:
+            re_.close()
+            p.disconnect(ce)
+            p.disconnect(ct)
+    return out
+
+
+# --- camera model -------------------------------------------------------------------------------
+
+def test_linear_depth_matches_the_opengl_formula_on_random_buffers():
+    rng = np.random.default_rng(0)
+    buf = rng.uniform(0, 1, size=1000).astype(np.float32)
+    ndc = 2 * buf.astype(np.float64) - 1
+    ref = 2 * NEAR * FAR / (FAR + NEAR - ndc * (FAR - NEAR))
+    np.testing.assert_allclose(linear_depth(buf), ref, rtol=1e-6)
+    assert linear_depth(np.float32([0.0]))[0] == pytest.approx(NEAR)
+    assert linear_depth(np.float32([1.0]))[0] == pytest.approx(FAR, rel=1e-5)
+
+
+def test_heading_follows_thor():
+    assert heading(0) == pytest.approx((0, 1))
+    assert heading(90) == pytest.approx((1, 0))
+    assert heading(180) == pytest.approx((0, -1), abs=1e-12)
+    assert heading(45) == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
+
+
+@pytest.mark.parametrize("backend", ["tiny", "egl"])
+def test_wall_two_metres_ahead_reads_two_metres(backend):
+    if backend == "egl":
+        egl_or_skip()
+    client, r = fresh(backend)
+    try:
+        wall = box(client, [0, 2.05, 1.5], [3, 0.05, 3])  # its face at y = 2
+        frame = r.render(view_matrix(0, 0, 0, 0), SIZE, expected_uids=[wall])
+        assert frame.depth[SIZE // 2, SIZE // 2] == pytest.approx(2.0, abs=2e-3)
+        # depth is along the optical axis, so a wall facing the camera reads 2 m everywhere
+        assert np.abs(frame.depth - 2.0).max() < 2e-3
+        assert (frame.seg == wall).all()
+    finally:
+        r.close()
+        p.disconnect(client)
+
+
+@pytest.mark.parametrize("backend", ["tiny", "egl"])
+def test_rotation_90_looks_along_plus_x_and_horizon_30_looks_down(backend):
+    if backend == "egl":
+        egl_or_skip()
+    client, r = fresh(backend)
+    try:
+        east = box(client, [3, 0, 1.5], [0.2, 0.2, 0.2], (1, 0, 0, 1))
+        north_low = box(client, [0, 3, 1.5 - 3 * math.tan(math.radians(30))], [0.2, 0.2, 0.2], (0, 1, 0, 1))
+        c = SIZE // 2
+        assert r.render(view_matrix(0, 0, 90, 0), SIZE).seg[c, c] == east
+        assert r.render(view_matrix(0, 0, 0, 30), SIZE).seg[c, c] == north_low
+        assert r.render(view_matrix(0, 0, 0, 0), SIZE).seg[c, c] == -1  # the low box is below centre
+        assert r.render(view_matrix(0, 0, 270, 0), SIZE).seg[c, c] == -1
+        # +x (east) shows on the right half of an image looking north
+        cols = np.nonzero((r.render(view_matrix(0, -3, 0, 0), SIZE).seg == east).any(0))[0]
+        assert cols.size and cols.min() > c
+    finally:
+        r.close()
+        p.disconnect(client)
+
+
+def test_lattice_camera_gives_finite_depth_where_tiny_used_to_write_nan():
+    """A Bedroom_03 state where a vertex sat on the camera plane (NaN depth before the eye nudge)."""
+    spec = load_spec("Bedroom_03")
+    client, r = fresh("tiny")
+    try:
+        room = load_room(spec, client)
+        frame = r.render(view_matrix(*cell_xy((4, 8)), 135, 0), SIZE, expected_uids=list(room.uids.values()))
+        assert np.isfinite(frame.depth).all()
+    finally:
+        p.disconnect(client)
+
+
+# --- frame checks -------------------------------------------------------------------------------
+
+def synthetic(seg: np.ndarray, depth: float | np.ndarray = 2.0) -> Frame:
+    depth = np.broadcast_to(np.float32(depth), seg.shape).copy()
+    depth[seg == -1] = FAR
+    return Frame(np.zeros(seg.shape + (3,), np.uint8), depth, seg.astype(np.int32))
+
+
+def test_check_frame_accepts_a_sane_frame():
+    seg = np.zeros((8, 8), np.int32)
+    seg[:, 4:] = 3
+    check_frame(synthetic(seg), [0, 3, 5])
+
+
+def test_check_frame_raises_on_empty_mask_far_depth_unknown_ids_and_nan():
+    with pytest.raises(BadFrameError, match="all background"):
+        check_frame(synthetic(np.full((8, 8), -1)), [0, 1])
+    check_frame(synthetic(np.full((8, 8), -1)), [0, 1], expect_content=False)
+    seg = np.zeros((8, 8), np.int32)
+    with pytest.raises(BadFrameError, match="far plane"):
+        check_frame(Frame(np.zeros((8, 8, 3), np.uint8), np.full((8, 8), FAR, np.float32), seg), [0])
+    with pytest.raises(BadFrameError, match=r"ids \[7\]"):
+        check_frame(synthetic(np.full((8, 8), 7)), [0, 1])
+    bad = synthetic(seg)
+    bad.depth[2, 2] = np.nan
+    with pytest.raises(BadFrameError, match="NaN"):
+        check_frame(bad, [0])
+
+
+def test_egl_loaded_after_the_bodies_is_refused_and_its_empty_frames_are_caught():
+    egl_or_skip()
+    client = p.connect(p.DIRECT)
+    try:
+        wall = box(client, [0, 2.05, 1.5], [3, 0.05, 3])
+        with pytest.raises(RendererError, match="before loading the room"):
+            Renderer(client, "egl")
+        # what happens without the guard: the plugin never sees the wall
+        with R.captured_output():
+            plugin = p.loadPlugin(R.egl_plugin_path(), "_eglRendererPlugin", physicsClientId=client)
+        R._EGL_CLIENTS.add(client)
+        frame = R.render(client, view_matrix(0, 0, 0, 0), 32, renderer=p.ER_BULLET_HARDWARE_OPENGL)
+        with pytest.raises(BadFrameError, match="all background"):
+            check_frame(frame, [wall])
+        with R.captured_output():
+            p.unloadPlugin(plugin, physicsClientId=client)
+    finally:
+        R._EGL_CLIENTS.discard(client)
+        p.disconnect(client)
+
+
+# --- instance masks -----------------------------------------------------------------------------
+
+def fake_room(rng: np.random.Generator, n_bodies: int) -> SimpleNamespace:
+    uids = rng.permutation(n_bodies)
+    names = [f"Wall_{k}" if k < 3 else f"Obj_{k:02d}" for k in range(n_bodies)]
+    return SimpleNamespace(uids=dict(zip(names, map(int, uids))), structure=set(names[:3]))
+
+
+def test_instance_mask_matches_a_slow_reference_on_random_data():
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        room = fake_room(rng, int(rng.integers(4, 40)))
+        seg = rng.integers(-1, len(room.uids), size=(17, 23)).astype(np.int32)
+        ids = instance_ids(room)
+        by_uid = {room.uids[name]: k for k, name in enumerate(ids)}
+        ref = np.array([[by_uid.get(int(u), -1) for u in row] for row in seg], np.int16)
+        got = instance_mask(seg, room)
+        assert got.dtype == np.int16
+        np.testing.assert_array_equal(got, ref)
+    assert ids == sorted(ids) and not any(n.startswith("Wall") for n in ids)
+
+
+def test_instance_mask_refuses_ids_outside_the_room():
+    room = fake_room(np.random.default_rng(2), 6)
+    with pytest.raises(BadFrameError, match="outside"):
+        instance_mask(np.array([[6]]), room)
+
+
+# --- backend choice -----------------------------------------------------------------------------
+
+def probe(**kw) -> Probe:
+    base = dict(size=128, egl_loads=True, gl=GlInfo("Mesa", "llvmpipe (LLVM 15)", "4.5"), egl_ok=True, problem="",
+                mask_agreement=0.98, depth_gap=0.01, tiny_ms=5.0, egl_ms=20.0)
+    return Probe(**(base | kw))
+
+
+def test_decide_prefers_tiny_unless_egl_is_right_and_on_a_gpu_or_faster():
+    assert decide(probe()).backend == "tiny"  # software and slower
+    assert decide(probe(egl_ms=3.0)).backend == "egl"  # software but faster
+    assert decide(probe(egl_ms=4.8)).backend == "tiny"  # within the 10 % margin
+    assert decide(probe(gl=GlInfo("NVIDIA Corporation", "NVIDIA H100/PCIe/SSE2", "4.6"))).backend == "egl"
+    assert decide(probe(egl_ok=False, problem="masks differ", egl_ms=1.0)).backend == "tiny"
+    no = decide(probe(egl_loads=False, egl_ok=False, problem="no plugin", gl=GlInfo()))
+    assert no.backend == "tiny" and "no plugin" in no.reason
+
+
+def test_requested_backend_reads_argument_then_environment(monkeypatch):
+    monkeypatch.delenv(R.RENDERER_ENV, raising=False)
+    assert requested_backend() == "auto"
+    monkeypatch.setenv(R.RENDERER_ENV, "TINY")
+    assert requested_backend() == "tiny"
+    assert requested_backend("egl") == "egl"
+    monkeypatch.setenv(R.RENDERER_ENV, "vulkan")
+    with pytest.raises(ValueError, match="'vulkan'.*ACRG_RENDERER"):
+        requested_backend()
+
+
+def test_forced_egl_that_fails_the_probe_raises(monkeypatch):
+    monkeypatch.setattr(R, "cached_probe", lambda size=128: probe(egl_ok=False, problem="depth all far"))
+    with pytest.raises(RendererError, match="forced.*depth all far"):
+        resolve_backend("egl")
+    assert resolve_backend("tiny").backend == "tiny"
+
+
+def test_auto_logs_its_choice_once_per_process(monkeypatch, caplog):
+    calls = []
+    monkeypatch.setattr(R, "cached_probe", lambda size=128: calls.append(size) or probe(egl_ms=2.0))
+    R._auto_choice.cache_clear()
+    try:
+        with caplog.at_level(logging.INFO, logger="acrg_bullet.render"):
+            first = resolve_backend("auto", 96)
+            again = resolve_backend("auto", 96)
+        assert first == again and first.backend == "egl" and calls == [96]
+        assert any("chose egl" in r.getMessage() for r in caplog.records)
+    finally:
+        R._auto_choice.cache_clear()
+
+
+def test_parse_gl_banner():
+    text = "EGL device choice: -1 of 2.\nGL_VENDOR=Mesa/X.org\nGL_RENDERER=llvmpipe (LLVM 15.0.6, 256 bits)\n" \
+           "GL_VERSION=4.5 (Core Profile) Mesa 22.3.6\n"
+    gl = parse_gl_banner(text)
+    assert (gl.vendor, gl.devices, gl.software) == ("Mesa/X.org", 2, True)
+    assert not parse_gl_banner("GL_RENDERER=NVIDIA H100 80GB HBM3/PCIe/SSE2\n").software
+    assert parse_gl_banner("").software  # nothing reported counts as software
+
+
+def test_probe_passes_where_egl_loads():
+    egl_or_skip()
+    pr = R.probe_egl(64, frames=4)
+    assert pr.egl_loads and pr.egl_ok, pr.problem
+    assert pr.mask_agreement >= R.PROBE_MIN_MASK_AGREEMENT and pr.tiny_ms > 0 and pr.egl_ms > 0
+
+
+# --- the two backends on committed rooms ---------------------------------------------------------
+
+@pytest.mark.parametrize("name", ROOMS)
+def test_backends_agree_on_masks_and_depth(both_rendered, name):
+    room, pairs = both_rendered[name]
+    uids = set(room.uids.values())
+    for t, e in pairs:
+        assert set(np.unique(t.seg)) <= uids and set(np.unique(e.seg)) <= uids  # body uids, no link bits
+        same = t.seg == e.seg
+        assert same.mean() >= MIN_MASK_AGREEMENT
+        assert (instance_mask(t.seg, room) == instance_mask(e.seg, room)).mean() >= MIN_INSTANCE_AGREEMENT
+        gap = np.abs(t.depth - e.depth)[same]
+        assert np.median(gap) <= MAX_MEDIAN_DEPTH_GAP
+        assert np.percentile(gap, 95) <= MAX_P95_DEPTH_GAP
+
+
+@pytest.mark.parametrize("name", ROOMS)
+def test_backends_agree_on_rgb(both_rendered, name):
+    _, pairs = both_rendered[name]
+    mads = [np.abs(t.rgb.astype(np.int16) - e.rgb).mean() for t, e in pairs]
+    assert max(mads) <= MAX_RGB_MAD
+    assert np.mean(mads) <= MAX_MEAN_RGB_MAD
+
+
+def test_rooms_show_instances(both_rendered):
+    for room, pairs in both_rendered.values():
+        assert any((instance_mask(t.seg, room) >= 0).any() for t, _ in pairs)
+
+
+def test_connect_rendering_honours_the_environment(monkeypatch):
+    monkeypatch.setenv(R.RENDERER_ENV, "tiny")
+    client, r = R.connect_rendering()
+    try:
+        assert r.backend == "tiny" and r.flag == p.ER_TINY_RENDERER and p.getNumBodies(physicsClientId=client) == 0
+    finally:
+        p.disconnect(client)
+
+
+def test_a_second_live_egl_client_is_refused_and_a_later_one_works():
+    """Two live EGL clients can segfault once one is unloaded, so the second is refused."""
+    egl_or_skip()
+    c1, r1 = fresh("egl")
+    c2 = p.connect(p.DIRECT)
+    try:
+        with pytest.raises(R.EglBusyError, match="already holds the EGL plugin"):
+            Renderer(c2, "egl")
+        with pytest.raises(R.EglBusyError):
+            R.probe_egl(32, frames=1)
+        p.disconnect(c1)  # a disconnected client frees the plugin, even without close()
+        r2 = Renderer(c2, "egl")
+        wall = box(c2, [0, 2.05, 1.5], [3, 0.05, 3])
+        depth = r2.render(view_matrix(0, 0, 0, 0), 32, expected_uids=[wall]).depth
+        assert np.allclose(depth, 2.0, atol=2e-3)
+        r2.close()
+    finally:
+        for c in (c1, c2):
+            if p.isConnected(c):
+                p.disconnect(c)
