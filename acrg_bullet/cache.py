@@ -123,8 +123,10 @@ def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: State
             pass
         part.unlink()
     f = h5py.File(part, "w")
+    from acrg_bullet import __version__
+
     f.attrs.update(format=CACHE_FORMAT, settings=settings.to_json(), spec_hash=spec_hash(spec), room=spec.name,
-                   n_done=0, complete=False)
+                   code_version=__version__, n_done=0, complete=False)
     for k, v in graph.to_arrays().items():
         f.create_dataset(f"graph/{k}", data=v)
     f.create_dataset("instances/ids", data=np.array(ids, dtype="S"))

@@ -277,6 +277,16 @@ class ObjectNavEnv(gym.Env):
                 "episode_id": ep.episode_id}
 
     # --- helpers -------------------------------------------------------------------------------
+    @property
+    def state_index(self) -> int:
+        """Index of the current state in the room's state graph."""
+        return self._state
+
+    @property
+    def room_cache(self) -> RoomCache:
+        """The cache of the current episode's room."""
+        return self._room.cache
+
     def optimal_action(self) -> int:
         """The shortest-path action from the current state (the imitation label)."""
         return int(self._room.cache.actions[self._state, self._col])

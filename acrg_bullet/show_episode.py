@@ -14,7 +14,7 @@ from acrg_bullet.catalog import load_catalog  # noqa: E402
 from acrg_bullet.config import ACTIONS  # noqa: E402
 from acrg_bullet.env import ObjectNavEnv  # noqa: E402
 from acrg_bullet.grid import cell_xy  # noqa: E402
-from acrg_bullet.scenes.show import draw_map  # noqa: E402
+from acrg_bullet.scenes.show import draw_map, save_figure  # noqa: E402
 from acrg_bullet.scenes.store import load_spec  # noqa: E402
 
 N_FRAMES = 6
@@ -23,12 +23,12 @@ N_FRAMES = 6
 def oracle_rollout(env: ObjectNavEnv, episode: int) -> tuple[list[int], list[int], dict]:
     """States visited and actions taken by the shortest-path follower."""
     _, info = env.reset(options={"episode": episode})
-    states, actions, done = [env._state], [], False
+    states, actions, done = [env.state_index], [], False
     while not done:
         a = env.optimal_action()
         _, _, term, trunc, info = env.step(a)
         actions.append(a)
-        states.append(env._state)
+        states.append(env.state_index)
         done = term or trunc
     return states, actions, info
 
@@ -37,7 +37,7 @@ def show_episode(preset: str, split: str, episode: int, out: str | Path, data_di
     env = ObjectNavEnv(preset, split, observations=("rgb",), data_dir=data_dir)
     try:
         states, actions, info = oracle_rollout(env, episode)
-        cache = env._room.cache
+        cache = env.room_cache
         spec = load_spec(cache.room)
         cells = [tuple(int(v) for v in c) for c in cache.graph.cells]
         picks = sorted(set(np.linspace(0, len(states) - 1, min(N_FRAMES, len(states))).round().astype(int)))
@@ -58,11 +58,6 @@ def show_episode(preset: str, split: str, episode: int, out: str | Path, data_di
             step = "start" if k == 0 else f"after {ACTIONS[actions[k - 1]]}"
             a.set_title(f"step {k}: {cache.graph.key(states[k])}\n{step}", fontsize=5.5)
             a.axis("off")
-        fig.tight_layout()
-        out = Path(out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(out)
-        plt.close(fig)
-        return out
+        return save_figure(fig, out)
     finally:
         env.close()

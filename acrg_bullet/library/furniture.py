@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Part, Placement, Surface, lathe, torus
+from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Part, Placement, Surface, extent_box, lathe, torus
 from acrg_bullet.library.registry import register
 
 # --- shared palettes (the same colours recur across kinds, so colour never gives a kind away) --
@@ -55,26 +55,10 @@ def _shade(c: RGBA, f: float) -> RGBA:
     return (min(1.0, c[0] * f), min(1.0, c[1] * f), min(1.0, c[2] * f), c[3])
 
 
-def _bx(
-    x0: float,
-    x1: float,
-    y0: float,
-    y1: float,
-    z0: float,
-    z1: float,
-    rgba: RGBA,
-    collide: bool = True,
-    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0),
-) -> Part:
+def _bx(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA, collide: bool = True,
+        rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> Part:
     """Make a box given by its extents."""
-    return Part(
-        "box",
-        (x1 - x0, y1 - y0, z1 - z0),
-        ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2),
-        rgba,
-        rpy=rpy,
-        collide=collide,
-    )
+    return extent_box(x0, x1, y0, y1, z0, z1, rgba, collide, rpy)
 
 
 def _cyl(r: float, z0: float, z1: float, x: float, y: float, rgba: RGBA, collide: bool = True) -> Part:

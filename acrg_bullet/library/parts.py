@@ -86,7 +86,7 @@ class Part:
         else:
             hx = hy = hz = self.size[0]
         pts = [(sx * hx, sy * hy, sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
-        return [_add(self.xyz, _rotate_rpy(p, self.rpy)) for p in pts]
+        return [_add(self.xyz, rotate_rpy(p, self.rpy)) for p in pts]
 
 
 @dataclass(frozen=True)
@@ -206,7 +206,14 @@ def torus(major: float, minor: float, z: float, segments: int = 24, sides: int =
     return Mesh(tuple(verts), tuple(faces))
 
 
-def _rotate_rpy(p: Vec3, rpy: Vec3) -> Vec3:
+def extent_box(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA,
+               collide: bool = True, rpy: Vec3 = (0.0, 0.0, 0.0)) -> Part:
+    """A box part given by its extents (rotated by ``rpy`` about its centre)."""
+    return Part("box", (x1 - x0, y1 - y0, z1 - z0), ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2), rgba,
+                rpy=rpy, collide=collide)
+
+
+def rotate_rpy(p: Vec3, rpy: Vec3) -> Vec3:
     """Rotate ``p`` by URDF roll-pitch-yaw (R = Rz(yaw) Ry(pitch) Rx(roll))."""
     x, y, z = p
     r, pt, yw = rpy

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement
+from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement, extent_box
 from acrg_bullet.library.registry import register
 
 WHITE: RGBA = (0.92, 0.92, 0.90, 1.0)
@@ -34,26 +34,10 @@ RUG_T = 0.005  # rug slab thickness
 LAYER = 0.001  # thickness of one pattern layer lying on a rug
 
 
-def _bx(
-    x0: float,
-    x1: float,
-    y0: float,
-    y1: float,
-    z0: float,
-    z1: float,
-    rgba: RGBA,
-    collide: bool = True,
-    yaw: float = 0.0,
-) -> Part:
+def _bx(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA, collide: bool = True,
+        yaw: float = 0.0) -> Part:
     """Make a box given by its extents (rotated ``yaw`` about its centre)."""
-    return Part(
-        "box",
-        (x1 - x0, y1 - y0, z1 - z0),
-        ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2),
-        rgba,
-        rpy=(0.0, 0.0, yaw),
-        collide=collide,
-    )
+    return extent_box(x0, x1, y0, y1, z0, z1, rgba, collide, (0.0, 0.0, yaw))
 
 
 def _disc_y(r: float, y0: float, y1: float, x: float, z: float, rgba: RGBA, collide: bool = False) -> Part:

@@ -19,6 +19,7 @@ from acrg_bullet.library.parts import (
     Placement,
     Vec3,
     lathe,
+    rotate_rpy,
     torus,
 )
 from acrg_bullet.library.registry import register
@@ -60,21 +61,11 @@ def _tint(c: RGBA, f: float) -> RGBA:
     return tuple(v + (1 - v) * t for v in c[:3]) + (c[3],)  # type: ignore[return-value]
 
 
-def _rotate(p: Vec3, rpy: Vec3) -> Vec3:
-    """Return ``p`` rotated by URDF roll-pitch-yaw (R = Rz Ry Rx), as in parts.py."""
-    x, y, z = p
-    r, pt, yw = rpy
-    y, z = y * math.cos(r) - z * math.sin(r), y * math.sin(r) + z * math.cos(r)
-    x, z = x * math.cos(pt) + z * math.sin(pt), -x * math.sin(pt) + z * math.cos(pt)
-    x, y = x * math.cos(yw) - y * math.sin(yw), x * math.sin(yw) + y * math.cos(yw)
-    return (x, y, z)
-
-
 def _moved(mesh: Mesh, rpy: Vec3 = ZERO, xyz: Vec3 = ZERO, scale: Vec3 = (1.0, 1.0, 1.0)) -> Mesh:
     """Return ``mesh`` scaled, then rotated by ``rpy``, then translated by ``xyz``."""
     verts = []
     for v in mesh.vertices:
-        q = _rotate((v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]), rpy)
+        q = rotate_rpy((v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]), rpy)
         verts.append((q[0] + xyz[0], q[1] + xyz[1], q[2] + xyz[2]))
     return Mesh(tuple(verts), mesh.faces)
 
@@ -491,7 +482,7 @@ def _shade(name: str, a: _Asset, tip: Vec3, tilt: float, r_mouth: float, length:
         prof = [(0.0, -0.012), (r_mouth - 0.003, -length), (r_mouth, -length), (r_mouth * 0.35, 0.0),
                 (0.0, 0.0)]
     a.mesh(name, _moved(lathe(prof, 32), rpy=(tilt, 0.0, 0.0), xyz=tip), rgba, collide=False)
-    axis = _rotate((0.0, 0.0, -length * 0.6), (tilt, 0.0, 0.0))
+    axis = rotate_rpy((0.0, 0.0, -length * 0.6), (tilt, 0.0, 0.0))
     a.sphere(r_mouth * 0.35, _add(tip, axis), WARM_LIGHT, collide=False)
 
 

@@ -125,6 +125,11 @@ def show_scene(room: str, out: str | Path, scenes: Path | None = None, views: in
         a.imshow(img)
         a.set_title(f"view {k + 1}: rot {rot}, horizon {hor}", fontsize=6)
         a.axis("off")
+    return save_figure(fig, out)
+
+
+def save_figure(fig, out: str | Path) -> Path:
+    """Lay out, write and close a figure."""
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
