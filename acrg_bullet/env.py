@@ -19,7 +19,8 @@ from acrg_bullet.config import (
     ACTIONS, MAX_STEPS_EVAL, MAX_STEPS_EVAL_LIVING_ROOM, MAX_STEPS_TRAIN, REWARD_STEP, REWARD_SUCCESS,
     SPLITS, TARGET_CATEGORIES,
 )
-from acrg_bullet.episodes import Episode, RoomTable, TrainingSampler, load_episodes
+from acrg_bullet.dataset import room_table
+from acrg_bullet.episodes import Episode, TrainingSampler, load_episodes
 from acrg_bullet.grid import cell_xy
 from acrg_bullet.presets import data_dir as default_data_dir
 from acrg_bullet.presets import get_preset
@@ -69,11 +70,6 @@ class _Room:
         self.goal = {c: vis[:, [k for k, kind in enumerate(cache.kinds) if kind == c]].any(axis=1)
                      for c in cache.categories}
         self.live = None  # (client, renderer, loaded room) once a live frame is asked for
-
-    def table(self) -> RoomTable:
-        counts = {c: sum(k == c for k in self.cache.kinds) for c in self.cache.categories}
-        return RoomTable(self.cache.room, self.cache.graph,
-                         {c: self.cache.dist[:, j] for j, c in enumerate(self.cache.categories)}, counts)
 
 
 class ObjectNavEnv(gym.Env):
@@ -176,7 +172,7 @@ class ObjectNavEnv(gym.Env):
             self._episode = ep if isinstance(ep, Episode) else self._eval_episode(int(ep))
         elif self.split == "train":
             if self._sampler is None or seed is not None:
-                tables = [r.table() for r in self.rooms.values()]
+                tables = [room_table(r.cache) for r in self.rooms.values()]
                 self._sampler = TrainingSampler(tables, seed=int(self.np_random.integers(2**31)))
             self._episode = self._sampler.sample()
         else:

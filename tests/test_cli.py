@@ -5,7 +5,7 @@ import pytest
 
 from acrg_bullet.cli import build_parser, main
 
-COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "demo"]
+COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "show-episode", "doctor", "demo"]
 
 
 def test_help_lists_every_command(capsys):
@@ -40,3 +40,21 @@ def test_console_script_runs():
     r = subprocess.run([sys.executable, "-m", "acrg_bullet.cli", "--help"], capture_output=True, text=True)
     assert r.returncode == 0 and "build-scenes" in r.stdout
     assert build_parser().prog == "acrg-bench"
+
+
+def test_build_scenes_builds_a_cache(tmp_path, capsys):
+    rc = main(["build-scenes", "--preset", "tiny", "--rooms", "Bathroom_01", "--data-dir", str(tmp_path),
+               "--renderer", "tiny"])
+    out = capsys.readouterr().out
+    assert rc == 0 and "cache Bathroom_01: 800 states" in out
+    assert (tmp_path / "tiny" / "Bathroom_01.h5").exists()
+    assert "episodes: not written" in out  # the other tiny rooms are missing
+    assert main(["build-scenes", "--preset", "tiny", "--rooms", "Bathroom_01", "--data-dir", str(tmp_path)]) == 0
+    assert "caches: 0 built" in capsys.readouterr().out  # up to date: nothing rebuilt
+
+
+def test_show_episode_draws_a_png(tiny_data, tmp_path):
+    out = tmp_path / "ep.png"
+    assert main(["show-episode", "--preset", "tiny", "--split", "val", "--episode", "1", "--out", str(out),
+                 "--data-dir", str(tiny_data)]) == 0
+    assert out.stat().st_size > 10_000
