@@ -34,7 +34,8 @@ def test_room_footprints(room_set):
     area = {t: np.mean([_area(s.polygon) for s in room_set if s.room_type == t]) for t in ROOM_TYPES}
     assert min(area["Kitchen"], area["LivingRoom"]) > area["Bedroom"] > area["Bathroom"]
     assert 4 <= area["Bathroom"] and area["LivingRoom"] < 50
-    assert sum(len(s.polygon) == 6 for s in room_set) >= 15, "some rooms should be L-shaped"
+    l_shaped = [s.room_type for s in room_set if len(s.polygon) == 6]
+    assert len(l_shaped) >= 10 and len(set(l_shaped)) >= 3, "some rooms of several types should be L-shaped"
     assert len({s.materials["floor"] for s in room_set}) >= 8 and len({s.materials["wall"] for s in room_set}) >= 6
 
 

@@ -3,8 +3,8 @@
 * no two bodies interpenetrate by more than ``MAX_PENETRATION``;
 * every body with a parent rests on it;
 * the walkable cells form one 4-connected region of at least ``MIN_WALKABLE_CELLS``;
-* every target instance is seen, unobstructed, from camera height at a walkable cell within
-  ``VISIBILITY_DISTANCE`` of the camera.
+* every target instance is visible by the success rule (enough pixels, nearest pixel within
+  ``VISIBILITY_DISTANCE``) in a rendered frame from some walkable cell, heading and horizon.
 """
 
 from __future__ import annotations
@@ -16,14 +16,20 @@ from dataclasses import dataclass, field
 import pybullet as p
 
 from acrg_bullet.config import (
-    CAMERA_HEIGHT,
+    HORIZONS_DEG,
     MAX_PENETRATION,
     MIN_WALKABLE_CELLS,
     TARGET_CATEGORIES,
     VISIBILITY_DISTANCE,
 )
 from acrg_bullet.grid import Cell, cell_xy, components, walkable_cells
+from acrg_bullet.render import render, view_matrix
+from acrg_bullet.visibility import min_pixels, ray_factors
 from acrg_bullet.world import LoadedRoom
+
+CHECK_SIZE = 128  # frame size of the visibility check
+CHECK_PIXEL_MARGIN = 2.0  # the check asks for this many times the minimum pixel count
+CHECK_DISTANCE_MARGIN = 0.1  # metres inside the visibility distance
 
 WALK_ON = ("Rug",)  # kinds the agent walks over
 
@@ -35,7 +41,7 @@ class CheckReport:
     walkable: list[Cell] = field(default_factory=list)
     n_components: int = 0
     unseen_targets: list[str] = field(default_factory=list)
-    seen_from: dict[str, int] = field(default_factory=dict)  # target id -> number of cells
+    seen_from: dict[str, int] = field(default_factory=dict)  # target id -> 1 when some state sees it
 
     @property
     def failures(self) -> list[str]:
@@ -77,43 +83,48 @@ def unsupported(room: LoadedRoom, tol: float = 0.01) -> list[str]:
             and not p.getClosestPoints(room.uids[b.id], room.uids[b.parent], tol, physicsClientId=c)]
 
 
-def sample_points(room: LoadedRoom, body_id: str) -> list[tuple[float, float, float]]:
-    """Points on a body to aim rays at: its AABB centre and the centres of its top and side faces."""
-    lo, hi = p.getAABB(room.uids[body_id], physicsClientId=room.client)
-    cx, cy, cz = ((a + b) / 2 for a, b in zip(lo, hi))
-    hx, hy, hz = ((b - a) / 2 * 0.8 for a, b in zip(lo, hi))
-    return [(cx, cy, cz), (cx, cy, cz + hz), (cx + hx, cy, cz), (cx - hx, cy, cz),
-            (cx, cy + hy, cz), (cx, cy - hy, cz)]
+def _views_towards(x: float, y: float, tx: float, ty: float) -> list[int]:
+    """The two 45-degree headings closest to the direction from (x, y) to (tx, ty), nearest first."""
+    ang = math.degrees(math.atan2(tx - x, ty - y)) % 360
+    near = int(round(ang / 45)) * 45 % 360
+    other = (near + 45) % 360 if (ang - near) % 360 < 180 else (near - 45) % 360
+    return [near, other]
 
 
 def visible_from(room: LoadedRoom, cells: list[Cell], targets: list[str]) -> dict[str, int]:
-    """For each target, the number of walkable cells whose camera sees it within range."""
+    """For each target, 1 when some state (walkable cell, heading, horizon) sees it, else 0.
+
+    "Sees" is the success rule itself, measured on a rendered frame at ``CHECK_SIZE`` px with a
+    margin (twice the minimum pixel count, nearest pixel at least ``CHECK_DISTANCE_MARGIN`` inside
+    the visibility distance), so that the offline caches at any preset resolution agree. Cells are
+    tried nearest first and the search stops at the first view that sees the target.
+    """
     c = room.client
-    rays_from, rays_to, owners = [], [], []
+    rays = ray_factors(CHECK_SIZE, CHECK_SIZE)
+    need_px = CHECK_PIXEL_MARGIN * min_pixels(CHECK_SIZE)
+    out = {}
     for t in targets:
-        pts = sample_points(room, t)
-        tx, ty = pts[0][0], pts[0][1]
-        for cell in cells:
+        uid = room.uids[t]
+        lo, hi = p.getAABB(uid, physicsClientId=c)
+        tx, ty = (lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2
+        reach = VISIBILITY_DISTANCE + 0.5 * math.hypot(hi[0] - lo[0], hi[1] - lo[1])
+        near = sorted((math.hypot(cell_xy(k)[0] - tx, cell_xy(k)[1] - ty), k) for k in cells)
+        out[t] = 0
+        for dist, cell in near:
+            if dist > reach or out[t]:
+                break
             x, y = cell_xy(cell)
-            if math.hypot(x - tx, y - ty) > VISIBILITY_DISTANCE + 0.5:
-                continue
-            eye = (x, y, CAMERA_HEIGHT)
-            for pt in pts:
-                dist = math.dist(eye, pt)
-                if dist <= VISIBILITY_DISTANCE + 0.3:
-                    # aim through the point and on to the visibility range: the first body hit
-                    # within range must be the target (aiming only *at* a point can end in air)
-                    k = VISIBILITY_DISTANCE / max(dist, 1e-6)
-                    rays_from.append(eye)
-                    rays_to.append(tuple(e + (q - e) * k for e, q in zip(eye, pt)))
-                    owners.append((t, cell))
-    seen: dict[str, set[Cell]] = {t: set() for t in targets}
-    for start in range(0, len(rays_from), 4000):
-        hits = p.rayTestBatch(rays_from[start:start + 4000], rays_to[start:start + 4000], physicsClientId=c)
-        for (t, cell), hit in zip(owners[start:start + 4000], hits):
-            if hit[0] == room.uids[t]:
-                seen[t].add(cell)
-    return {t: len(s) for t, s in seen.items()}
+            for rot in _views_towards(x, y, tx, ty):
+                for hor in HORIZONS_DEG:
+                    frame = render(c, view_matrix(x, y, rot, hor), CHECK_SIZE)
+                    mask = frame.seg == uid
+                    if mask.sum() >= need_px and (frame.depth * rays)[mask].min() <= \
+                            VISIBILITY_DISTANCE - CHECK_DISTANCE_MARGIN:
+                        out[t] = 1
+                        break
+                if out[t]:
+                    break
+    return out
 
 
 def check_room(room: LoadedRoom) -> CheckReport:

@@ -16,6 +16,7 @@ import numpy as np
 from acrg_bullet.catalog import AssetInfo, Catalog, SurfaceInfo
 
 Rect = tuple[float, float, float, float]
+MIN_SURFACE_HEIGHT = 0.3  # lower shelves hide objects from a camera at 1.5 m: not used for targets
 
 
 class PlacementError(RuntimeError):
@@ -242,7 +243,7 @@ class Plan:
         """Put ``info`` on one of ``parent``'s surfaces, clear of what stands there already."""
         (bx0, by0, _), (bx1, by1, bz1) = info.bounds
         surfaces = [s for s in (surfaces or parent.info.surfaces)
-                    if s.clearance is None or s.clearance > bz1 + 0.01]
+                    if (s.clearance is None or s.clearance > bz1 + 0.01) and parent.z + s.z >= MIN_SURFACE_HEIGHT]
         if not surfaces:
             return None
         for _ in range(tries):

@@ -202,6 +202,8 @@ def living_room(plan: Plan, cats: set[str]) -> None:
         st = plan.pick("SideTable")
         tx, ty = sofa.to_world(ends[1] * (sw + 0.05 + st.footprint[0] / 2), sy0 + st.footprint[1] / 2)
         plan.add_floor(st, tx, ty, sofa.yaw, (0.1, 0.0, 0.05, 0.05), ignore=(sofa.id,))
+    if "DeskLamp" in cats and not plan.has("SideTable"):  # no room at the sofa: beside a wall then
+        along_wall(plan, "SideTable", front=0.4, corner_bias=0.5)
     if "Book" in cats or rng.random() < 0.5:
         along_wall(plan, "Bookshelf", front=0.6)
     if ("Chair" in cats and rng.random() < 0.5) or rng.random() < 0.25:
