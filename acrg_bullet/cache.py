@@ -28,6 +28,7 @@ from pathlib import Path
 
 import h5py
 import numpy as np
+import pybullet as p
 from tqdm import tqdm
 
 from acrg_bullet.catalog import load_catalog
@@ -39,8 +40,6 @@ from acrg_bullet.render import connect_rendering, instance_ids, instance_mask, v
 from acrg_bullet.scenes.spec import RoomSpec, content_hash, dumps
 from acrg_bullet.visibility import VisibilityTable, label_stats, min_pixels
 from acrg_bullet.world import load_room
-
-import pybullet as p
 
 CACHE_FORMAT = 1
 DEPTH_SCALE = 1000  # depth stored in millimetres
@@ -293,7 +292,7 @@ class RoomCache:
 
     @property
     def visible(self) -> np.ndarray:
-        """bool [n_states, n_instances] (the success rule's visibility)."""
+        """Bool [n_states, n_instances] (the success rule's visibility)."""
         s = self.settings
         return (self.pixels >= s.min_pixels) & (self.nearest <= s.visibility_distance)
 

@@ -14,6 +14,8 @@ from pathlib import Path
 
 from acrg_bullet.catalog import assets_dir
 
+DESCRIPTION = "acrg-bench: rooms, simulator and benchmark for object-goal visual navigation."
+
 
 def _cmd_build_assets(args: argparse.Namespace) -> int:
     from acrg_bullet.library.write import write_library
@@ -92,7 +94,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     from acrg_bullet.scenes.store import scenes_dir
 
-    ap = argparse.ArgumentParser(prog="acrg-bench", description="acrg-bench: rooms, simulator and benchmark for object-goal visual navigation.")
+    ap = argparse.ArgumentParser(prog="acrg-bench", description=DESCRIPTION)
     ap.add_argument("-v", "--verbose", action="store_true", help="log each stage (rejections and why)")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
@@ -118,7 +120,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scenes-dir", default=str(scenes_dir()),
                    help="folder of the room specs (default: %(default)s; env ACRG_SCENES_DIR)")
     p.add_argument("--data-dir", default=None,
-                   help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench); the preset's name is a subfolder")
+                   help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench); one subfolder per preset")
     p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
                    help="rendering backend (default: $ACRG_RENDERER or auto; see `acrg-bench doctor`)")
     p.set_defaults(fn=_cmd_build_scenes)

@@ -16,8 +16,14 @@ from gymnasium import spaces
 
 from acrg_bullet.cache import CacheSettings, RoomCache, cache_path, dequantise_depth, quantise_depth
 from acrg_bullet.config import (
-    ACTIONS, MAX_STEPS_EVAL, MAX_STEPS_EVAL_LIVING_ROOM, MAX_STEPS_TRAIN, REWARD_STEP, REWARD_SUCCESS,
-    SPLITS, TARGET_CATEGORIES,
+    ACTIONS,
+    MAX_STEPS_EVAL,
+    MAX_STEPS_EVAL_LIVING_ROOM,
+    MAX_STEPS_TRAIN,
+    REWARD_STEP,
+    REWARD_SUCCESS,
+    SPLITS,
+    TARGET_CATEGORIES,
 )
 from acrg_bullet.dataset import room_table
 from acrg_bullet.episodes import Episode, TrainingSampler, load_episodes
@@ -139,7 +145,8 @@ class ObjectNavEnv(gym.Env):
         if rooms is not None:
             unknown = [r for r in rooms if r not in names]
             if unknown:
-                raise ValueError(f"rooms {unknown} are not {split} rooms of preset {preset!r}; expected some of {names}")
+                raise ValueError(f"rooms {unknown} are not {split} rooms of preset {preset!r}; "
+                                 f"expected some of {names}")
             names = list(rooms)
         settings = CacheSettings.for_size(self.preset.size)
         self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings)) for n in names}
@@ -157,7 +164,8 @@ class ObjectNavEnv(gym.Env):
         if split == "train":
             self.episodes: list[Episode] = []
         else:
-            self.episodes = [e for e in load_episodes(self.root / f"episodes_{split}.json", split) if e.room in self.rooms]
+            episodes = load_episodes(self.root / f"episodes_{split}.json", split)
+            self.episodes = [e for e in episodes if e.room in self.rooms]
         self._sampler: TrainingSampler | None = None
         self._next_episode = 0
         self._episode: Episode | None = None

@@ -52,7 +52,8 @@ PROBE_SIZE = 128
 # committed rooms at 128 px: masks agree on 92-99 % of pixels, median depth gap ~8 mm).
 PROBE_MIN_MASK_AGREEMENT = 0.9
 PROBE_MAX_MEDIAN_DEPTH_GAP = 0.05  # metres, on pixels where both masks agree
-EGL_SPEED_MARGIN = 0.9  # EGL must take under 90 % of TinyRenderer's time per frame to be chosen
+EGL_SPEED_MARGIN = 0.5  # software EGL must be twice as fast as TinyRenderer: timing noise must never flip
+# the backend, since caches (and so visibility and episodes) depend on the renderer
 SOFTWARE_GL = re.compile(r"llvmpipe|softpipe|swrast|swiftshader|lavapipe|software", re.IGNORECASE)
 _SEG_UID_BITS = (1 << 24) - 1  # seg = uid + (link + 1) << 24 with ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX
 _LIGHT = dict(lightDirection=[0.4, -0.6, 1.0], lightAmbientCoeff=0.6, lightDiffuseCoeff=0.5,

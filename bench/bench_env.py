@@ -18,9 +18,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import machine  # noqa: E402
-
 import gymnasium as gym  # noqa: E402
+from common import machine  # noqa: E402
 
 import acrg_bullet  # noqa: E402,F401
 from acrg_bullet.dataset import build_dataset  # noqa: E402

@@ -40,21 +40,24 @@ def main() -> None:
     times = np.array([s.seconds for s in stats])
     print(f"rooms: {len(stats)} in {wall:.1f} s wall with {args.workers} worker(s); "
           f"byte-identical to committed specs: {same}/{len(rooms)}")
-    print(f"generation time per room: median {np.median(times):.2f} s, mean {times.mean():.2f} s, max {times.max():.2f} s "
-          f"({stats[int(times.argmax())].name})")
+    print(f"generation time per room: median {np.median(times):.2f} s, mean {times.mean():.2f} s, "
+          f"max {times.max():.2f} s ({stats[int(times.argmax())].name})")
     rej = [s.rejections for s in stats]
     print(f"rejections: total {sum(rej)}, rooms with any {sum(r > 0 for r in rej)}, max {max(rej)}")
-    reasons = collections.Counter(r.split(" (")[0].split(";")[0].rstrip("0123456789_ ") for s in stats for r in s.reasons)
+    reasons = collections.Counter(r.split(" (")[0].split(";")[0].rstrip("0123456789_ ")
+                                  for s in stats for r in s.reasons)
     for reason, n in reasons.most_common(8):
         print(f"  {n:4d}  {reason}")
-    print(f"\n{'room type':<11} {'rooms':>5} {'walkable cells':>15} {'bodies/room':>13} {'target cats/room':>17} {'s/room':>7}")
+    print(f"\n{'room type':<11} {'rooms':>5} {'walkable cells':>15} {'bodies/room':>13} "
+          f"{'target cats/room':>17} {'s/room':>7}")
     for t in ROOM_TYPES:
         mine = [s for s in stats if s.name.startswith(t + "_")]
         if not mine:
             continue
         w = [s.walkable for s in mine]
-        print(f"{t:<11} {len(mine):>5} {np.mean(w):>8.1f} ({min(w)}-{max(w)}) {np.mean([s.objects for s in mine]):>13.1f} "
-              f"{np.mean([s.target_categories for s in mine]):>17.1f} {np.mean([s.seconds for s in mine]):>7.2f}")
+        print(f"{t:<11} {len(mine):>5} {np.mean(w):>8.1f} ({min(w)}-{max(w)}) "
+              f"{np.mean([s.objects for s in mine]):>13.1f} {np.mean([s.target_categories for s in mine]):>17.1f} "
+              f"{np.mean([s.seconds for s in mine]):>7.2f}")
 
 
 if __name__ == "__main__":

@@ -7,7 +7,14 @@ import numpy as np
 import pytest
 
 from acrg_bullet.cache import (
-    BLOCK, CacheError, CacheSettings, RoomCache, build_room_cache, cache_path, dequantise_depth, quantise_depth,
+    BLOCK,
+    CacheError,
+    CacheSettings,
+    RoomCache,
+    build_room_cache,
+    cache_path,
+    dequantise_depth,
+    quantise_depth,
 )
 from acrg_bullet.presets import get_preset
 from acrg_bullet.scenes.store import load_spec

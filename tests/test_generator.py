@@ -53,7 +53,8 @@ def test_a_rejected_attempt_moves_on_to_the_next_seed(room_set, catalog):
 def test_round_robin_covers_every_category():
     for t in ROOM_TYPES:
         for window in range(20):
-            picks = [recipes.choose_categories(t, slot, np.random.default_rng(slot)) for slot in range(window, window + 5)]
+            slots = range(window, window + 5)
+            picks = [recipes.choose_categories(t, slot, np.random.default_rng(slot)) for slot in slots]
             for cat in TARGETS_BY_ROOM_TYPE[t]:
                 assert sum(cat in p for p in picks) >= 2, (t, cat)
 

@@ -260,8 +260,9 @@ def probe(**kw) -> Probe:
 
 def test_decide_prefers_tiny_unless_egl_is_right_and_on_a_gpu_or_faster():
     assert decide(probe()).backend == "tiny"  # software and slower
-    assert decide(probe(egl_ms=3.0)).backend == "egl"  # software but faster
-    assert decide(probe(egl_ms=4.8)).backend == "tiny"  # within the 10 % margin
+    assert decide(probe(egl_ms=2.0)).backend == "egl"  # software but more than twice as fast
+    assert decide(probe(egl_ms=3.0)).backend == "tiny"  # faster, but not by the 2x margin
+    assert decide(probe(egl_ms=4.8)).backend == "tiny"  # about as fast
     assert decide(probe(gl=GlInfo("NVIDIA Corporation", "NVIDIA H100/PCIe/SSE2", "4.6"))).backend == "egl"
     assert decide(probe(egl_ok=False, problem="masks differ", egl_ms=1.0)).backend == "tiny"
     no = decide(probe(egl_loads=False, egl_ok=False, problem="no plugin", gl=GlInfo()))

@@ -163,7 +163,8 @@ def living_room(plan: Plan, cats: set[str]) -> None:
     tv_wall = plan.walls[tv_stand.wall]
     sofa_info = plan.pick("Sofa")
     sofa = None
-    for wall in plan.shuffled([w for w in plan.walls if abs(w.n[0] + tv_wall.n[0]) + abs(w.n[1] + tv_wall.n[1]) < 1e-6]):
+    opposite = [w for w in plan.walls if abs(w.n[0] + tv_wall.n[0]) + abs(w.n[1] + tv_wall.n[1]) < 1e-6]
+    for wall in plan.shuffled(opposite):
         dist = (tv_stand.x - wall.a[0]) * wall.n[0] + (tv_stand.y - wall.a[1]) * wall.n[1]
         if dist <= 4.8:
             sofa = plan.against_wall(sofa_info, front=0.4, walls=[wall], s=wall_s(wall, tv_stand) +

@@ -70,7 +70,8 @@ def draw_map(ax, spec: RoomSpec, catalog: Catalog, cells: list[Cell], views=()) 
     d0 = np.add(a, u * (door_wall.offset - door_wall.width / 2))
     d1 = np.add(a, u * (door_wall.offset + door_wall.width / 2))
     ax.plot([d0[0], d1[0]], [d0[1], d1[1]], color="#c07020", lw=5, zorder=6, solid_capstyle="butt")
-    floor_like = [bd for bd in spec.bodies if catalog[bd.asset].placement in ("floor_wall", "floor_free", "floor_cover")]
+    floor_like = [bd for bd in spec.bodies
+                  if catalog[bd.asset].placement in ("floor_wall", "floor_free", "floor_cover")]
     for bd in floor_like:
         info = catalog[bd.asset]
         outline = body_outline(catalog, bd.asset, bd.pose.xyz, bd.pose.quat)
@@ -89,7 +90,8 @@ def draw_map(ax, spec: RoomSpec, catalog: Catalog, cells: list[Cell], views=()) 
         x, y = cell_xy(cell)
         dx, dy = math.sin(math.radians(rot)) * 0.35, math.cos(math.radians(rot)) * 0.35
         ax.annotate("", (x + dx, y + dy), (x, y), arrowprops=dict(arrowstyle="->", color="#1f5fbf", lw=1.5), zorder=10)
-        ax.text(x - dx * 0.5, y - dy * 0.5, str(k + 1), color="#1f5fbf", fontsize=8, ha="center", va="center", zorder=10)
+        ax.text(x - dx * 0.5, y - dy * 0.5, str(k + 1), color="#1f5fbf", fontsize=8, ha="center", va="center",
+                zorder=10)
     ax.set_aspect("equal")
     ax.set_title(f"{spec.name} ({spec.split}): {len(spec.bodies)} bodies, {len(cells)} walkable cells", fontsize=8)
     ax.tick_params(labelsize=6)
