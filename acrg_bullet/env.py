@@ -100,8 +100,9 @@ class ObjectNavEnv(gym.Env):
 
     ## Starting State
     Training: a random train room, a target drawn from the instances present, a random state at
-    horizon 0. Val/test: the fixed episodes of the preset's episode file, in order (a seeded reset
-    starts from the first; ``options={"episode": k}`` picks one).
+    horizon 0 (``options={"room": ..., "target": ...}`` fix either). Val/test: the fixed episodes of the
+    preset's episode file, in order (a seeded reset starts from the first; ``options={"episode": k}``
+    picks one).
 
     ## Episode End
     ``terminated`` on Done; ``truncated`` at the step limit (50 in training; 100 in evaluation,
@@ -182,7 +183,7 @@ class ObjectNavEnv(gym.Env):
             if self._sampler is None or seed is not None:
                 tables = [room_table(r.cache) for r in self.rooms.values()]
                 self._sampler = TrainingSampler(tables, seed=int(self.np_random.integers(2**31)))
-            self._episode = self._sampler.sample()
+            self._episode = self._sampler.sample(options.get("room"), options.get("target"))
         else:
             if seed is not None:  # seeding restarts the fixed evaluation sequence
                 self._next_episode = 0

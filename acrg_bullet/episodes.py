@@ -119,10 +119,24 @@ class TrainingSampler:
         if not self.rooms:
             raise ValueError("no training rooms; expected at least one RoomTable")
 
-    def sample(self) -> Episode:
-        r = int(self.rng.integers(len(self.rooms)))
+    def sample(self, room: str | None = None, target: str | None = None) -> Episode:
+        """A random episode; ``room`` and ``target`` fix those draws (``ValueError`` naming a bad one)."""
+        if room is None:
+            r = int(self.rng.integers(len(self.rooms)))
+        else:
+            names = [t.room for t in self.rooms]
+            if room not in names:
+                raise ValueError(f"room {room!r} is not one of the sampler's rooms {names}")
+            r = names.index(room)
         cats, weights, starts = self._choices[r]
-        k = int(self.rng.choice(len(cats), p=weights))
+        if target is None:
+            k = int(self.rng.choice(len(cats), p=weights))
+        elif target not in TARGET_CATEGORIES:
+            raise ValueError(f"unknown target category {target!r}; expected one of {TARGET_CATEGORIES}")
+        elif target not in cats:
+            raise ValueError(f"target {target!r} has no start in room {self.rooms[r].room}; expected one of {cats}")
+        else:
+            k = cats.index(target)
         index = _draw_start(self.rng, starts[k])
         self.count += 1
         return _episode(f"train_{self.count:08d}", self.rooms[r], cats[k], index)

@@ -147,3 +147,15 @@ def test_bad_action_names_the_value(tiny_data):
 def test_missing_cache_is_a_clear_error(tmp_path):
     with pytest.raises(ValueError, match="no cache"):
         ObjectNavEnv("tiny", "train", data_dir=tmp_path)
+
+
+def test_reset_options_fix_room_and_target(tiny_data):
+    env = ObjectNavEnv("tiny", "train", data_dir=tiny_data)
+    obs, info = env.reset(seed=0, options={"room": "Bedroom_02", "target": "DeskLamp"})
+    assert info["room"] == "Bedroom_02" and info["target"] == "DeskLamp" and obs["target"] == 6
+    with pytest.raises(ValueError, match="unknown target category 'Spoon'"):
+        env.reset(options={"target": "Spoon"})
+    with pytest.raises(ValueError, match="target 'Toaster' has no start in room Bathroom_01"):
+        env.reset(options={"room": "Bathroom_01", "target": "Toaster"})
+    with pytest.raises(ValueError, match="room 'Kitchen_01' is not one of"):
+        env.reset(options={"room": "Kitchen_01"})
