@@ -72,6 +72,8 @@ def test_kitchen_semantics(room_set):
                 assert _parent(s, b) in ("CounterCabinet", "KitchenIsland"), (s.name, b.id)
             if b.kind in ("Pot", "Pan"):
                 assert _parent(s, b) in ("StoveBurner", "CounterCabinet"), (s.name, b.id)
+                stove = s.bodies_of("Stove")[0].pose.xyz
+                assert np.hypot(b.pose.xyz[0] - stove[0], b.pose.xyz[1] - stove[1]) < 2.0, (s.name, b.id)
 
 
 def test_other_room_semantics(room_set):

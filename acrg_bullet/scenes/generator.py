@@ -27,7 +27,7 @@ from acrg_bullet.scenes.room_types import RECIPES
 from acrg_bullet.scenes.spec import Body, Pose, RoomSpec
 from acrg_bullet.world import connect, load_room
 
-GENERATOR_VERSION = 2  # 2: the visibility check renders frames (was: rays)
+GENERATOR_VERSION = 3  # 2: the visibility check renders frames (was: rays); 3: cookware by the stove
 MAX_ATTEMPTS = 60
 SETTLE_STEPS = 480  # 2 s at 240 Hz
 WINDOWS = {"Kitchen": (1, 2), "LivingRoom": (1, 3), "Bedroom": (1, 2), "Bathroom": (0, 1)}

@@ -55,6 +55,8 @@ HOMES: dict[str, dict[str, tuple[str, ...]]] = {
     },
     "Bathroom": {"CellPhone": ("Vanity", "SideTable")},
 }
+NEAR_STOVE = {"Pot", "Pan", "Kettle"}  # on a counter, these go to the cabinets nearest the stove
+NEAR_STOVE_DISTANCE = 1.8  # metres between the cabinet's and the stove's centres
 FACE_FRONT = {"Microwave", "CoffeeMachine", "Toaster", "Television", "Laptop", "AlarmClock", "DeskLamp"}
 ALWAYS = {"Kitchen": {"Sink", "StoveBurner"}, "LivingRoom": {"Television"}, "Bedroom": set(),
           "Bathroom": set(TARGETS_BY_ROOM_TYPE["Bathroom"])}
@@ -189,7 +191,7 @@ def put_on(plan: Plan, kind: str, homes: tuple[str, ...], tag: str | None = None
     """Put one ``kind`` object on a receptacle of the ``homes`` kinds (preferring the first ones)."""
     info = plan.pick(kind, tag)
     for home in homes:
-        parents = plan.shuffled(plan.has(home))
+        parents = _candidates(plan, kind, home)
         if not parents:
             continue
         if plan.rng.random() < 0.25 and home != homes[-1]:
@@ -203,12 +205,22 @@ def put_on(plan: Plan, kind: str, homes: tuple[str, ...], tag: str | None = None
                 return b
     # last resort: any home at all
     for home in homes:
-        for parent in plan.has(home):
+        for parent in _candidates(plan, kind, home):
             if home != "StoveBurner":
                 b = plan.on_surface(info, parent, face_front=kind in FACE_FRONT, tries=40)
                 if b is not None:
                     return b
     return None
+
+
+def _candidates(plan: Plan, kind: str, home: str) -> list[Placed]:
+    """Receptacles of kind ``home`` for a ``kind`` object, in the order to try them."""
+    parents = plan.shuffled(plan.has(home))
+    stoves = plan.has("Stove")
+    if kind in NEAR_STOVE and home == "CounterCabinet" and stoves:  # cookware stays by the stove
+        dist = {b.id: min(math.hypot(b.x - s.x, b.y - s.y) for s in stoves) for b in parents}
+        parents = sorted((b for b in parents if dist[b.id] <= NEAR_STOVE_DISTANCE), key=lambda b: dist[b.id])
+    return parents
 
 
 def _on_burner(plan: Plan, info: AssetInfo, burner: Placed) -> Placed | None:
