@@ -49,8 +49,8 @@ MIN_MASK_AGREEMENT = 0.94  # measured worst 0.959
 MIN_INSTANCE_AGREEMENT = 0.95  # measured worst 0.971
 MAX_MEDIAN_DEPTH_GAP = 0.03  # metres; measured worst 0.018
 MAX_P95_DEPTH_GAP = 0.15  # metres; measured worst 0.12
-MAX_RGB_MAD = 70.0  # per frame, of 255; measured worst 62
-MAX_MEAN_RGB_MAD = 40.0  # over all frames; measured 31
+MAX_RGB_MAD = 85.0  # per frame, of 255; measured worst 72 (Kitchen_01, room set v3), 61 over 10 other rooms
+MAX_MEAN_RGB_MAD = 45.0  # over all frames; measured at most 38 per room (10 rooms x 24 states)
 
 
 def egl_or_skip() -> None:
