@@ -23,12 +23,17 @@ def cell_xy(cell: Cell) -> tuple[float, float]:
     return cell[0] * GRID_SIZE, cell[1] * GRID_SIZE
 
 
-def _inside_with_margin(poly, x: float, y: float, margin: float) -> bool:
+def point_in_polygon(poly, x: float, y: float) -> bool:
+    """Whether ``(x, y)`` is inside the polygon (ray casting)."""
     inside = False
     for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
         if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
             inside = not inside
-    if not inside:
+    return inside
+
+
+def _inside_with_margin(poly, x: float, y: float, margin: float) -> bool:
+    if not point_in_polygon(poly, x, y):
         return False
     for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):  # distance to each edge
         qx = min(max(x, min(x0, x1)), max(x0, x1))

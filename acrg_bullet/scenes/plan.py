@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from acrg_bullet.catalog import AssetInfo, Catalog, SurfaceInfo
+from acrg_bullet.grid import point_in_polygon
 
 Rect = tuple[float, float, float, float]
 MIN_SURFACE_HEIGHT = 0.3  # lower shelves hide objects from a camera at 1.5 m: not used for targets
@@ -111,14 +112,6 @@ def grow(r: Rect, front: float, back: float, left: float, right: float, yaw: flo
 
 def overlap(a: Rect, b: Rect, tol: float = 1e-6) -> bool:
     return a[0] < b[2] - tol and b[0] < a[2] - tol and a[1] < b[3] - tol and b[1] < a[3] - tol
-
-
-def point_in_polygon(poly, x: float, y: float) -> bool:
-    inside = False
-    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
-        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
-            inside = not inside
-    return inside
 
 
 def rect_in_polygon(poly, r: Rect, margin: float = 0.0) -> bool:
