@@ -8,4 +8,4 @@ import gymnasium as _gym
 __version__ = "0.1.0"
 
 if "acrg_bullet/ObjectNav-v0" not in _gym.registry:
-    _gym.register(id="acrg_bullet/ObjectNav-v0", entry_point="acrg_bullet.env:ObjectNavEnv")
+    _gym.register(id="acrg_bullet/ObjectNav-v0", entry_point="acrg_bullet.task.env:ObjectNavEnv")

@@ -12,7 +12,7 @@ import sys
 from importlib.metadata import entry_points
 from pathlib import Path
 
-from acrg_bullet.catalog import assets_dir
+from acrg_bullet.roomspec.catalog import assets_dir
 
 DESCRIPTION = "acrg-bench: rooms, simulator and benchmark for object-goal visual navigation."
 
@@ -26,14 +26,14 @@ def _cmd_build_assets(args: argparse.Namespace) -> int:
 
 
 def _cmd_show_assets(args: argparse.Namespace) -> int:
-    from acrg_bullet.library.preview import contact_sheet
+    from acrg_bullet.tools.show_assets import contact_sheet
 
     print(contact_sheet(args.out, args.kinds or None, size=args.size))
     return 0
 
 
 def _cmd_build_scenes(args: argparse.Namespace) -> int:
-    from acrg_bullet.presets import get_preset
+    from acrg_bullet.data.presets import get_preset
     from acrg_bullet.scenes.build import build_specs, resolve_rooms
 
     preset = get_preset(args.preset)
@@ -50,7 +50,7 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
         print(f"specs: all {len(rooms)} rooms up to date in {args.scenes_dir}")
     if args.specs_only:
         return 0
-    from acrg_bullet.dataset import build_dataset, preset_root
+    from acrg_bullet.data.dataset import build_dataset, preset_root
 
     if args.force:
         for r in rooms:
@@ -71,14 +71,14 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
 
 
 def _cmd_show_episode(args: argparse.Namespace) -> int:
-    from acrg_bullet.show_episode import show_episode
+    from acrg_bullet.tools.show_episode import show_episode
 
     print(show_episode(args.preset, args.split, args.episode, args.out, args.data_dir))
     return 0
 
 
 def _cmd_show_scene(args: argparse.Namespace) -> int:
-    from acrg_bullet.scenes.show import show_scene
+    from acrg_bullet.tools.show_scene import show_scene
 
     out = show_scene(args.room, args.out, scenes=Path(args.scenes_dir), views=args.views, size=args.size)
     print(out)
@@ -86,13 +86,13 @@ def _cmd_show_scene(args: argparse.Namespace) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    from acrg_bullet.scenes.demo import demo
+    from acrg_bullet.tools.demo import demo
 
     return demo(Path(args.out), preset=args.preset, workers=args.workers, data_dir=args.data_dir)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from acrg_bullet.scenes.store import scenes_dir
+    from acrg_bullet.roomspec.store import scenes_dir
 
     ap = argparse.ArgumentParser(prog="acrg-bench", description=DESCRIPTION)
     ap.add_argument("-v", "--verbose", action="store_true", help="log each stage (rejections and why)")
@@ -148,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
     p.set_defaults(fn=_cmd_demo)
 
-    from acrg_bullet.doctor import add_doctor_command
+    from acrg_bullet.tools.doctor import add_doctor_command
 
     add_doctor_command(sub)
     for ep in entry_points(group="acrg_bench.commands"):
@@ -159,7 +159,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s")
-    from acrg_bullet.render import BadFrameError, RendererError
+    from acrg_bullet.sim.render import BadFrameError, RendererError
 
     try:
         return int(args.fn(args) or 0)

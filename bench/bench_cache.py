@@ -19,11 +19,11 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 from common import machine  # noqa: E402
 
-from acrg_bullet.cache import CacheSettings, build_room_cache  # noqa: E402
 from acrg_bullet.config import ROOM_TYPES, all_room_names  # noqa: E402
-from acrg_bullet.graph import room_graph  # noqa: E402
-from acrg_bullet.scenes.store import load_spec  # noqa: E402
-from acrg_bullet.world import connect, load_room  # noqa: E402
+from acrg_bullet.data.cache import CacheSettings, build_room_cache  # noqa: E402
+from acrg_bullet.roomspec.store import load_spec  # noqa: E402
+from acrg_bullet.sim.graph import room_graph  # noqa: E402
+from acrg_bullet.sim.world import connect, load_room  # noqa: E402
 
 
 def _build(args):

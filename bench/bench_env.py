@@ -22,9 +22,9 @@ import gymnasium as gym  # noqa: E402
 from common import machine  # noqa: E402
 
 import acrg_bullet  # noqa: E402,F401
-from acrg_bullet.dataset import build_dataset  # noqa: E402
-from acrg_bullet.env import ObjectNavEnv  # noqa: E402
-from acrg_bullet.presets import PRESETS, Preset  # noqa: E402
+from acrg_bullet.data.dataset import build_dataset  # noqa: E402
+from acrg_bullet.data.presets import PRESETS, Preset  # noqa: E402
+from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
 
 ROOM = "Bathroom_01"
 

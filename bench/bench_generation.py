@@ -21,8 +21,8 @@ sys.path.insert(0, str(Path(__file__).parent))
 from common import machine  # noqa: E402
 
 from acrg_bullet.config import ROOM_TYPES  # noqa: E402
+from acrg_bullet.roomspec.store import scenes_dir  # noqa: E402
 from acrg_bullet.scenes.build import build_specs, resolve_rooms  # noqa: E402
-from acrg_bullet.scenes.store import scenes_dir  # noqa: E402
 
 
 def main() -> None:

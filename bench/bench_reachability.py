@@ -18,9 +18,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 from common import machine  # noqa: E402
 
-from acrg_bullet.cache import CacheSettings, build_caches  # noqa: E402
+from acrg_bullet.data.cache import CacheSettings, build_caches  # noqa: E402
+from acrg_bullet.roomspec.store import load_spec  # noqa: E402
 from acrg_bullet.scenes.build import resolve_rooms  # noqa: E402
-from acrg_bullet.scenes.store import load_spec  # noqa: E402
 
 
 def main() -> None:

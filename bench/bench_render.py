@@ -16,10 +16,10 @@ from importlib.metadata import version
 
 import pybullet as p
 
-from acrg_bullet.grid import cell_xy, walkable_cells
-from acrg_bullet.render import Renderer, RendererError, check_frame, view_matrix
-from acrg_bullet.scenes.store import load_spec
-from acrg_bullet.world import load_room
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
+from acrg_bullet.sim.render import Renderer, RendererError, check_frame, view_matrix
+from acrg_bullet.sim.world import load_room
 
 
 def cpu_model() -> str:
@@ -31,7 +31,7 @@ def cpu_model() -> str:
 
 
 def states(room, n: int) -> list[tuple[float, float, int, int]]:
-    cells = walkable_cells(room, [b.id for b in room.spec.bodies if b.kind == "Rug"])
+    cells = walkable_cells(room, walk_on_ids(room))
     return [(*cell_xy(cells[(k * 7919) % len(cells)]), 45 * (k % 8), 30 * ((k // 8) % 2)) for k in range(n)]
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from acrg_bullet.catalog import load_catalog
-from acrg_bullet.scenes.store import load_room_set
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.store import load_room_set
 
 
 @pytest.fixture(scope="session")
@@ -21,8 +21,8 @@ def room_set():
 @pytest.fixture(scope="session")
 def tiny_data(tmp_path_factory):
     """The ``tiny`` preset's caches and episode files, built once per test session (TinyRenderer)."""
-    from acrg_bullet.dataset import build_dataset
-    from acrg_bullet.presets import get_preset
+    from acrg_bullet.data.dataset import build_dataset
+    from acrg_bullet.data.presets import get_preset
 
     root = tmp_path_factory.mktemp("data")
     results, episodes = build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)

@@ -6,7 +6,7 @@ import h5py
 import numpy as np
 import pytest
 
-from acrg_bullet.cache import (
+from acrg_bullet.data.cache import (
     BLOCK,
     CacheError,
     CacheSettings,
@@ -16,8 +16,8 @@ from acrg_bullet.cache import (
     dequantise_depth,
     quantise_depth,
 )
-from acrg_bullet.presets import get_preset
-from acrg_bullet.scenes.store import load_spec
+from acrg_bullet.data.presets import get_preset
+from acrg_bullet.roomspec.store import load_spec
 
 SIZE = 32
 

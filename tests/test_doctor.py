@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from acrg_bullet.doctor import add_doctor_command, format_report, run_doctor
+from acrg_bullet.tools.doctor import add_doctor_command, format_report, run_doctor
 
 
 def test_doctor_reports_backends_speed_and_choice():

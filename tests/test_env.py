@@ -10,8 +10,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import acrg_bullet  # noqa: F401  (registers the env)
-from acrg_bullet.env import ObjectNavEnv
-from acrg_bullet.metrics import spl
+from acrg_bullet.task.env import ObjectNavEnv
+from acrg_bullet.task.metrics import spl
 
 ENV_ID = "acrg_bullet/ObjectNav-v0"
 

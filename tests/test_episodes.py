@@ -4,7 +4,7 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from acrg_bullet.episodes import (
+from acrg_bullet.data.episodes import (
     EPISODES_VERSION,
     EpisodeFileError,
     RoomTable,
@@ -13,9 +13,9 @@ from acrg_bullet.episodes import (
     make_episodes,
     save_episodes,
 )
-from acrg_bullet.graph import build_state_graph
-from acrg_bullet.paths import distances, path_table
-from acrg_bullet.states import parse_key
+from acrg_bullet.sim.graph import build_state_graph
+from acrg_bullet.sim.paths import distances, path_table
+from acrg_bullet.sim.states import parse_key
 
 
 def room_table(name, seed, categories=("Sink", "GarbageCan", "CellPhone", "LightSwitch"), instances=None):

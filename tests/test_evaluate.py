@@ -1,5 +1,5 @@
-from acrg_bullet.env import ObjectNavEnv
-from acrg_bullet.evaluate import evaluate, oracle_policy, random_policy
+from acrg_bullet.task.env import ObjectNavEnv
+from acrg_bullet.task.evaluate import evaluate, oracle_policy, random_policy
 
 
 def test_reference_policies_bracket_the_task(tiny_data):

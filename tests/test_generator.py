@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE
+from acrg_bullet.roomspec.spec import dumps
+from acrg_bullet.roomspec.store import load_spec, scenes_dir
 from acrg_bullet.scenes import recipes
 from acrg_bullet.scenes.build import build_specs, resolve_rooms
 from acrg_bullet.scenes.generator import RoomRejected, attempt_room, generate_room, room_seed, split_slot
-from acrg_bullet.scenes.spec import dumps
-from acrg_bullet.scenes.store import load_spec, scenes_dir
 
 # a deterministic sample: one train, one val and one test room of each type
 SAMPLE = [f"{t}_{i:02d}" for t in ROOM_TYPES for i in (3, 21, 30)]

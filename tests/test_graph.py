@@ -3,11 +3,11 @@ import pybullet as p
 import pytest
 
 from acrg_bullet.config import HORIZONS_DEG
-from acrg_bullet.graph import StateGraph, build_state_graph, reachable_cells, room_graph, sweep_free
-from acrg_bullet.grid import AgentProbe
-from acrg_bullet.scenes.store import load_spec
-from acrg_bullet.states import DONE, MOVE_AHEAD, ROTATIONS, State, apply, state_key
-from acrg_bullet.world import connect, load_room
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.graph import StateGraph, build_state_graph, reachable_cells, room_graph, sweep_free
+from acrg_bullet.sim.grid import AgentProbe
+from acrg_bullet.sim.states import DONE, MOVE_AHEAD, ROTATIONS, State, apply, state_key
+from acrg_bullet.sim.world import connect, load_room
 
 
 def random_cells(rng, n=40, size=8):

@@ -1,8 +1,8 @@
 import pybullet as p
 
-from acrg_bullet.grid import candidate_cells, cell_xy, components, walkable_cells
-from acrg_bullet.scenes.spec import Door, RoomSpec
-from acrg_bullet.world import connect, load_room
+from acrg_bullet.roomspec.spec import Door, RoomSpec
+from acrg_bullet.sim.grid import candidate_cells, cell_xy, components, walkable_cells
+from acrg_bullet.sim.world import connect, load_room
 
 
 def _empty_room(w=3.0, d=2.0):

@@ -8,10 +8,10 @@ from pathlib import Path
 import pybullet as p
 import pytest
 
-from acrg_bullet.catalog import assets_dir
 from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.library.registry import build_all
 from acrg_bullet.library.write import library_files
+from acrg_bullet.roomspec.catalog import assets_dir
 
 
 def test_every_target_and_enough_furniture(catalog):

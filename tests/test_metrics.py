@@ -1,6 +1,6 @@
 import pytest
 
-from acrg_bullet.metrics import EpisodeResult, PathLength, Success, Summary, spl
+from acrg_bullet.task.metrics import EpisodeResult, PathLength, Success, Summary, spl
 
 
 def test_spl_on_hand_built_trajectories():

@@ -5,12 +5,12 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from acrg_bullet.graph import StateGraph, room_graph
-from acrg_bullet.paths import distances, optimal_actions, path_table
-from acrg_bullet.scenes.store import load_spec
-from acrg_bullet.states import DONE
-from acrg_bullet.visibility import room_visibility
-from acrg_bullet.world import connect, load_room
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.graph import StateGraph, room_graph
+from acrg_bullet.sim.paths import distances, optimal_actions, path_table
+from acrg_bullet.sim.states import DONE
+from acrg_bullet.sim.visibility import room_visibility
+from acrg_bullet.sim.world import connect, load_room
 
 
 def random_graph(rng, n=60, p_fail=0.4):

@@ -18,9 +18,10 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from acrg_bullet import render as R
-from acrg_bullet.grid import cell_xy, walkable_cells
-from acrg_bullet.render import (
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim import render as R
+from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
+from acrg_bullet.sim.render import (
     FAR,
     NEAR,
     BadFrameError,
@@ -40,8 +41,7 @@ from acrg_bullet.render import (
     resolve_backend,
     view_matrix,
 )
-from acrg_bullet.scenes.store import load_spec
-from acrg_bullet.world import load_room
+from acrg_bullet.sim.world import load_room
 
 ROOMS = ("Kitchen_01", "Bedroom_03", "LivingRoom_05")
 SIZE = 128
@@ -76,7 +76,7 @@ def box(client: int, centre, half, rgba=(0.7, 0.7, 0.7, 1)) -> int:
 
 
 def states(room) -> list[tuple[float, float, int, int]]:
-    cells = walkable_cells(room, [b.id for b in room.spec.bodies if b.kind == "Rug"])
+    cells = walkable_cells(room, walk_on_ids(room))
     picks = cells[:: max(1, len(cells) // 4)][:4]
     return [(*cell_xy(c), rot, hor) for c in picks for rot in (0, 135, 270) for hor in (0, 30)]
 
@@ -292,7 +292,7 @@ def test_auto_logs_its_choice_once_per_process(monkeypatch, caplog):
     monkeypatch.setattr(R, "cached_probe", lambda size=128: calls.append(size) or probe(egl_ms=2.0))
     R._auto_choice.cache_clear()
     try:
-        with caplog.at_level(logging.INFO, logger="acrg_bullet.render"):
+        with caplog.at_level(logging.INFO, logger="acrg_bullet.sim.render"):
             first = resolve_backend("auto", 96)
             again = resolve_backend("auto", 96)
         assert first == again and first.backend == "egl" and calls == [96]

@@ -16,7 +16,7 @@ from acrg_bullet.config import (
     all_room_names,
 )
 from acrg_bullet.scenes.checks import check_room
-from acrg_bullet.world import connect, load_room
+from acrg_bullet.sim.world import connect, load_room
 
 
 def _area(poly):

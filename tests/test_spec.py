@@ -7,8 +7,8 @@ import shutil
 
 import pytest
 
-from acrg_bullet.scenes.spec import SpecError, dumps, from_dict
-from acrg_bullet.scenes.store import MANIFEST, load_spec, scenes_dir
+from acrg_bullet.roomspec.spec import SpecError, dumps, from_dict
+from acrg_bullet.roomspec.store import MANIFEST, load_spec, scenes_dir
 
 
 @pytest.fixture()

@@ -3,8 +3,8 @@ import math
 import pytest
 
 from acrg_bullet.config import HORIZONS_DEG
-from acrg_bullet.render import heading
-from acrg_bullet.states import (
+from acrg_bullet.sim.render import heading
+from acrg_bullet.sim.states import (
     DONE,
     LOOK_DOWN,
     LOOK_UP,

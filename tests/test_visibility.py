@@ -5,9 +5,9 @@ import pybullet as p
 import pytest
 
 from acrg_bullet.config import FOV_DEG, VISIBILITY_DISTANCE
-from acrg_bullet.render import Frame, render, view_matrix
-from acrg_bullet.visibility import MIN_VISIBLE_PIXELS_300, label_stats, min_pixels, ray_factors, visible_instances
-from acrg_bullet.world import connect
+from acrg_bullet.sim.render import Frame, render, view_matrix
+from acrg_bullet.sim.visibility import MIN_VISIBLE_PIXELS_300, label_stats, min_pixels, ray_factors, visible_instances
+from acrg_bullet.sim.world import connect
 
 
 def slow_stats(labels, depth, n, fov):

@@ -1,0 +1,1 @@
+"""The asset library: parts and meshes, one builder per kind, the URDF/OBJ/catalog writer."""

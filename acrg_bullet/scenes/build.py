@@ -10,12 +10,12 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from acrg_bullet.catalog import load_catalog
 from acrg_bullet.config import all_room_names, parse_room_name
 from acrg_bullet.library.write import LIBRARY_VERSION
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.spec import SpecError
+from acrg_bullet.roomspec.store import load_spec, read_manifest, save_spec, write_manifest
 from acrg_bullet.scenes.generator import GENERATOR_VERSION, generate_room
-from acrg_bullet.scenes.spec import SpecError
-from acrg_bullet.scenes.store import load_spec, read_manifest, save_spec, write_manifest
 
 log = logging.getLogger(__name__)
 

@@ -22,16 +22,15 @@ from acrg_bullet.config import (
     TARGET_CATEGORIES,
     VISIBILITY_DISTANCE,
 )
-from acrg_bullet.grid import Cell, cell_xy, components, walkable_cells
-from acrg_bullet.render import render, view_matrix
-from acrg_bullet.visibility import min_pixels, ray_factors
-from acrg_bullet.world import LoadedRoom
+from acrg_bullet.sim.grid import Cell, cell_xy, components, walk_on_ids, walkable_cells
+from acrg_bullet.sim.render import render, view_matrix
+from acrg_bullet.sim.visibility import min_pixels, ray_factors
+from acrg_bullet.sim.world import LoadedRoom
 
 CHECK_SIZE = 128  # frame size of the visibility check
 CHECK_PIXEL_MARGIN = 2.0  # the check asks for this many times the minimum pixel count
 CHECK_DISTANCE_MARGIN = 0.1  # metres inside the visibility distance
 
-WALK_ON = ("Rug",)  # kinds the agent walks over
 
 
 @dataclass
@@ -133,8 +132,7 @@ def check_room(room: LoadedRoom) -> CheckReport:
     rep = CheckReport()
     rep.penetrations = penetrations(room)
     rep.unsupported = unsupported(room)
-    walk_on = [b.id for b in spec.bodies if b.kind in WALK_ON]
-    cells = walkable_cells(room, walk_on)
+    cells = walkable_cells(room, walk_on_ids(room))
     comps = components(cells)
     rep.walkable = cells
     rep.n_components = len(comps)

@@ -17,15 +17,15 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from acrg_bullet.catalog import Catalog, load_catalog
 from acrg_bullet.config import parse_room_name, split_of
+from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.materials import FLOORS_BY_ROOM_TYPE, WALLS_BY_ROOM_TYPE
+from acrg_bullet.roomspec.spec import Body, Pose, RoomSpec
 from acrg_bullet.scenes import recipes
 from acrg_bullet.scenes.checks import CheckReport, check_room
-from acrg_bullet.scenes.materials import FLOORS_BY_ROOM_TYPE, WALLS_BY_ROOM_TYPE
 from acrg_bullet.scenes.plan import Placed, PlacementError, Plan
 from acrg_bullet.scenes.room_types import RECIPES
-from acrg_bullet.scenes.spec import Body, Pose, RoomSpec
-from acrg_bullet.world import connect, load_room
+from acrg_bullet.sim.world import connect, load_room
 
 GENERATOR_VERSION = 3  # 2: the visibility check renders frames (was: rays); 3: cookware by the stove
 MAX_ATTEMPTS = 60

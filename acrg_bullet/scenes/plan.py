@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from acrg_bullet.catalog import AssetInfo, Catalog, SurfaceInfo
-from acrg_bullet.grid import point_in_polygon
+from acrg_bullet.roomspec.catalog import AssetInfo, Catalog, SurfaceInfo
+from acrg_bullet.roomspec.geometry import point_in_polygon
 
 Rect = tuple[float, float, float, float]
 MIN_SURFACE_HEIGHT = 0.3  # lower shelves hide objects from a camera at 1.5 m: not used for targets

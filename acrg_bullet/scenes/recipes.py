@@ -11,10 +11,10 @@ import math
 
 import numpy as np
 
-from acrg_bullet.catalog import AssetInfo
 from acrg_bullet.config import TARGETS_BY_ROOM_TYPE
+from acrg_bullet.roomspec.catalog import AssetInfo
+from acrg_bullet.roomspec.spec import Door
 from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, Wall
-from acrg_bullet.scenes.spec import Door
 
 # width range, depth range (metres, multiples of 0.25), chance of an L-shaped room
 ROOM_SIZES: dict[str, tuple[tuple[float, float], tuple[float, float], float]] = {

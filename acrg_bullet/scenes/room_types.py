@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from acrg_bullet.catalog import AssetInfo
+from acrg_bullet.roomspec.catalog import AssetInfo
 from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, Wall, footprint, rect_in_polygon
 from acrg_bullet.scenes.recipes import (
     chair_at,

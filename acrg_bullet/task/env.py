@@ -14,7 +14,6 @@ import numpy as np
 import pybullet as p
 from gymnasium import spaces
 
-from acrg_bullet.cache import CacheSettings, RoomCache, cache_path, dequantise_depth, quantise_depth
 from acrg_bullet.config import (
     ACTIONS,
     MAX_STEPS_EVAL,
@@ -25,14 +24,14 @@ from acrg_bullet.config import (
     SPLITS,
     TARGET_CATEGORIES,
 )
-from acrg_bullet.dataset import room_table
-from acrg_bullet.episodes import Episode, TrainingSampler, load_episodes
-from acrg_bullet.grid import cell_xy
-from acrg_bullet.presets import data_dir as default_data_dir
-from acrg_bullet.presets import get_preset
-from acrg_bullet.render import connect_rendering, instance_mask, view_matrix
-from acrg_bullet.states import DONE
-from acrg_bullet.visibility import label_stats
+from acrg_bullet.data.cache import CacheSettings, RoomCache, cache_path, dequantise_depth, quantise_depth
+from acrg_bullet.data.episodes import Episode, RoomTable, TrainingSampler, load_episodes
+from acrg_bullet.data.presets import data_dir as default_data_dir
+from acrg_bullet.data.presets import get_preset
+from acrg_bullet.sim.grid import cell_xy
+from acrg_bullet.sim.render import connect_rendering, instance_mask, view_matrix
+from acrg_bullet.sim.states import DONE
+from acrg_bullet.sim.visibility import label_stats
 
 OBSERVATIONS = ("rgb", "depth", "detections")
 MAX_DETECTIONS = 32
@@ -181,7 +180,7 @@ class ObjectNavEnv(gym.Env):
             self._episode = ep if isinstance(ep, Episode) else self._eval_episode(int(ep))
         elif self.split == "train":
             if self._sampler is None or seed is not None:
-                tables = [room_table(r.cache) for r in self.rooms.values()]
+                tables = [RoomTable.from_cache(r.cache) for r in self.rooms.values()]
                 self._sampler = TrainingSampler(tables, seed=int(self.np_random.integers(2**31)))
             self._episode = self._sampler.sample(options.get("room"), options.get("target"))
         else:
@@ -257,9 +256,9 @@ class ObjectNavEnv(gym.Env):
     def _live_frame(self):
         room = self._room
         if room.live is None:
-            from acrg_bullet.catalog import load_catalog
-            from acrg_bullet.scenes.store import load_spec
-            from acrg_bullet.world import load_room
+            from acrg_bullet.roomspec.catalog import load_catalog
+            from acrg_bullet.roomspec.store import load_spec
+            from acrg_bullet.sim.world import load_room
 
             # by default the backend the cache was rendered with, so live frames equal cached ones
             client, rend = connect_rendering(self.renderer or room.cache.renderer, self.size)

@@ -1,7 +1,7 @@
 """``acrg-bench doctor``: what this machine's PyBullet can render, how fast, and which backend ``auto`` picks.
 
 It loads a committed room with each backend, renders a few states at two sizes, checks every
-frame (:func:`acrg_bullet.render.check_frame`) and compares the backends' masks and depth.
+frame (:func:`acrg_bullet.sim.render.check_frame`) and compares the backends' masks and depth.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from importlib.metadata import PackageNotFoundError, version
 import numpy as np
 import pybullet as p
 
-from acrg_bullet.render import (
+from acrg_bullet.sim.render import (
     RENDERER_ENV,
     BadFrameError,
     Frame,
@@ -47,15 +47,15 @@ def _package_version(name: str) -> str:
 
 def _states(room, n: int) -> list[tuple[float, float, int, int]]:
     """``n`` states spread over the walkable cells: headings and both horizons in turn."""
-    from acrg_bullet.grid import cell_xy, walkable_cells
+    from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 
-    cells = walkable_cells(room, [b.id for b in room.spec.bodies if b.kind == "Rug"])
+    cells = walkable_cells(room, walk_on_ids(room))
     step = max(1, len(cells) // n)
     return [(*cell_xy(c), (45 * 3 * k) % 360, 30 * (k % 2)) for k, c in enumerate(cells[::step][:n])]
 
 
 def _load(spec, backend: str) -> tuple[int, Renderer, object]:
-    from acrg_bullet.world import load_room
+    from acrg_bullet.sim.world import load_room
 
     client = p.connect(p.DIRECT)
     renderer = Renderer(client, backend)
@@ -91,7 +91,7 @@ def _gl_line(gl: GlInfo) -> str:
 def run_doctor(room_name: str = DOCTOR_ROOM, sizes: tuple[int, ...] = DOCTOR_SIZES, frames: int = 16,
                echo: bool = True) -> dict:
     """Check the rendering set-up; print a report when ``echo``; return the findings as a dict."""
-    from acrg_bullet.scenes.store import load_spec
+    from acrg_bullet.roomspec.store import load_spec
 
     out: dict = {
         "python": platform.python_version(), "platform": platform.platform(),

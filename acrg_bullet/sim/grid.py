@@ -13,7 +13,9 @@ import numpy as np
 import pybullet as p
 
 from acrg_bullet.config import AGENT_HEIGHT, AGENT_RADIUS, GRID_SIZE
-from acrg_bullet.world import LoadedRoom
+from acrg_bullet.roomspec.catalog import WALK_ON_KINDS
+from acrg_bullet.roomspec.geometry import inside_with_margin
+from acrg_bullet.sim.world import LoadedRoom
 
 Cell = tuple[int, int]
 FLOOR_CLEARANCE = 0.05  # the cylinder starts this high: rugs and thresholds do not block
@@ -23,24 +25,9 @@ def cell_xy(cell: Cell) -> tuple[float, float]:
     return cell[0] * GRID_SIZE, cell[1] * GRID_SIZE
 
 
-def point_in_polygon(poly, x: float, y: float) -> bool:
-    """Whether ``(x, y)`` is inside the polygon (ray casting)."""
-    inside = False
-    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
-        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
-            inside = not inside
-    return inside
-
-
-def _inside_with_margin(poly, x: float, y: float, margin: float) -> bool:
-    if not point_in_polygon(poly, x, y):
-        return False
-    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):  # distance to each edge
-        qx = min(max(x, min(x0, x1)), max(x0, x1))
-        qy = min(max(y, min(y0, y1)), max(y0, y1))
-        if (x - qx) ** 2 + (y - qy) ** 2 < margin ** 2:
-            return False
-    return True
+def walk_on_ids(room: LoadedRoom) -> list[str]:
+    """Ids of the bodies the agent walks over (rugs)."""
+    return [b.id for b in room.spec.bodies if b.kind in WALK_ON_KINDS]
 
 
 def candidate_cells(polygon) -> list[Cell]:
@@ -50,7 +37,7 @@ def candidate_cells(polygon) -> list[Cell]:
     i0, i1 = int(np.floor(min(xs) / GRID_SIZE)), int(np.ceil(max(xs) / GRID_SIZE))
     j0, j1 = int(np.floor(min(ys) / GRID_SIZE)), int(np.ceil(max(ys) / GRID_SIZE))
     return [(i, j) for j in range(j0, j1 + 1) for i in range(i0, i1 + 1)
-            if _inside_with_margin(polygon, i * GRID_SIZE, j * GRID_SIZE, AGENT_RADIUS)]
+            if inside_with_margin(polygon, i * GRID_SIZE, j * GRID_SIZE, AGENT_RADIUS)]
 
 
 class AgentProbe:

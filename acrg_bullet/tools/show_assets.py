@@ -8,8 +8,8 @@ import cv2
 import numpy as np
 import pybullet as p
 
-from acrg_bullet.catalog import load_catalog
-from acrg_bullet.render import render
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.sim.render import render
 
 
 def _view_of(lo, hi) -> list[float]:

@@ -17,10 +17,10 @@ import numpy as np
 import pybullet as p
 
 from acrg_bullet.config import CAMERA_HEIGHT, FOV_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
-from acrg_bullet.graph import StateGraph
-from acrg_bullet.grid import cell_xy
-from acrg_bullet.render import Frame, render, view_matrix
-from acrg_bullet.world import LoadedRoom
+from acrg_bullet.sim.graph import StateGraph
+from acrg_bullet.sim.grid import cell_xy
+from acrg_bullet.sim.render import Frame, render, view_matrix
+from acrg_bullet.sim.world import LoadedRoom
 
 # At 300 x 300 about a 7 x 7 patch: a phone face-on at 1.5 m covers ~75 pixels, a light switch ~150.
 MIN_VISIBLE_PIXELS_300 = 50

@@ -15,6 +15,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from acrg_bullet.roomspec.geometry import point_in_polygon
+
 SPEC_FORMAT = 1
 ROUND_POS = 4  # 0.1 mm
 ROUND_QUAT = 6
@@ -283,11 +285,7 @@ def _inside(poly, x: float, y: float, margin: float = 0.0) -> bool:
         return False
     if margin < 0:
         return True
-    inside = False
-    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
-        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
-            inside = not inside
-    return inside
+    return point_in_polygon(poly, x, y)
 
 
 def read_json(path: str | Path) -> Any:

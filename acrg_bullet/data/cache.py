@@ -2,14 +2,14 @@
 
 One HDF5 file per room and preset, ``<data>/<preset>/<Room>.h5``:
 
-* ``graph/{states,next_state,failed}``: the state graph (:mod:`acrg_bullet.graph`);
+* ``graph/{states,next_state,failed}``: the state graph (:mod:`acrg_bullet.sim.graph`);
 * ``instances/{ids,kinds}``: the room's instances, in index order (sorted ids);
 * ``frames/rgb`` uint8 ``[n, H, W, 3]`` and ``frames/depth`` uint16 millimetres ``[n, H, W]``,
   one gzip-compressed chunk per frame (lossless: live and offline observations are identical);
 * ``vis/{pixels,boxes,mean_depth,nearest}`` ``[n, n_instances(, 4)]``: the ground-truth detections
   of every instance in every state (boxes x1, y1 inclusive, x2, y2 exclusive, in pixels);
 * ``paths/{categories,dist,actions}``: per target category present, actions to a state where it is
-  visible and the optimal first action (:mod:`acrg_bullet.paths`).
+  visible and the optimal first action (:mod:`acrg_bullet.sim.paths`).
 
 Attributes hold the cache format, the settings and the room spec's content hash; a cache built
 for other settings is rebuilt by ``build-scenes`` and refused by readers. A build writes
@@ -31,15 +31,15 @@ import numpy as np
 import pybullet as p
 from tqdm import tqdm
 
-from acrg_bullet.catalog import load_catalog
 from acrg_bullet.config import FOV_DEG, GRID_SIZE, HORIZONS_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
-from acrg_bullet.graph import StateGraph, room_graph
-from acrg_bullet.grid import cell_xy
-from acrg_bullet.paths import path_table
-from acrg_bullet.render import connect_rendering, instance_ids, instance_mask, view_matrix
-from acrg_bullet.scenes.spec import RoomSpec, content_hash, dumps
-from acrg_bullet.visibility import VisibilityTable, label_stats, min_pixels
-from acrg_bullet.world import load_room
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.spec import RoomSpec, content_hash, dumps
+from acrg_bullet.sim.graph import StateGraph, room_graph
+from acrg_bullet.sim.grid import cell_xy
+from acrg_bullet.sim.paths import path_table
+from acrg_bullet.sim.render import connect_rendering, instance_ids, instance_mask, view_matrix
+from acrg_bullet.sim.visibility import VisibilityTable, label_stats, min_pixels
+from acrg_bullet.sim.world import load_room
 
 CACHE_FORMAT = 1
 DEPTH_SCALE = 1000  # depth stored in millimetres

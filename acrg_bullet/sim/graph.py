@@ -20,11 +20,10 @@ from functools import cached_property
 import numpy as np
 
 from acrg_bullet.config import ACTIONS, HORIZONS_DEG
-from acrg_bullet.grid import AgentProbe, Cell, cell_xy, components, walkable_cells
-from acrg_bullet.states import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATIONS, State, apply, parse_key, state_key
-from acrg_bullet.world import LoadedRoom
+from acrg_bullet.sim.grid import AgentProbe, Cell, cell_xy, components, walk_on_ids, walkable_cells
+from acrg_bullet.sim.states import DONE, LOOK_DOWN, LOOK_UP, MOVE_AHEAD, ROTATIONS, State, apply, parse_key, state_key
+from acrg_bullet.sim.world import LoadedRoom
 
-WALK_ON_KINDS = ("Rug",)  # kinds the agent walks over (as in scenes/checks.py)
 SWEEP_STEP = 0.05  # metres between collision probes along a move
 N_ACTIONS = len(ACTIONS)
 GRAPH_FORMAT = 1
@@ -176,11 +175,6 @@ def sweep_free(probe: AgentProbe, a: Cell, b: Cell, ignore: set[int], step: floa
         if probe.blocked(x0 + t * (x1 - x0), y0 + t * (y1 - y0), ignore):
             return False
     return True
-
-
-def walk_on_ids(room: LoadedRoom) -> list[str]:
-    """Ids of the bodies the agent walks over (rugs)."""
-    return [b.id for b in room.spec.bodies if b.kind in WALK_ON_KINDS]
 
 
 def reachable_cells(room: LoadedRoom, walk_on: Iterable[str] | None = None) -> list[Cell]:

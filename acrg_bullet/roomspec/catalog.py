@@ -9,12 +9,13 @@ from functools import lru_cache
 from pathlib import Path
 
 ASSETS_ENV = "ACRG_ASSETS_DIR"
+WALK_ON_KINDS = frozenset({"Rug"})  # kinds the agent walks over: not obstacles for the grid or the checks
 
 
 def assets_dir() -> Path:
     """The asset library folder: ``$ACRG_ASSETS_DIR`` or the repository's ``assets/``."""
     env = os.environ.get(ASSETS_ENV)
-    return Path(env) if env else Path(__file__).resolve().parents[1] / "assets"
+    return Path(env) if env else Path(__file__).resolve().parents[2] / "assets"
 
 
 @dataclass(frozen=True)

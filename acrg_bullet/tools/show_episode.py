@@ -10,12 +10,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from acrg_bullet.catalog import load_catalog  # noqa: E402
 from acrg_bullet.config import ACTIONS  # noqa: E402
-from acrg_bullet.env import ObjectNavEnv  # noqa: E402
-from acrg_bullet.grid import cell_xy  # noqa: E402
-from acrg_bullet.scenes.show import draw_map, save_figure  # noqa: E402
-from acrg_bullet.scenes.store import load_spec  # noqa: E402
+from acrg_bullet.roomspec.catalog import load_catalog  # noqa: E402
+from acrg_bullet.roomspec.store import load_spec  # noqa: E402
+from acrg_bullet.sim.grid import cell_xy  # noqa: E402
+from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
+from acrg_bullet.tools.show_scene import draw_map, save_figure  # noqa: E402
 
 N_FRAMES = 6
 

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 
 import pybullet as p
 
-from acrg_bullet.catalog import Catalog, load_catalog
-from acrg_bullet.scenes.materials import MATERIALS
-from acrg_bullet.scenes.spec import RoomSpec
+from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.materials import MATERIALS
+from acrg_bullet.roomspec.spec import RoomSpec
 
 WALL_THICKNESS = 0.1
 SLAB = 0.05  # floor and ceiling slab thickness

@@ -15,12 +15,12 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from acrg_bullet.catalog import load_catalog
 from acrg_bullet.config import ROOM_TYPES, TARGET_CATEGORIES
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.spec import dumps
+from acrg_bullet.roomspec.store import load_room_set, scenes_dir
 from acrg_bullet.scenes.generator import generate_room
-from acrg_bullet.scenes.show import show_scene
-from acrg_bullet.scenes.spec import dumps
-from acrg_bullet.scenes.store import load_room_set, scenes_dir
+from acrg_bullet.tools.show_scene import show_scene
 
 DEMO_ROOMS = ("Kitchen_07", "LivingRoom_03", "Bedroom_12", "Bathroom_22")
 STEPS = 5
@@ -38,11 +38,11 @@ def stack_images(paths: list[Path], out: Path) -> Path:
 
 def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS, preset: str = "mini", workers: int = 2,
          data_dir: str | None = None) -> int:
-    from acrg_bullet.dataset import build_dataset
-    from acrg_bullet.env import ObjectNavEnv
-    from acrg_bullet.evaluate import evaluate, oracle_policy, random_policy
-    from acrg_bullet.presets import get_preset
-    from acrg_bullet.show_episode import show_episode
+    from acrg_bullet.data.dataset import build_dataset
+    from acrg_bullet.data.presets import get_preset
+    from acrg_bullet.task.env import ObjectNavEnv
+    from acrg_bullet.task.evaluate import evaluate, oracle_policy, random_policy
+    from acrg_bullet.tools.show_episode import show_episode
 
     catalog = load_catalog()
     # 1. the committed room set loads and verifies against its manifest

@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from pathlib import Path
 
-from acrg_bullet.catalog import Catalog, load_catalog
 from acrg_bullet.config import ROOM_TYPES, parse_room_name, split_of
-from acrg_bullet.scenes.materials import MATERIALS
-from acrg_bullet.scenes.spec import (
+from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.io import atomic_write
+from acrg_bullet.roomspec.materials import MATERIALS
+from acrg_bullet.roomspec.spec import (
     RoomSpec,
     SpecError,
     content_hash,
@@ -34,15 +34,6 @@ def scenes_dir() -> Path:
     """The room-set folder: ``$ACRG_SCENES_DIR`` or the repository's ``scenes/``."""
     env = os.environ.get(SCENES_ENV)
     return Path(env) if env else Path(__file__).resolve().parents[2] / "scenes"
-
-
-def atomic_write(path: Path, text: str) -> None:
-    """Write via a temp file in the same folder and rename, so a crash never leaves half a file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def read_manifest(root: Path) -> dict:

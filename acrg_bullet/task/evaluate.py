@@ -9,8 +9,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from acrg_bullet.env import ObjectNavEnv
-from acrg_bullet.metrics import EpisodeResult, PathLength, Success, Summary
+from acrg_bullet.task.env import ObjectNavEnv
+from acrg_bullet.task.metrics import EpisodeResult, PathLength, Success, Summary
 
 Policy = Callable[[dict, ObjectNavEnv], int]
 

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from acrg_bullet.graph import StateGraph
-from acrg_bullet.states import DONE
+from acrg_bullet.sim.graph import StateGraph
+from acrg_bullet.sim.states import DONE
 
 UNREACHABLE = -1
 

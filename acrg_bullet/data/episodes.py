@@ -14,19 +14,23 @@ import zlib
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from acrg_bullet.config import SPLITS, TARGET_CATEGORIES, parse_room_name
-from acrg_bullet.graph import StateGraph
-from acrg_bullet.paths import PathTable
-from acrg_bullet.scenes.store import atomic_write
-from acrg_bullet.states import ROTATIONS, parse_key
+from acrg_bullet.roomspec.io import atomic_write
+from acrg_bullet.sim.graph import StateGraph
+from acrg_bullet.sim.paths import PathTable
+from acrg_bullet.sim.states import ROTATIONS, parse_key
 
 EPISODES_FORMAT = "acrg-episodes"
 EPISODES_VERSION = 1
 MIN_L_OPT = 2  # a start where the target is already visible teaches nothing
 START_HORIZONS: dict[str, tuple[int, ...]] = {"train": (0,), "val": (0, 30), "test": (0, 30)}
+if TYPE_CHECKING:
+    from acrg_bullet.data.cache import RoomCache
+
 PAPER_EPISODES_PER_ROOM = 50  # 250 per room type and split over 5 rooms
 
 
@@ -57,6 +61,12 @@ class RoomTable:
     def from_paths(cls, room: str, graph: StateGraph, paths: PathTable,
                    instances: Mapping[str, int] | None = None) -> RoomTable:
         return cls(room, graph, {c: paths.distances(c) for c in paths.categories}, dict(instances or {}))
+
+    @classmethod
+    def from_cache(cls, cache: RoomCache) -> RoomTable:
+        """The table of a built room cache (its graph, distance columns and instance counts)."""
+        counts = {c: sum(k == c for k in cache.kinds) for c in cache.categories}
+        return cls(cache.room, cache.graph, {c: cache.dist[:, j] for j, c in enumerate(cache.categories)}, counts)
 
     def categories(self) -> list[str]:
         """Categories present with at least one reachable goal, sorted."""

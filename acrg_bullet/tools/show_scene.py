@@ -13,14 +13,13 @@ import numpy as np  # noqa: E402
 import pybullet as p  # noqa: E402
 from matplotlib.patches import Polygon as MplPolygon  # noqa: E402
 
-from acrg_bullet.catalog import Catalog, load_catalog  # noqa: E402
 from acrg_bullet.config import GRID_SIZE, TARGET_CATEGORIES  # noqa: E402
-from acrg_bullet.grid import Cell, cell_xy, walkable_cells  # noqa: E402
-from acrg_bullet.render import render, view_matrix  # noqa: E402
-from acrg_bullet.scenes.checks import WALK_ON  # noqa: E402
-from acrg_bullet.scenes.spec import RoomSpec  # noqa: E402
-from acrg_bullet.scenes.store import load_spec  # noqa: E402
-from acrg_bullet.world import connect, load_room  # noqa: E402
+from acrg_bullet.roomspec.catalog import Catalog, load_catalog  # noqa: E402
+from acrg_bullet.roomspec.spec import RoomSpec  # noqa: E402
+from acrg_bullet.roomspec.store import load_spec  # noqa: E402
+from acrg_bullet.sim.grid import Cell, cell_xy, walk_on_ids, walkable_cells  # noqa: E402
+from acrg_bullet.sim.render import render, view_matrix  # noqa: E402
+from acrg_bullet.sim.world import connect, load_room  # noqa: E402
 
 
 def yaw_of(quat) -> float:
@@ -102,7 +101,7 @@ def room_views(spec: RoomSpec, catalog: Catalog, n: int, size: int):
     client = connect()
     try:
         room = load_room(spec, client, catalog)
-        cells = walkable_cells(room, [b.id for b in spec.bodies if b.kind in WALK_ON])
+        cells = walkable_cells(room, walk_on_ids(room))
         centre = tuple(np.mean(spec.polygon, axis=0))
         views = [(c, heading_to(c, centre), 30 if k % 3 == 2 else 0) for k, c in enumerate(spread_cells(cells, n))]
         frames = [render(client, view_matrix(*cell_xy(c), rot, hor), size).rgb for c, rot, hor in views]

@@ -5,11 +5,11 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from acrg_bullet.cache import CacheSettings, RoomCache, build_caches, cache_path
 from acrg_bullet.config import parse_room_name, split_of
-from acrg_bullet.episodes import RoomTable, make_episodes, save_episodes
-from acrg_bullet.presets import Preset, data_dir
-from acrg_bullet.scenes.store import load_spec
+from acrg_bullet.data.cache import CacheSettings, RoomCache, build_caches, cache_path
+from acrg_bullet.data.episodes import RoomTable, make_episodes, save_episodes
+from acrg_bullet.data.presets import Preset, data_dir
+from acrg_bullet.roomspec.store import load_spec
 
 EPISODE_SEED = 2023  # the fixed episodes are part of the benchmark: never change it silently
 
@@ -20,11 +20,6 @@ def preset_root(preset: Preset, override: str | Path | None = None) -> Path:
     return data_dir(override) / preset.name
 
 
-def room_table(cache: RoomCache) -> RoomTable:
-    counts = {c: sum(k == c for k in cache.kinds) for c in cache.categories}
-    return RoomTable(cache.room, cache.graph, {c: cache.dist[:, j] for j, c in enumerate(cache.categories)}, counts)
-
-
 def build_episode_files(preset: Preset, root: Path) -> dict[str, int]:
     """Write ``episodes_val.json`` and ``episodes_test.json`` from the built caches."""
     settings = CacheSettings.for_size(preset.size)
@@ -33,7 +28,8 @@ def build_episode_files(preset: Preset, root: Path) -> dict[str, int]:
         rooms = [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
         caches = [RoomCache(cache_path(root, r), settings) for r in rooms]
         try:
-            episodes = make_episodes([room_table(c) for c in caches], preset.episodes_per_room, EPISODE_SEED, split)
+            tables = [RoomTable.from_cache(c) for c in caches]
+            episodes = make_episodes(tables, preset.episodes_per_room, EPISODE_SEED, split)
         finally:
             for c in caches:
                 c.close()

@@ -1,0 +1,1 @@
+"""The room generator: plan, recipes, per-type recipes, generation with physics settling, checks, parallel build."""

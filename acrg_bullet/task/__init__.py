@@ -1,0 +1,1 @@
+"""The task: the Gymnasium env, episode metrics, the Agent interface and evaluation."""
