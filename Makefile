@@ -4,9 +4,9 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test test-all install assets specs bench lint clean
+.PHONY: demo test test-all check-install install assets specs bench lint clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	# The CPU build of torch first: an unpinned torch would pull a multi-GB CUDA build.
@@ -24,6 +24,10 @@ test: $(STAMP)
 
 test-all: $(STAMP)
 	$(BIN)/python -m pytest -q -m ''
+
+# A plain `pip install .` into a throwaway venv under /tmp, used from another directory (CI runs it).
+check-install:
+	PY=$(PY) bash .ci/check-install
 
 assets: $(STAMP)
 	$(BIN)/acrg-bench build-assets

@@ -12,9 +12,31 @@ import sys
 from importlib.metadata import entry_points
 from pathlib import Path
 
-from acrg_bullet.roomspec.catalog import assets_dir
+from acrg_bullet.roomspec.catalog import ASSETS_ENV, assets_dir
+from acrg_bullet.roomspec.store import SCENES_ENV, scenes_dir
 
 DESCRIPTION = "acrg-bench: rooms, simulator and benchmark for object-goal visual navigation."
+
+
+def add_folder_options(p: argparse.ArgumentParser, scenes: bool = True) -> argparse.ArgumentParser:
+    """``--scenes-dir`` (unless not ``scenes``) and ``--assets-dir``, defined once for every command.
+
+    Their default (None) resolves as the library does: the environment variable, then the
+    checkout's folder, then the packaged copy (:mod:`acrg_bullet.roomspec.folders`).
+    """
+    if scenes:
+        p.add_argument("--scenes-dir", default=None,
+                       help=f"folder of the room specs (default: ${SCENES_ENV} or {scenes_dir()})")
+    p.add_argument("--assets-dir", default=None,
+                   help=f"folder of the asset library (default: ${ASSETS_ENV} or {assets_dir()})")
+    return p
+
+
+def add_preset_option(p: argparse.ArgumentParser, text: str = "preset (default: %(default)s)") -> None:
+    """``--preset``, one of the registry's, defaulting to :data:`~acrg_bullet.data.presets.DEFAULT_PRESET`."""
+    from acrg_bullet.data.presets import DEFAULT_PRESET, PRESETS
+
+    p.add_argument("--preset", default=DEFAULT_PRESET, choices=list(PRESETS), help=text)
 
 
 def _cmd_build_assets(args: argparse.Namespace) -> int:
@@ -28,7 +50,7 @@ def _cmd_build_assets(args: argparse.Namespace) -> int:
 def _cmd_show_assets(args: argparse.Namespace) -> int:
     from acrg_bullet.tools.show_assets import contact_sheet
 
-    print(contact_sheet(args.out, args.kinds or None, size=args.size))
+    print(contact_sheet(args.out, args.kinds or None, size=args.size, root=args.assets_dir))
     return 0
 
 
@@ -41,13 +63,14 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
         rooms = resolve_rooms(args.rooms)
     else:
         rooms = [r for r in resolve_rooms(args.rooms)] if args.rooms else list(preset.rooms)
-    stats = build_specs(Path(args.scenes_dir), rooms, workers=args.workers, force=args.force)
+    scenes = scenes_dir(args.scenes_dir)
+    stats = build_specs(scenes, rooms, workers=args.workers, force=args.force, assets=args.assets_dir)
     if stats:
         times = sorted(s.seconds for s in stats)
         print(f"specs: built {len(stats)} rooms: median {times[len(times) // 2]:.1f}s, max {times[-1]:.1f}s, "
               f"rejections {sum(s.rejections for s in stats)}")
     else:
-        print(f"specs: all {len(rooms)} rooms up to date in {args.scenes_dir}")
+        print(f"specs: all {len(rooms)} rooms up to date in {scenes}")
     if args.specs_only:
         return 0
     from acrg_bullet.data.dataset import build_dataset, preset_root
@@ -55,7 +78,8 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
     if args.force:
         for r in rooms:
             (preset_root(preset, args.data_dir) / f"{r}.h5").unlink(missing_ok=True)
-    results, episodes = build_dataset(preset, rooms, args.workers, args.data_dir, args.renderer)
+    results, episodes = build_dataset(preset, rooms, args.workers, args.data_dir, args.renderer,
+                                      scenes_dir=scenes, assets_dir=args.assets_dir)
     root = preset_root(preset, args.data_dir)
     for r in results:
         print(f"cache {r['room']}: {r['states']} states, {r['edges']} edges, {r['seconds']:.1f}s, "
@@ -73,14 +97,17 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
 def _cmd_show_episode(args: argparse.Namespace) -> int:
     from acrg_bullet.tools.show_episode import show_episode
 
-    print(show_episode(args.preset, args.split, args.episode, args.out, args.data_dir))
+    print(show_episode(args.preset, args.split, args.episode, args.out, args.data_dir,
+                       scenes_dir=args.scenes_dir, assets_dir=args.assets_dir))
     return 0
 
 
 def _cmd_show_scene(args: argparse.Namespace) -> int:
+    from acrg_bullet.roomspec.catalog import load_catalog
     from acrg_bullet.tools.show_scene import show_scene
 
-    out = show_scene(args.room, args.out, scenes=Path(args.scenes_dir), views=args.views, size=args.size)
+    out = show_scene(args.room, args.out, scenes=scenes_dir(args.scenes_dir), views=args.views, size=args.size,
+                     catalog=load_catalog(args.assets_dir))
     print(out)
     return 0
 
@@ -88,12 +115,11 @@ def _cmd_show_scene(args: argparse.Namespace) -> int:
 def _cmd_demo(args: argparse.Namespace) -> int:
     from acrg_bullet.tools.demo import demo
 
-    return demo(Path(args.out), preset=args.preset, workers=args.workers, data_dir=args.data_dir)
+    return demo(Path(args.out), preset=args.preset, workers=args.workers, data_dir=args.data_dir,
+                scenes_dir=args.scenes_dir, assets_dir=args.assets_dir)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from acrg_bullet.roomspec.store import scenes_dir
-
     ap = argparse.ArgumentParser(prog="acrg-bench", description=DESCRIPTION)
     ap.add_argument("-v", "--verbose", action="store_true", help="log each stage (rejections and why)")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
@@ -106,19 +132,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--kinds", nargs="*", help="asset kinds to show (default: all)")
     p.add_argument("--size", type=int, default=160, help="tile size in pixels (default: %(default)s)")
+    add_folder_options(p, scenes=False)
     p.set_defaults(fn=_cmd_show_assets)
 
     p = sub.add_parser("build-scenes", help="build the room specs and the offline observation caches of a preset")
-    p.add_argument("--preset", default="mini", choices=["tiny", "mini", "paper"],
-                   help="which rooms and frame size: tiny (tests), mini (demo), paper (all 120 at 300 px); "
-                        "default %(default)s")
+    add_preset_option(p, "which rooms and frame size: tiny (tests), mini (demo), paper (all 120 at 300 px); "
+                         "default %(default)s")
     p.add_argument("--specs-only", action="store_true", help="write only the JSON room specs and manifest")
     p.add_argument("--rooms", nargs="*", help="room names (Kitchen_07) or room types (Kitchen); default: the "
                                               "preset's rooms (all 120 with --specs-only)")
     p.add_argument("--workers", type=int, default=1, help="parallel processes, one room each (default: %(default)s)")
     p.add_argument("--force", action="store_true", help="rebuild specs and caches even when up to date")
-    p.add_argument("--scenes-dir", default=str(scenes_dir()),
-                   help="folder of the room specs (default: %(default)s; env ACRG_SCENES_DIR)")
+    add_folder_options(p)
     p.add_argument("--data-dir", default=None,
                    help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench); one subfolder per preset")
     p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
@@ -126,11 +151,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=_cmd_build_scenes)
 
     p = sub.add_parser("show-episode", help="draw an episode's shortest path on the map beside first-person frames")
-    p.add_argument("--preset", default="mini", choices=["tiny", "mini", "paper"], help="preset (default: %(default)s)")
+    add_preset_option(p)
     p.add_argument("--split", default="test", choices=["val", "test"], help="episode split (default: %(default)s)")
     p.add_argument("--episode", type=int, default=0, help="episode index in the split's file (default: %(default)s)")
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
+    add_folder_options(p)
     p.set_defaults(fn=_cmd_show_episode)
 
     p = sub.add_parser("show-scene", help="draw a room: top-down map and camera views")
@@ -138,19 +164,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--views", type=int, default=3, help="number of camera views (default: %(default)s)")
     p.add_argument("--size", type=int, default=300, help="camera view size in pixels (default: %(default)s)")
-    p.add_argument("--scenes-dir", default=str(scenes_dir()), help="folder of the room specs (default: %(default)s)")
+    add_folder_options(p)
     p.set_defaults(fn=_cmd_show_scene)
 
     p = sub.add_parser("demo", help="what `make demo` runs: room set, caches, reference policies, pictures")
     p.add_argument("--out", default="out/demo", help="folder for the pictures (default: %(default)s)")
-    p.add_argument("--preset", default="mini", choices=["tiny", "mini", "paper"], help="preset (default: %(default)s)")
+    add_preset_option(p)
     p.add_argument("--workers", type=int, default=2, help="parallel cache builders (default: %(default)s)")
     p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
+    add_folder_options(p)
     p.set_defaults(fn=_cmd_demo)
 
     from acrg_bullet.tools.doctor import add_doctor_command
 
-    add_doctor_command(sub)
+    add_folder_options(add_doctor_command(sub))
     for ep in entry_points(group="acrg_bench.commands"):
         ep.load()(sub)  # each plug-in adds its sub-parsers
     return ap
@@ -159,11 +186,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s")
+    from acrg_bullet.roomspec.spec import SpecError
     from acrg_bullet.sim.render import BadFrameError, RendererError
 
     try:
         return int(args.fn(args) or 0)
-    except (ValueError, KeyError, FileNotFoundError, RendererError, BadFrameError) as e:
+    except (ValueError, KeyError, FileNotFoundError, SpecError, RendererError, BadFrameError) as e:
         print(f"acrg-bench {args.command}: error: {e}", file=sys.stderr)
         return 2
 

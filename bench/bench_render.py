@@ -19,7 +19,7 @@ import pybullet as p
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import Renderer, RendererError, check_frame, view_matrix
-from acrg_bullet.sim.world import load_room
+from acrg_bullet.sim.world import connect, load_room
 
 
 def cpu_model() -> str:
@@ -36,7 +36,7 @@ def states(room, n: int) -> list[tuple[float, float, int, int]]:
 
 
 def bench(room_name: str, backend: str, sizes: list[int], frames: int) -> dict[int, float] | str:
-    client = p.connect(p.DIRECT)
+    client = connect()
     try:
         try:
             renderer = Renderer(client, backend)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from acrg_bullet.roomspec.catalog import load_catalog
@@ -28,3 +30,58 @@ def tiny_data(tmp_path_factory):
     results, episodes = build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)
     assert episodes == {"val": 6, "test": 6}
     return root
+
+
+@pytest.fixture()
+def scenes_copy(tmp_path):
+    """A private copy of the committed room set (specs and manifest), to break or regenerate."""
+    import shutil
+
+    from acrg_bullet.roomspec.store import scenes_dir
+
+    return Path(shutil.copytree(scenes_dir(), tmp_path / "scenes"))
+
+
+@pytest.fixture(scope="session")
+def assets_copy(tmp_path_factory):
+    """A private copy of the committed asset library, read-only by convention."""
+    import shutil
+
+    from acrg_bullet.roomspec.catalog import assets_dir
+
+    return Path(shutil.copytree(assets_dir(), tmp_path_factory.mktemp("lib") / "assets"))
+
+
+@pytest.fixture(scope="session")
+def alter_spec():
+    """A function that regenerates a room of a room set as a valid spec with another hash."""
+    return _alter_spec
+
+
+def _alter_spec(root: Path, room: str) -> None:
+    """Regenerate ``room`` in the room set ``root`` as a valid spec with another content hash.
+
+    The walls get another material, and the manifest entry is rewritten to match, so the spec
+    loads cleanly: only the hash stored in the room's cache tells it apart from the original.
+    """
+    from dataclasses import replace
+
+    from acrg_bullet.roomspec.materials import MATERIALS
+    from acrg_bullet.roomspec.store import load_spec, read_manifest, save_spec, write_manifest
+
+    spec = load_spec(room, root)
+    other = next(m for m in sorted(MATERIALS) if m != spec.materials["wall"])
+    manifest = read_manifest(root)
+    manifest["rooms"][room] = save_spec(replace(spec, materials={**spec.materials, "wall": other}), root)
+    write_manifest(root, manifest["rooms"], manifest["generator_version"], manifest["library_version"])
+
+
+@pytest.fixture()
+def catalog_roots(monkeypatch) -> list[str]:
+    """Every folder the asset catalog is read from during the test (cached reads included)."""
+    from acrg_bullet.roomspec import catalog
+
+    roots: list[str] = []
+    real = catalog._load
+    monkeypatch.setattr(catalog, "_load", lambda root: roots.append(root) or real(root))
+    return roots

@@ -92,3 +92,17 @@ def test_depth_quantisation_round_trip():
     q = quantise_depth(d)
     assert q.dtype == np.uint16 and q.tolist() == [[50, 1234], [29900, 65535]]
     assert np.allclose(dequantise_depth(q)[:1], [[0.050, 1.234]])
+
+
+def test_dataset_reads_specs_and_catalog_from_the_given_folders(tmp_path, scenes_copy, assets_copy, catalog_roots):
+    from acrg_bullet.data.dataset import build_dataset
+    from acrg_bullet.scenes.build import build_specs
+
+    assert build_specs(scenes_copy, ["Bathroom_01"], assets=str(assets_copy), progress=False) == []  # up to date
+    results, _ = build_dataset(get_preset("tiny"), ["Bathroom_01"], override=tmp_path / "data", renderer="tiny",
+                               progress=False, scenes_dir=scenes_copy, assets_dir=assets_copy)
+    assert [r["room"] for r in results] == ["Bathroom_01"]
+    assert catalog_roots and set(catalog_roots) == {str(assets_copy)}
+    (scenes_copy / "Bathroom_22.json").unlink()
+    with pytest.raises(ValueError, match="Bathroom_22.json: no such scene spec"):
+        build_dataset(get_preset("tiny"), ["Bathroom_22"], override=tmp_path / "data", scenes_dir=scenes_copy)

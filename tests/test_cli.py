@@ -58,3 +58,33 @@ def test_show_episode_draws_a_png(tiny_data, tmp_path):
     assert main(["show-episode", "--preset", "tiny", "--split", "val", "--episode", "1", "--out", str(out),
                  "--data-dir", str(tiny_data)]) == 0
     assert out.stat().st_size > 10_000
+
+
+def test_scenes_dir_reaches_every_command_that_reads_specs(tiny_data, scenes_copy, tmp_path, capsys):
+    (scenes_copy / "Bathroom_21.json").unlink()  # the tiny preset's val room
+    out = str(tmp_path / "x.png")
+    runs = {
+        "show-episode": ["show-episode", "--preset", "tiny", "--split", "val", "--out", out,
+                         "--data-dir", str(tiny_data)],
+        "doctor": ["doctor", "--room", "Bathroom_21", "--sizes", "32", "--frames", "1"],
+        "show-scene": ["show-scene", "Bathroom_21", "--out", out],
+    }
+    for command, argv in runs.items():
+        assert main(argv + ["--scenes-dir", str(scenes_copy)]) == 2, command
+        err = capsys.readouterr().err
+        assert f"acrg-bench {command}: error: " in err and "Bathroom_21.json: no such scene spec" in err, err
+
+
+def test_preset_default_and_choices_are_the_registry(capsys):
+    import inspect
+
+    from acrg_bullet.data.presets import DEFAULT_PRESET, PRESETS
+    from acrg_bullet.task.env import ObjectNavEnv
+
+    assert inspect.signature(ObjectNavEnv).parameters["preset"].default == DEFAULT_PRESET == "mini"
+    for command in ("build-scenes", "show-episode", "demo"):
+        assert build_parser().parse_args([command, "--out", "x"] if command != "build-scenes" else [command]).preset \
+            == DEFAULT_PRESET
+        with pytest.raises(SystemExit):
+            main([command, "--help"])
+        assert "{" + ",".join(PRESETS) + "}" in capsys.readouterr().out

@@ -159,3 +159,24 @@ def test_reset_options_fix_room_and_target(tiny_data):
         env.reset(options={"room": "Bathroom_01", "target": "Toaster"})
     with pytest.raises(ValueError, match="room 'Kitchen_01' is not one of"):
         env.reset(options={"room": "Kitchen_01"})
+
+
+def test_live_env_refuses_a_cache_built_from_another_spec(tiny_data, scenes_copy, alter_spec):
+    alter_spec(scenes_copy, "Bathroom_21")  # the tiny val room, regenerated after its cache was built
+    with pytest.raises(ValueError, match=r"Bathroom_21.*build-scenes --preset tiny --rooms Bathroom_21 --force"):
+        env = ObjectNavEnv("tiny", "val", backend="live", data_dir=tiny_data, renderer="tiny",
+                           scenes_dir=scenes_copy)
+        env.reset(seed=0)
+
+
+def test_live_env_reads_specs_and_catalog_from_the_given_folders(tiny_data, scenes_copy, assets_copy, catalog_roots):
+    env = ObjectNavEnv("tiny", "val", backend="live", data_dir=tiny_data, renderer="tiny", scenes_dir=scenes_copy,
+                       assets_dir=assets_copy)
+    env.reset(seed=0)
+    env.step(1)
+    env.close()
+    assert catalog_roots and set(catalog_roots) == {str(assets_copy)}
+    (scenes_copy / "Bathroom_21.json").unlink()
+    with pytest.raises(ValueError, match="Bathroom_21.json: no such scene spec"):
+        ObjectNavEnv("tiny", "val", backend="live", data_dir=tiny_data, renderer="tiny",
+                     scenes_dir=scenes_copy).reset(seed=0)

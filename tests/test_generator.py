@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 
@@ -71,3 +73,10 @@ def test_layout_is_on_the_lattice_and_counter_clockwise():
             assert all((x * 4).is_integer() and (y * 4).is_integer() for x, y in poly)
             area = 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(poly, poly[1:] + poly[:1]))
             assert area > 0 and 2.4 <= h <= 2.9
+
+
+def test_an_up_to_date_build_leaves_the_manifest_untouched(scenes_copy):
+    manifest = scenes_copy / "manifest.json"
+    before, text = os.stat(manifest).st_mtime_ns, manifest.read_bytes()
+    assert build_specs(scenes_copy, ["Bathroom_05", "Bedroom_22"], progress=False) == []
+    assert os.stat(manifest).st_mtime_ns == before and manifest.read_bytes() == text

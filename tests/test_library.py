@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
+import ast
 import math
 from pathlib import Path
 
 import pybullet as p
 import pytest
 
+import acrg_bullet.library
 from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.library.registry import build_all
 from acrg_bullet.library.write import library_files
 from acrg_bullet.roomspec.catalog import assets_dir
+from acrg_bullet.sim.world import connect
 
 
 def test_every_target_and_enough_furniture(catalog):
@@ -29,6 +32,27 @@ def test_committed_library_is_reproduced_byte_for_byte():
     assert on_disk == set(files), "assets/ has files the writer does not produce (or misses some)"
     for rel, text in files.items():
         assert (root / rel).read_text() == text, f"assets/{rel} differs: run `acrg-bench build-assets`"
+
+
+def _colour_literals(path: Path) -> list[str]:
+    """Module-level names of ``path`` bound to an RGBA literal (four numbers)."""
+    out = []
+    for node in ast.parse(path.read_text()).body:
+        target, value = (node.target, node.value) if isinstance(node, ast.AnnAssign) else (None, None)
+        if isinstance(node, ast.Assign) and len(node.targets) == 1:
+            target, value = node.targets[0], node.value
+        if (isinstance(target, ast.Name) and isinstance(value, ast.Tuple) and len(value.elts) == 4
+                and all(isinstance(e, ast.Constant) and isinstance(e.value, float) for e in value.elts)):
+            out.append(target.id)
+    return out
+
+
+def test_colours_are_defined_in_the_palettes_only():
+    """One place for each colour: the builders take theirs from ``library/palettes.py``."""
+    folder = Path(acrg_bullet.library.__file__).parent
+    found = {f.name: _colour_literals(f) for f in sorted(folder.glob("*.py")) if f.name != "palettes.py"}
+    assert not any(found.values()), f"colours defined outside palettes.py: { {k: v for k, v in found.items() if v} }"
+    assert _colour_literals(folder / "palettes.py")
 
 
 def test_metadata_is_complete(catalog):
@@ -78,8 +102,7 @@ def test_variants_differ_in_colour_and_shape(catalog):
 
 @pytest.fixture(scope="module")
 def plane_client():
-    c = p.connect(p.DIRECT)
-    p.setGravity(0, 0, -9.81, physicsClientId=c)
+    c = connect()
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=[3, 3, 0.05], physicsClientId=c)
     p.createMultiBody(0, col, -1, [0, 0, -0.05], physicsClientId=c)
     yield c

@@ -32,3 +32,28 @@ def test_summary_columns():
     assert t["all"]["n"] == 3 and t["all"]["SR"] == pytest.approx(2 / 3)
     assert t["all"]["SPL"] == pytest.approx((1 + 0.5 + 0) / 3)
     assert t["L>=5"]["n"] == 2 and t["L>=5"]["SPL"] == pytest.approx(0.25)
+
+
+def _recorded() -> EpisodeResult:
+    return EpisodeResult("val_0007", "Kitchen_21", "Sink", 2, 3, 1.0, trajectory=("1.00|2.00|0|0", "1.00|2.25|0|0",
+                         "1.00|2.25|45|0", "1.00|2.25|45|0"), actions=(0, 2, 5))
+
+
+def test_summary_round_trips_through_json_exactly():
+    summ = Summary([_recorded(), EpisodeResult("b", "r", "Sink", 6, 12, 1.0),
+                    EpisodeResult("c", "r", "Pan", 8, 100, 0.0, ("s",) * 101, (1,) * 100)])
+    back = Summary.from_json(summ.to_json())
+    assert back == summ and back.results[0].actions == (0, 2, 5)
+    assert back.table((1, 5)) == summ.table((1, 5))
+    assert Summary.from_json(Summary().to_json()) == Summary()
+    with pytest.raises(ValueError, match="summary format 0; expected 1"):
+        Summary.from_json('{"format": 0, "results": []}')
+
+
+def test_records_keep_trajectory_and_actions_consistent():
+    r = _recorded()
+    assert r.start == "1.00|2.00|0|0" and r.spl == pytest.approx(2 / 3)
+    with pytest.raises(ValueError, match="2 actions and 4 states for length 3; expected 3 and 4"):
+        EpisodeResult("x", "r", "Sink", 2, 3, 1.0, r.trajectory, (0, 5))
+    with pytest.raises(ValueError, match="episode b: no trajectory recorded"):
+        EpisodeResult("b", "r", "Sink", 6, 12, 1.0).start

@@ -1,16 +1,13 @@
-import time
 from collections import deque
 
 import numpy as np
-import pybullet as p
 import pytest
 
-from acrg_bullet.roomspec.store import load_spec
-from acrg_bullet.sim.graph import StateGraph, room_graph
+from acrg_bullet.data.cache import RoomCache, cache_path
+from acrg_bullet.sim.graph import StateGraph
 from acrg_bullet.sim.paths import distances, optimal_actions, path_table
 from acrg_bullet.sim.states import DONE
-from acrg_bullet.sim.visibility import room_visibility
-from acrg_bullet.sim.world import connect, load_room
+from acrg_bullet.sim.visibility import VisibilityTable
 
 
 def random_graph(rng, n=60, p_fail=0.4):
@@ -89,28 +86,29 @@ def test_path_table():
         t.distances("Toaster")
 
 
-def test_real_room_end_to_end():
-    """Graph, visibility from 64 px frames of every state, distances and optimal paths."""
-    t0 = time.perf_counter()
-    spec = load_spec("Bathroom_01")
-    client = connect()
+def test_real_room_end_to_end(tiny_data):
+    """Graph, visibility and paths of a real room, as the cache build made them (every state rendered once):
+    the stored paths are the ones its visibility implies, and each reaches a state where its goal is visible."""
+    cache = RoomCache(cache_path(tiny_data / "tiny", "Bathroom_01"))
     try:
-        room = load_room(spec, client)
-        g = room_graph(room)
-        vis = room_visibility(room, g, 64)
+        g, s = cache.graph, cache.settings
+        vis = VisibilityTable(tuple(cache.instances), cache.pixels, cache.boxes, cache.mean_depth, cache.nearest,
+                              s.min_pixels, s.visibility_distance)
+        goals = vis.goals(dict(zip(cache.instances, cache.kinds)))
+        stored_dist, stored_actions, categories = cache.dist, cache.actions, cache.categories
     finally:
-        p.disconnect(client)
-    goals = vis.goals({b.id: b.kind for b in spec.bodies})
+        cache.close()
     assert set(goals) == {"CellPhone", "GarbageCan", "LightSwitch", "Sink"}
     table = path_table(g, goals)
+    assert list(table.categories) == categories
+    assert np.array_equal(table.dist, stored_dist) and np.array_equal(table.actions, stored_actions)
     for cat, frac in table.unreachable_fraction().items():
         assert goals[cat].any() and frac < 0.1, (cat, frac)
         d, act = table.distances(cat), table.actions[:, table.column(cat)]
-        for s in np.flatnonzero(d >= 0)[::5]:
-            k, steps = int(s), 0
+        for start in np.flatnonzero(d >= 0)[::5]:
+            k, steps = int(start), 0
             while act[k] != DONE:
                 k, ok = g.step(k, int(act[k]))
                 assert ok
                 steps += 1
-            assert goals[cat][k] and steps == d[s]
-    assert time.perf_counter() - t0 < 30
+            assert goals[cat][k] and steps == d[start]

@@ -1,4 +1,4 @@
-"""Tests of the camera model, frame checks, instance masks and the EGL / TinyRenderer backends.
+"""Tests of the camera model, frame checks, the EGL / TinyRenderer backends and their process-wide state.
 
 Cross-backend tolerances, measured at 128 px on 6 committed rooms (24 states each, cells spread
 over the room, rotations 0/135/270, horizons 0/30) with PyBullet 3.2.7 and EGL on Mesa llvmpipe:
@@ -10,9 +10,17 @@ most 62 (mean 31) of 255, since the two shade differently. The bounds below leav
 
 from __future__ import annotations
 
+import contextlib
+import io
+import json
 import logging
 import math
-from types import SimpleNamespace
+import os
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable
 
 import numpy as np
 import pybullet as p
@@ -20,6 +28,7 @@ import pytest
 
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim import render as R
+from acrg_bullet.sim.client import register_egl
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import (
     FAR,
@@ -33,15 +42,14 @@ from acrg_bullet.sim.render import (
     check_frame,
     decide,
     heading,
-    instance_ids,
-    instance_mask,
     linear_depth,
     parse_gl_banner,
     requested_backend,
     resolve_backend,
     view_matrix,
 )
-from acrg_bullet.sim.world import load_room
+from acrg_bullet.sim.visibility import instance_mask
+from acrg_bullet.sim.world import connect, load_room
 
 ROOMS = ("Kitchen_01", "Bedroom_03", "LivingRoom_05")
 SIZE = 128
@@ -55,7 +63,7 @@ MAX_MEAN_RGB_MAD = 45.0  # over all frames; measured at most 38 per room (10 roo
 
 def egl_or_skip() -> None:
     """Skip with the reason when this machine's PyBullet cannot load the EGL plugin."""
-    client = p.connect(p.DIRECT)
+    client = connect()
     try:
         Renderer(client, "egl").close()
     except RendererError as e:
@@ -65,7 +73,7 @@ def egl_or_skip() -> None:
 
 
 def fresh(backend: str) -> tuple[int, Renderer]:
-    client = p.connect(p.DIRECT)
+    client = connect()
     return client, Renderer(client, backend)
 
 
@@ -203,51 +211,21 @@ def test_check_frame_raises_on_empty_mask_far_depth_unknown_ids_and_nan():
 
 def test_egl_loaded_after_the_bodies_is_refused_and_its_empty_frames_are_caught():
     egl_or_skip()
-    client = p.connect(p.DIRECT)
+    client = connect()
     try:
         wall = box(client, [0, 2.05, 1.5], [3, 0.05, 3])
         with pytest.raises(RendererError, match="before loading the room"):
             Renderer(client, "egl")
         # what happens without the guard: the plugin never sees the wall
-        with R.captured_output():
-            plugin = p.loadPlugin(R.egl_plugin_path(), "_eglRendererPlugin", physicsClientId=client)
-        R._EGL_CLIENTS.add(client)
+        plugin, _ = R.capture_output(
+            lambda: p.loadPlugin(R.egl_plugin_path(), "_eglRendererPlugin", physicsClientId=client))
+        register_egl(client, owner=object())  # as load_egl would have
         frame = R.render(client, view_matrix(0, 0, 0, 0), 32, renderer=p.ER_BULLET_HARDWARE_OPENGL)
         with pytest.raises(BadFrameError, match="all background"):
             check_frame(frame, [wall])
-        with R.captured_output():
-            p.unloadPlugin(plugin, physicsClientId=client)
+        R.capture_output(lambda: p.unloadPlugin(plugin, physicsClientId=client))
     finally:
-        R._EGL_CLIENTS.discard(client)
-        p.disconnect(client)
-
-
-# --- instance masks -----------------------------------------------------------------------------
-
-def fake_room(rng: np.random.Generator, n_bodies: int) -> SimpleNamespace:
-    uids = rng.permutation(n_bodies)
-    names = [f"Wall_{k}" if k < 3 else f"Obj_{k:02d}" for k in range(n_bodies)]
-    return SimpleNamespace(uids=dict(zip(names, map(int, uids))), structure=set(names[:3]))
-
-
-def test_instance_mask_matches_a_slow_reference_on_random_data():
-    rng = np.random.default_rng(1)
-    for _ in range(5):
-        room = fake_room(rng, int(rng.integers(4, 40)))
-        seg = rng.integers(-1, len(room.uids), size=(17, 23)).astype(np.int32)
-        ids = instance_ids(room)
-        by_uid = {room.uids[name]: k for k, name in enumerate(ids)}
-        ref = np.array([[by_uid.get(int(u), -1) for u in row] for row in seg], np.int16)
-        got = instance_mask(seg, room)
-        assert got.dtype == np.int16
-        np.testing.assert_array_equal(got, ref)
-    assert ids == sorted(ids) and not any(n.startswith("Wall") for n in ids)
-
-
-def test_instance_mask_refuses_ids_outside_the_room():
-    room = fake_room(np.random.default_rng(2), 6)
-    with pytest.raises(BadFrameError, match="outside"):
-        instance_mask(np.array([[6]]), room)
+        p.disconnect(client)  # which unregisters it
 
 
 # --- backend choice -----------------------------------------------------------------------------
@@ -359,7 +337,7 @@ def test_a_second_live_egl_client_is_refused_and_a_later_one_works():
     """Two live EGL clients can segfault once one is unloaded, so the second is refused."""
     egl_or_skip()
     c1, r1 = fresh("egl")
-    c2 = p.connect(p.DIRECT)
+    c2 = connect()
     try:
         with pytest.raises(R.EglBusyError, match="already holds the EGL plugin"):
             Renderer(c2, "egl")
@@ -375,3 +353,190 @@ def test_a_second_live_egl_client_is_refused_and_a_later_one_works():
         for c in (c1, c2):
             if p.isConnected(c):
                 p.disconnect(c)
+
+
+# --- process-wide state: file descriptors and the EGL registry -----------------------------------
+
+def _open_fds() -> dict[int, str]:
+    """The descriptors of this process and what they name (Linux: /proc/self/fd)."""
+    out = {}
+    for name in os.listdir("/proc/self/fd"):
+        with contextlib.suppress(OSError):  # the listing's own descriptor is gone by now
+            out[int(name)] = os.readlink(f"/proc/self/fd/{name}")
+    return out
+
+
+needs_proc = pytest.mark.skipif(not os.path.isdir("/proc/self/fd"), reason="needs /proc/self/fd (Linux)")
+
+
+def _c_write(fd: int, text: str) -> Callable[[], int]:
+    """A call that writes to a descriptor below Python's streams, as the EGL plugin's printf does."""
+    return lambda: os.write(fd, text.encode())
+
+
+@needs_proc
+def test_redirections_leave_no_descriptor_open_and_restore_stdout():
+    before = _open_fds()
+    assert R.capture_output(_c_write(1, "banner\n"))[1] == "banner\n"
+    assert R.silence_stdout(lambda: 7) == 7
+    assert _open_fds() == before
+
+
+@needs_proc
+def test_concurrent_redirections_do_not_restore_each_others_descriptors(monkeypatch):
+    """Two threads redirecting fd 1 at once, unserialised, can leave it on the other's closed temp file."""
+    before, keep, dup2 = os.fstat(1), os.dup(1), os.dup2
+
+    def slow_dup2(fd: int, fd2: int, inheritable: bool = True) -> int:
+        out = dup2(fd, fd2, inheritable)
+        time.sleep(0.001)  # let the other thread run here, as the scheduler sometimes does
+        return out
+
+    def work() -> None:
+        for _ in range(10):
+            R.silence_stdout(lambda: None)
+            R.capture_output(lambda: None, (1,))
+
+    monkeypatch.setattr(os, "dup2", slow_dup2)
+    try:
+        threads = [threading.Thread(target=work) for _ in range(3)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        after = os.fstat(1)
+        assert (after.st_dev, after.st_ino) == (before.st_dev, before.st_ino), "fd 1 no longer names stdout"
+    finally:
+        dup2(keep, 1)  # repair the test process should it have failed
+        os.close(keep)
+
+
+def test_capture_restores_descriptors_when_the_call_raises():
+    before = os.fstat(1)
+
+    def fails() -> None:
+        os.write(1, b"half a banner")
+        raise RuntimeError("plugin failed")
+
+    with pytest.raises(RuntimeError, match="plugin failed"):
+        R.capture_output(fails)
+    after = os.fstat(1)
+    assert (after.st_dev, after.st_ino) == (before.st_dev, before.st_ino)
+
+
+def test_capture_works_when_python_streams_are_replaced_or_missing(monkeypatch):
+    monkeypatch.setattr(sys, "stdout", None)  # pythonw, some daemons
+    monkeypatch.setattr(sys, "stderr", None)
+    assert R.capture_output(_c_write(1, "banner"))[1] == "banner"
+    notebook = io.StringIO()  # Jupyter's and pytest's streams write no descriptor
+    monkeypatch.setattr(sys, "stdout", notebook)
+    result, text = R.capture_output(lambda: print("the user's line") or _c_write(2, "plugin")())
+    assert (result, text) == (6, "plugin") and notebook.getvalue() == "the user's line\n"
+
+
+def test_python_output_around_a_capture_reaches_the_real_stream(tmp_path):
+    """Text Python buffered before the capture, and printed after it, is the user's: never swallowed."""
+    code = ("import os, sys\nfrom acrg_bullet.sim import render as R\n"
+            "print('before', end='')\n"
+            "_, text = R.capture_output(lambda: os.write(1, b'banner'))\n"
+            "print('|after')\nsys.stderr.write(repr(text))\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout == "before|after\n" and run.stderr.endswith("'banner'")
+
+
+@needs_proc
+def test_an_egl_client_leaves_the_process_descriptors_as_they_were():
+    """Loading, rendering with and closing an EGL client keeps no descriptor open (in a fresh process)."""
+    egl_or_skip()
+    code = ("import os, json\nfrom acrg_bullet.sim import render as R\nfrom acrg_bullet.sim.world import connect\n"
+            "import pybullet as p\n"
+            "def fds():\n"
+            "    return {f: os.readlink('/proc/self/fd/' + f) for f in os.listdir('/proc/self/fd')"
+            " if os.path.exists('/proc/self/fd/' + f)}\n"
+            "before = fds()\n"
+            "c = connect()\nr = R.Renderer(c, 'egl')\nr.render(R.view_matrix(0, 0, 0, 0), 8)\n"
+            "r.close()\np.disconnect(c)\n"
+            "after = fds()\n"
+            "print(json.dumps({f: t for f, t in after.items() if before.get(f) != t}))\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    new = json.loads(run.stdout.strip().splitlines()[-1])
+    ours = {f: t for f, t in new.items() if t == os.devnull or t.endswith("(deleted)")}
+    assert not ours, f"descriptors left open: {ours}"
+
+
+def test_close_after_the_user_disconnected_the_client_is_harmless():
+    egl_or_skip()
+    c1, r1 = fresh("egl")
+    p.disconnect(c1)  # by the user, not through r1.close()
+    r1.close()
+    c2, r2 = fresh("egl")  # the plugin is free again
+    r2.close()
+    p.disconnect(c2)
+
+
+def test_a_stale_renderer_leaves_the_client_that_reused_its_id_alone():
+    """PyBullet gives a disconnected client's id to the next connection: closing the old renderer
+    must not unload the new client's plugin (its bodies would go invisible) nor free its registry entry."""
+    egl_or_skip()
+    c1, r1 = fresh("egl")
+    p.disconnect(c1)
+    c2, r2 = fresh("egl")
+    c3 = connect()
+    try:
+        assert c2 == c1, "PyBullet no longer reuses client ids: this hazard is gone"
+        wall = box(c2, [0, 2.05, 1.5], [3, 0.05, 3])
+        first = r2.render(view_matrix(0, 0, 0, 0), 32, expected_uids=[wall])
+        r1.close()
+        again = r2.render(view_matrix(0, 0, 0, 0), 32, expected_uids=[wall])
+        assert np.array_equal(first.seg, again.seg) and np.array_equal(first.rgb, again.rgb)
+        with pytest.raises(R.EglBusyError):
+            Renderer(c3, "egl")  # c2 still holds the plugin
+        r2.close()
+    finally:
+        for c in (c2, c3):
+            if p.isConnected(c):
+                p.disconnect(c)
+
+
+def test_an_id_reused_by_connect_is_not_taken_for_an_egl_client():
+    egl_or_skip()
+    c1, _ = fresh("egl")
+    p.disconnect(c1)
+    tiny, c2 = connect(), connect()  # tiny gets c1's id
+    try:
+        Renderer(c2, "egl").close()  # not refused as if c1's plugin were still live
+    finally:
+        p.disconnect(tiny)
+        p.disconnect(c2)
+
+
+def test_egl_clients_are_registered_one_at_a_time_across_threads(monkeypatch):
+    """The busy check and the registration are one step: two threads cannot both load the plugin."""
+    def slow_load(*args, **kwargs) -> int:
+        time.sleep(0.05)  # the other thread runs its busy check meanwhile
+        return 3
+
+    monkeypatch.setattr(R, "egl_plugin_path", lambda: "eglRenderer.so")
+    monkeypatch.setattr(p, "loadPlugin", slow_load)
+    clients = [connect(), connect()]
+    outcomes: list[str] = []
+
+    def load(client: int) -> None:
+        try:
+            R.load_egl(client)
+            outcomes.append("loaded")
+        except R.EglBusyError:
+            outcomes.append("busy")
+
+    try:
+        threads = [threading.Thread(target=load, args=(c,)) for c in clients]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        assert sorted(outcomes) == ["busy", "loaded"]
+    finally:
+        for c in clients:
+            p.disconnect(c)  # frees the (fake) registration

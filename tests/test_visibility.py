@@ -1,12 +1,23 @@
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pybullet as p
 import pytest
 
 from acrg_bullet.config import FOV_DEG, VISIBILITY_DISTANCE
-from acrg_bullet.sim.render import Frame, render, view_matrix
-from acrg_bullet.sim.visibility import MIN_VISIBLE_PIXELS_300, label_stats, min_pixels, ray_factors, visible_instances
+from acrg_bullet.sim.render import BadFrameError, Frame, render, view_matrix
+from acrg_bullet.sim.visibility import (
+    MIN_VISIBLE_PIXELS_300,
+    instance_ids,
+    instance_mask,
+    instance_stats,
+    instance_uids,
+    label_stats,
+    min_pixels,
+    ray_factors,
+    visible_instances,
+)
 from acrg_bullet.sim.world import connect
 
 
@@ -131,3 +142,52 @@ def test_camera_model_matches_the_renderer():
         assert rays[vs[k], us[k]] == pytest.approx(math.sqrt(4 + x * x + y * y), abs=0.02)
     finally:
         p.disconnect(client)
+
+
+# --- instance masks -----------------------------------------------------------------------------
+
+def fake_room(rng: np.random.Generator, n_bodies: int) -> SimpleNamespace:
+    uids = rng.permutation(n_bodies)
+    names = [f"Wall_{k}" if k < 3 else f"Obj_{k:02d}" for k in range(n_bodies)]
+    return SimpleNamespace(uids=dict(zip(names, map(int, uids))), structure=set(names[:3]))
+
+
+def test_instance_mask_matches_a_slow_reference_on_random_data():
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        room = fake_room(rng, int(rng.integers(4, 40)))
+        seg = rng.integers(-1, len(room.uids), size=(17, 23)).astype(np.int32)
+        ids = instance_ids(room)
+        by_uid = {room.uids[name]: k for k, name in enumerate(ids)}
+        ref = np.array([[by_uid.get(int(u), -1) for u in row] for row in seg], np.int16)
+        got = instance_mask(seg, room)
+        assert got.dtype == np.int16
+        np.testing.assert_array_equal(got, ref)
+        shuffled = list(rng.permutation(ids))  # any index order, as a cache's instance list gives
+        ref = np.array([[shuffled.index(ids[k]) if k >= 0 else -1 for k in row] for row in ref], np.int16)
+        np.testing.assert_array_equal(instance_mask(seg, room, shuffled), ref)
+    assert ids == sorted(ids) and not any(n.startswith("Wall") for n in ids)
+
+
+def test_instance_mask_refuses_ids_outside_the_room():
+    room = fake_room(np.random.default_rng(2), 6)
+    with pytest.raises(BadFrameError, match="outside"):
+        instance_mask(np.array([[6]]), room)
+    with pytest.raises(ValueError, match="Obj_99"):
+        instance_mask(np.array([[0]]), room, ["Obj_99"])
+
+
+def test_instance_stats_and_visible_instances_read_one_mapping():
+    """The cache's per-state statistics and the ad-hoc query agree on every instance of a frame."""
+    rng = np.random.default_rng(4)
+    room = fake_room(rng, 12)
+    seg = np.repeat(np.repeat(rng.integers(-1, 12, size=(6, 6)), 8, 0), 8, 1).astype(np.int32)
+    depth = rng.uniform(0.3, 1.2, size=seg.shape).astype(np.float32)
+    frame = Frame(np.zeros(seg.shape + (3,), np.uint8), depth, seg)
+    ids = instance_ids(room)
+    stats = instance_stats(frame, room, ids)
+    seen = visible_instances(frame, instance_uids(room), min_px=1, max_distance=10.0)
+    assert list(seen) == [ids[k] for k in np.flatnonzero(stats.pixels)]
+    for k, name in enumerate(ids):
+        if name in seen:
+            assert seen[name].pixels == stats.pixels[k] and seen[name].box == tuple(stats.boxes[k])

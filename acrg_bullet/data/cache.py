@@ -37,8 +37,8 @@ from acrg_bullet.roomspec.spec import RoomSpec, content_hash, dumps
 from acrg_bullet.sim.graph import StateGraph, room_graph
 from acrg_bullet.sim.grid import cell_xy
 from acrg_bullet.sim.paths import path_table
-from acrg_bullet.sim.render import connect_rendering, instance_ids, instance_mask, view_matrix
-from acrg_bullet.sim.visibility import VisibilityTable, label_stats, min_pixels
+from acrg_bullet.sim.render import connect_rendering, view_matrix
+from acrg_bullet.sim.visibility import VisibilityTable, instance_ids, instance_stats, is_visible, min_pixels
 from acrg_bullet.sim.world import load_room
 
 CACHE_FORMAT = 1
@@ -102,7 +102,10 @@ def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpe
         raise CacheError(f"{path}: built for different settings ({'; '.join(diff)}); "
                          f"rebuild with `acrg-bench build-scenes`")
     if spec is not None and f.attrs["spec_hash"] != spec_hash(spec):
-        raise CacheError(f"{path}: built from another version of room spec {spec.name}; rebuild it")
+        # <data>/<preset>/<Room>.h5: the folder names the preset to rebuild
+        raise CacheError(f"{path}: built from another version of room spec {spec.name} (spec hash "
+                         f"{spec_hash(spec)[:12]}, cache built from {str(f.attrs['spec_hash'])[:12]}); rebuild with "
+                         f"`acrg-bench build-scenes --preset {path.parent.name} --rooms {spec.name} --force`")
 
 
 # --- building -------------------------------------------------------------------------------------
@@ -141,14 +144,17 @@ def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: State
 
 
 def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, renderer: str | None = None,
-                     on_frames=None) -> dict:
-    """Render every state of ``spec`` and write its cache; returns a summary (states, seconds, warnings)."""
+                     on_frames=None, assets_dir: str | os.PathLike | None = None) -> dict:
+    """Render every state of ``spec`` and write its cache; returns a summary (states, seconds, warnings).
+
+    ``assets_dir`` is the asset library to load the room from (default: :func:`load_catalog`'s).
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     final, part = cache_path(out_dir, spec.name), cache_path(out_dir, spec.name).with_suffix(".h5.part")
     t0 = time.perf_counter()
     client, rend = connect_rendering(renderer, settings.size)
     try:
-        room = load_room(spec, client, load_catalog())
+        room = load_room(spec, client, load_catalog(assets_dir))
         graph = room_graph(room, horizons=settings.horizons)
         ids = instance_ids(room)
         kinds = [spec.body(i).kind for i in ids]
@@ -190,7 +196,7 @@ def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, ren
 
 def _render_block(f: h5py.File, room, rend, graph: StateGraph, ids: list[str], settings: CacheSettings,
                   start: int, stop: int, expected: list[int]) -> None:
-    s, m = settings.size, len(ids)
+    s = settings.size
     rgb = np.empty((stop - start, s, s, 3), np.uint8)
     depth = np.empty((stop - start, s, s), np.uint16)
     stats = []
@@ -199,8 +205,7 @@ def _render_block(f: h5py.File, room, rend, graph: StateGraph, ids: list[str], s
         frame = rend.render(view_matrix(x, y, int(rot), int(hor)), s, settings.fov_deg, expected_uids=expected)
         rgb[k] = frame.rgb
         depth[k] = quantise_depth(frame.depth)
-        labels = instance_mask(frame.seg, room, ids)
-        stats.append(label_stats(labels, dequantise_depth(depth[k]), m, settings.fov_deg))
+        stats.append(instance_stats(frame, room, ids, dequantise_depth(depth[k]), settings.fov_deg))
     f["frames/rgb"][start:stop] = rgb
     f["frames/depth"][start:stop] = depth
     f["vis/pixels"][start:stop] = np.stack([st.pixels for st in stats])
@@ -221,13 +226,14 @@ def cache_is_current(path: Path, spec: RoomSpec, settings: CacheSettings) -> boo
 
 
 def _build_one(args):
-    spec, out_dir, settings, renderer = args
-    return build_room_cache(spec, out_dir, settings, renderer)
+    spec, out_dir, settings, renderer, assets_dir = args
+    return build_room_cache(spec, out_dir, settings, renderer, assets_dir=assets_dir)
 
 
 def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, workers: int = 1,
-                 renderer: str | None = None, progress: bool = True) -> list[dict]:
-    """Build (or resume) the caches of ``specs``; up-to-date ones are skipped."""
+                 renderer: str | None = None, progress: bool = True,
+                 assets_dir: str | os.PathLike | None = None) -> list[dict]:
+    """Build (or resume) the caches of ``specs`` from the library ``assets_dir``; up-to-date ones are skipped."""
     todo = [s for s in specs if not cache_is_current(cache_path(out_dir, s.name), s, settings)]
     results: list[dict] = []
     bar = tqdm(total=len(todo), unit="room", desc="caches", disable=not progress)
@@ -235,7 +241,8 @@ def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, 
     try:
         if workers > 1 and len(todo) > 1:
             with mp.get_context("spawn").Pool(workers) as pool:
-                for r in pool.imap_unordered(_build_one, [(s, out_dir, settings, renderer) for s in todo]):
+                jobs = [(s, out_dir, settings, renderer, assets_dir) for s in todo]
+                for r in pool.imap_unordered(_build_one, jobs):
                     results.append(r)
                     frames += r["states"]
                     bar.set_postfix_str(f"{frames / (time.perf_counter() - t0):.0f} states/s")
@@ -246,7 +253,7 @@ def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, 
                     nonlocal frames
                     frames += n
                     bar.set_postfix_str(f"{s.name}: {frames / (time.perf_counter() - t0):.0f} states/s")
-                results.append(build_room_cache(s, out_dir, settings, renderer, on_frames=tick))
+                results.append(build_room_cache(s, out_dir, settings, renderer, on_frames=tick, assets_dir=assets_dir))
                 bar.update()
     finally:
         bar.close()
@@ -294,7 +301,11 @@ class RoomCache:
     def visible(self) -> np.ndarray:
         """Bool [n_states, n_instances] (the success rule's visibility)."""
         s = self.settings
-        return (self.pixels >= s.min_pixels) & (self.nearest <= s.visibility_distance)
+        return is_visible(self.pixels, self.nearest, s.min_pixels, s.visibility_distance)
+
+    def check_spec(self, spec: RoomSpec) -> None:
+        """Raise :class:`CacheError` unless this cache was built from ``spec`` (same content hash)."""
+        check_attrs(self.file, self.path, self.settings, spec)
 
     def category_column(self, category: str) -> int:
         try:

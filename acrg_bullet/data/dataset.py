@@ -9,6 +9,8 @@ from acrg_bullet.config import parse_room_name, split_of
 from acrg_bullet.data.cache import CacheSettings, RoomCache, build_caches, cache_path
 from acrg_bullet.data.episodes import RoomTable, make_episodes, save_episodes
 from acrg_bullet.data.presets import Preset, data_dir
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.spec import RoomSpec
 from acrg_bullet.roomspec.store import load_spec
 
 EPISODE_SEED = 2023  # the fixed episodes are part of the benchmark: never change it silently
@@ -20,13 +22,17 @@ def preset_root(preset: Preset, override: str | Path | None = None) -> Path:
     return data_dir(override) / preset.name
 
 
-def build_episode_files(preset: Preset, root: Path) -> dict[str, int]:
-    """Write ``episodes_val.json`` and ``episodes_test.json`` from the built caches."""
+def build_episode_files(preset: Preset, root: Path, specs: dict[str, RoomSpec] | None = None) -> dict[str, int]:
+    """Write ``episodes_val.json`` and ``episodes_test.json`` from the built caches.
+
+    With ``specs`` (room name -> spec), a cache built from another version of its spec is refused.
+    """
     settings = CacheSettings.for_size(preset.size)
+    specs = specs or {}
     counts = {}
     for split in ("val", "test"):
         rooms = [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
-        caches = [RoomCache(cache_path(root, r), settings) for r in rooms]
+        caches = [RoomCache(cache_path(root, r), settings, specs.get(r)) for r in rooms]
         try:
             tables = [RoomTable.from_cache(c) for c in caches]
             episodes = make_episodes(tables, preset.episodes_per_room, EPISODE_SEED, split)
@@ -39,16 +45,26 @@ def build_episode_files(preset: Preset, root: Path) -> dict[str, int]:
 
 
 def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int = 1, override: str | Path | None = None,
-                  renderer: str | None = None, progress: bool = True) -> tuple[list[dict], dict[str, int]]:
-    """Build the caches of ``rooms`` (default: the preset's) and, when all are there, the episode files."""
+                  renderer: str | None = None, progress: bool = True, scenes_dir: str | Path | None = None,
+                  assets_dir: str | Path | None = None) -> tuple[list[dict], dict[str, int]]:
+    """Build the caches of ``rooms`` (default: the preset's) and, when all are there, the episode files.
+
+    Specs are read from ``scenes_dir`` and rooms loaded from the library ``assets_dir`` (defaults:
+    :func:`~acrg_bullet.roomspec.store.scenes_dir`, :func:`~acrg_bullet.roomspec.catalog.assets_dir`).
+    """
     root = preset_root(preset, override)
     wanted = rooms or list(preset.rooms)
     outside = [r for r in wanted if r not in preset.rooms]
     if outside:
         log.warning("rooms %s are not in preset %r; building their caches anyway", outside, preset.name)
-    specs = [load_spec(r) for r in wanted]
-    results = build_caches(specs, root, CacheSettings.for_size(preset.size), workers, renderer, progress)
+    catalog = load_catalog(assets_dir)
+    specs = [load_spec(r, scenes_dir, catalog) for r in wanted]
+    results = build_caches(specs, root, CacheSettings.for_size(preset.size), workers, renderer, progress,
+                           assets_dir=catalog.root)
     episodes: dict[str, int] = {}
     if all(cache_path(root, r).exists() for r in preset.rooms):
-        episodes = build_episode_files(preset, root)
+        # every room's spec, so that a cache left from an older spec is refused, not sampled from
+        known = {s.name: s for s in specs}
+        all_specs = {r: known.get(r) or load_spec(r, scenes_dir, catalog) for r in preset.rooms}
+        episodes = build_episode_files(preset, root, all_specs)
     return results, episodes

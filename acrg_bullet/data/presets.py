@@ -43,6 +43,7 @@ PRESETS: dict[str, Preset] = {
     "mini": Preset("mini", _per_type((1, 2, 3, 21, 22)), 128, 20),
     "paper": Preset("paper", tuple(all_room_names()), 300, 50),
 }
+DEFAULT_PRESET = "mini"  # the env's and every command's default
 
 
 def get_preset(name: str) -> Preset:

@@ -13,36 +13,44 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Part, Placement, Surface, extent_box, lathe, torus
+from acrg_bullet.library.palettes import (  # the same colours recur across kinds: colour never gives a kind away
+    BLACK,
+    BLUE,
+    CARDBOARD,
+    CHARCOAL,
+    CREAM,
+    DARK_STEEL,
+    GLASS_DARK,
+    GLASS_LIGHT,
+    GRANITE,
+    GREEN,
+    GREY,
+    LEAF,
+    MIRROR,
+    OAK,
+    PINE,
+    RED,
+    SAND,
+    SOIL,
+    STEEL,
+    STONE,
+    TERRACOTTA,
+    WALNUT,
+    WHITE,
+)
+from acrg_bullet.library.parts import (
+    RGBA,
+    AssetSpec,
+    Mesh,
+    Part,
+    Placement,
+    Surface,
+    extent_box,
+    lathe,
+    torus,
+    variant_rng,
+)
 from acrg_bullet.library.registry import register
-
-# --- shared palettes (the same colours recur across kinds, so colour never gives a kind away) --
-
-WHITE: RGBA = (0.92, 0.92, 0.90, 1.0)
-CREAM: RGBA = (0.89, 0.84, 0.72, 1.0)
-BLACK: RGBA = (0.11, 0.11, 0.12, 1.0)
-CHARCOAL: RGBA = (0.24, 0.24, 0.26, 1.0)
-GREY: RGBA = (0.55, 0.56, 0.57, 1.0)
-STEEL: RGBA = (0.70, 0.72, 0.74, 1.0)
-DARK_STEEL: RGBA = (0.40, 0.42, 0.44, 1.0)
-OAK: RGBA = (0.72, 0.54, 0.34, 1.0)
-WALNUT: RGBA = (0.40, 0.26, 0.16, 1.0)
-PINE: RGBA = (0.83, 0.69, 0.49, 1.0)
-RED: RGBA = (0.60, 0.26, 0.23, 1.0)
-BLUE: RGBA = (0.29, 0.38, 0.53, 1.0)
-GREEN: RGBA = (0.38, 0.48, 0.38, 1.0)
-SAND: RGBA = (0.76, 0.70, 0.60, 1.0)
-STONE: RGBA = (0.80, 0.79, 0.76, 1.0)
-GRANITE: RGBA = (0.20, 0.20, 0.22, 1.0)
-GLASS_DARK: RGBA = (0.06, 0.06, 0.07, 1.0)
-GLASS_LIGHT: RGBA = (0.74, 0.85, 0.88, 1.0)
-MIRROR: RGBA = (0.80, 0.86, 0.90, 1.0)
-LEAF: tuple[RGBA, ...] = ((0.24, 0.45, 0.22, 1.0), (0.32, 0.54, 0.27, 1.0), (0.19, 0.37, 0.19, 1.0))
-SOIL: RGBA = (0.25, 0.18, 0.12, 1.0)
-TERRACOTTA: RGBA = (0.70, 0.40, 0.28, 1.0)
-CARDBOARD: RGBA = (0.71, 0.56, 0.38, 1.0)
 
 INSET = 0.03  # surfaces are inset this far from the edges
 
@@ -204,11 +212,6 @@ def _xform(
             y, z = pivot[0] + yy * c - zz * s, pivot[1] + yy * s + zz * c
         verts.append((x + dx, y + dy, z + dz))
     return Mesh(tuple(verts), mesh.faces)
-
-
-def _rng(kind: str, variant: int) -> np.random.Generator:
-    """Deterministic random numbers for one variant of one kind."""
-    return np.random.default_rng(sum(ord(ch) * (i + 1) for i, ch in enumerate(kind)) * 100 + variant)
 
 
 def _spec(kind: str, v: int, placement: Placement, parts: list[Part], mass: float, **kw) -> AssetSpec:
@@ -1015,7 +1018,7 @@ def _pot(r: float, ph: float, rgba: RGBA, tapered: bool) -> tuple[dict[str, Mesh
 @register("HousePlant", 4)
 def house_plant(v: int) -> AssetSpec:
     """Potted plant: leafy bush, snake plant, small tree or a spiky rosette."""
-    rng = _rng("HousePlant", v)
+    rng = variant_rng("HousePlant", v)
     if v == 0:  # bushy
         meshes, parts = _pot(0.14, 0.3, TERRACOTTA, True)
         for i in range(11):

@@ -16,6 +16,8 @@ import enum
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 RGBA = tuple[float, float, float, float]
 Vec3 = tuple[float, float, float]
 
@@ -86,7 +88,7 @@ class Part:
         else:
             hx = hy = hz = self.size[0]
         pts = [(sx * hx, sy * hy, sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
-        return [_add(self.xyz, rotate_rpy(p, self.rpy)) for p in pts]
+        return [add(self.xyz, rotate_rpy(p, self.rpy)) for p in pts]
 
 
 @dataclass(frozen=True)
@@ -226,5 +228,11 @@ def rotate_rpy(p: Vec3, rpy: Vec3) -> Vec3:
     return (x, y, z)
 
 
-def _add(a: Vec3, b: Vec3) -> Vec3:
+def add(a: Vec3, b: Vec3) -> Vec3:
+    """The sum of two vectors."""
     return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
+
+
+def variant_rng(kind: str, variant: int) -> np.random.Generator:
+    """Deterministic random numbers for one variant of one kind (the library is rebuilt byte for byte)."""
+    return np.random.default_rng(sum(ord(ch) * (i + 1) for i, ch in enumerate(kind)) * 100 + variant)

@@ -9,26 +9,25 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement, extent_box
+from acrg_bullet.library.palettes import (
+    BLACK,
+    BLUE,
+    CHARCOAL,
+    CREAM,
+    GOLD,
+    GREEN,
+    MIRROR,
+    OAK,
+    OCHRE,
+    RED,
+    SAND,
+    STEEL,
+    WALNUT,
+    WHITE,
+    WINDOW_GLASS,
+)
+from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement, extent_box, variant_rng
 from acrg_bullet.library.registry import register
-
-WHITE: RGBA = (0.92, 0.92, 0.90, 1.0)
-CREAM: RGBA = (0.89, 0.84, 0.72, 1.0)
-BLACK: RGBA = (0.11, 0.11, 0.12, 1.0)
-CHARCOAL: RGBA = (0.24, 0.24, 0.26, 1.0)
-STEEL: RGBA = (0.70, 0.72, 0.74, 1.0)
-OAK: RGBA = (0.72, 0.54, 0.34, 1.0)
-WALNUT: RGBA = (0.40, 0.26, 0.16, 1.0)
-GOLD: RGBA = (0.72, 0.60, 0.32, 1.0)
-RED: RGBA = (0.60, 0.26, 0.23, 1.0)
-BLUE: RGBA = (0.29, 0.38, 0.53, 1.0)
-GREEN: RGBA = (0.38, 0.48, 0.38, 1.0)
-SAND: RGBA = (0.76, 0.70, 0.60, 1.0)
-OCHRE: RGBA = (0.80, 0.62, 0.28, 1.0)
-GLASS: RGBA = (0.66, 0.78, 0.86, 1.0)
-MIRROR: RGBA = (0.80, 0.86, 0.90, 1.0)
 
 RUG_T = 0.005  # rug slab thickness
 LAYER = 0.001  # thickness of one pattern layer lying on a rug
@@ -56,10 +55,6 @@ def _frame(w: float, h: float, bar: float, y0: float, y1: float, rgba: RGBA, z0:
         _bx(-hw, -hw + bar, y0, y1, z0 + bar, z0 + h - bar, rgba),
         _bx(hw - bar, hw, y0, y1, z0 + bar, z0 + h - bar, rgba),
     ]
-
-
-def _rng(kind: str, variant: int) -> np.random.Generator:
-    return np.random.default_rng(sum(ord(ch) * (i + 1) for i, ch in enumerate(kind)) * 100 + variant)
 
 
 # --- rug -------------------------------------------------------------------------------------
@@ -131,7 +126,7 @@ def painting(v: int) -> AssetSpec:
     frame, canvas = [(WALNUT, CREAM), (BLACK, WHITE), (GOLD, SAND), (OAK, (0.78, 0.84, 0.86, 1.0))][v]
     d = 0.03
     y0 = -d / 2
-    rng = _rng("Painting", v)
+    rng = variant_rng("Painting", v)
     palette = [RED, BLUE, GREEN, OCHRE, CHARCOAL, WALNUT, (0.85, 0.55, 0.45, 1.0)]
     parts = _frame(w, h, bar, y0, d / 2, frame)
     parts.append(_bx(-w / 2 + bar, w / 2 - bar, y0, 0.0, bar, h - bar, canvas))
@@ -176,7 +171,7 @@ def window(v: int) -> AssetSpec:
     parts = [_bx(-hw - 0.04, hw + 0.04, y0, d / 2, 0.0, sill_h, frame_c)]  # sill
     parts += _frame(w, h - sill_h, bar, y0, fy1, frame_c, z0=sill_h)
     gz0, gz1 = sill_h + bar, h - bar
-    parts.append(_bx(-hw + bar, hw - bar, y0, y0 + d * 0.35, gz0, gz1, GLASS))
+    parts.append(_bx(-hw + bar, hw - bar, y0, y0 + d * 0.35, gz0, gz1, WINDOW_GLASS))
     mb = 0.035
     my0, my1 = y0 + d * 0.3, fy1 - 0.005
     if v == 0:  # two casements, each with a transom bar
@@ -237,7 +232,7 @@ def door(v: int) -> AssetSpec:
                 )
             )
     else:  # glass light over a low panel
-        parts.append(_bx(-hw + 0.14, hw - 0.14, py0, py1, 1.1, lh - 0.15, GLASS, False))
+        parts.append(_bx(-hw + 0.14, hw - 0.14, py0, py1, 1.1, lh - 0.15, WINDOW_GLASS, False))
         parts.append(_bx(-hw + 0.14, hw - 0.14, py0, py1, 0.2, 0.9, panel, False))
     hx = hw - 0.07
     parts += [

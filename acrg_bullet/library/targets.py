@@ -11,6 +11,31 @@ from __future__ import annotations
 
 import math
 
+from acrg_bullet.library.palettes import (
+    COPPER,
+    GREY,
+    LIT_GREEN,
+    LIT_RED,
+    MUSTARD,
+    OFF_WHITE,
+    SCREEN,
+    WARM_LIGHT,
+    WHITE,
+    WOOD_DARK,
+    WOOD_LIGHT,
+    WOOD_MID,
+)
+
+# the objects' own shades of these names (see acrg_bullet.library.palettes)
+from acrg_bullet.library.palettes import OBJECT_BLACK as BLACK
+from acrg_bullet.library.palettes import OBJECT_BLUE as BLUE
+from acrg_bullet.library.palettes import OBJECT_CHARCOAL as CHARCOAL
+from acrg_bullet.library.palettes import OBJECT_CREAM as CREAM
+from acrg_bullet.library.palettes import OBJECT_DARK_STEEL as DARK_STEEL
+from acrg_bullet.library.palettes import OBJECT_GLASS as GLASS
+from acrg_bullet.library.palettes import OBJECT_GREEN as GREEN
+from acrg_bullet.library.palettes import OBJECT_RED as RED
+from acrg_bullet.library.palettes import OBJECT_STEEL as STEEL
 from acrg_bullet.library.parts import (
     RGBA,
     AssetSpec,
@@ -18,35 +43,12 @@ from acrg_bullet.library.parts import (
     Part,
     Placement,
     Vec3,
+    add,
     lathe,
     rotate_rpy,
     torus,
 )
 from acrg_bullet.library.registry import register
-
-# --- palettes (shared across kinds) ------------------------------------------------------------
-
-WHITE: RGBA = (0.92, 0.92, 0.90, 1.0)
-OFF_WHITE: RGBA = (0.90, 0.88, 0.82, 1.0)
-CREAM: RGBA = (0.90, 0.84, 0.68, 1.0)
-BLACK: RGBA = (0.08, 0.08, 0.09, 1.0)
-CHARCOAL: RGBA = (0.22, 0.22, 0.24, 1.0)
-GREY: RGBA = (0.55, 0.56, 0.57, 1.0)
-STEEL: RGBA = (0.72, 0.73, 0.75, 1.0)
-DARK_STEEL: RGBA = (0.45, 0.47, 0.50, 1.0)
-WOOD_LIGHT: RGBA = (0.76, 0.60, 0.42, 1.0)
-WOOD_MID: RGBA = (0.55, 0.38, 0.22, 1.0)
-WOOD_DARK: RGBA = (0.33, 0.21, 0.12, 1.0)
-RED: RGBA = (0.64, 0.20, 0.18, 1.0)
-BLUE: RGBA = (0.26, 0.36, 0.55, 1.0)
-GREEN: RGBA = (0.36, 0.50, 0.36, 1.0)
-MUSTARD: RGBA = (0.80, 0.64, 0.28, 1.0)
-COPPER: RGBA = (0.70, 0.45, 0.30, 1.0)
-SCREEN: RGBA = (0.05, 0.07, 0.11, 1.0)
-GLASS: RGBA = (0.62, 0.72, 0.76, 1.0)
-LIT_GREEN: RGBA = (0.35, 0.95, 0.55, 1.0)
-LIT_RED: RGBA = (1.00, 0.30, 0.25, 1.0)
-WARM_LIGHT: RGBA = (1.00, 0.93, 0.70, 1.0)
 
 ZERO: Vec3 = (0.0, 0.0, 0.0)
 ALONG_X: Vec3 = (0.0, math.pi / 2, 0.0)  # rpy that turns a cylinder's axis onto x
@@ -159,14 +161,10 @@ class _Asset:
         raw = AssetSpec(kind, variant, placement, self.parts, self.meshes)
         lo, hi = raw.bounds()
         off = (-(lo[0] + hi[0]) / 2, -(lo[1] + hi[1]) / 2, -lo[2])
-        parts = [p if p.shape == "mesh" else Part(p.shape, p.size, _add(p.xyz, off), p.rgba, p.rpy, p.mesh,
+        parts = [p if p.shape == "mesh" else Part(p.shape, p.size, add(p.xyz, off), p.rgba, p.rpy, p.mesh,
                                                   p.collide) for p in self.parts]
         meshes = {k: _moved(m, xyz=off) for k, m in self.meshes.items()}
         return AssetSpec(kind, variant, placement, parts, meshes, mass=mass, **kw)
-
-
-def _add(a: Vec3, b: Vec3) -> Vec3:
-    return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
 
 
 # --- shared details -----------------------------------------------------------------------------
@@ -483,7 +481,7 @@ def _shade(name: str, a: _Asset, tip: Vec3, tilt: float, r_mouth: float, length:
                 (0.0, 0.0)]
     a.mesh(name, _moved(lathe(prof, 32), rpy=(tilt, 0.0, 0.0), xyz=tip), rgba, collide=False)
     axis = rotate_rpy((0.0, 0.0, -length * 0.6), (tilt, 0.0, 0.0))
-    a.sphere(r_mouth * 0.35, _add(tip, axis), WARM_LIGHT, collide=False)
+    a.sphere(r_mouth * 0.35, add(tip, axis), WARM_LIGHT, collide=False)
 
 
 @register("DeskLamp", 3)

@@ -8,14 +8,15 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+from acrg_bullet.roomspec.folders import data_folder
+
 ASSETS_ENV = "ACRG_ASSETS_DIR"
 WALK_ON_KINDS = frozenset({"Rug"})  # kinds the agent walks over: not obstacles for the grid or the checks
 
 
-def assets_dir() -> Path:
-    """The asset library folder: ``$ACRG_ASSETS_DIR`` or the repository's ``assets/``."""
-    env = os.environ.get(ASSETS_ENV)
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "assets"
+def assets_dir(override: str | os.PathLike | None = None) -> Path:
+    """The asset library folder: ``override``, ``$ACRG_ASSETS_DIR``, the checkout's or the packaged ``assets/``."""
+    return data_folder("assets", ASSETS_ENV, override)
 
 
 @dataclass(frozen=True)
@@ -106,4 +107,4 @@ def _load(root: str) -> Catalog:
 
 def load_catalog(root: str | os.PathLike | None = None) -> Catalog:
     """The catalog of the library in ``root`` (default :func:`assets_dir`)."""
-    return _load(str(Path(root) if root else assets_dir()))
+    return _load(str(assets_dir(root)))

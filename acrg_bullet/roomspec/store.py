@@ -13,6 +13,7 @@ from pathlib import Path
 
 from acrg_bullet.config import ROOM_TYPES, parse_room_name, split_of
 from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.folders import data_folder
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.roomspec.materials import MATERIALS
 from acrg_bullet.roomspec.spec import (
@@ -30,10 +31,9 @@ MANIFEST = "manifest.json"
 SCENES_ENV = "ACRG_SCENES_DIR"
 
 
-def scenes_dir() -> Path:
-    """The room-set folder: ``$ACRG_SCENES_DIR`` or the repository's ``scenes/``."""
-    env = os.environ.get(SCENES_ENV)
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "scenes"
+def scenes_dir(override: str | os.PathLike | None = None) -> Path:
+    """The room-set folder: ``override``, ``$ACRG_SCENES_DIR``, the checkout's or the packaged ``scenes/``."""
+    return data_folder("scenes", SCENES_ENV, override)
 
 
 def read_manifest(root: Path) -> dict:
@@ -46,10 +46,19 @@ def read_manifest(root: Path) -> dict:
     return data
 
 
-def write_manifest(root: Path, entries: dict[str, dict], generator_version: int, library_version: int) -> None:
+def write_manifest(root: Path, entries: dict[str, dict], generator_version: int, library_version: int) -> bool:
+    """Write ``root/manifest.json`` unless it already says this; returns whether it wrote.
+
+    An up-to-date build leaves the file alone, so a committed room set is not touched by reading it.
+    """
     data = {"generator_version": generator_version, "library_version": library_version,
             "rooms": dict(sorted(entries.items()))}
-    atomic_write(root / MANIFEST, json.dumps(data, indent=1, sort_keys=True) + "\n")
+    text = json.dumps(data, indent=1, sort_keys=True) + "\n"
+    path = root / MANIFEST
+    if path.is_file() and path.read_text() == text:
+        return False
+    atomic_write(path, text)
+    return True
 
 
 def manifest_entry(spec: RoomSpec, text: str) -> dict:
@@ -76,7 +85,7 @@ def load_spec(name_or_path: str | Path, root: Path | None = None, catalog: Catal
     Raises:
         SpecError: naming the file and the field that is wrong, unknown or edited by hand.
     """
-    root = Path(root) if root else scenes_dir()
+    root = scenes_dir(root)
     path = Path(name_or_path)
     if path.suffix != ".json":
         try:
@@ -104,9 +113,10 @@ def load_spec(name_or_path: str | Path, root: Path | None = None, catalog: Catal
     return spec
 
 
-def load_room_set(root: Path | None = None, split: str | None = None, room_type: str | None = None) -> list[RoomSpec]:
+def load_room_set(root: Path | None = None, split: str | None = None, room_type: str | None = None,
+                  catalog: Catalog | None = None) -> list[RoomSpec]:
     """All specs listed in the manifest, optionally filtered, in canonical order."""
-    root = Path(root) if root else scenes_dir()
+    root = scenes_dir(root)
     names = sorted(read_manifest(root)["rooms"], key=lambda n: (ROOM_TYPES.index(parse_room_name(n)[0]), n))
-    specs = [load_spec(n, root) for n in names]
+    specs = [load_spec(n, root, catalog) for n in names]
     return [s for s in specs if (split is None or s.split == split) and (room_type is None or s.room_type == room_type)]

@@ -62,9 +62,9 @@ def resolve_rooms(rooms: Iterable[str] | None) -> list[str]:
     return list(dict.fromkeys(out))
 
 
-def up_to_date(name: str, root: Path) -> bool:
+def up_to_date(name: str, root: Path, assets: str | None = None) -> bool:
     try:
-        spec = load_spec(name, root)
+        spec = load_spec(name, root, load_catalog(assets))
     except (SpecError, FileNotFoundError, KeyError):
         return False
     return spec.generator_version == GENERATOR_VERSION
@@ -79,7 +79,7 @@ def build_specs(root: Path, rooms: list[str], workers: int = 1, force: bool = Fa
         log.warning("manifest from generator %s; rebuilding with %s", manifest["generator_version"], GENERATOR_VERSION)
         manifest = {"rooms": {}}
     entries = dict(manifest["rooms"])
-    todo = [n for n in rooms if force or not up_to_date(n, root)]
+    todo = [n for n in rooms if force or not up_to_date(n, root, assets)]
     stats: list[RoomStats] = []
     bar = tqdm(total=len(todo), unit="room", disable=not progress, desc="rooms")
     jobs = [(n, assets) for n in todo]

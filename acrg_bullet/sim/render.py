@@ -12,7 +12,11 @@ software otherwise). Two PyBullet facts shape the API:
 * once loaded, the plugin serves every ``getCameraImage`` of that client, whatever ``renderer``
   flag is passed, and unloading it leaves the client's existing bodies invisible to TinyRenderer;
 * the plugin keeps process-wide state: with two live EGL clients, unloading one can make the
-  other's next frame segfault, so :func:`load_egl` allows one live EGL client per process.
+  other's next frame segfault, so :func:`load_egl` allows one live EGL client per process (the
+  registry of :mod:`acrg_bullet.sim.client`);
+* the plugin prints with C stdio, below Python's streams: on loading (the GL strings, which
+  :func:`capture_output` reads), on every frame and on unloading (which :func:`silence_stdout` and
+  :func:`capture_output` keep off the user's terminal, without touching anything of the user's).
 
 ``auto`` picks EGL only where it loads, renders a probe scene correctly and is either on a GPU or
 faster than TinyRenderer; the decision is made once per process (per frame size) and logged.
@@ -31,14 +35,17 @@ import os
 import re
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numpy as np
 import pybullet as p
 
 from acrg_bullet.config import CAMERA_HEIGHT, FOV_DEG
+from acrg_bullet.sim.client import connect, egl_clients, egl_lock, holds_egl, register_egl, unregister_egl
 
 log = logging.getLogger(__name__)
 
@@ -59,8 +66,7 @@ _SEG_UID_BITS = (1 << 24) - 1  # seg = uid + (link + 1) << 24 with ER_SEGMENTATI
 _LIGHT = dict(lightDirection=[0.4, -0.6, 1.0], lightAmbientCoeff=0.6, lightDiffuseCoeff=0.5,
               lightSpecularCoeff=0.05, shadow=0)
 
-
-_EGL_CLIENTS: set[int] = set()  # clients with the EGL plugin loaded (it prints on every frame)
+T = TypeVar("T")
 
 
 class RendererError(RuntimeError):
@@ -120,12 +126,11 @@ def linear_depth(buffer: np.ndarray, near: float = NEAR, far: float = FAR) -> np
 
 
 def _camera_image(client: int, view: list[float], size: int, renderer: int, fov_deg: float) -> Frame:
-    quiet = silenced_stdout() if client in _EGL_CLIENTS else contextlib.nullcontext()
-    with quiet:
-        _, _, rgba, depth, seg = p.getCameraImage(
-            size, size, viewMatrix=view, projectionMatrix=projection_matrix(fov_deg),
-            renderer=renderer, flags=0, physicsClientId=client, **_LIGHT,
-        )
+    def shoot() -> tuple:
+        return p.getCameraImage(size, size, viewMatrix=view, projectionMatrix=projection_matrix(fov_deg),
+                                renderer=renderer, flags=0, physicsClientId=client, **_LIGHT)
+
+    _, _, rgba, depth, seg = silence_stdout(shoot) if holds_egl(client) else shoot()
     rgba = np.asarray(rgba, dtype=np.uint8).reshape(size, size, 4)
     depth = linear_depth(np.asarray(depth, dtype=np.float32).reshape(size, size))
     seg = np.asarray(seg, dtype=np.int32).reshape(size, size)
@@ -185,88 +190,85 @@ def check_frame(frame: Frame, expected_uids: Iterable[int], expect_content: bool
         raise BadFrameError(f"mask and depth disagree on {bad:.1%} of pixels (expected <= {max_inconsistent:.1%})")
 
 
-# --- instance masks -----------------------------------------------------------------------------
-
-def instance_ids(room) -> list[str]:
-    """The room's non-structural body ids, sorted: index ``k`` of an instance mask names ``ids[k]``."""
-    return sorted(n for n in room.uids if n not in room.structure)
-
-
-def instance_lut(room, ids: list[str] | None = None) -> np.ndarray:
-    """Lookup table ``lut[uid + 1]`` -> instance index; -1 for background and structure."""
-    ids = instance_ids(room) if ids is None else ids
-    lut = np.full(max(room.uids.values()) + 2, -1, dtype=np.int16)
-    for k, name in enumerate(ids):
-        lut[room.uids[name] + 1] = k
-    return lut
-
-
-def instance_mask(seg: np.ndarray, room, ids: list[str] | None = None) -> np.ndarray:
-    """Map a mask of PyBullet uids (``Frame.seg``) to instance indices into ``ids`` (int16).
-
-    Args:
-        seg: int array of body uids, -1 for background.
-        room: the ``LoadedRoom`` the uids belong to.
-        ids: instance ids in index order; default :func:`instance_ids` (sorted).
-
-    Returns:
-        int16 array shaped like ``seg``: the index of the instance, -1 for structure (floor,
-        ceiling, walls) and background.
-    """
-    lut = instance_lut(room, ids)
-    if seg.size and (seg.min() < -1 or seg.max() >= len(lut) - 1):
-        raise BadFrameError(f"segmentation ids in [{seg.min()}, {seg.max()}] outside the room's uids "
-                            f"[-1, {len(lut) - 2}]")
-    return lut[seg + 1]
-
-
 # --- the EGL plugin -----------------------------------------------------------------------------
 
-_libc = ctypes.CDLL(None)
+_REDIRECT_LOCK = threading.RLock()  # descriptors are process-wide: one redirection at a time
 
 
-@contextlib.contextmanager
-def captured_output(fds: tuple[int, ...] = (1, 2)) -> Iterator[list[str]]:
-    """Capture what C code writes to file descriptors ``fds`` (the EGL plugin's banner) into a list."""
-    out: list[str] = []
-    sys.stdout.flush()
-    sys.stderr.flush()
-    _libc.fflush(None)  # pending C output belongs to the real streams, not to the capture
-    saved = [os.dup(fd) for fd in fds]
-    with tempfile.TemporaryFile() as tmp:
-        for fd in fds:
-            os.dup2(tmp.fileno(), fd)
-        try:
-            yield out
-        finally:
-            _libc.fflush(None)  # C stdio buffers a redirected stream; empty it before switching back
-            for fd, keep in zip(fds, saved):
-                os.dup2(keep, fd)
-                os.close(keep)
-            tmp.seek(0)
-            out.append(tmp.read().decode(errors="replace"))
+def _flush_python_streams() -> None:
+    """Flush ``sys.stdout`` and ``sys.stderr``, whatever they are now (None under pythonw, a
+    notebook's stream, pytest's capture): what Python buffered belongs where it was headed."""
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(AttributeError, OSError, ValueError):  # None, no flush, or closed
+            stream.flush()
 
 
-@functools.lru_cache(maxsize=1)
-def _devnull() -> int:
-    return os.open(os.devnull, os.O_WRONLY)
-
-
-@contextlib.contextmanager
-def silenced_stdout() -> Iterator[None]:
-    """Send fd 1 to /dev/null meanwhile: the EGL plugin prints a line on every frame it renders.
-
-    Cheap (a few system calls); output other threads write to fd 1 meanwhile is lost too.
-    """
-    _libc.fflush(None)
-    saved = os.dup(1)
-    os.dup2(_devnull(), 1)
+@functools.cache
+def _c_stdio_flush() -> Callable[[], object]:
+    """``fflush(NULL)`` of the C library, or a no-op where there is none to load (Windows)."""
     try:
-        yield
+        return functools.partial(ctypes.CDLL(None).fflush, None)
+    except (AttributeError, OSError, TypeError):
+        return lambda: 0
+
+
+@contextlib.contextmanager
+def _redirected(fds: tuple[int, ...], target: int) -> Iterator[None]:
+    """Point the descriptors ``fds`` at ``target`` meanwhile, then back, whatever happens.
+
+    Private on purpose: only our own C calls run inside (:func:`capture_output`,
+    :func:`silence_stdout`), never user code. The lock serialises redirections: two threads
+    redirecting at once would restore each other's saved descriptors and could leave fd 1 on a
+    closed temporary file for good.
+    """
+    with _REDIRECT_LOCK:
+        _flush_python_streams()  # the user's pending output goes out before the switch, not into it
+        _c_stdio_flush()()
+        saved: list[tuple[int, int, bool]] = []
+        try:
+            for fd in fds:
+                try:
+                    keep = os.dup(fd)
+                except OSError:  # a closed descriptor: nothing to protect, and nothing to write to
+                    continue
+                saved.append((fd, keep, os.get_inheritable(fd)))
+                os.dup2(target, fd)
+            yield
+        finally:
+            _c_stdio_flush()()  # C stdio buffers a redirected stream: empty it into the target first
+            for fd, keep, inheritable in reversed(saved):
+                os.dup2(keep, fd, inheritable)
+                os.close(keep)
+            _flush_python_streams()
+
+
+def capture_output(call: Callable[[], T], fds: tuple[int, ...] = (1, 2)) -> tuple[T, str]:
+    """Run ``call`` (a C call: the plugin's load or unload) with ``fds`` sent to a temporary file.
+
+    Returns ``call``'s result and the text written to ``fds`` meanwhile. Only ``call`` runs
+    redirected; Python's streams are flushed before and after, so what the user printed never ends
+    up here. Descriptors are process-wide, though: what another thread writes to them during the
+    call is captured too.
+    """
+    with tempfile.TemporaryFile() as tmp:
+        with _redirected(fds, tmp.fileno()):
+            result = call()
+        tmp.seek(0)
+        return result, tmp.read().decode(errors="replace")
+
+
+def silence_stdout(call: Callable[[], T]) -> T:
+    """Run ``call`` with fd 1 sent to /dev/null: the EGL plugin prints a line on every frame.
+
+    A few system calls per frame (a temporary file would cost a quarter of a 64 px EGL frame); what
+    another thread writes to fd 1 during the call is lost with the plugin's line.
+    """
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        with _redirected((1,), devnull):
+            return call()
     finally:
-        _libc.fflush(None)
-        os.dup2(saved, 1)
-        os.close(saved)
+        os.close(devnull)
 
 
 def egl_plugin_path() -> str | None:
@@ -297,29 +299,35 @@ def parse_gl_banner(text: str) -> GlInfo:
                   int(devices.group(1)) if devices else None)
 
 
-def load_egl(client: int) -> tuple[int, GlInfo]:
-    """Load the EGL plugin into ``client`` (which must hold no bodies yet); its id and GL strings."""
+def load_egl(client: int, owner: object | None = None) -> tuple[int, GlInfo]:
+    """Load the EGL plugin into ``client`` (which must hold no bodies yet); its id and GL strings.
+
+    Args:
+        client: PyBullet client id.
+        owner: who may unregister the plugin again (:func:`acrg_bullet.sim.client.unregister_egl`);
+            by default no one: the entry then lasts until the client disconnects.
+    """
     path = egl_plugin_path()
     if path is None:
         raise RendererError("this pybullet build has no eglRenderer plugin (pkgutil.get_loader('eglRenderer') "
                             "is None); use ACRG_RENDERER=tiny")
-    _EGL_CLIENTS.difference_update({c for c in _EGL_CLIENTS if c == client or not p.isConnected(c)})  # stale ids
-    if _EGL_CLIENTS:
-        raise EglBusyError(f"client {sorted(_EGL_CLIENTS)} already holds the EGL plugin in this process; two "
-                           "live EGL clients can crash PyBullet (a segfault once the first is unloaded): close "
-                           "that Renderer or disconnect its client first")
-    bodies = p.getNumBodies(physicsClientId=client)
-    if bodies:
-        raise RendererError(f"client {client} already holds {bodies} bodies; the EGL plugin only sees bodies "
-                            "created after it loads, so attach the renderer before loading the room")
-    with captured_output() as banner:
-        plugin = p.loadPlugin(path, "_eglRendererPlugin", physicsClientId=client)
-    text = banner[0] if banner else ""
-    log.debug("eglRenderer plugin output:\n%s", text)
-    if plugin < 0:
-        raise RendererError(f"p.loadPlugin({path!r}, '_eglRendererPlugin') failed (returned {plugin}); "
-                            f"plugin output: {text.strip()[-300:]!r}")
-    _EGL_CLIENTS.add(client)
+    with egl_lock():  # the busy check and the registration are one step, whatever other threads do
+        others = [c for c in egl_clients() if c != client]  # ``client`` itself: an id reused by p.connect
+        if others:
+            raise EglBusyError(f"client {others} already holds the EGL plugin in this process; two live EGL "
+                               "clients can crash PyBullet (a segfault once the first is unloaded): close that "
+                               "Renderer or disconnect its client first (and connect through "
+                               "acrg_bullet.sim.world.connect, which knows a reused client id is free)")
+        bodies = p.getNumBodies(physicsClientId=client)
+        if bodies:
+            raise RendererError(f"client {client} already holds {bodies} bodies; the EGL plugin only sees bodies "
+                                "created after it loads, so attach the renderer before loading the room")
+        plugin, text = capture_output(lambda: p.loadPlugin(path, "_eglRendererPlugin", physicsClientId=client))
+        log.debug("eglRenderer plugin output:\n%s", text)
+        if plugin < 0:
+            raise RendererError(f"p.loadPlugin({path!r}, '_eglRendererPlugin') failed (returned {plugin}); "
+                                f"plugin output: {text.strip()[-300:]!r}")
+        register_egl(client, object() if owner is None else owner)
     return plugin, parse_gl_banner(text)
 
 
@@ -343,7 +351,7 @@ class Renderer:
         self.plugin: int | None = None
         self.gl = GlInfo()
         if backend == "egl":
-            self.plugin, self.gl = load_egl(client)
+            self.plugin, self.gl = load_egl(client, owner=self)
 
     @property
     def flag(self) -> int:
@@ -358,19 +366,23 @@ class Renderer:
         return frame
 
     def close(self) -> None:
-        """Unload the plugin (the client's bodies then render with neither backend: reload them)."""
-        if self.plugin is not None:
-            with captured_output():
-                p.unloadPlugin(self.plugin, physicsClientId=self.client)
-            _EGL_CLIENTS.discard(self.client)
-            self.plugin = None
+        """Unload the plugin (the client's bodies then render with neither backend: reload them).
+
+        Harmless when called twice, after the user disconnected the client, or once the client's id
+        names another connection (whose plugin this renderer must not unload).
+        """
+        plugin, self.plugin = self.plugin, None
+        if plugin is None:
+            return
+        with egl_lock():
+            if unregister_egl(self.client, self):
+                capture_output(lambda: p.unloadPlugin(plugin, physicsClientId=self.client))
 
 
 def connect_rendering(backend: str | None = None, size: int = PROBE_SIZE) -> tuple[int, Renderer]:
     """A headless client with gravity and its renderer attached, ready for ``load_room``."""
     choice = resolve_backend(backend, size)
-    client = p.connect(p.DIRECT)
-    p.setGravity(0, 0, -9.81, physicsClientId=client)
+    client = connect()
     try:
         return client, Renderer(client, choice.backend)
     except Exception:
@@ -455,8 +467,8 @@ def probe_egl(size: int = PROBE_SIZE, frames: int = 12,
         frames: frames timed per backend.
         scene: builds the scene in a client and returns its body uids.
     """
-    tiny_client = p.connect(p.DIRECT)
-    egl_client = p.connect(p.DIRECT)
+    tiny_client = connect()
+    egl_client = connect()
     try:
         uids = scene(tiny_client)
         tiny_frames, tiny_ms = _time_frames(tiny_client, p.ER_TINY_RENDERER, size, frames)
@@ -486,9 +498,7 @@ def probe_egl(size: int = PROBE_SIZE, frames: int = 12,
                       f"(expected <= {PROBE_MAX_MEDIAN_DEPTH_GAP} m)"
         return Probe(size, True, gl, not problem, problem, agree, gap, tiny_ms, egl_ms)
     finally:
-        with captured_output():  # the plugin says goodbye on stdout
-            p.disconnect(egl_client)
-        _EGL_CLIENTS.discard(egl_client)
+        capture_output(lambda: p.disconnect(egl_client))  # the plugin says goodbye on stdout
         p.disconnect(tiny_client)
 
 

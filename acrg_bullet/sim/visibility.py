@@ -1,5 +1,9 @@
 """Which object instances a frame sees, with per-instance pixel statistics (SPEC 1 "success").
 
+Instances are a room's non-structural bodies; their index order is :func:`instance_ids` (sorted).
+One lookup table (:func:`instance_lut`) maps the body uids of a segmentation mask to instance
+indices, for :func:`instance_mask` (a room's frame) and :func:`visible_instances` (any mapping).
+
 An instance is visible when at least ``min_pixels(size)`` pixels of the segmentation show it
 and its nearest pixel lies within ``VISIBILITY_DISTANCE`` of the camera (Euclidean, along the
 pixel's ray). Boxes are ``(x1, y1, x2, y2)`` in pixel-edge coordinates: ``x1, y1`` inclusive,
@@ -9,17 +13,14 @@ pixel's ray). Boxes are ``(x1, y1, x2, y2)`` in pixel-edge coordinates: ``x1, y1
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-import pybullet as p
 
-from acrg_bullet.config import CAMERA_HEIGHT, FOV_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
-from acrg_bullet.sim.graph import StateGraph
-from acrg_bullet.sim.grid import cell_xy
-from acrg_bullet.sim.render import Frame, render, view_matrix
+from acrg_bullet.config import FOV_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
+from acrg_bullet.sim.render import BadFrameError, Frame
 from acrg_bullet.sim.world import LoadedRoom
 
 # At 300 x 300 about a 7 x 7 patch: a phone face-on at 1.5 m covers ~75 pixels, a light switch ~150.
@@ -92,6 +93,91 @@ def label_stats(labels: np.ndarray, depth: np.ndarray, n_labels: int, fov_deg: f
     return LabelStats(pixels, boxes.astype(np.int32), mean_depth, nearest)
 
 
+# --- instance masks -----------------------------------------------------------------------------
+
+def instance_uids(room: LoadedRoom) -> dict[int, str]:
+    """Body uid -> instance id of every non-structural body of a loaded room."""
+    return {uid: name for name, uid in room.uids.items() if name not in room.structure}
+
+
+def instance_ids(room: LoadedRoom) -> list[str]:
+    """The room's non-structural body ids, sorted: index ``k`` of an instance mask names ``ids[k]``."""
+    return sorted(instance_uids(room).values())
+
+
+def instance_lut(uid_to_instance: Mapping[int, str], ids: Sequence[str] | None = None) -> np.ndarray:
+    """The lookup table ``lut[uid + 1]`` -> index of the uid's instance in ``ids`` (int16).
+
+    Args:
+        uid_to_instance: body uid -> instance id; bodies not listed (walls, floor) map to -1.
+        ids: instance ids in index order; default the sorted ids of ``uid_to_instance``.
+
+    Its first entry (background, uid -1) and its last are -1, so :func:`label_image` can clip
+    any uid beyond the table onto -1.
+    """
+    ids = sorted(set(uid_to_instance.values())) if ids is None else ids
+    col = {name: k for k, name in enumerate(ids)}
+    missing = sorted(set(ids) - set(uid_to_instance.values()))
+    if missing:
+        raise ValueError(f"instance ids {missing[:5]} have no body uid here")
+    lut = np.full(max(uid_to_instance, default=-1) + 3, -1, dtype=np.int16)
+    for uid, name in uid_to_instance.items():
+        if uid < 0:
+            raise ValueError(f"body uid {uid} for {name!r}; expected a PyBullet uid >= 0")
+        lut[uid + 1] = col.get(name, -1)
+    return lut
+
+
+def label_image(seg: np.ndarray, lut: np.ndarray) -> np.ndarray:
+    """Map a mask of body uids (-1 for background) to labels through ``lut`` (:func:`instance_lut`)."""
+    return lut[np.clip(seg.astype(np.int64) + 1, 0, len(lut) - 1)]
+
+
+def instance_mask(seg: np.ndarray, room: LoadedRoom, ids: Sequence[str] | None = None) -> np.ndarray:
+    """Map a mask of PyBullet uids (``Frame.seg``) to instance indices into ``ids`` (int16).
+
+    Args:
+        seg: int array of body uids, -1 for background.
+        room: the ``LoadedRoom`` the uids belong to.
+        ids: instance ids in index order; default :func:`instance_ids` (sorted).
+
+    Returns:
+        int16 array shaped like ``seg``: the index of the instance, -1 for structure (floor,
+        ceiling, walls) and background.
+
+    Raises:
+        BadFrameError: ``seg`` holds uids that are no body of the room.
+    """
+    top = max(room.uids.values())
+    if seg.size and (seg.min() < -1 or seg.max() > top):
+        raise BadFrameError(f"segmentation ids in [{seg.min()}, {seg.max()}] outside the room's uids [-1, {top}]")
+    return label_image(seg, instance_lut(instance_uids(room), instance_ids(room) if ids is None else ids))
+
+
+def instance_stats(frame: Frame, room: LoadedRoom, ids: Sequence[str], depth: np.ndarray | None = None,
+                   fov_deg: float = FOV_DEG) -> LabelStats:
+    """Statistics of every instance of ``ids`` in a frame of ``room`` (row ``k`` is ``ids[k]``).
+
+    Args:
+        frame: the rendered frame.
+        room: the room it shows.
+        ids: instance ids in index order.
+        depth: the depth to measure on, default ``frame.depth`` (the cache passes the depth it
+            stores, rounded to millimetres, so that live and cached detections agree).
+        fov_deg: the camera's field of view.
+    """
+    depth = frame.depth if depth is None else depth
+    return label_stats(instance_mask(frame.seg, room, ids), depth, len(ids), fov_deg)
+
+
+# --- what a frame sees ---------------------------------------------------------------------------
+
+def is_visible(pixels: np.ndarray, nearest: np.ndarray, min_px: int,
+               max_distance: float = VISIBILITY_DISTANCE) -> np.ndarray:
+    """The visibility rule on per-instance statistics: enough pixels, and the nearest one close enough."""
+    return (np.asarray(pixels) >= min_px) & (np.asarray(nearest) <= max_distance)
+
+
 @dataclass(frozen=True)
 class InstanceView:
     """How one instance appears in a frame."""
@@ -100,23 +186,6 @@ class InstanceView:
     box: tuple[int, int, int, int]  # x1, y1 inclusive; x2, y2 exclusive
     mean_depth: float
     nearest: float
-
-
-def _label_image(seg: np.ndarray, lut: np.ndarray) -> np.ndarray:
-    """Map body uids to labels through ``lut`` (index uid + 1; its first and last entries are -1,
-    so background and uids beyond the table give -1)."""
-    return lut[np.clip(seg.astype(np.int64) + 1, 0, len(lut) - 1)]
-
-
-def _lookup(uid_to_instance: Mapping[int, str]) -> tuple[list[str], np.ndarray]:
-    names = sorted(set(uid_to_instance.values()))
-    col = {n: k for k, n in enumerate(names)}
-    lut = np.full(max(uid_to_instance, default=-1) + 3, -1, dtype=np.int64)
-    for uid, name in uid_to_instance.items():
-        if uid < 0:
-            raise ValueError(f"body uid {uid} for {name!r}; expected a PyBullet uid >= 0")
-        lut[uid + 1] = col[name]
-    return names, lut
 
 
 def visible_instances(frame: Frame, uid_to_instance: Mapping[int, str], min_px: int | None = None,
@@ -130,18 +199,14 @@ def visible_instances(frame: Frame, uid_to_instance: Mapping[int, str], min_px: 
         max_distance: the nearest pixel must be at most this far from the camera.
         fov_deg: the camera's field of view.
     """
-    names, lut = _lookup(uid_to_instance)
-    stats = label_stats(_label_image(frame.seg, lut), frame.depth, len(names), fov_deg)
+    names = sorted(set(uid_to_instance.values()))
+    stats = label_stats(label_image(frame.seg, instance_lut(uid_to_instance, names)), frame.depth, len(names),
+                        fov_deg)
     min_px = min_pixels(frame.seg.shape[0]) if min_px is None else min_px
-    ok = (stats.pixels >= min_px) & (stats.nearest <= max_distance)
+    ok = is_visible(stats.pixels, stats.nearest, min_px, max_distance)
     return {names[k]: InstanceView(int(stats.pixels[k]), tuple(int(v) for v in stats.boxes[k]),
                                    float(stats.mean_depth[k]), float(stats.nearest[k]))
             for k in np.flatnonzero(ok)}
-
-
-def instance_uids(room: LoadedRoom) -> dict[int, str]:
-    """Body uid -> instance id of every non-structural body of a loaded room."""
-    return {uid: name for name, uid in room.uids.items() if name not in room.structure}
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,7 +224,7 @@ class VisibilityTable:
     @property
     def visible(self) -> np.ndarray:
         """Visible flags, bool [n_states, n_instances]."""
-        return (self.pixels >= self.min_px) & (self.nearest <= self.max_distance)
+        return is_visible(self.pixels, self.nearest, self.min_px, self.max_distance)
 
     def goals(self, instance_kind: Mapping[str, str],
               categories: Iterable[str] = TARGET_CATEGORIES) -> dict[str, np.ndarray]:
@@ -171,26 +236,3 @@ class VisibilityTable:
             if cols:
                 out[cat] = vis[:, cols].any(axis=1)
         return out
-
-
-def render_state(room: LoadedRoom, state, size: int, renderer: int = p.ER_TINY_RENDERER) -> Frame:
-    """The frame a state sees (camera at the cell, ``CAMERA_HEIGHT`` up)."""
-    x, y = cell_xy((state[0], state[1]))
-    return render(room.client, view_matrix(x, y, state[2], state[3], CAMERA_HEIGHT), size, renderer)
-
-
-def room_visibility(room: LoadedRoom, graph: StateGraph, size: int, renderer: int = p.ER_TINY_RENDERER,
-                    min_px: int | None = None, max_distance: float = VISIBILITY_DISTANCE) -> VisibilityTable:
-    """Render every state of ``graph`` at ``size`` px and tabulate every instance's view."""
-    names, lut = _lookup(instance_uids(room))
-    n, m = graph.n_states, len(names)
-    pixels = np.zeros((n, m), np.int32)
-    boxes = np.zeros((n, m, 4), np.int16)
-    mean_depth = np.full((n, m), np.nan, np.float32)
-    nearest = np.full((n, m), np.inf, np.float32)
-    for k, s in enumerate(graph.states):
-        frame = render_state(room, s, size, renderer)
-        st = label_stats(_label_image(frame.seg, lut), frame.depth, m)
-        pixels[k], boxes[k], mean_depth[k], nearest[k] = st.pixels, st.boxes, st.mean_depth, st.nearest
-    return VisibilityTable(tuple(names), pixels, boxes, mean_depth, nearest,
-                           min_pixels(size) if min_px is None else min_px, max_distance)

@@ -2,7 +2,8 @@
 
 Structural bodies get the names ``Floor``, ``Ceiling`` and ``Wall_<edge>_<piece>``; everything
 else is loaded from its URDF, fixed at its stored pose unless it is asked to be dynamic (the
-generator settles small objects that way).
+generator settles small objects that way). :func:`connect` (from :mod:`acrg_bullet.sim.client`)
+makes the client to load into.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import pybullet as p
 from acrg_bullet.roomspec.catalog import Catalog, load_catalog
 from acrg_bullet.roomspec.materials import MATERIALS
 from acrg_bullet.roomspec.spec import RoomSpec
+from acrg_bullet.sim.client import connect as connect  # where load_room's users get their client
 
 WALL_THICKNESS = 0.1
 SLAB = 0.05  # floor and ceiling slab thickness
@@ -105,9 +107,3 @@ def load_room(spec: RoomSpec, client: int, catalog: Catalog | None = None,
         )
     return room
 
-
-def connect() -> int:
-    """A headless PyBullet client with gravity."""
-    client = p.connect(p.DIRECT)
-    p.setGravity(0, 0, -9.81, physicsClientId=client)
-    return client

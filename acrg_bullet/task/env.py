@@ -26,12 +26,15 @@ from acrg_bullet.config import (
 )
 from acrg_bullet.data.cache import CacheSettings, RoomCache, cache_path, dequantise_depth, quantise_depth
 from acrg_bullet.data.episodes import Episode, RoomTable, TrainingSampler, load_episodes
+from acrg_bullet.data.presets import DEFAULT_PRESET, get_preset
 from acrg_bullet.data.presets import data_dir as default_data_dir
-from acrg_bullet.data.presets import get_preset
+from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.spec import RoomSpec
+from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy
-from acrg_bullet.sim.render import connect_rendering, instance_mask, view_matrix
+from acrg_bullet.sim.render import connect_rendering, view_matrix
 from acrg_bullet.sim.states import DONE
-from acrg_bullet.sim.visibility import label_stats
+from acrg_bullet.sim.visibility import instance_stats
 
 OBSERVATIONS = ("rgb", "depth", "detections")
 MAX_DETECTIONS = 32
@@ -63,8 +66,9 @@ def detection_rows(pixels: np.ndarray, boxes: np.ndarray, mean_depth: np.ndarray
 class _Room:
     """One room as the env sees it: the cache tables, detections per state, live renderer."""
 
-    def __init__(self, cache: RoomCache):
+    def __init__(self, cache: RoomCache, spec: RoomSpec | None = None):
         self.cache = cache
+        self.spec = spec  # the live backend's, checked against the cache's spec hash
         size = cache.settings.size
         cat_idx = np.array([TARGET_CATEGORIES.index(k) if k in TARGET_CATEGORIES else -1 for k in cache.kinds])
         self.category_index = cat_idx
@@ -109,7 +113,7 @@ class ObjectNavEnv(gym.Env):
     state (key), room, target, episode_id.
 
     Args:
-        preset: ``tiny`` | ``mini`` | ``paper``.
+        preset: ``tiny`` | ``mini`` (default) | ``paper``.
         split: ``train`` | ``val`` | ``test``.
         backend: ``offline`` (frames from the cache) or ``live`` (rendered by PyBullet now; the
             graph and paths still come from the cache).
@@ -119,14 +123,18 @@ class ObjectNavEnv(gym.Env):
         max_steps: override the step limit.
         renderer: ``auto`` | ``egl`` | ``tiny`` for the live backend (default: the one the cache was
             rendered with, so that live and offline observations are identical).
+        scenes_dir: room specs for the live backend (default: ``$ACRG_SCENES_DIR`` or the committed
+            ``scenes/``); a spec other than the one a cache was built from is refused.
+        assets_dir: asset library for the live backend (default: ``$ACRG_ASSETS_DIR`` or ``assets/``).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
-    def __init__(self, preset: str = "tiny", split: str = "train", backend: str = "offline",
+    def __init__(self, preset: str = DEFAULT_PRESET, split: str = "train", backend: str = "offline",
                  observations: Sequence[str] = OBSERVATIONS, data_dir: str | Path | None = None,
                  rooms: Sequence[str] | None = None, max_steps: int | None = None, renderer: str | None = None,
-                 render_mode: str | None = None):
+                 render_mode: str | None = None, scenes_dir: str | Path | None = None,
+                 assets_dir: str | Path | None = None):
         if split not in SPLITS:
             raise ValueError(f"split {split!r}; expected one of {SPLITS}")
         if backend not in BACKENDS:
@@ -149,7 +157,13 @@ class ObjectNavEnv(gym.Env):
                                  f"expected some of {names}")
             names = list(rooms)
         settings = CacheSettings.for_size(self.preset.size)
-        self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings)) for n in names}
+        self._catalog: Catalog | None = None
+        if backend == "live":  # render what the cache's graph was built from: same spec, or refuse now
+            self._catalog = load_catalog(assets_dir)
+            specs = {n: load_spec(n, scenes_dir, self._catalog) for n in names}
+            self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings, specs[n]), specs[n]) for n in names}
+        else:
+            self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings)) for n in names}
         self.size = self.preset.size
         self.max_steps_override = max_steps
         self.action_space = spaces.Discrete(len(ACTIONS))
@@ -256,21 +270,18 @@ class ObjectNavEnv(gym.Env):
     def _live_frame(self):
         room = self._room
         if room.live is None:
-            from acrg_bullet.roomspec.catalog import load_catalog
-            from acrg_bullet.roomspec.store import load_spec
             from acrg_bullet.sim.world import load_room
 
             # by default the backend the cache was rendered with, so live frames equal cached ones
             client, rend = connect_rendering(self.renderer or room.cache.renderer, self.size)
-            room.live = (client, rend, load_room(load_spec(room.cache.room), client, load_catalog()))
+            room.live = (client, rend, load_room(room.spec, client, self._catalog))
         client, rend, loaded = room.live
         i, j, rot, hor = (int(v) for v in room.cache.graph.states[self._state])
         x, y = cell_xy((i, j))
         frame = rend.render(view_matrix(x, y, rot, hor), self.size, room.cache.settings.fov_deg)
         depth_mm = quantise_depth(frame.depth)
         depth = dequantise_depth(depth_mm)
-        st = label_stats(instance_mask(frame.seg, loaded, room.cache.instances), depth, len(room.cache.instances),
-                         room.cache.settings.fov_deg)
+        st = instance_stats(frame, loaded, room.cache.instances, depth, room.cache.settings.fov_deg)
         det = detection_rows(st.pixels, st.boxes, st.mean_depth, st.nearest, room.category_index, self.size)
         return frame.rgb, depth, det
 

@@ -2,7 +2,7 @@
 
 1. verify the committed room set against its manifest; 2. regenerate a sample of rooms and
 compare bytes; 3. build the mini preset's offline caches and episode files (resumable);
-4. evaluate the reference policies (random, shortest path) on the mini test episodes;
+4. evaluate the reference agents (random, shortest path) on the mini test episodes;
 5. draw one room per type and one episode.
 """
 
@@ -18,7 +18,8 @@ import numpy as np
 from acrg_bullet.config import ROOM_TYPES, TARGET_CATEGORIES
 from acrg_bullet.roomspec.catalog import load_catalog
 from acrg_bullet.roomspec.spec import dumps
-from acrg_bullet.roomspec.store import load_room_set, scenes_dir
+from acrg_bullet.roomspec.store import load_room_set
+from acrg_bullet.roomspec.store import scenes_dir as resolve_scenes_dir
 from acrg_bullet.scenes.generator import generate_room
 from acrg_bullet.tools.show_scene import show_scene
 
@@ -37,18 +38,20 @@ def stack_images(paths: list[Path], out: Path) -> Path:
 
 
 def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS, preset: str = "mini", workers: int = 2,
-         data_dir: str | None = None) -> int:
+         data_dir: str | None = None, scenes_dir: str | None = None, assets_dir: str | None = None) -> int:
     from acrg_bullet.data.dataset import build_dataset
     from acrg_bullet.data.presets import get_preset
     from acrg_bullet.task.env import ObjectNavEnv
-    from acrg_bullet.task.evaluate import evaluate, oracle_policy, random_policy
+    from acrg_bullet.task.evaluate import evaluate
+    from acrg_bullet.task.references import RandomAgent, ShortestPathAgent, shortest_path_oracle
     from acrg_bullet.tools.show_episode import show_episode
 
-    catalog = load_catalog()
+    catalog = load_catalog(assets_dir)
     # 1. the committed room set loads and verifies against its manifest
     t0 = time.perf_counter()
-    specs = load_room_set()
-    print(f"[1/{STEPS}] {len(specs)} room specs in {scenes_dir()} verified in {time.perf_counter() - t0:.1f}s")
+    specs = load_room_set(scenes_dir, catalog=catalog)
+    print(f"[1/{STEPS}] {len(specs)} room specs in {resolve_scenes_dir(scenes_dir)} verified in "
+          f"{time.perf_counter() - t0:.1f}s")
     for rt in ROOM_TYPES:
         mine = [s for s in specs if s.room_type == rt]
         cats = [len({b.kind for b in s.bodies} & set(TARGET_CATEGORIES)) for s in mine]
@@ -67,26 +70,27 @@ def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS, preset: str = "mini", w
     # 3. the preset's offline caches and episode files
     p = get_preset(preset)
     t0 = time.perf_counter()
-    results, episodes = build_dataset(p, workers=workers, override=data_dir)
+    results, episodes = build_dataset(p, workers=workers, override=data_dir, scenes_dir=scenes_dir,
+                                      assets_dir=assets_dir)
     built = sum(r["states"] for r in results)
     print(f"[3/{STEPS}] {preset} preset: {len(p.rooms)} rooms at {p.size} px; built {len(results)} caches "
           f"({built} states) in {time.perf_counter() - t0:.0f}s; episodes {episodes}")
     for r in results:
         for w in r["warnings"]:
             print(f"      WARNING {w}")
-    # 4. reference policies on the test episodes (a reduced-scale run: the mini preset)
+    # 4. reference agents on the test episodes (a reduced-scale run: the mini preset)
     env = ObjectNavEnv(preset, "test", observations=("detections",), data_dir=data_dir)
     print(f"[4/{STEPS}] reference policies on {len(env.episodes)} {preset} test episodes (reduced scale):")
     print(f"      {'policy':<14} {'SR':>6} {'SPL':>6} {'SR L>=5':>8} {'SPL L>=5':>9}")
-    for name, policy in (("Random", random_policy(0)), ("Shortest path", oracle_policy)):
-        t = evaluate(env, policy).table((1, 5))
+    for name, agent in (("Random", RandomAgent(0)), ("Shortest path", ShortestPathAgent(shortest_path_oracle(env)))):
+        t = evaluate(env, agent).table((1, 5))
         print(f"      {name:<14} {t['all']['SR']:>6.3f} {t['all']['SPL']:>6.3f} {t['L>=5']['SR']:>8.3f} "
               f"{t['L>=5']['SPL']:>9.3f}")
     env.close()
     # 5. pictures: top-down map and camera views per room, and one episode
     with tempfile.TemporaryDirectory() as tmp:
-        pngs = [show_scene(n, Path(tmp) / f"{n}.png", catalog=catalog, views=4, size=224) for n in rooms]
+        pngs = [show_scene(n, Path(tmp) / f"{n}.png", scenes_dir, catalog=catalog, views=4, size=224) for n in rooms]
         sheet = stack_images(pngs, out / "rooms.png")
-    ep = show_episode(preset, "test", 0, out / "episode.png", data_dir)
+    ep = show_episode(preset, "test", 0, out / "episode.png", data_dir, scenes_dir, assets_dir)
     print(f"[5/{STEPS}] wrote {sheet} and {ep}")
     return 0

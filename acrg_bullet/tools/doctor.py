@@ -29,10 +29,10 @@ from acrg_bullet.sim.render import (
     compare_frames,
     decide,
     egl_plugin_path,
-    instance_mask,
     resolve_backend,
     view_matrix,
 )
+from acrg_bullet.sim.visibility import instance_mask
 
 DOCTOR_ROOM = "Kitchen_01"
 DOCTOR_SIZES = (128, 300)
@@ -54,12 +54,12 @@ def _states(room, n: int) -> list[tuple[float, float, int, int]]:
     return [(*cell_xy(c), (45 * 3 * k) % 360, 30 * (k % 2)) for k, c in enumerate(cells[::step][:n])]
 
 
-def _load(spec, backend: str) -> tuple[int, Renderer, object]:
-    from acrg_bullet.sim.world import load_room
+def _load(spec, backend: str, catalog) -> tuple[int, Renderer, object]:
+    from acrg_bullet.sim.world import connect, load_room
 
-    client = p.connect(p.DIRECT)
+    client = connect()
     renderer = Renderer(client, backend)
-    return client, renderer, load_room(spec, client)
+    return client, renderer, load_room(spec, client, catalog)
 
 
 def _render_all(renderer: Renderer, room, states, size: int) -> tuple[list[Frame], float, list[str]]:
@@ -89,8 +89,13 @@ def _gl_line(gl: GlInfo) -> str:
 
 
 def run_doctor(room_name: str = DOCTOR_ROOM, sizes: tuple[int, ...] = DOCTOR_SIZES, frames: int = 16,
-               echo: bool = True) -> dict:
-    """Check the rendering set-up; print a report when ``echo``; return the findings as a dict."""
+               echo: bool = True, scenes_dir: str | None = None, assets_dir: str | None = None) -> dict:
+    """Check the rendering set-up; print a report when ``echo``; return the findings as a dict.
+
+    The room is read from ``scenes_dir`` and loaded from the library ``assets_dir`` (defaults as
+    :func:`~acrg_bullet.roomspec.store.load_spec`).
+    """
+    from acrg_bullet.roomspec.catalog import load_catalog
     from acrg_bullet.roomspec.store import load_spec
 
     out: dict = {
@@ -102,11 +107,12 @@ def run_doctor(room_name: str = DOCTOR_ROOM, sizes: tuple[int, ...] = DOCTOR_SIZ
         "egl": {"plugin": egl_plugin_path(), "loads": False, "error": ""},
         "room": room_name, "backends": {}, "agreement": {}, "problems": [],
     }
-    spec = load_spec(room_name)
+    catalog = load_catalog(assets_dir)
+    spec = load_spec(room_name, scenes_dir, catalog)
     loaded = {}
     for backend in ("tiny", "egl"):
         try:
-            loaded[backend] = _load(spec, backend)
+            loaded[backend] = _load(spec, backend, catalog)
         except RendererError as e:
             out["egl"]["error"] = str(e)
     if "egl" in loaded:
@@ -183,14 +189,16 @@ def format_report(r: dict) -> str:
 
 
 def _cmd_doctor(args: argparse.Namespace) -> int:
-    report = run_doctor(args.room, tuple(args.sizes), args.frames, echo=not args.json)
+    # the folder options are the CLI's (cli.add_folder_options): absent when registered elsewhere
+    report = run_doctor(args.room, tuple(args.sizes), args.frames, echo=not args.json,
+                        scenes_dir=getattr(args, "scenes_dir", None), assets_dir=getattr(args, "assets_dir", None))
     if args.json:
         print(json.dumps(report, indent=1))
     return 0 if report["segmentation_sane"] else 1
 
 
-def add_doctor_command(subparsers) -> None:
-    """Register ``acrg-bench doctor`` on the CLI's sub-parsers."""
+def add_doctor_command(subparsers) -> argparse.ArgumentParser:
+    """Register ``acrg-bench doctor`` on the CLI's sub-parsers; returns its parser."""
     d = subparsers.add_parser("doctor", help="check rendering: PyBullet, EGL, speed per backend, masks, auto choice")
     d.add_argument("--room", default=DOCTOR_ROOM, help="committed room to render (default: %(default)s)")
     d.add_argument("--sizes", type=int, nargs="+", default=list(DOCTOR_SIZES),
@@ -198,3 +206,4 @@ def add_doctor_command(subparsers) -> None:
     d.add_argument("--frames", type=int, default=16, help="states rendered per backend and size (default: %(default)s)")
     d.add_argument("--json", action="store_true", help="print the findings as JSON instead of text")
     d.set_defaults(fn=_cmd_doctor)
+    return d

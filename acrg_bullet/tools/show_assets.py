@@ -10,6 +10,7 @@ import pybullet as p
 
 from acrg_bullet.roomspec.catalog import load_catalog
 from acrg_bullet.sim.render import render
+from acrg_bullet.sim.world import connect
 
 
 def _view_of(lo, hi) -> list[float]:
@@ -23,7 +24,7 @@ def render_asset(asset: str, size: int = 200, root: Path | None = None) -> np.nd
     """RGB image of one asset standing on a grey floor."""
     cat = load_catalog(root)
     info = cat[asset]
-    client = p.connect(p.DIRECT)
+    client = connect()
     try:
         floor = p.createCollisionShape(p.GEOM_BOX, halfExtents=[5, 5, 0.01], physicsClientId=client)
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[5, 5, 0.01], rgbaColor=[0.75, 0.75, 0.72, 1],

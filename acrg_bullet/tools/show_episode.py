@@ -4,18 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from acrg_bullet.config import ACTIONS  # noqa: E402
-from acrg_bullet.roomspec.catalog import load_catalog  # noqa: E402
-from acrg_bullet.roomspec.store import load_spec  # noqa: E402
-from acrg_bullet.sim.grid import cell_xy  # noqa: E402
-from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
-from acrg_bullet.tools.show_scene import draw_map, save_figure  # noqa: E402
+from acrg_bullet.config import ACTIONS
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.grid import cell_xy
+from acrg_bullet.task.env import ObjectNavEnv
+from acrg_bullet.tools.show_scene import draw_map, new_figure, save_figure
 
 N_FRAMES = 6
 
@@ -33,20 +29,24 @@ def oracle_rollout(env: ObjectNavEnv, episode: int) -> tuple[list[int], list[int
     return states, actions, info
 
 
-def show_episode(preset: str, split: str, episode: int, out: str | Path, data_dir: str | Path | None = None) -> Path:
+def show_episode(preset: str, split: str, episode: int, out: str | Path, data_dir: str | Path | None = None,
+                 scenes_dir: str | Path | None = None, assets_dir: str | Path | None = None) -> Path:
+    """Draw episode ``episode`` of ``split`` to the PNG ``out``, the map from the spec in ``scenes_dir``."""
     env = ObjectNavEnv(preset, split, observations=("rgb",), data_dir=data_dir)
     try:
         states, actions, info = oracle_rollout(env, episode)
         cache = env.room_cache
-        spec = load_spec(cache.room)
+        catalog = load_catalog(assets_dir)
+        spec = load_spec(cache.room, scenes_dir, catalog)
+        cache.check_spec(spec)  # the map must be the room the path was planned in
         cells = [tuple(int(v) for v in c) for c in cache.graph.cells]
         picks = sorted(set(np.linspace(0, len(states) - 1, min(N_FRAMES, len(states))).round().astype(int)))
         frames = [(k, cache.rgb(states[k])) for k in picks]
         xy = np.array([cell_xy((int(cache.graph.states[s][0]), int(cache.graph.states[s][1]))) for s in states])
-        fig = plt.figure(figsize=(10, 4.4), dpi=150)
+        fig = new_figure((10, 4.4))
         gs = fig.add_gridspec(2, 2 + (len(frames) + 1) // 2)
         ax = fig.add_subplot(gs[:, :2])
-        draw_map(ax, spec, load_catalog(), cells)
+        draw_map(ax, spec, catalog, cells)
         ax.plot(xy[:, 0], xy[:, 1], "-", color="#1f5fbf", lw=2, zorder=11)
         ax.plot(*xy[0], "o", color="#1f5fbf", ms=7, zorder=12)
         ax.plot(*xy[-1], "s", color="#2ca02c", ms=7, zorder=12)

@@ -5,21 +5,20 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+import pybullet as p
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.patches import Polygon as MplPolygon
+from matplotlib.patches import Rectangle
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pybullet as p  # noqa: E402
-from matplotlib.patches import Polygon as MplPolygon  # noqa: E402
-
-from acrg_bullet.config import GRID_SIZE, TARGET_CATEGORIES  # noqa: E402
-from acrg_bullet.roomspec.catalog import Catalog, load_catalog  # noqa: E402
-from acrg_bullet.roomspec.spec import RoomSpec  # noqa: E402
-from acrg_bullet.roomspec.store import load_spec  # noqa: E402
-from acrg_bullet.sim.grid import Cell, cell_xy, walk_on_ids, walkable_cells  # noqa: E402
-from acrg_bullet.sim.render import render, view_matrix  # noqa: E402
-from acrg_bullet.sim.world import connect, load_room  # noqa: E402
+from acrg_bullet.config import GRID_SIZE, TARGET_CATEGORIES
+from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.spec import RoomSpec
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.grid import Cell, cell_xy, walk_on_ids, walkable_cells
+from acrg_bullet.sim.render import heading, render, view_matrix
+from acrg_bullet.sim.world import connect, load_room
 
 
 def yaw_of(quat) -> float:
@@ -59,7 +58,7 @@ def heading_to(cell: Cell, target: tuple[float, float]) -> int:
 def draw_map(ax, spec: RoomSpec, catalog: Catalog, cells: list[Cell], views=()) -> None:
     for c in cells:
         x, y = cell_xy(c)
-        ax.add_patch(plt.Rectangle((x - GRID_SIZE / 2, y - GRID_SIZE / 2), GRID_SIZE, GRID_SIZE,
+        ax.add_patch(Rectangle((x - GRID_SIZE / 2, y - GRID_SIZE / 2), GRID_SIZE, GRID_SIZE,
                                    color="#cfe8c4", lw=0, zorder=0))
     poly = np.array(spec.polygon + spec.polygon[:1])
     ax.plot(poly[:, 0], poly[:, 1], color="#333333", lw=3, zorder=5)
@@ -87,7 +86,7 @@ def draw_map(ax, spec: RoomSpec, catalog: Catalog, cells: list[Cell], views=()) 
             ax.text(x, y + 0.09, bd.id, fontsize=5, color="#a01010", ha="center", zorder=9)
     for k, (cell, rot) in enumerate(views):
         x, y = cell_xy(cell)
-        dx, dy = math.sin(math.radians(rot)) * 0.35, math.cos(math.radians(rot)) * 0.35
+        dx, dy = (0.35 * v for v in heading(rot))
         ax.annotate("", (x + dx, y + dy), (x, y), arrowprops=dict(arrowstyle="->", color="#1f5fbf", lw=1.5), zorder=10)
         ax.text(x - dx * 0.5, y - dy * 0.5, str(k + 1), color="#1f5fbf", fontsize=8, ha="center", va="center",
                 zorder=10)
@@ -116,7 +115,7 @@ def show_scene(room: str, out: str | Path, scenes: Path | None = None, views: in
     catalog = catalog or load_catalog()
     spec = load_spec(room, scenes, catalog)
     cells, vs, frames = room_views(spec, catalog, views, size)
-    fig = plt.figure(figsize=(4 + 2.2 * max(1, (len(frames) + 1) // 2), 4.4), dpi=150)
+    fig = new_figure((4 + 2.2 * max(1, (len(frames) + 1) // 2), 4.4))
     ncols = 2 + max(1, (len(frames) + 1) // 2)
     gs = fig.add_gridspec(2, ncols)
     ax = fig.add_subplot(gs[:, :2])
@@ -129,11 +128,17 @@ def show_scene(room: str, out: str | Path, scenes: Path | None = None, views: in
     return save_figure(fig, out)
 
 
-def save_figure(fig, out: str | Path) -> Path:
-    """Lay out, write and close a figure."""
+def new_figure(figsize: tuple[float, float], dpi: int = 150) -> Figure:
+    """A figure drawn by Agg, outside pyplot: the user's backend and open figures stay as they are."""
+    fig = Figure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(fig)  # attaches itself as the figure's canvas
+    return fig
+
+
+def save_figure(fig: Figure, out: str | Path) -> Path:
+    """Lay out and write a figure of :func:`new_figure` (it belongs to no pyplot state: nothing to close)."""
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out)
-    plt.close(fig)
     return out

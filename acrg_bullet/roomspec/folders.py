@@ -1,0 +1,27 @@
+"""Where the committed data folders (``assets/``, ``scenes/``) are found, in one order for both.
+
+1. a folder passed explicitly (an argument, a command-line option);
+2. the environment variable (``ACRG_ASSETS_DIR``, ``ACRG_SCENES_DIR``);
+3. the repository's own folder, when this code runs from a source checkout or an editable install;
+4. the copy shipped in the wheel, ``acrg_bullet/_data/<name>`` (see ``setup.py``).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+CHECKOUT = Path(__file__).resolve().parents[2]  # the repository root when not installed from a wheel
+PACKAGED = Path(__file__).resolve().parents[1] / "_data"  # inside the installed package
+
+
+def data_folder(name: str, env: str, override: str | os.PathLike | None = None) -> Path:
+    """The folder ``name`` (``assets`` or ``scenes``), resolved in the order of the module docstring."""
+    if override:
+        return Path(override)
+    if os.environ.get(env):
+        return Path(os.environ[env])
+    # pyproject.toml next to the package means a source tree; an installed wheel sits in site-packages
+    if (CHECKOUT / "pyproject.toml").is_file():
+        return CHECKOUT / name
+    return PACKAGED / name
