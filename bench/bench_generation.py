@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import re
 import sys
 import tempfile
 import time
@@ -20,7 +21,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 from common import machine  # noqa: E402
 
-from acrg_bullet.config import ROOM_TYPES  # noqa: E402
+from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE  # noqa: E402
 from acrg_bullet.roomspec.store import scenes_dir  # noqa: E402
 from acrg_bullet.scenes.build import build_specs, resolve_rooms  # noqa: E402
 
@@ -44,20 +45,33 @@ def main() -> None:
           f"max {times.max():.2f} s ({stats[int(times.argmax())].name})")
     rej = [s.rejections for s in stats]
     print(f"rejections: total {sum(rej)}, rooms with any {sum(r > 0 for r in rej)}, max {max(rej)}")
-    reasons = collections.Counter(r.split(" (")[0].split(";")[0].rstrip("0123456789_ ")
-                                  for s in stats for r in s.reasons)
-    for reason, n in reasons.most_common(8):
+    reasons = collections.Counter(_reason(r) for s in stats for r in s.reasons)
+    for reason, n in reasons.most_common(10):
         print(f"  {n:4d}  {reason}")
-    print(f"\n{'room type':<11} {'rooms':>5} {'walkable cells':>15} {'bodies/room':>13} "
-          f"{'target cats/room':>17} {'s/room':>7}")
+    print(f"\n{'room type':<11} {'rooms':>5} {'bodies/room':>12} {'clutter':>8} {'target cats/room':>20} "
+          f"{'walkable cells':>16} {'rejections':>11} {'s/room':>7}")
     for t in ROOM_TYPES:
         mine = [s for s in stats if s.name.startswith(t + "_")]
         if not mine:
             continue
         w = [s.walkable for s in mine]
-        print(f"{t:<11} {len(mine):>5} {np.mean(w):>8.1f} ({min(w)}-{max(w)}) "
-              f"{np.mean([s.objects for s in mine]):>13.1f} {np.mean([s.target_categories for s in mine]):>17.1f} "
+        n_cats = len(TARGETS_BY_ROOM_TYPE[t])
+        cats = np.mean([s.target_categories for s in mine])
+        print(f"{t:<11} {len(mine):>5} {np.mean([s.objects for s in mine]):>12.1f} "
+              f"{np.mean([s.clutter for s in mine]):>8.1f} "
+              f"{f'{cats:.1f}/{n_cats} ({100 * cats / n_cats:.0f} %)':>20} "
+              f"{f'{np.mean(w):.1f} ({min(w)}-{max(w)})':>16} {sum(s.rejections for s in mine):>11} "
               f"{np.mean([s.seconds for s in mine]):>7.2f}")
+    w = [s.walkable for s in stats]
+    print(f"{'all':<11} {len(stats):>5} {np.mean([s.objects for s in stats]):>12.1f} "
+          f"{np.mean([s.clutter for s in stats]):>8.1f} {'':>20} {f'{np.mean(w):.1f} ({min(w)}-{max(w)})':>16} "
+          f"{sum(rej):>11} {times.mean():>7.2f}")
+
+
+def _reason(r: str) -> str:
+    """A rejection reason without its ids and numbers, for counting."""
+    first = re.sub(r"\d+\.\d+ cm", "x cm", r.split(";")[0].split(" (")[0])
+    return re.sub(r"\b([A-Z][A-Za-z]*)_\d+\b", r"\1", first)
 
 
 if __name__ == "__main__":

@@ -106,3 +106,71 @@ def test_dataset_reads_specs_and_catalog_from_the_given_folders(tmp_path, scenes
     (scenes_copy / "Bathroom_22.json").unlink()
     with pytest.raises(ValueError, match="Bathroom_22.json: no such scene spec"):
         build_dataset(get_preset("tiny"), ["Bathroom_22"], override=tmp_path / "data", scenes_dir=scenes_copy)
+
+
+def _damaged_copy(tiny_data, tmp_path, how):
+    """A copy of the tiny Bathroom_01 cache (in a folder named after its preset) with RGB chunk 3 damaged."""
+    import shutil
+
+    path = cache_path(tmp_path / "tiny", "Bathroom_01")
+    path.parent.mkdir()
+    shutil.copyfile(cache_path(tiny_data / "tiny", "Bathroom_01"), path)
+    with h5py.File(path, "r") as f:
+        chunk = f["frames/rgb"].id.get_chunk_info(3)  # one chunk per frame: chunk 3 is state 3
+    assert chunk.size > 8
+    with open(path, "r+b") as fh:
+        if how == "flip":
+            fh.seek(chunk.byte_offset + chunk.size // 2)
+            b = fh.read(1)[0]
+            fh.seek(chunk.byte_offset + chunk.size // 2)
+            fh.write(bytes([b ^ 0x10]))
+        else:
+            fh.seek(chunk.byte_offset)
+            fh.write(bytes(chunk.size))
+    return path
+
+
+def test_frames_are_zstd_with_checksums(tiny_data):
+    with h5py.File(cache_path(tiny_data / "tiny", "Bathroom_01"), "r") as f:
+        assert f.attrs["codec"] == "zstd-9+fletcher32"
+        for name in ("frames/rgb", "frames/depth"):
+            ds = f[name]
+            plist = ds.id.get_create_plist()
+            assert [plist.get_filter(i)[0] for i in range(plist.get_nfilters())] == [32015, h5py.h5z.FILTER_FLETCHER32]
+            assert ds.fletcher32 and ds.chunks[0] == 1
+
+
+@pytest.mark.parametrize("how", ["flip", "zero"])
+def test_a_damaged_frame_chunk_fails_clearly(tiny_data, tmp_path, how):
+    path = _damaged_copy(tiny_data, tmp_path, how)
+    good = RoomCache(cache_path(tiny_data / "tiny", "Bathroom_01"))
+    cache = RoomCache(path, CacheSettings.for_size(get_preset("tiny").size))
+    try:
+        for s in (2, 4):  # the other frames still read, unchanged
+            assert np.array_equal(cache.rgb(s), good.rgb(s)) and np.array_equal(cache.depth(s), good.depth(s))
+        assert np.array_equal(cache.depth(3), good.depth(3))  # only the RGB chunk was damaged
+        with pytest.raises(CacheError) as err:
+            cache.rgb(3)
+        msg = str(err.value)
+        assert str(path) in msg and "frames/rgb of room Bathroom_01, state 3, is damaged" in msg
+        assert "acrg-bench build-scenes --preset tiny --rooms Bathroom_01 --force" in msg
+        assert isinstance(err.value, ValueError) and isinstance(err.value.__cause__, OSError)
+    finally:
+        cache.close()
+        good.close()
+
+
+def test_a_cache_of_the_old_format_is_refused_and_rebuilt(tiny_data, tmp_path):
+    import shutil
+
+    from acrg_bullet.data.cache import cache_is_current
+
+    path = cache_path(tmp_path, "Bathroom_01")
+    shutil.copyfile(cache_path(tiny_data / "tiny", "Bathroom_01"), path)
+    with h5py.File(path, "a") as f:
+        f.attrs["format"] = 1  # what a gzip-4 cache without checksums says
+    settings = CacheSettings.for_size(get_preset("tiny").size)
+    for given in (settings, None):
+        with pytest.raises(CacheError, match="cache format 1, this code reads format 2; rebuild it"):
+            RoomCache(path, given)
+    assert not cache_is_current(path, load_spec("Bathroom_01"), settings)

@@ -46,7 +46,7 @@ def test_build_scenes_builds_a_cache(tmp_path, capsys):
     rc = main(["build-scenes", "--preset", "tiny", "--rooms", "Bathroom_01", "--data-dir", str(tmp_path),
                "--renderer", "tiny"])
     out = capsys.readouterr().out
-    assert rc == 0 and "cache Bathroom_01: 800 states" in out
+    assert rc == 0 and "cache Bathroom_01: 992 states" in out
     assert (tmp_path / "tiny" / "Bathroom_01.h5").exists()
     assert "episodes: not written" in out  # the other tiny rooms are missing
     assert main(["build-scenes", "--preset", "tiny", "--rooms", "Bathroom_01", "--data-dir", str(tmp_path)]) == 0

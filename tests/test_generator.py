@@ -2,17 +2,27 @@
 
 from __future__ import annotations
 
+import math
 import os
 
 import numpy as np
 import pytest
 
-from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE
+from acrg_bullet.config import ROOM_TYPES, TARGET_CATEGORIES, TARGETS_BY_ROOM_TYPE
 from acrg_bullet.roomspec.spec import dumps
 from acrg_bullet.roomspec.store import load_spec, scenes_dir
 from acrg_bullet.scenes import recipes
 from acrg_bullet.scenes.build import build_specs, resolve_rooms
-from acrg_bullet.scenes.generator import RoomRejected, attempt_room, generate_room, room_seed, split_slot
+from acrg_bullet.scenes.checks import CheckReport
+from acrg_bullet.scenes.generator import (
+    HIDING_DISTANCE,
+    RoomRejected,
+    attempt_room,
+    blamed_clutter,
+    generate_room,
+    room_seed,
+    split_slot,
+)
 
 # a deterministic sample: one train, one val and one test room of each type
 SAMPLE = [f"{t}_{i:02d}" for t in ROOM_TYPES for i in (3, 21, 30)]
@@ -80,3 +90,30 @@ def test_an_up_to_date_build_leaves_the_manifest_untouched(scenes_copy):
     before, text = os.stat(manifest).st_mtime_ns, manifest.read_bytes()
     assert build_specs(scenes_copy, ["Bathroom_05", "Bedroom_22"], progress=False) == []
     assert os.stat(manifest).st_mtime_ns == before and manifest.read_bytes() == text
+
+
+def test_rooms_keep_most_of_their_categories():
+    """At least 80 % of the room type's target categories in every room, the fixed ones always."""
+    for t in ROOM_TYPES:
+        need = math.ceil(recipes.MIN_CATEGORY_SHARE * len(TARGETS_BY_ROOM_TYPE[t]) - 1e-9)
+        for slot in range(20):
+            for seed in range(5):
+                cats = recipes.choose_categories(t, slot, np.random.default_rng([seed, slot]))
+                assert len(cats) >= need and recipes.ALWAYS[t] <= cats <= set(TARGETS_BY_ROOM_TYPE[t]), (t, slot)
+    assert "Fridge" in recipes.ALWAYS["Kitchen"]
+
+
+def test_only_clutter_is_left_out_to_pass_the_checks(room_set):
+    spec = next(s for s in room_set if s.room_type == "LivingRoom")
+    clutter = {b.id for b in spec.bodies if b.parent is not None and b.kind not in TARGET_CATEGORIES}
+    furniture = [b.id for b in spec.bodies if b.parent is None and b.kind not in TARGET_CATEGORIES]
+    some = sorted(clutter)[0]
+    report = CheckReport(penetrations=[(some, furniture[0], 0.02)], n_components=1, walkable=[(0, 0)] * 50)
+    assert blamed_clutter(spec, report, clutter) == {some}
+    report = CheckReport(penetrations=[(furniture[0], furniture[1], 0.02)], n_components=1, walkable=[(0, 0)] * 50)
+    assert blamed_clutter(spec, report, clutter) is None  # furniture is never taken away
+    target = next(b for b in spec.bodies if b.kind in TARGET_CATEGORIES and b.parent is not None)
+    near = {b.id for b in spec.bodies if b.id in clutter and np.hypot(
+        b.pose.xyz[0] - target.pose.xyz[0], b.pose.xyz[1] - target.pose.xyz[1]) < HIDING_DISTANCE}
+    report = CheckReport(unseen_targets=[target.id], n_components=1, walkable=[(0, 0)] * 50)
+    assert blamed_clutter(spec, report, clutter) == (near or None)

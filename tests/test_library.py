@@ -13,7 +13,7 @@ import acrg_bullet.library
 from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.library.registry import build_all
 from acrg_bullet.library.write import library_files
-from acrg_bullet.roomspec.catalog import assets_dir
+from acrg_bullet.roomspec.catalog import WALK_ON_KINDS, assets_dir
 from acrg_bullet.sim.world import connect
 
 
@@ -30,8 +30,9 @@ def test_committed_library_is_reproduced_byte_for_byte():
     root = assets_dir()
     on_disk = {str(f.relative_to(root)) for f in root.rglob("*") if f.is_file()}
     assert on_disk == set(files), "assets/ has files the writer does not produce (or misses some)"
-    for rel, text in files.items():
-        assert (root / rel).read_text() == text, f"assets/{rel} differs: run `acrg-bench build-assets`"
+    for rel, content in files.items():
+        on = (root / rel).read_bytes() if isinstance(content, bytes) else (root / rel).read_text()
+        assert on == content, f"assets/{rel} differs: run `acrg-bench build-assets`"
 
 
 def _colour_literals(path: Path) -> list[str]:
@@ -124,3 +125,71 @@ def test_surface_objects_stand_when_dropped(catalog, plane_client):
         p.removeBody(uid, physicsClientId=c)
         assert up > math.cos(math.radians(5)), f"{info.asset} tipped over"
         assert math.dist(start[:2], pos[:2]) < 0.02, f"{info.asset} slid away"
+
+
+# --- library v2: clutter and the new furniture -----------------------------------------------------
+
+V2_KINDS = {  # kind -> placement
+    "Cup": "surface", "WineBottle": "surface", "Fruit": "surface", "KnifeBlock": "surface", "Jar": "surface",
+    "DishRack": "surface", "CuttingBoard": "surface", "Vase": "surface", "Magazine": "surface",
+    "Candle": "surface", "RemoteHolder": "surface", "Cushion": "surface", "Pillow": "surface",
+    "Clothes": "surface", "JewelleryBox": "surface", "WaterGlass": "surface", "PhotoFrame": "surface",
+    "Towel": "surface", "Soap": "surface", "ToothbrushCup": "surface", "ToiletPaper": "surface",
+    "ShampooBottle": "surface", "Basket": "floor_free", "LaundryBasket": "floor_free", "Shoes": "floor_free",
+    "BathMat": "floor_cover", "Ottoman": "floor_free", "OpenShelf": "floor_wall", "WallShelf": "wall",
+    "WallCabinet": "wall", "TowelRail": "wall",
+}
+ROOM_TAGS = {"kitchen", "livingroom", "bedroom", "bathroom"}
+
+
+def test_v2_kinds_are_tagged_non_targets(catalog):
+    for kind, placement in V2_KINDS.items():
+        assert kind not in TARGET_CATEGORIES
+        vs = catalog.variants(kind)
+        assert len(vs) >= 3, kind
+        for v in vs:
+            assert v.placement == placement and not v.is_target, v.asset
+            assert v.tags and set(v.tags) <= ROOM_TAGS, v.asset
+
+
+def test_v2_small_objects_have_real_sizes(catalog):
+    heights = {"Cup": (0.05, 0.13), "WineBottle": (0.28, 0.37), "WaterGlass": (0.08, 0.18), "Pillow": (0.1, 0.2),
+               "Cushion": (0.1, 0.2), "ToiletPaper": (0.09, 0.22), "ShampooBottle": (0.15, 0.26),
+               "Magazine": (0.003, 0.04), "CuttingBoard": (0.01, 0.04)}
+    for kind, (lo, hi) in heights.items():
+        for v in catalog.variants(kind):
+            assert lo <= v.height <= hi, v.asset
+    for info in catalog.assets.values():
+        if info.kind in V2_KINDS and info.placement == "surface":
+            assert max(info.footprint) <= 0.8 and info.height <= 0.55 and 0.05 <= info.mass <= 3.0, info.asset
+    for v in catalog.variants("Pillow"):
+        assert 0.45 <= max(v.footprint) <= 0.8
+
+
+def test_v2_furniture_sizes_surfaces_and_mounts(catalog):
+    for v in catalog.variants("WallShelf"):
+        w, d = v.footprint
+        assert 0.6 <= w <= 1.0 and 0.2 <= d <= 0.255 and 1.1 <= v.mount_height <= 1.4, v.asset
+        assert any(s.name == "top" for s in v.surfaces)
+    for v in catalog.variants("WallCabinet"):
+        w, d = v.footprint
+        assert 0.6 <= w <= 0.9 and 0.3 <= d <= 0.35 and 0.6 <= v.height <= 0.75, v.asset
+        assert abs(v.mount_height - 1.45) < 0.03
+    for v in catalog.variants("TowelRail"):
+        assert 0.9 <= v.mount_height <= 1.1 and v.anchors["Towel"], v.asset
+        (x0, y0, z0), (x1, y1, z1) = v.bounds
+        assert all(x0 <= x <= x1 and y0 <= y <= y1 and z0 <= z <= z1 + 1e-6 for x, y, z in v.anchors["Towel"])
+    lightest_bookshelf = min(v.mass for v in catalog.variants("Bookshelf"))
+    for v in catalog.variants("OpenShelf"):
+        shelves = [s for s in v.surfaces if s.clearance is not None]
+        assert len(shelves) >= 2 and len(v.surfaces) >= 3 and v.mass < lightest_bookshelf, v.asset
+        assert all(s.clearance > 0.2 for s in shelves)
+    assert all(v.surfaces for v in catalog.variants("Ottoman"))
+    assert all(v.height < 0.02 for v in catalog.variants("BathMat")) and "BathMat" in WALK_ON_KINDS
+    assert any(v.height >= 1.4 for v in catalog.variants("HousePlant"))  # a tall floor plant
+
+
+def test_chairs_are_tagged_dining_or_desk(catalog):
+    for v in catalog.variants("Chair"):
+        assert len(set(v.tags) & {"dining", "desk"}) == 1, v.asset
+    assert len(catalog.variants("Chair", "desk")) >= 3 and len(catalog.variants("Chair", "dining")) >= 3

@@ -6,6 +6,12 @@ worst frame's uid masks agree on 95.9 % of pixels, instance masks on 97.1 %; the
 on pixels where both masks agree is at most 0.018 m, its 95th percentile at most 0.12 m (edges
 and grazing floor pixels land half a pixel apart); RGB mean absolute difference per frame at
 most 62 (mean 31) of 255, since the two shade differently. The bounds below leave a margin.
+
+Re-measured with textures (textured furniture, textured OBJ floors, walls and ceilings; 10 rooms
+x 24 states). On the v3 rooms, before -> after: masks, instances and depth unchanged (worst 0.957,
+0.963, 0.019 m, 0.097 m); RGB per frame at most 72 -> 36, per room 29-44 -> 12-19, because EGL
+shades meshes closer to TinyRenderer than its box primitives. On room set v4 (clutter, per-room
+light): RGB at most 32 per frame, 12-21 per room. So no bound was relaxed.
 """
 
 from __future__ import annotations
@@ -57,8 +63,16 @@ MIN_MASK_AGREEMENT = 0.94  # measured worst 0.959
 MIN_INSTANCE_AGREEMENT = 0.95  # measured worst 0.971
 MAX_MEDIAN_DEPTH_GAP = 0.03  # metres; measured worst 0.018
 MAX_P95_DEPTH_GAP = 0.15  # metres; measured worst 0.12
-MAX_RGB_MAD = 85.0  # per frame, of 255; measured worst 72 (Kitchen_01, room set v3), 61 over 10 other rooms
-MAX_MEAN_RGB_MAD = 45.0  # over all frames; measured at most 38 per room (10 rooms x 24 states)
+MAX_RGB_MAD = 85.0  # per frame, of 255; measured worst 72 (Kitchen_01, room set v3), 61 over 10 other rooms;
+# textured: worst 36 (v3 Kitchen_07), 32 on room set v4
+MAX_MEAN_RGB_MAD = 45.0  # over all frames; measured at most 38 per room (10 rooms x 24 states); textured: 21
+# The calm-texture rule (acrg_bullet.library.textures), as the caches store frames: mean Zstd-9 bytes
+# of a 300 px RGB + depth frame. 24 KB per state keeps the paper preset (360,944 states, plus 0.6 KB of
+# tables each) at 8.9 GB, 3/4 of its 12 GB budget. Measured on room set v4 with textures: 16.6 KB
+# (Kitchen_01: 7.9 RGB + 8.7 depth) and 20.3 KB (LivingRoom_05: 10.6 + 9.6); bench/bench_frames.py
+# gives 16.0 KB over four rooms x 96 states (12.6 KB with every texture off).
+MAX_FRAME_KB = 24.0
+FRAME_ROOMS = ("Kitchen_01", "LivingRoom_05")
 
 
 def egl_or_skip() -> None:
@@ -322,6 +336,33 @@ def test_backends_agree_on_rgb(both_rendered, name):
 def test_rooms_show_instances(both_rendered):
     for room, pairs in both_rendered.values():
         assert any((instance_mask(t.seg, room) >= 0).any() for t, _ in pairs)
+
+
+def test_textured_frames_stay_within_the_cache_budget(tmp_path):
+    """Textures must stay calm: TinyRenderer has no texture filtering, so detail costs cache bytes."""
+    import h5py
+
+    from acrg_bullet.data.cache import DEPTH_SCALE, FRAME_FILTERS
+
+    sizes = []
+    for name in FRAME_ROOMS:
+        client, r = fresh("tiny")
+        try:
+            room = load_room(load_spec(name), client)
+            cells = walkable_cells(room, walk_on_ids(room))
+            views = [view_matrix(*cell_xy(cells[(k * 7919) % len(cells)]), 45 * (k % 8), 30 * ((k // 8) % 2))
+                     for k in range(16)]
+            frames = [r.render(v, 300) for v in views]
+        finally:
+            p.disconnect(client)
+        rgb = np.stack([f.rgb for f in frames])
+        depth = np.stack([np.round(f.depth * DEPTH_SCALE).clip(0, 65535).astype(np.uint16) for f in frames])
+        with h5py.File(tmp_path / f"{name}.h5", "w") as f:
+            for key, data in (("rgb", rgb), ("depth", depth)):
+                ds = f.create_dataset(key, data=data, chunks=(1, *data.shape[1:]), **FRAME_FILTERS)
+                sizes.append(sum(ds.id.get_chunk_info(i).size for i in range(len(frames))) / len(frames))
+    kb = sum(sizes) / len(FRAME_ROOMS) / 1e3
+    assert kb <= MAX_FRAME_KB, f"{kb:.1f} KB per 300 px frame (RGB + depth, Zstd-9): textures too busy"
 
 
 def test_connect_rendering_honours_the_environment(monkeypatch):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+import math
 
 import numpy as np
 import pybullet as p
@@ -16,7 +17,13 @@ from acrg_bullet.config import (
     all_room_names,
 )
 from acrg_bullet.scenes.checks import check_room
+from acrg_bullet.scenes.recipes import MIN_CATEGORY_SHARE
 from acrg_bullet.sim.world import connect, load_room
+
+# the goals of generator v4 ("richer rooms"), over the committed room set
+MIN_MEAN_BODIES = 40  # over all 120 rooms
+MIN_MEAN_BODIES_PER_TYPE = 25
+MIN_LIVING_ROOM_CATEGORIES = 8  # of the living room's 10
 
 
 def _area(poly):
@@ -53,6 +60,77 @@ def test_targets_per_room_and_coverage(room_set):
     doubles = sum(any(c >= 2 for k, c in collections.Counter(b.kind for b in s.bodies).items()
                       if k in TARGET_CATEGORIES) for s in room_set)
     assert doubles >= 30, "some rooms should hold two instances of a category"
+
+
+def _categories(spec) -> set[str]:
+    return {b.kind for b in spec.bodies} & set(TARGETS_BY_ROOM_TYPE[spec.room_type])
+
+
+def test_rooms_are_furnished_and_dressed(room_set):
+    """Bodies per room: at least 40 on average, 25 in every room type; clutter in every room."""
+    assert np.mean([len(s.bodies) for s in room_set]) >= MIN_MEAN_BODIES
+    for t in ROOM_TYPES:
+        rooms = [s for s in room_set if s.room_type == t]
+        assert np.mean([len(s.bodies) for s in rooms]) >= MIN_MEAN_BODIES_PER_TYPE, t
+    clutter = {s.name: sum(b.parent is not None and b.kind not in TARGET_CATEGORIES for b in s.bodies)
+               for s in room_set}  # non-target objects on surfaces, shelves, rails
+    assert np.mean(list(clutter.values())) >= 10
+    assert min(clutter.values()) >= 3, min(clutter.items(), key=lambda kv: kv[1])
+
+
+def test_every_room_holds_most_of_its_target_categories(room_set):
+    for s in room_set:
+        need = math.ceil(MIN_CATEGORY_SHARE * len(TARGETS_BY_ROOM_TYPE[s.room_type]) - 1e-9)
+        if s.room_type == "LivingRoom":
+            need = max(need, MIN_LIVING_ROOM_CATEGORIES)
+        assert len(_categories(s)) >= need, f"{s.name}: {sorted(_categories(s))}"
+    for t in ROOM_TYPES:
+        share = np.mean([len(_categories(s)) for s in room_set if s.room_type == t]) / len(TARGETS_BY_ROOM_TYPE[t])
+        assert share >= MIN_CATEGORY_SHARE, t
+
+
+def test_furniture_real_rooms_have(room_set, catalog):
+    by_type = collections.defaultdict(list)
+    for s in room_set:
+        by_type[s.room_type].append(s)
+    for s in by_type["Kitchen"]:
+        assert s.bodies_of("Fridge"), f"{s.name} has no fridge"
+
+    def share(t, kind):
+        return np.mean([bool(s.bodies_of(kind)) for s in by_type[t]])
+
+    assert share("Kitchen", "WallCabinet") >= 0.5
+    assert share("LivingRoom", "Armchair") >= 0.8 and share("LivingRoom", "HousePlant") >= 0.8
+    assert share("Bathroom", "TowelRail") >= 0.8
+    assert np.mean([bool(s.bodies_of("Ottoman")) for s in by_type["LivingRoom"] + by_type["Bedroom"]]) >= 0.3
+    assert np.mean([bool(s.bodies_of("OpenShelf") or s.bodies_of("WallShelf")) for s in room_set]) >= 0.7
+    for s in room_set:
+        for b in s.bodies_of("WallCabinet"):
+            assert b.parent is None and abs(b.pose.xyz[2] - catalog[b.asset].mount_height) < 0.01, (s.name, b.id)
+
+
+def test_shelves_hold_things(room_set):
+    """Open shelving, wall shelves and bookcases hold objects, not bare boards."""
+    for s in room_set:
+        held = collections.Counter(b.parent for b in s.bodies if b.parent)
+        for b in s.bodies:
+            if b.kind in ("OpenShelf", "WallShelf", "Bookshelf"):
+                assert held[b.id] >= 1, (s.name, b.id)
+
+
+def test_a_desk_chair_at_every_desk_and_dining_chairs_at_tables(room_set, catalog):
+    for s in room_set:
+        chairs = s.bodies_of("Chair")
+        for desk in s.bodies_of("Desk"):
+            dx, dy = desk.pose.xyz[:2]
+            near = [c for c in chairs if np.hypot(c.pose.xyz[0] - dx, c.pose.xyz[1] - dy) < 1.0]
+            assert near, f"{s.name}: no chair at {desk.id}"
+            assert any("desk" in catalog[c.asset].tags for c in near), f"{s.name}: no desk chair at {desk.id}"
+        for table in s.bodies_of("DiningTable"):
+            tx, ty = table.pose.xyz[:2]
+            for c in chairs:
+                if np.hypot(c.pose.xyz[0] - tx, c.pose.xyz[1] - ty) < 0.9:
+                    assert "dining" in catalog[c.asset].tags, f"{s.name}: {c.id} at {table.id}"
 
 
 def _parent(spec, body):

@@ -55,6 +55,13 @@ def test_edited_material_is_named(scene_copy):
         (lambda d: d["bodies"][2]["pose"].__setitem__("xyz", [1, "a", 0]), "bodies[2].pose.xyz[1]", "finite number"),
         (lambda d: d.__setitem__("polygon", [[0, 0], [3, 1], [3, 3], [0, 3]]), "polygon[0]", "axis-aligned"),
         (lambda d: d["materials"].__setitem__("floor", "lava"), "materials.floor", "unknown material"),
+        (lambda d: d["materials"].pop("ceiling"), "materials.ceiling", "missing"),
+        (lambda d: d["materials"].__setitem__("roof", "oak"), "materials.roof", "unknown surface"),
+        (lambda d: d.__setitem__("lighting", {"gain": [1.0, 0.9]}), "lighting.gain", "list of 3 numbers"),
+        (lambda d: d.__setitem__("lighting", {"gain": [1.0, "warm", 0.9]}), "lighting.gain[1]", "finite number"),
+        (lambda d: d.__setitem__("lighting", {"gain": [1.0, 0.95, 4.0]}), "lighting.gain[2]", "sane range"),
+        (lambda d: d.__setitem__("lighting", {"gain": [1, 1, 1], "lux": 300}), "lighting.lux", "unknown field"),
+        (lambda d: d.__setitem__("lighting", [1.0, 1.0, 1.0]), "lighting", "expected dict"),
         (lambda d: d.pop("door"), "door", "missing"),
     ],
 )
@@ -64,6 +71,21 @@ def test_bad_fields_are_named(scene_copy, edit, field, msg):
     with pytest.raises(SpecError) as err:
         load_spec(path, verify_manifest=False)
     assert f"field '{field}'" in str(err.value) and msg in str(err.value) and "Bathroom_22.json" in str(err.value)
+
+
+def test_lighting_is_recorded_and_round_trips():
+    from dataclasses import replace
+
+    from acrg_bullet.roomspec.spec import Lighting
+
+    spec = replace(load_spec("Bathroom_22"), lighting=Lighting((1.05123, 1.0, 0.9)))
+    d = json.loads(dumps(spec))
+    assert d["lighting"] == {"gain": [1.0512, 1.0, 0.9]}
+    back = from_dict(d)
+    assert back.lighting == Lighting((1.0512, 1.0, 0.9)) and dumps(back) == dumps(spec)
+    # a spec without light (written before rooms had their own) reads as neutral and writes no field
+    old = replace(spec, lighting=None)
+    assert "lighting" not in json.loads(dumps(old)) and old.light_gain == (1.0, 1.0, 1.0)
 
 
 def test_corrupted_json_names_the_file(scene_copy):

@@ -5,14 +5,17 @@ One HDF5 file per room and preset, ``<data>/<preset>/<Room>.h5``:
 * ``graph/{states,next_state,failed}``: the state graph (:mod:`acrg_bullet.sim.graph`);
 * ``instances/{ids,kinds}``: the room's instances, in index order (sorted ids);
 * ``frames/rgb`` uint8 ``[n, H, W, 3]`` and ``frames/depth`` uint16 millimetres ``[n, H, W]``,
-  one gzip-compressed chunk per frame (lossless: live and offline observations are identical);
+  one chunk per frame, Zstd-compressed (lossless: live and offline observations are identical) and
+  Fletcher-32 checksummed, so that a damaged chunk fails on read (:class:`CacheError`);
 * ``vis/{pixels,boxes,mean_depth,nearest}`` ``[n, n_instances(, 4)]``: the ground-truth detections
   of every instance in every state (boxes x1, y1 inclusive, x2, y2 exclusive, in pixels);
 * ``paths/{categories,dist,actions}``: per target category present, actions to a state where it is
   visible and the optimal first action (:mod:`acrg_bullet.sim.paths`).
 
-Attributes hold the cache format, the settings and the room spec's content hash; a cache built
-for other settings is rebuilt by ``build-scenes`` and refused by readers. A build writes
+Attributes hold the cache format, the settings, the room spec's content hash and the frame codec
+(for information); a cache of another format or built for other settings is rebuilt by
+``build-scenes`` and refused by readers. The Zstd filter comes from :mod:`hdf5plugin`, imported
+here so that every reader has it registered before h5py opens a cache. A build writes
 ``<Room>.h5.part`` and renames it when complete; a killed build resumes from the frames done.
 """
 
@@ -27,6 +30,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import h5py
+import hdf5plugin  # registers the Zstd HDF5 filter that the frame datasets need, for writers and readers
 import numpy as np
 import pybullet as p
 from tqdm import tqdm
@@ -41,7 +45,18 @@ from acrg_bullet.sim.render import connect_rendering, view_matrix
 from acrg_bullet.sim.visibility import VisibilityTable, instance_ids, instance_stats, is_visible, min_pixels
 from acrg_bullet.sim.world import load_room
 
-CACHE_FORMAT = 1
+# 2: frames Zstd-9 + Fletcher-32 (1: gzip-4, no checksum). Bumping it rebuilds every cache; the
+# episode files need no new version: they are made from the graph and path tables only
+# (RoomTable.from_cache), which a codec change leaves identical, so the codec is deliberately kept
+# out of CacheSettings and out of anything the episodes are derived from.
+CACHE_FORMAT = 2
+# Filters of the frame datasets. HDF5 runs Fletcher-32 last on write, over the compressed chunk, so
+# a flipped or zeroed byte is caught before decompression. Against gzip-4, Zstd-9 took 19 % fewer
+# bytes per state (300 px, TinyRenderer, bench_cache.py's four rooms), built as fast, and read
+# frames 3x faster; the checksum costs 2-6 % of a frame read and nothing measurable in a build.
+# Blosc-zstd-5+shuffle was 2 % smaller still but slower to encode and one layer more.
+FRAME_FILTERS = {**hdf5plugin.Zstd(clevel=9), "fletcher32": True}
+FRAME_CODEC = "zstd-9+fletcher32"  # recorded in the cache attributes, for information only
 DEPTH_SCALE = 1000  # depth stored in millimetres
 BLOCK = 32  # frames rendered between flushes (the resume granularity)
 UNREACHABLE_WARN = 0.5  # a category unreachable from more states than this is a generator bug
@@ -50,7 +65,7 @@ log = logging.getLogger(__name__)
 
 
 class CacheError(ValueError):
-    """A cache that is missing, incomplete, or built for other settings."""
+    """A cache that is missing, incomplete, damaged, or built for other settings."""
 
 
 @dataclass(frozen=True)
@@ -90,11 +105,15 @@ def spec_hash(spec: RoomSpec) -> str:
     return content_hash(dumps(spec))
 
 
-def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpec | None) -> None:
-    """Raise :class:`CacheError` naming what differs between a cache and what is expected."""
+def check_format(f: h5py.File, path: Path) -> None:
     fmt = int(f.attrs.get("format", -1))
     if fmt != CACHE_FORMAT:
         raise CacheError(f"{path}: cache format {fmt}, this code reads format {CACHE_FORMAT}; rebuild it")
+
+
+def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpec | None) -> None:
+    """Raise :class:`CacheError` naming what differs between a cache and what is expected."""
+    check_format(f, path)
     have = json.loads(f.attrs["settings"])
     want = json.loads(settings.to_json())
     diff = [f"{k}: cache {have.get(k)!r} vs expected {v!r}" for k, v in want.items() if have.get(k) != v]
@@ -128,14 +147,14 @@ def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: State
     from acrg_bullet import __version__
 
     f.attrs.update(format=CACHE_FORMAT, settings=settings.to_json(), spec_hash=spec_hash(spec), room=spec.name,
-                   code_version=__version__, n_done=0, complete=False)
+                   code_version=__version__, codec=FRAME_CODEC, n_done=0, complete=False)
     for k, v in graph.to_arrays().items():
         f.create_dataset(f"graph/{k}", data=v)
     f.create_dataset("instances/ids", data=np.array(ids, dtype="S"))
     f.create_dataset("instances/kinds", data=np.array(kinds, dtype="S"))
     n, s, m = graph.n_states, settings.size, len(ids)
-    f.create_dataset("frames/rgb", (n, s, s, 3), np.uint8, chunks=(1, s, s, 3), compression="gzip", compression_opts=4)
-    f.create_dataset("frames/depth", (n, s, s), np.uint16, chunks=(1, s, s), compression="gzip", compression_opts=4)
+    f.create_dataset("frames/rgb", (n, s, s, 3), np.uint8, chunks=(1, s, s, 3), **FRAME_FILTERS)
+    f.create_dataset("frames/depth", (n, s, s), np.uint16, chunks=(1, s, s), **FRAME_FILTERS)
     f.create_dataset("vis/pixels", (n, m), np.int32)
     f.create_dataset("vis/boxes", (n, m, 4), np.int16)
     f.create_dataset("vis/mean_depth", (n, m), np.float32)
@@ -277,10 +296,16 @@ class RoomCache:
             raise CacheError(f"{self.path}: no cache{hint}; build it with `acrg-bench build-scenes`")
         self.file = h5py.File(self.path, "r")
         f = self.file
-        if settings is not None:
-            check_attrs(f, self.path, settings, spec)
-        if not f.attrs.get("complete", False):
-            raise CacheError(f"{self.path}: incomplete cache; rerun `acrg-bench build-scenes` to finish it")
+        try:
+            if settings is not None:
+                check_attrs(f, self.path, settings, spec)
+            else:
+                check_format(f, self.path)  # the layout and the frame filters, whatever the settings
+            if not f.attrs.get("complete", False):
+                raise CacheError(f"{self.path}: incomplete cache; rerun `acrg-bench build-scenes` to finish it")
+        except CacheError:
+            f.close()  # a refused cache leaves no open handle behind
+            raise
         self.room = str(f.attrs["room"])
         self.renderer = str(f.attrs.get("renderer", "tiny"))
         self.settings = CacheSettings(**{k: tuple(v) if isinstance(v, list) else v
@@ -315,10 +340,19 @@ class RoomCache:
                            f"present: {self.categories}") from None
 
     def rgb(self, state: int) -> np.ndarray:
-        return self._rgb[state]
+        return self._frame(self._rgb, state)
 
     def depth(self, state: int) -> np.ndarray:
-        return dequantise_depth(self._depth[state])
+        return dequantise_depth(self._frame(self._depth, state))
+
+    def _frame(self, dataset: h5py.Dataset, state: int) -> np.ndarray:
+        try:
+            return dataset[state]
+        except OSError as err:  # h5py reports a failed checksum (or decompression) as "filter returned failure"
+            # <data>/<preset>/<Room>.h5: the folder names the preset to rebuild
+            raise CacheError(f"{self.path}: {dataset.name} of room {self.room}, state {state}, is damaged ({err}); "
+                             f"rebuild it with `acrg-bench build-scenes --preset {self.path.parent.name} "
+                             f"--rooms {self.room} --force`") from err
 
     def close(self) -> None:
         self.file.close()

@@ -51,6 +51,7 @@ from acrg_bullet.library.parts import (
     variant_rng,
 )
 from acrg_bullet.library.registry import register
+from acrg_bullet.library.textures import FABRIC, MARBLE, METAL, WOOD
 
 INSET = 0.03  # surfaces are inset this far from the edges
 
@@ -64,14 +65,25 @@ def _shade(c: RGBA, f: float) -> RGBA:
 
 
 def _bx(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA, collide: bool = True,
-        rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> Part:
-    """Make a box given by its extents."""
-    return extent_box(x0, x1, y0, y1, z0, z1, rgba, collide, rpy)
+        rpy: tuple[float, float, float] = (0.0, 0.0, 0.0), tex: str | None = None) -> Part:
+    """Make a box given by its extents (``tex``: its texture, see :mod:`.textures`)."""
+    return extent_box(x0, x1, y0, y1, z0, z1, rgba, collide, rpy, texture=tex)
 
 
-def _cyl(r: float, z0: float, z1: float, x: float, y: float, rgba: RGBA, collide: bool = True) -> Part:
+def _cyl(r: float, z0: float, z1: float, x: float, y: float, rgba: RGBA, collide: bool = True,
+         tex: str | None = None) -> Part:
     """Make a vertical cylinder from ``z0`` to ``z1``."""
-    return Part("cylinder", (r, z1 - z0), (x, y, (z0 + z1) / 2), rgba, collide=collide)
+    return Part("cylinder", (r, z1 - z0), (x, y, (z0 + z1) / 2), rgba, collide=collide, texture=tex)
+
+
+# the texture of the big surfaces (carcasses, tops, fronts) of a given body colour; other colours
+# (painted, lacquered, enamelled) stay flat
+_TEXTURE_OF = {OAK: WOOD, WALNUT: WOOD, PINE: WOOD, STONE: MARBLE, GRANITE: MARBLE, STEEL: METAL}
+
+
+def _tex(c: RGBA) -> str | None:
+    """The texture of a big surface of colour ``c`` (None: flat)."""
+    return _TEXTURE_OF.get(c)
 
 
 def _knob(x: float, y: float, z: float, rgba: RGBA, r: float = 0.014, length: float = 0.02) -> Part:
@@ -114,7 +126,7 @@ def _front(
     t: float = 0.018,
 ) -> list[Part]:
     """One door or drawer front on the +y face at ``y`` covering ``[a, b] x [zb, zt]``."""
-    parts = [_bx(a + gap, b - gap, y, y + t, zb + gap, zt - gap, face, False)]
+    parts = [_bx(a + gap, b - gap, y, y + t, zb + gap, zt - gap, face, False, tex=_tex(face))]
     yf = y + t
     if kind == "drawer":
         zc = (zb + zt) / 2 if zt - zb < 0.22 else zt - 0.07
@@ -231,9 +243,9 @@ def counter_cabinet(v: int) -> AssetSpec:
     face, handle, top = [(WHITE, STEEL, STONE), (OAK, BLACK, GRANITE)][style]
     hw = w / 2
     parts = [
-        _bx(-hw, hw, -0.30, 0.28, 0.10, 0.86, _shade(face, 0.8)),  # carcass
+        _bx(-hw, hw, -0.30, 0.28, 0.10, 0.86, _shade(face, 0.8), tex=_tex(face)),  # carcass
         _bx(-hw, hw, -0.30, 0.22, 0.0, 0.10, CHARCOAL),  # recessed toe kick
-        _bx(-hw, hw, -0.30, 0.32, 0.86, COUNTER_H, top),  # countertop, 2 cm front overhang
+        _bx(-hw, hw, -0.30, 0.32, 0.86, COUNTER_H, top, tex=_tex(top)),  # countertop, 2 cm front overhang
     ]
     cols = 1 if w < 0.7 else 2
     if style == 0:
@@ -262,9 +274,9 @@ def stove(v: int) -> AssetSpec:
     body, trim = [(STEEL, BLACK), (WHITE, CHARCOAL), (BLACK, STEEL)][v]
     hw = w / 2
     parts = [
-        _bx(-hw, hw, -0.30, 0.28, 0.0, 0.87, body),
+        _bx(-hw, hw, -0.30, 0.28, 0.0, 0.87, body, tex=_tex(body)),
         _bx(-hw, hw, -0.30, 0.30, 0.87, COUNTER_H, GLASS_DARK),  # cooktop slab
-        _bx(-hw + 0.02, hw - 0.02, 0.28, 0.30, 0.14, 0.70, _shade(body, 0.93), False),  # oven door
+        _bx(-hw + 0.02, hw - 0.02, 0.28, 0.30, 0.14, 0.70, _shade(body, 0.93), False, tex=_tex(body)),  # oven door
         _bx(-hw + 0.09, hw - 0.09, 0.30, 0.303, 0.27, 0.56, GLASS_DARK, False),  # door window
         _bx(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.025, 0.125, _shade(body, 0.88), False),  # drawer
     ]
@@ -311,9 +323,9 @@ def kitchen_island(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     y0, y1 = -hd + overhang, hd - 0.03
     parts = [
-        _bx(-hw + 0.03, hw - 0.03, y0, y1 - 0.018, 0.10, 0.86, _shade(face, 0.8)),
+        _bx(-hw + 0.03, hw - 0.03, y0, y1 - 0.018, 0.10, 0.86, _shade(face, 0.8), tex=_tex(face)),
         _bx(-hw + 0.06, hw - 0.06, y0 + 0.03, y1 - 0.08, 0.0, 0.10, CHARCOAL),
-        _bx(-hw, hw, -hd, hd, 0.86, COUNTER_H, top),
+        _bx(-hw, hw, -hd, hd, 0.86, COUNTER_H, top, tex=_tex(top)),
     ]
     cols = 2 * round((w - 0.06) / 0.9)
     parts += _fronts(
@@ -346,7 +358,7 @@ def dining_table(v: int) -> AssetSpec:
     if v == 2:  # round pedestal
         r = 0.5
         parts = [
-            _cyl(r, h - t, h, 0, 0, WALNUT),
+            _cyl(r, h - t, h, 0, 0, WALNUT, tex=WOOD),
             _cyl(0.42, h - t - 0.05, h - t, 0, 0, _shade(WALNUT, 0.85), False),
             _cyl(0.06, 0.06, h - t - 0.05, 0, 0, WALNUT),
             _cyl(0.26, 0.0, 0.03, 0, 0, _shade(WALNUT, 0.8)),
@@ -370,7 +382,7 @@ def dining_table(v: int) -> AssetSpec:
     ][v]
     hw, hd = w / 2, d / 2
     inset = 0.07
-    parts = [_bx(-hw, hw, -hd, hd, h - t, h, top_c)]
+    parts = [_bx(-hw, hw, -hd, hd, h - t, h, top_c, tex=_tex(top_c))]
     parts += _legs(hw - inset, hd - inset, 0.0, h - t, leg_s, leg_c, round_legs)
     ap = 0.08 if v != 1 else 0.04
     a = leg_s / 2
@@ -401,9 +413,9 @@ def coffee_table(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     surfaces = [_surf("top", h, -hw, hw, -hd, hd)]
     if v == 0:
-        parts = [_bx(-hw, hw, -hd, hd, h - 0.035, h, OAK)]
+        parts = [_bx(-hw, hw, -hd, hd, h - 0.035, h, OAK, tex=WOOD)]
         parts += _legs(hw - 0.05, hd - 0.05, 0.0, h - 0.035, 0.05, _shade(OAK, 0.85))
-        parts.append(_bx(-hw + 0.075, hw - 0.075, -hd + 0.04, hd - 0.04, 0.10, 0.12, _shade(OAK, 0.92)))
+        parts.append(_bx(-hw + 0.075, hw - 0.075, -hd + 0.04, hd - 0.04, 0.10, 0.12, _shade(OAK, 0.92), tex=WOOD))
         surfaces.append(
             _surf(
                 "shelf",
@@ -427,7 +439,7 @@ def coffee_table(v: int) -> AssetSpec:
                 _bx(hw - ft, hw, -hd, hd, z, z + ft, STEEL, False),
                 _bx(-hw, -hw + ft, -hd, hd, z, z + ft, STEEL, False),
             ]
-        parts.append(_bx(-hw + ft, hw - ft, -hd + ft, hd - ft, 0.08 + ft - 0.015, 0.08 + ft, WALNUT))
+        parts.append(_bx(-hw + ft, hw - ft, -hd + ft, hd - ft, 0.08 + ft - 0.015, 0.08 + ft, WALNUT, tex=WOOD))
         surfaces.append(
             _surf(
                 "shelf",
@@ -457,7 +469,7 @@ def side_table(v: int) -> AssetSpec:
     """Small table: square on legs, round pedestal, or a cube with a drawer and open shelf."""
     if v == 0:
         s, h = 0.45, 0.55
-        parts = [_bx(-s / 2, s / 2, -s / 2, s / 2, h - 0.03, h, PINE)]
+        parts = [_bx(-s / 2, s / 2, -s / 2, s / 2, h - 0.03, h, PINE, tex=WOOD)]
         parts += _legs(s / 2 - 0.035, s / 2 - 0.035, 0.0, h - 0.03, 0.04, _shade(PINE, 0.85))
         parts.append(
             _bx(-s / 2 + 0.05, s / 2 - 0.05, -s / 2 + 0.05, s / 2 - 0.05, 0.14, 0.16, _shade(PINE, 0.92))
@@ -466,7 +478,7 @@ def side_table(v: int) -> AssetSpec:
     elif v == 1:
         r, h = 0.23, 0.6
         parts = [
-            _cyl(r, h - 0.025, h, 0, 0, STONE),
+            _cyl(r, h - 0.025, h, 0, 0, STONE, tex=MARBLE),
             _cyl(0.02, 0.02, h - 0.025, 0, 0, BLACK),
             _cyl(0.17, 0.0, 0.02, 0, 0, BLACK),
         ]
@@ -496,10 +508,10 @@ def desk(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     t = 0.03
     if v == 0:
-        parts = [_bx(-hw, hw, -hd, hd, h - t, h, OAK)]
+        parts = [_bx(-hw, hw, -hd, hd, h - t, h, OAK, tex=WOOD)]
         parts += _legs(hw - 0.04, hd - 0.04, 0.0, h - t, 0.05, OAK)
         parts.append(
-            _bx(-hw + 0.065, hw - 0.065, -hd + 0.02, -hd + 0.04, h - t - 0.25, h - t, _shade(OAK, 0.9))
+            _bx(-hw + 0.065, hw - 0.065, -hd + 0.02, -hd + 0.04, h - t - 0.25, h - t, _shade(OAK, 0.9), tex=WOOD)
         )
         parts += _fronts(
             -0.25, 0.25, h - t - 0.08, h - t, hd - 0.06, 1, [(1, "drawer")], OAK, BLACK, knobs=True
@@ -515,7 +527,7 @@ def desk(v: int) -> AssetSpec:
         ]  # modesty
         parts += _fronts(hw - pw, hw - 0.01, 0.02, h - t, hd - 0.04, 1, [(1, "drawer")] * 3, WHITE, STEEL)
     else:
-        parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, WALNUT)]
+        parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, WALNUT, tex=WOOD)]
         ft = 0.03
         for sx in (-1, 1):  # sled frame legs
             x = sx * (hw - 0.05)
@@ -561,23 +573,24 @@ def _seating(
             x, y = sx * (hw - 0.07), sy * (hd - 0.07)
             parts.append(_bx(x - foot / 2, x + foot / 2, y - foot / 2, y + foot / 2, 0.0, leg_h, feet))
     parts += [
-        _bx(-hw + arm_w, hw - arm_w, -hd, hd - 0.02, leg_h, seat_z0, frame),  # base
-        _bx(-hw, hw, -hd, -hd + back_t, leg_h, h, frame),  # back frame
+        _bx(-hw + arm_w, hw - arm_w, -hd, hd - 0.02, leg_h, seat_z0, frame, tex=FABRIC),  # base
+        _bx(-hw, hw, -hd, -hd + back_t, leg_h, h, frame, tex=FABRIC),  # back frame
     ]
     atop = arm_top - (arm_w / 2 if round_arms else 0.0)
     for sx in (-1, 1):
         x0, x1 = (hw - arm_w, hw) if sx > 0 else (-hw, -hw + arm_w)
-        parts.append(_bx(x0, x1, -hd, hd, leg_h, atop, frame))
+        parts.append(_bx(x0, x1, -hd, hd, leg_h, atop, frame, tex=FABRIC))
         if round_arms:
             parts.append(
-                Part("cylinder", (arm_w / 2, d), ((x0 + x1) / 2, 0.0, atop), frame, rpy=(math.pi / 2, 0, 0))
+                Part("cylinder", (arm_w / 2, d), ((x0 + x1) / 2, 0.0, atop), frame, rpy=(math.pi / 2, 0, 0),
+                     texture=FABRIC)
             )
     inner = w - 2 * arm_w
     cw = inner / seats
     gap = 0.008
     for i in range(seats):
         a = -hw + arm_w + i * cw
-        parts.append(_bx(a + gap / 2, a + cw - gap / 2, -hd + back_t, hd, seat_z0, SEAT_Z, cushion))
+        parts.append(_bx(a + gap / 2, a + cw - gap / 2, -hd + back_t, hd, seat_z0, SEAT_Z, cushion, tex=FABRIC))
         parts.append(
             _bx(
                 a + gap / 2,
@@ -588,6 +601,7 @@ def _seating(
                 h - 0.05,
                 cushion,
                 rpy=(0.08, 0.0, 0.0),
+                tex=FABRIC,
             )
         )
     seat = _surf("seat", SEAT_Z, -hw + arm_w, hw - arm_w, -hd + back_t + cush_d + 0.03, hd)
@@ -634,10 +648,10 @@ def tv_stand(v: int) -> AssetSpec:
     base = 0.12 if v == 1 else 0.04
     t = 0.022
     parts = [
-        _bx(-hw, hw, -hd, hd, h - t, h, body),  # top
-        _bx(-hw, hw, -hd, -hd + 0.02, base, h - t, _shade(body, 0.7)),  # back
-        _bx(-hw, -hw + t, -hd, yf, base, h - t, body),  # sides
-        _bx(hw - t, hw, -hd, yf, base, h - t, body),
+        _bx(-hw, hw, -hd, hd, h - t, h, body, tex=_tex(body)),  # top
+        _bx(-hw, hw, -hd, -hd + 0.02, base, h - t, _shade(body, 0.7), tex=_tex(body)),  # back
+        _bx(-hw, -hw + t, -hd, yf, base, h - t, body, tex=_tex(body)),  # sides
+        _bx(hw - t, hw, -hd, yf, base, h - t, body, tex=_tex(body)),
         _bx(-hw, hw, -hd, yf, base, base + t, body),  # bottom
     ]
     surfaces = [_surf("top", h, -hw, hw, -hd, hd)]
@@ -691,18 +705,18 @@ def bookshelf(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     side, board, plinth = 0.02, 0.022, 0.07
     parts = [
-        _bx(-hw, -hw + side, -hd, hd, 0.0, h, wood),
-        _bx(hw - side, hw, -hd, hd, 0.0, h, wood),
-        _bx(-hw + side, hw - side, -hd, -hd + 0.012, 0.0, h - board, _shade(wood, 0.75)),  # back
+        _bx(-hw, -hw + side, -hd, hd, 0.0, h, wood, tex=_tex(wood)),
+        _bx(hw - side, hw, -hd, hd, 0.0, h, wood, tex=_tex(wood)),
+        _bx(-hw + side, hw - side, -hd, -hd + 0.012, 0.0, h - board, _shade(wood, 0.75), tex=_tex(wood)),  # back
         _bx(-hw + side, hw - side, -hd + 0.012, hd - 0.02, 0.0, plinth, _shade(wood, 0.9)),  # plinth
-        _bx(-hw, hw, -hd, hd, h - board, h, wood),  # top
+        _bx(-hw, hw, -hd, hd, h - board, h, wood, tex=_tex(wood)),  # top
     ]
     x0, x1 = -hw + side, hw - side
     y0, y1 = -hd + 0.012, hd
     tops = [plinth + board + i * (h - board - plinth - board) / n for i in range(n)]
     surfaces = []
     for i, z in enumerate(tops):
-        parts.append(_bx(x0, x1, y0, y1 - 0.005, z - board, z, wood))
+        parts.append(_bx(x0, x1, y0, y1 - 0.005, z - board, z, wood, tex=_tex(wood)))
         nxt = tops[i + 1] - board if i + 1 < n else h - board
         surfaces.append(_surf(f"shelf{i}", z, x0, x1, y0, y1, clearance=nxt - z, inset=0.02))
     surfaces.append(_surf("top", h, -hw, hw, -hd, hd))
@@ -716,7 +730,7 @@ def nightstand(v: int) -> AssetSpec:
     body, knob = [(OAK, BLACK), (WHITE, STEEL), (WALNUT, STEEL)][v]
     hw, hd = w / 2, d / 2
     yf = hd - 0.018
-    parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, body)]
+    parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, body, tex=_tex(body))]
     if v == 0:  # drawer over an open shelf, on legs
         parts += _legs(hw - 0.02, hd - 0.02, 0.0, h - 0.025, 0.035, body)
         parts.append(_bx(-hw + 0.035, hw - 0.035, -hd + 0.035, yf, h - 0.2, h - 0.025, _shade(body, 0.8)))
@@ -725,7 +739,7 @@ def nightstand(v: int) -> AssetSpec:
         )
         parts.append(_bx(-hw + 0.035, hw - 0.035, -hd + 0.035, hd - 0.035, 0.12, 0.14, body))
     else:
-        parts.append(_bx(-hw, hw, -hd, yf, 0.0, h - 0.025, _shade(body, 0.82)))
+        parts.append(_bx(-hw, hw, -hd, yf, 0.0, h - 0.025, _shade(body, 0.82), tex=_tex(body)))
         rows = [(1, "drawer"), (1, "drawer")] if v == 1 else [(0.35, "drawer"), (0.65, "door")]
         parts += _fronts(-hw + 0.01, hw - 0.01, 0.05, h - 0.03, yf, 1, rows, body, knob, knobs=True)
         parts.append(_bx(-hw + 0.01, hw - 0.01, yf, yf + 0.01, 0.0, 0.05, _shade(body, 0.6), False))
@@ -746,8 +760,8 @@ def dresser(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     yf = hd - 0.018
     parts = [
-        _bx(-hw, hw, -hd, hd, h - 0.03, h, body),
-        _bx(-hw, hw, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8)),
+        _bx(-hw, hw, -hd, hd, h - 0.03, h, body, tex=_tex(body)),
+        _bx(-hw, hw, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8), tex=_tex(body)),
     ]
     if v == 2:
         parts += _legs(hw - 0.05, hd - 0.05, 0.0, leg_h, 0.04, BLACK, round_=True)
@@ -769,9 +783,9 @@ def wardrobe(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     yf = hd - 0.02
     parts = [
-        _bx(-hw, hw, -hd, yf, 0.08, h - 0.04, _shade(body, 0.8)),
+        _bx(-hw, hw, -hd, yf, 0.08, h - 0.04, _shade(body, 0.8), tex=_tex(body)),
         _bx(-hw + 0.02, hw - 0.02, -hd, yf - 0.03, 0.0, 0.08, _shade(body, 0.6)),
-        _bx(-hw - 0.015, hw + 0.015, -hd, hd + 0.015, h - 0.04, h, body),  # crown
+        _bx(-hw - 0.015, hw + 0.015, -hd, hd + 0.015, h - 0.04, h, body, tex=_tex(body)),  # crown
     ]
     if v == 2:
         parts += _fronts(-hw, hw, 0.08, h - 0.04, yf, 2, [(0.78, "door"), (0.22, "drawer")], body, handle)
@@ -794,9 +808,10 @@ def bed(v: int) -> AssetSpec:
     rail_z, mat_z = 0.32, 0.54
     head_t = 0.06
     parts = [
-        _bx(-hw, hw, -hl + head_t, hl, 0.10, rail_z, frame),  # frame box
-        _bx(-hw, hw, -hl, -hl + head_t, 0.0, head_h, frame),  # headboard
-        _bx(-hw + 0.03, hw - 0.03, -hl + head_t, hl - 0.02, rail_z, mat_z, _shade(STONE, 0.95)),  # mattress
+        _bx(-hw, hw, -hl + head_t, hl, 0.10, rail_z, frame, tex=_tex(frame)),  # frame box
+        _bx(-hw, hw, -hl, -hl + head_t, 0.0, head_h, frame, tex=_tex(frame)),  # headboard
+        _bx(-hw + 0.03, hw - 0.03, -hl + head_t, hl - 0.02, rail_z, mat_z, _shade(STONE, 0.95),
+            tex=FABRIC),  # mattress
     ]
     parts += _legs(hw - 0.04, hl - 0.04, 0.0, 0.10, 0.06, _shade(frame, 0.7))
     if v == 1:  # upholstered headboard panel
@@ -831,13 +846,14 @@ def bed(v: int) -> AssetSpec:
                 mat_z + 0.14,
                 pillow,
                 rpy=(0.15, 0.0, 0.0),
+                tex=FABRIC,
             )
         )
     d_y0 = pillow_y0 + 0.45
     d_top = mat_z + 0.04
     drape = 0.015
     parts += [
-        _bx(-hw + 0.03 - drape, hw - 0.03 + drape, d_y0, hl_in - 0.02 + drape, mat_z, d_top, duvet),
+        _bx(-hw + 0.03 - drape, hw - 0.03 + drape, d_y0, hl_in - 0.02 + drape, mat_z, d_top, duvet, tex=FABRIC),
         _bx(-hw + 0.03 - drape, -hw + 0.03, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
         _bx(hw - 0.03, hw - 0.03 + drape, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
         _bx(
@@ -969,8 +985,8 @@ def vanity(v: int) -> AssetSpec:
     yf = hd - 0.04
     leg_h = 0.2 if v == 2 else 0.08
     parts = [
-        _bx(-hw + 0.01, hw - 0.01, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8)),
-        _bx(-hw, hw, -hd, hd, h - 0.03, h, top),
+        _bx(-hw + 0.01, hw - 0.01, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8), tex=_tex(body)),
+        _bx(-hw, hw, -hd, hd, h - 0.03, h, top, tex=_tex(top)),
     ]
     if v == 2:
         parts += _legs(hw - 0.04, hd - 0.06, 0.0, leg_h, 0.04, BLACK)
@@ -1015,9 +1031,9 @@ def _pot(r: float, ph: float, rgba: RGBA, tapered: bool) -> tuple[dict[str, Mesh
     return meshes, parts
 
 
-@register("HousePlant", 4)
+@register("HousePlant", 5)
 def house_plant(v: int) -> AssetSpec:
-    """Potted plant: leafy bush, snake plant, small tree or a spiky rosette."""
+    """Potted floor plant: leafy bush, snake plant, small tree, a spiky rosette or a tall fiddle-leaf fig."""
     rng = variant_rng("HousePlant", v)
     if v == 0:  # bushy
         meshes, parts = _pot(0.14, 0.3, TERRACOTTA, True)
@@ -1062,7 +1078,7 @@ def house_plant(v: int) -> AssetSpec:
                     collide=False,
                 )
             )
-    else:  # rosette of arching leaves
+    elif v == 3:  # rosette of arching leaves
         meshes, parts = _pot(0.15, 0.26, BLUE, False)
         for i in range(12):
             a = 2 * math.pi * i / 12
@@ -1080,7 +1096,26 @@ def house_plant(v: int) -> AssetSpec:
                     collide=False,
                 )
             )
-    return _spec("HousePlant", v, Placement.FLOOR_FREE, parts, 6.0, meshes=meshes)
+    else:  # fiddle-leaf fig, about 1.6 m: a bare trunk and big leathery leaves spiralling up it
+        meshes, parts = _pot(0.19, 0.42, STONE, True)
+        parts.append(_cyl(0.024, 0.39, 1.2, 0, 0, WALNUT, False))
+        parts.append(Part("cylinder", (0.014, 0.4), (0.06, 0.0, 1.12), WALNUT, rpy=(0.0, 0.3, 0.0), collide=False))
+        for i in range(26):
+            z = 0.66 + i * 0.036 + rng.uniform(-0.02, 0.02)
+            ang = i * 2.4 + rng.uniform(-0.2, 0.2)
+            size = 1.0 - 0.35 * i / 25
+            rr = 0.1 + 0.1 * size
+            parts.append(
+                Part(
+                    "box",
+                    (0.32 * size, 0.2 * size, 0.008),
+                    (rr * math.cos(ang), rr * math.sin(ang), z),
+                    LEAF[i % 3],
+                    rpy=(rng.uniform(-0.2, 0.2), -rng.uniform(0.35, 0.75), ang),
+                    collide=False,
+                )
+            )
+    return _spec("HousePlant", v, Placement.FLOOR_FREE, parts, 6.0 if v < 4 else 12.0, meshes=meshes)
 
 
 def _carton(sx: float, sy: float, sz: float, z0: float, yaw: float = 0.0) -> list[Part]:

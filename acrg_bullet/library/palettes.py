@@ -65,3 +65,24 @@ OBJECT_GLASS: RGBA = (0.62, 0.72, 0.76, 1.0)
 LIT_GREEN: RGBA = (0.35, 0.95, 0.55, 1.0)
 LIT_RED: RGBA = (1.00, 0.30, 0.25, 1.0)
 WARM_LIGHT: RGBA = (1.00, 0.93, 0.70, 1.0)
+
+# --- the clutter and furnishing palette (library v2): textiles, glass, fruit, wicker -------------
+# Shared by the small non-target objects (:mod:`.clutter`) and the new furniture (:mod:`.furnishings`),
+# alongside the two palettes above; each shade recurs in several kinds so colour does not give one away.
+
+TEAL: RGBA = (0.22, 0.47, 0.49, 1.0)
+ROSE: RGBA = (0.78, 0.53, 0.53, 1.0)
+LINEN: RGBA = (0.85, 0.81, 0.72, 1.0)
+NAVY: RGBA = (0.15, 0.19, 0.31, 1.0)
+OLIVE: RGBA = (0.44, 0.44, 0.24, 1.0)
+LAVENDER: RGBA = (0.60, 0.56, 0.72, 1.0)
+ORANGE: RGBA = (0.88, 0.50, 0.15, 1.0)
+APPLE_RED: RGBA = (0.68, 0.13, 0.12, 1.0)
+PEAR_GREEN: RGBA = (0.64, 0.70, 0.30, 1.0)
+LEMON: RGBA = (0.93, 0.81, 0.28, 1.0)
+AMBER: RGBA = (0.52, 0.30, 0.10, 1.0)
+BOTTLE_GREEN: RGBA = (0.11, 0.25, 0.15, 1.0)
+WICKER: RGBA = (0.72, 0.58, 0.38, 1.0)
+CORK: RGBA = (0.66, 0.50, 0.34, 1.0)
+WAX: RGBA = (0.95, 0.93, 0.85, 1.0)
+PAPER: RGBA = (0.96, 0.96, 0.93, 1.0)

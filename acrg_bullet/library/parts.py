@@ -57,6 +57,9 @@ class Part:
         rpy: roll, pitch, yaw of the part in radians.
         mesh: key into :attr:`AssetSpec.meshes` when ``shape == "mesh"``.
         collide: also a collision element (False for thin decoration such as knobs).
+        texture: a texture kind of :mod:`acrg_bullet.library.textures` (boxes and cylinders only),
+            or None for a flat colour. A textured part's visual is written as an OBJ with UVs in
+            metres (its collision stays the primitive) and ``rgba`` tints the texture.
     """
 
     shape: str
@@ -66,6 +69,7 @@ class Part:
     rpy: Vec3 = (0.0, 0.0, 0.0)
     mesh: str | None = None
     collide: bool = True
+    texture: str | None = None
 
     def __post_init__(self) -> None:
         want = {"box": 3, "cylinder": 2, "sphere": 1, "mesh": 0}
@@ -75,6 +79,8 @@ class Part:
             raise ValueError(f"{self.shape} part needs {want[self.shape]} sizes, got {self.size}")
         if self.shape == "mesh" and not self.mesh:
             raise ValueError("mesh part needs a mesh name")
+        if self.texture is not None and self.shape not in ("box", "cylinder"):
+            raise ValueError(f"{self.shape} part with texture {self.texture!r}: only boxes and cylinders are textured")
 
     def corners(self, meshes: dict[str, Mesh]) -> list[Vec3]:
         """Points whose bounding box bounds the part (used for footprints)."""
@@ -209,10 +215,10 @@ def torus(major: float, minor: float, z: float, segments: int = 24, sides: int =
 
 
 def extent_box(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA,
-               collide: bool = True, rpy: Vec3 = (0.0, 0.0, 0.0)) -> Part:
+               collide: bool = True, rpy: Vec3 = (0.0, 0.0, 0.0), texture: str | None = None) -> Part:
     """A box part given by its extents (rotated by ``rpy`` about its centre)."""
     return Part("box", (x1 - x0, y1 - y0, z1 - z0), ((x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2), rgba,
-                rpy=rpy, collide=collide)
+                rpy=rpy, collide=collide, texture=texture)
 
 
 def rotate_rpy(p: Vec3, rpy: Vec3) -> Vec3:

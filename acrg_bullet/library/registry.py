@@ -40,7 +40,7 @@ def register(kind: str, n_variants: int = 3) -> Callable[[Builder], Builder]:
 
 def load_builders() -> dict[str, Entry]:
     """Import the builder modules (they register on import) and return the registry."""
-    from acrg_bullet.library import furniture, structure, targets  # noqa: F401
+    from acrg_bullet.library import clutter, furnishings, furniture, structure, targets  # noqa: F401
 
     return BUILDERS
 

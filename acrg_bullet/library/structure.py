@@ -28,6 +28,7 @@ from acrg_bullet.library.palettes import (
 )
 from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement, extent_box, variant_rng
 from acrg_bullet.library.registry import register
+from acrg_bullet.library.textures import WOOD
 
 RUG_T = 0.005  # rug slab thickness
 LAYER = 0.001  # thickness of one pattern layer lying on a rug
@@ -206,7 +207,7 @@ def door(v: int) -> AssetSpec:
     hw = lw / 2
     leaf_y1 = 0.01
     parts = [
-        _bx(-hw, hw, y0, leaf_y1, 0.0, lh, leaf_c),  # leaf
+        extent_box(-hw, hw, y0, leaf_y1, 0.0, lh, leaf_c, texture=WOOD if leaf_c == OAK else None),  # leaf
         _bx(-hw - cw, -hw, y0, 0.015, 0.0, lh + cw, casing_c),  # casing
         _bx(hw, hw + cw, y0, 0.015, 0.0, lh + cw, casing_c),
         _bx(-hw, hw, y0, 0.015, lh, lh + cw, casing_c),

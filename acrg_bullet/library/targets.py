@@ -49,6 +49,7 @@ from acrg_bullet.library.parts import (
     torus,
 )
 from acrg_bullet.library.registry import register
+from acrg_bullet.library.textures import METAL
 
 ZERO: Vec3 = (0.0, 0.0, 0.0)
 ALONG_X: Vec3 = (0.0, math.pi / 2, 0.0)  # rpy that turns a cylinder's axis onto x
@@ -100,8 +101,9 @@ class _Asset:
         self.parts: list[Part] = []
         self.meshes: dict[str, Mesh] = {}
 
-    def box(self, size: Vec3, xyz: Vec3, rgba: RGBA, collide: bool = True, rpy: Vec3 = ZERO) -> None:
-        self.parts.append(Part("box", tuple(size), tuple(xyz), rgba, tuple(rpy), collide=collide))
+    def box(self, size: Vec3, xyz: Vec3, rgba: RGBA, collide: bool = True, rpy: Vec3 = ZERO,
+            texture: str | None = None) -> None:
+        self.parts.append(Part("box", tuple(size), tuple(xyz), rgba, tuple(rpy), collide=collide, texture=texture))
 
     def cyl(self, r: float, length: float, xyz: Vec3, rgba: RGBA, collide: bool = True,
             rpy: Vec3 = ZERO) -> None:
@@ -162,7 +164,7 @@ class _Asset:
         lo, hi = raw.bounds()
         off = (-(lo[0] + hi[0]) / 2, -(lo[1] + hi[1]) / 2, -lo[2])
         parts = [p if p.shape == "mesh" else Part(p.shape, p.size, add(p.xyz, off), p.rgba, p.rpy, p.mesh,
-                                                  p.collide) for p in self.parts]
+                                                  p.collide, p.texture) for p in self.parts]
         meshes = {k: _moved(m, xyz=off) for k, m in self.meshes.items()}
         return AssetSpec(kind, variant, placement, parts, meshes, mass=mass, **kw)
 
@@ -341,14 +343,83 @@ def _chair_legs(a: _Asset, sw: float, sd: float, h_front: float, h_back: float, 
         a.box((t, t, h_back), (x, -sd / 2 + t / 2, h_back / 2), rgba)
 
 
-@register("Chair", 4)
-def chair(v: int) -> AssetSpec:
-    """Build a slatted wooden chair, upholstered dining chair, office chair, tube-legged shell chair.
+def _star_base(a: _Asset, r: float, hub: float, frame: RGBA, castor: RGBA) -> None:
+    """Add a five-star swivel base of reach ``r`` on castors, its hub at height ``hub``."""
+    for k in range(5):
+        ang = 2 * math.pi * k / 5 + math.pi / 2
+        end = (r * math.cos(ang), r * math.sin(ang))
+        a.bar((0, 0, hub), (end[0], end[1], 0.06), 0.036, 0.022, frame, collide=True)
+        a.box((0.028, 0.02, 0.02), (end[0], end[1], 0.05), frame, collide=False)
+        a.sphere(0.024, (end[0], end[1], 0.024), castor)
+        a.cyl(0.025, 0.014, (end[0], end[1], 0.024), _tint(castor, 1.3), collide=False, rpy=(0.0, math.pi / 2, ang))
 
-    A person sitting faces +y, so the backrest is at -y.
+
+def _desk_chair(a: _Asset, v: int) -> None:
+    """Add a desk chair: five-star base, gas column, swivel seat and a backrest (variants 4-6 of Chair)."""
+    if v == 4:  # task chair: mesh back in a frame, T armrests
+        frame, seat_c, mesh = WHITE, CHARCOAL, GREY
+        _star_base(a, 0.31, 0.085, DARK_STEEL, CHARCOAL)
+        a.cyl(0.04, 0.06, (0, 0, 0.09), frame)
+        a.cyl(0.024, 0.3, (0, 0, 0.27), DARK_STEEL)
+        a.box((0.22, 0.24, 0.04), (0, 0, 0.42), frame, collide=False)  # the swivel mechanism
+        a.rounded_box((0.49, 0.47, 0.07), (0, 0.01, 0.44), 0.025, seat_c)
+        tilt = 0.14
+        for sx in (-1, 1):  # back frame uprights and the arms
+            a.bar((sx * 0.22, -0.22, 0.5), (sx * 0.215, -0.22 - math.sin(tilt) * 0.45, 0.5 + math.cos(tilt) * 0.45),
+                  0.03, 0.03, frame, collide=True)
+            a.box((0.03, 0.03, 0.2), (sx * 0.235, -0.05, 0.6), frame, collide=False)
+            a.box((0.07, 0.25, 0.03), (sx * 0.235, -0.03, 0.705), CHARCOAL, collide=False)
+        top_y, top_z = -0.22 - math.sin(tilt) * 0.45, 0.5 + math.cos(tilt) * 0.45
+        a.box((0.46, 0.03, 0.035), (0, top_y, top_z), frame)
+        a.box((0.41, 0.012, 0.4), (0, -0.22 - math.sin(tilt) * 0.22, 0.5 + math.cos(tilt) * 0.23), mesh,
+              rpy=(tilt, 0, 0))
+        a.box((0.42, 0.02, 0.06), (0, -0.24 - math.sin(tilt) * 0.1, 0.6), frame, collide=False, rpy=(tilt, 0, 0))
+        a.box((0.05, 0.06, 0.1), (0, -0.2, 0.47), frame, collide=False)  # back to seat bracket
+    elif v == 5:  # armless chair: polished base, fabric seat, small back on a curved spine
+        frame, fabric = STEEL, BLUE
+        _star_base(a, 0.3, 0.08, frame, BLACK)
+        a.cyl(0.035, 0.05, (0, 0, 0.08), frame)
+        a.cyl(0.022, 0.3, (0, 0, 0.25), BLACK)
+        a.box((0.18, 0.2, 0.035), (0, 0, 0.41), BLACK, collide=False)
+        a.rounded_box((0.46, 0.44, 0.08), (0, 0.0, 0.425), 0.03, fabric)
+        a.path([(0, -0.08, 0.43), (0, -0.22, 0.44), (0, -0.265, 0.5), (0, -0.27, 0.62)], 0.016, BLACK)
+        a.box((0.04, 0.02, 0.2), (0, -0.27, 0.6), BLACK)  # the spine's collision
+        a.box((0.42, 0.07, 0.3), (0, -0.245, 0.74), fabric, rpy=(0.1, 0, 0))
+        a.box((0.38, 0.01, 0.26), (0, -0.208, 0.74), _tint(fabric, 1.1), collide=False, rpy=(0.1, 0, 0))
+    else:  # high-back executive chair: chrome base, padded leather, headrest, padded arms
+        frame, leather = STEEL, WOOD_MID
+        _star_base(a, 0.33, 0.09, frame, BLACK)
+        a.cyl(0.045, 0.06, (0, 0, 0.095), frame)
+        a.cyl(0.026, 0.28, (0, 0, 0.27), frame)
+        a.box((0.24, 0.26, 0.04), (0, 0, 0.41), BLACK, collide=False)
+        a.rounded_box((0.52, 0.5, 0.1), (0, 0.0, 0.425), 0.04, leather)
+        tilt = 0.16
+        back_h = 0.5
+        cy, cz = -0.25 - math.sin(tilt) * back_h / 2, 0.47 + math.cos(tilt) * back_h / 2
+        a.box((0.5, 0.1, back_h), (0, cy, cz), leather, rpy=(tilt, 0, 0))
+        for k in range(4):  # the padded ribs of the back
+            z = 0.55 + k * 0.11
+            a.box((0.44, 0.012, 0.085), (0, cy + 0.05 * math.cos(tilt) - (z - cz) * math.sin(tilt), z),
+                  _tint(leather, 1.12), collide=False, rpy=(tilt, 0, 0))
+        a.rounded_box((0.34, 0.1, 0.08), (0, cy - (0.9 - cz) * math.sin(tilt) + 0.012, 0.89), 0.035,
+                      _tint(leather, 0.9))  # headrest
+        for sx in (-1, 1):
+            a.box((0.035, 0.035, 0.18), (sx * 0.27, -0.05, 0.58), frame, collide=False)
+            a.rounded_box((0.09, 0.34, 0.05), (sx * 0.27, -0.04, 0.66), 0.02, leather)
+
+
+@register("Chair", 7)
+def chair(v: int) -> AssetSpec:
+    """Build a slatted wooden chair, upholstered dining chair, office chair, tube-legged shell chair,
+    and three desk chairs (task chair, armless chair, executive chair).
+
+    A person sitting faces +y, so the backrest is at -y. Variants are tagged ``dining`` (for
+    tables) or ``desk`` (five-star swivel base: for desks).
     """
     a = _Asset()
-    if v == 0:  # wooden dining chair with vertical slats
+    if v >= 4:
+        _desk_chair(a, v)
+    elif v == 0:  # wooden dining chair with vertical slats
         sw, sd, seat, top, t, wood = 0.44, 0.42, 0.45, 0.90, 0.036, WOOD_MID
         _chair_legs(a, sw, sd, seat - 0.03, top, t, wood)
         a.box((sw, sd, 0.03), (0, 0, seat - 0.015), _tint(wood, 1.15))
@@ -406,7 +477,8 @@ def chair(v: int) -> AssetSpec:
         a.box((0.45, 0.43, 0.025), (0, 0, seat - 0.0125), shell)
         a.box((0.45, 0.03, 0.03), (0, 0.2, seat - 0.01), shell, collide=False, rpy=(-0.4, 0, 0))
         a.box((0.46, 0.025, 0.36), (0, -0.25, seat + 0.24), shell, rpy=(0.2, 0, 0))
-    return a.spec("Chair", v, Placement.FLOOR_FREE, mass=5.0)
+    tags = ("desk",) if v == 2 or v >= 4 else ("dining",)
+    return a.spec("Chair", v, Placement.FLOOR_FREE, mass=5.0 if v < 4 else 11.0, tags=tags)
 
 
 @register("CoffeeMachine", 3)
@@ -564,10 +636,11 @@ def fridge(v: int) -> AssetSpec:
                                      (0.62, 0.66, 1.70, _tint(GREEN, 1.35), STEEL, "top"))[v]
     a = _Asset()
     door_t, toe = 0.05, 0.09
+    metal = METAL if body in (STEEL, DARK_STEEL) else None  # brushed steel fronts; enamel stays flat
     if v == 3:  # retro: rounded top
         a.rounded_box((w, d - door_t, h), (0, -door_t / 2, 0), 0.07, body)
     else:
-        a.box((w, d - door_t, h), (0, -door_t / 2, h / 2), body)
+        a.box((w, d - door_t, h), (0, -door_t / 2, h / 2), body, texture=metal)
     a.box((w - 0.06, 0.01, toe - 0.02), (0, d / 2 - door_t - 0.004, toe / 2), CHARCOAL, collide=False)
     for i in range(6):  # toe grille slats
         x = -w / 2 + 0.08 + i * (w - 0.16) / 5
@@ -578,7 +651,7 @@ def fridge(v: int) -> AssetSpec:
     if layout == "side":
         split = -w / 2 + 0.42 * w
         for x0, x1 in ((-w / 2, split), (split, w / 2)):
-            a.box((x1 - x0 - gap, door_t, h - toe), ((x0 + x1) / 2, yd, (h + toe) / 2), body)
+            a.box((x1 - x0 - gap, door_t, h - toe), ((x0 + x1) / 2, yd, (h + toe) / 2), body, texture=metal)
         a.box((gap, door_t + 0.002, h - toe), (split, yd, (h + toe) / 2), BLACK, collide=False)
         for hx in (split - 0.04, split + 0.04):
             _handle(a, hx, yf, toe + 0.5, h - 0.35, handle)
@@ -590,7 +663,7 @@ def fridge(v: int) -> AssetSpec:
         zs = (top - small, top) if layout == "top" else (toe, toe + small)
         zf = (toe, top - small) if layout == "top" else (toe + small, top)
         for z0, z1 in (zs, zf):
-            a.box((w - 0.004, door_t, z1 - z0 - gap), (0, yd, (z0 + z1) / 2), body)
+            a.box((w - 0.004, door_t, z1 - z0 - gap), (0, yd, (z0 + z1) / 2), body, texture=metal)
         zg = zs[0] if layout == "top" else zs[1]
         a.box((w, door_t + 0.002, gap), (0, yd, zg), BLACK, collide=False)
         hx = -w / 2 + 0.06

@@ -1,6 +1,10 @@
-"""Write the asset library (URDF, OBJ, catalog.json) into ``assets/``.
+"""Write the asset library (URDF, OBJ, textures, catalog.json) into ``assets/``.
 
 Everything is formatted with fixed precision so that writing twice gives identical bytes.
+A textured part (:attr:`Part.texture`) gets its visual as ``<Kind>/meshes/<asset>_t<i>.obj``, with
+UVs in metres and ``usemtl <texture>`` from the kind's ``meshes/textures.mtl``, whose ``map_Kd``
+points at ``textures/<texture>.tga`` (:mod:`acrg_bullet.library.textures`); its collision stays
+the primitive and its rgba, in the URDF material, tints the texture.
 """
 
 from __future__ import annotations
@@ -15,9 +19,10 @@ from pathlib import Path
 from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.library.parts import AssetSpec, Mesh, Part, Placement
 from acrg_bullet.library.registry import build_all
+from acrg_bullet.library.textures import TEXTURES, mtl_text, texture_files, uv_box_obj, uv_cylinder_obj
 
 CATALOG_FILE = "catalog.json"
-LIBRARY_VERSION = 1
+LIBRARY_VERSION = 2
 
 
 def _f(x: float) -> str:
@@ -83,10 +88,11 @@ def urdf_text(spec: AssetSpec) -> str:
         mesh_file = f"meshes/{spec.asset_id}_{part.mesh}.obj" if part.shape == "mesh" else None
         origin = f'<origin xyz="{_v(part.xyz)}" rpy="{_v(part.rpy)}"/>'
         geom = _geometry(part, mesh_file)
+        visual = f'<mesh filename="{_textured_file(spec, i)}" scale="1 1 1"/>' if part.texture else geom
         lines += [
             "    <visual>",
             f"      {origin}",
-            f"      <geometry>{geom}</geometry>",
+            f"      <geometry>{visual}</geometry>",
             f'      <material name="{spec.asset_id}_m{i}"><color rgba="{_v(part.rgba)}"/></material>',
             "    </visual>",
         ]
@@ -95,6 +101,25 @@ def urdf_text(spec: AssetSpec) -> str:
                       "    </collision>"]
     lines += ["  </link>", "</robot>", ""]
     return "\n".join(lines)
+
+
+def _textured_file(spec: AssetSpec, i: int) -> str:
+    """The visual mesh of textured part ``i``, relative to the asset's URDF."""
+    return f"meshes/{spec.asset_id}_t{i}.obj"
+
+
+def textured_obj_text(part: Part, name: str, i: int) -> str:
+    """The UV-mapped visual of a textured box or cylinder part, in the part's frame.
+
+    Each part starts its texture at its own phase (golden-ratio steps by part index), so that
+    neighbouring boards of one asset do not repeat the same grain.
+    """
+    per_m = TEXTURES[part.texture].uv_per_metre  # type: ignore[index]
+    phase = (((i + 1) * 0.6180339887) % 1.0, ((i + 1) * 0.3819660113) % 1.0)
+    if part.shape == "box":
+        half = (part.size[0] / 2, part.size[1] / 2, part.size[2] / 2)
+        return uv_box_obj(name, half, per_m, part.texture, phase=phase)
+    return uv_cylinder_obj(name, part.size[0], part.size[1], per_m, part.texture, phase=phase)
 
 
 def obj_text(mesh: Mesh, name: str) -> str:
@@ -141,30 +166,46 @@ def check_spec(spec: AssetSpec) -> None:
             raise ValueError(f"asset {spec.asset_id}: footprint far off-centre on axis {axis}")
     if spec.mass <= 0:
         raise ValueError(f"asset {spec.asset_id}: mass must be positive")
+    for i, part in enumerate(spec.parts):
+        if part.texture is not None and part.texture not in TEXTURES:
+            raise ValueError(f"asset {spec.asset_id}: part {i} has unknown texture {part.texture!r}; "
+                             f"expected one of {sorted(TEXTURES)}")
 
 
-def library_files(specs: list[AssetSpec]) -> dict[str, str]:
-    """Relative path -> text of every file of the library."""
-    files: dict[str, str] = {}
+def library_files(specs: list[AssetSpec]) -> dict[str, str | bytes]:
+    """Relative path -> text (bytes for the textures) of every file of the library."""
+    files: dict[str, str | bytes] = {}
+    used: dict[str, list[str]] = {}  # kind -> textures its assets use
     for spec in specs:
         check_spec(spec)
         files[f"{spec.kind}/{spec.asset_id}.urdf"] = urdf_text(spec)
         for name, mesh in sorted(spec.meshes.items()):
             files[f"{spec.kind}/meshes/{spec.asset_id}_{name}.obj"] = obj_text(mesh, f"{spec.asset_id}_{name}")
+        for i, part in enumerate(spec.parts):
+            if part.texture:
+                rel = _textured_file(spec, i)
+                files[f"{spec.kind}/{rel}"] = textured_obj_text(part, rel.split("/")[-1][:-4], i)
+                used.setdefault(spec.kind, []).append(part.texture)
+    for kind, names in sorted(used.items()):
+        files[f"{kind}/meshes/textures.mtl"] = mtl_text(names)
+    files.update(texture_files())
     catalog = {"library_version": LIBRARY_VERSION, "assets": [catalog_entry(s) for s in specs]}
     files[CATALOG_FILE] = json.dumps(catalog, indent=1) + "\n"
     return files
 
 
-def write_library(out_dir: str | os.PathLike) -> dict[str, str]:
+def write_library(out_dir: str | os.PathLike) -> dict[str, str | bytes]:
     """Write the whole library into ``out_dir`` (replacing it atomically); return the files."""
     out = Path(out_dir)
     files = library_files(build_all())
     tmp = Path(tempfile.mkdtemp(prefix=".assets-", dir=out.parent if out.parent.exists() else None))
-    for rel, text in files.items():
+    for rel, content in files.items():
         path = tmp / rel
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text)
+        if isinstance(content, bytes):
+            path.write_bytes(content)
+        else:
+            path.write_text(content)
     if out.exists():
         old = out.with_name(out.name + ".old")
         shutil.rmtree(old, ignore_errors=True)

@@ -11,7 +11,7 @@ from pathlib import Path
 from acrg_bullet.roomspec.folders import data_folder
 
 ASSETS_ENV = "ACRG_ASSETS_DIR"
-WALK_ON_KINDS = frozenset({"Rug"})  # kinds the agent walks over: not obstacles for the grid or the checks
+WALK_ON_KINDS = frozenset({"Rug", "BathMat"})  # kinds the agent walks over: not obstacles for the grid or the checks
 
 
 def assets_dir(override: str | os.PathLike | None = None) -> Path:

@@ -20,6 +20,9 @@ from acrg_bullet.roomspec.geometry import point_in_polygon
 SPEC_FORMAT = 1
 ROUND_POS = 4  # 0.1 mm
 ROUND_QUAT = 6
+ROUND_GAIN = 4
+SURFACES = ("floor", "wall", "ceiling")  # the keys of RoomSpec.materials
+GAIN_RANGE = (0.6, 1.3)  # a sane light gain per colour channel (the generator draws within 0.77-1.19)
 
 
 class SpecError(ValueError):
@@ -67,8 +70,25 @@ class Door:
 
 
 @dataclass(frozen=True)
+class Lighting:
+    """The room's light, baked into every colour at load (both renderers honour it that way).
+
+    ``gain`` multiplies the red, green and blue of every body's and structure piece's colour
+    (clipped to 1): warmer light raises red over blue, a dimmer room lowers all three.
+    """
+
+    gain: tuple[float, float, float] = (1.0, 1.0, 1.0)
+
+
+@dataclass(frozen=True)
 class RoomSpec:
-    """A whole room. ``polygon`` lists the floor outline counter-clockwise, axis-aligned."""
+    """A whole room. ``polygon`` lists the floor outline counter-clockwise, axis-aligned.
+
+    ``materials`` names the floor, wall and ceiling materials
+    (:data:`acrg_bullet.roomspec.materials.MATERIALS`: a texture and a tint); ``lighting`` is None
+    in specs written before rooms had their own light (a neutral gain), and is then left out of
+    the JSON.
+    """
 
     name: str
     room_type: str
@@ -84,6 +104,11 @@ class RoomSpec:
     rejections: int = 0
     format: int = SPEC_FORMAT
     extra: dict[str, Any] = field(default_factory=dict)
+    lighting: Lighting | None = None
+
+    @property
+    def light_gain(self) -> tuple[float, float, float]:
+        return self.lighting.gain if self.lighting is not None else (1.0, 1.0, 1.0)
 
     def body(self, body_id: str) -> Body:
         for b in self.bodies:
@@ -113,6 +138,10 @@ def to_dict(spec: RoomSpec) -> dict[str, Any]:
             "xyz": [_round(v, ROUND_POS) for v in b["pose"]["xyz"]],
             "quat": [_round(v, ROUND_QUAT) for v in b["pose"]["quat"]],
         }
+    if spec.lighting is None:
+        del d["lighting"]
+    else:
+        d["lighting"] = {"gain": [_round(g, ROUND_GAIN) for g in spec.lighting.gain]}
     return d
 
 
@@ -201,6 +230,14 @@ def from_dict(d: Any, path: str = "<spec>") -> RoomSpec:
     for k, v in materials.items():
         if not isinstance(v, str):
             raise r.fail(f"materials.{k}", f"expected a material name, got {v!r}")
+    lighting = None
+    if "lighting" in d:
+        light_raw = r.get(d, "lighting", "", dict)
+        unknown = sorted(set(light_raw) - {"gain"})
+        if unknown:
+            raise r.fail(f"lighting.{unknown[0]}", "unknown field (expected only 'gain')")
+        gain = r.floats(r.get(light_raw, "gain", "lighting.", list), 3, "lighting.gain")
+        lighting = Lighting(gain)  # type: ignore[arg-type]
     return RoomSpec(
         name=r.get(d, "name", "", str), room_type=r.get(d, "room_type", "", str),
         index=r.get(d, "index", "", int), split=r.get(d, "split", "", str),
@@ -208,6 +245,7 @@ def from_dict(d: Any, path: str = "<spec>") -> RoomSpec:
         wall_height=r.get(d, "wall_height", "", float), materials=dict(materials), door=door,
         bodies=tuple(bodies), generator_version=r.get(d, "generator_version", "", int),
         rejections=r.get(d, "rejections", "", int), format=fmt, extra=dict(r.get(d, "extra", "", dict)),
+        lighting=lighting,
     )
 
 
@@ -238,9 +276,18 @@ def validate(spec: RoomSpec, path: str, *, room_types: Container[str], split_of:
     _check_polygon(spec.polygon, r)
     if not 0 <= spec.door.wall < len(spec.polygon):
         raise r.fail("door.wall", f"edge {spec.door.wall} not in 0..{len(spec.polygon) - 1}")
+    for k in SURFACES:
+        if k not in spec.materials:
+            raise r.fail(f"materials.{k}", "missing")
     for k, m in spec.materials.items():
+        if k not in SURFACES:
+            raise r.fail(f"materials.{k}", f"unknown surface (expected {', '.join(SURFACES)})")
         if m not in materials:
             raise r.fail(f"materials.{k}", f"unknown material {m!r}")
+    lo, hi = GAIN_RANGE
+    for i, g in enumerate(spec.light_gain):
+        if not lo <= g <= hi:
+            raise r.fail(f"lighting.gain[{i}]", f"{g} outside the sane range {lo}..{hi}")
     ids = set()
     for i, b in enumerate(spec.bodies):
         w = f"bodies[{i}]"

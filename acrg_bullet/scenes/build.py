@@ -31,6 +31,7 @@ class RoomStats:
     walkable: int
     objects: int
     target_categories: int
+    clutter: int = 0  # non-target objects standing on something
 
 
 def _stats(result) -> RoomStats:
@@ -39,7 +40,8 @@ def _stats(result) -> RoomStats:
     spec = result.spec
     return RoomStats(spec.name, round(result.seconds, 3), spec.rejections, result.reasons,
                      len(result.report.walkable), len(spec.bodies),
-                     len({b.kind for b in spec.bodies} & set(TARGET_CATEGORIES)))
+                     len({b.kind for b in spec.bodies} & set(TARGET_CATEGORIES)),
+                     sum(b.parent is not None and b.kind not in TARGET_CATEGORIES for b in spec.bodies))
 
 
 def _work(args: tuple[str, str | None]):

@@ -4,6 +4,10 @@ Floor furniture only ever stands at yaw 0/90/180/270 degrees, so footprints are 
 rectangles ``(x0, y0, x1, y1)``. Each placed body also has a *zone*: its footprint grown by the
 space it needs in front (to be reached, opened, sat on) or around (tables). A new body may not
 overlap an old body's zone and vice versa; zones may overlap each other (a shared walkway).
+
+Wall furniture that reaches into the room (wall cabinets, wall shelves, towel rails) leaves an
+*overhead* rectangle with its bottom height: floor bodies and surface objects under it must stay
+lower.
 """
 
 from __future__ import annotations
@@ -13,11 +17,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from acrg_bullet.roomspec.catalog import AssetInfo, Catalog, SurfaceInfo
+from acrg_bullet.config import AGENT_HEIGHT, AGENT_RADIUS, MIN_WALKABLE_CELLS
+from acrg_bullet.roomspec.catalog import WALK_ON_KINDS, AssetInfo, Catalog, SurfaceInfo
 from acrg_bullet.roomspec.geometry import point_in_polygon
+from acrg_bullet.sim.grid import FLOOR_CLEARANCE, candidate_cells, cell_xy, components
 
 Rect = tuple[float, float, float, float]
-MIN_SURFACE_HEIGHT = 0.3  # lower shelves hide objects from a camera at 1.5 m: not used for targets
+MIN_SURFACE_HEIGHT = 0.3  # lower shelves hide objects from a camera at 1.5 m: not used for objects
+MAX_SURFACE_HEIGHT = 1.5  # nor surfaces above the camera, where what stands on them cannot be seen
+FLOOR_MARGIN = 4  # estimated walkable cells kept above the minimum when an optional piece is placed
+OVERHEAD_GAP = 0.03  # metres between the top of a thing and the bottom of what hangs above it
 
 
 class PlacementError(RuntimeError):
@@ -70,6 +79,7 @@ class Placed:
     dynamic: bool = False  # dropped and settled by physics
     wall: int | None = None  # the wall it stands against or hangs on
     local: Rect | None = None  # footprint in the parent's frame (surface objects)
+    clutter: bool = False  # a non-target object the generator may drop when it does not settle
 
     @property
     def top(self) -> float:
@@ -110,6 +120,10 @@ def grow(r: Rect, front: float, back: float, left: float, right: float, yaw: flo
     return (x0, y0, x1, y1)
 
 
+def grow_all(r: Rect, m: float) -> Rect:
+    return (r[0] - m, r[1] - m, r[2] + m, r[3] + m)
+
+
 def overlap(a: Rect, b: Rect, tol: float = 1e-6) -> bool:
     return a[0] < b[2] - tol and b[0] < a[2] - tol and a[1] < b[3] - tol and b[1] < a[3] - tol
 
@@ -129,15 +143,72 @@ class Plan:
     polygon: tuple[tuple[float, float], ...]
     rng: np.random.Generator
     catalog: Catalog
+    wall_height: float = 2.5
     bodies: list[Placed] = field(default_factory=list)
     keepout: list[Rect] = field(default_factory=list)  # no floor furniture here (door)
     tall_keepout: list[tuple[Rect, float]] = field(default_factory=list)  # (rect, max height): windows
     wall_spans: list[tuple[int, float, float, float, float]] = field(default_factory=list)  # wall, s0, s1, z0, z1
     counts: dict[str, int] = field(default_factory=dict)
     reserved: list[tuple[str, str, Rect]] = field(default_factory=list)  # (parent, surface, local rect)
+    overhead: list[tuple[Rect, float, str]] = field(default_factory=list)  # (world rect, bottom z, wall body id)
 
     def __post_init__(self) -> None:
         self.walls = walls_of(self.polygon)
+        self.cells = candidate_cells(self.polygon)
+
+    # --- the agent's floor, estimated from footprints -------------------------------------------
+    def free_cells(self) -> list:
+        """Lattice cells whose agent disc misses every footprint that reaches into the agent's
+        cylinder (floor bodies, and wall bodies hanging below its top): an estimate, from
+        rectangles, of the walkable cells the checks find on the collision shapes."""
+        rects = []
+        hung = {b.id for b in self.bodies if b.wall is not None and b.rect is None}
+        for b in self.bodies:
+            if b.info.kind in WALK_ON_KINDS or b.info.placement == "floor_cover":
+                continue
+            if b.rect is not None and b.top > FLOOR_CLEARANCE:
+                rects.append(b.rect)
+            elif (b.id in hung or b.parent in hung) and b.z < AGENT_HEIGHT:  # on a wall, or hung from it
+                rects.append(footprint(b.info, b.x, b.y, b.yaw))
+        r2 = AGENT_RADIUS ** 2
+        out = []
+        for c in self.cells:
+            x, y = cell_xy(c)
+            if not any((x - min(max(x, r[0]), r[2])) ** 2 + (y - min(max(y, r[1]), r[3])) ** 2 < r2 for r in rects):
+                out.append(c)
+        return out
+
+    def floor_pieces(self) -> tuple[int, int]:
+        """How many estimated walkable cells, in how many 4-connected pieces. The estimate errs
+        on the blocked side, so it may see two pieces where the checks find one; a piece that
+        the room can do without is refused only when it adds a piece (or leaves too few cells)."""
+        cells = self.free_cells()
+        return len(cells), len(components(cells))
+
+    # --- undo --------------------------------------------------------------------------------
+    def snapshot(self) -> tuple:
+        return (len(self.bodies), dict(self.counts), len(self.reserved), len(self.wall_spans), len(self.overhead))
+
+    def restore(self, snap: tuple) -> None:
+        n, counts, nres, nspans, nover = snap
+        del self.bodies[n:]
+        del self.reserved[nres:]
+        del self.wall_spans[nspans:]
+        del self.overhead[nover:]
+        self.counts = counts
+
+    def optional(self, place, *args, **kwargs):
+        """``place(self, *args, **kwargs)`` for a piece the room can do without: undone when it
+        would cut the estimated walkable floor into more pieces or leave too little of it."""
+        before = self.floor_pieces()
+        snap = self.snapshot()
+        out = place(self, *args, **kwargs)
+        if out:
+            cells, pieces = self.floor_pieces()
+            if pieces > max(1, before[1]) or cells < MIN_WALKABLE_CELLS + FLOOR_MARGIN:
+                self.restore(snap)
+                return None
+        return out
 
     # --- ids and assets ----------------------------------------------------------------------
     def new_id(self, kind: str) -> str:
@@ -145,8 +216,16 @@ class Plan:
         return f"{kind}_{self.counts[kind]}"
 
     def pick(self, kind: str, tag: str | None = None) -> AssetInfo:
-        vs = self.catalog.variants(kind, tag)
+        """A random variant of ``kind``: one tagged ``tag`` if any is, else any."""
+        vs = self.catalog.variants(kind, tag) or self.catalog.variants(kind)
         return vs[int(self.rng.integers(len(vs)))]
+
+    def available(self, kind: str, tag: str | None = None) -> bool:
+        """Whether the catalog has ``kind`` (with ``tag``, some variant tagged so or none tagged at all)."""
+        vs = self.catalog.by_kind.get(kind)
+        if not vs:
+            return False
+        return tag is None or not any(v.tags for v in vs) or any(tag in v.tags for v in vs)
 
     def shuffled(self, items: list) -> list:
         return [items[i] for i in self.rng.permutation(len(items))]
@@ -161,6 +240,8 @@ class Plan:
         if any(overlap(rect, k) for k in self.keepout):
             return False
         if any(overlap(rect, k) and height > hmax for k, hmax in self.tall_keepout):
+            return False
+        if not self.below_overhead(rect, height):
             return False
         for b in self.bodies:
             if b.rect is None or b.id in ignore:
@@ -232,11 +313,20 @@ class Plan:
         return [b for b in self.bodies if b.parent == parent.id and b.surface == surface]
 
     def on_surface(self, info: AssetInfo, parent: Placed, face_front: bool, tries: int = 25,
-                   surfaces: list[SurfaceInfo] | None = None) -> Placed | None:
-        """Put ``info`` on one of ``parent``'s surfaces, clear of what stands there already."""
+                   surfaces: list[SurfaceInfo] | None = None, region: Rect | None = None,
+                   keepout: list[Rect] = (), clutter: bool = False,
+                   min_height: float = MIN_SURFACE_HEIGHT, avoid: list[Rect] = ()) -> Placed | None:
+        """Put ``info`` on one of ``parent``'s surfaces, clear of what stands there already.
+
+        ``region`` limits the spot to a rectangle of the parent's frame (pillows at the head of
+        a bed), ``keepout`` rectangles of that frame stay free (the view onto a target), and so
+        do the world rectangles ``avoid`` (a pan's handle over the next counter); clutter, which
+        need not be seen, may go on surfaces lower than :data:`MIN_SURFACE_HEIGHT`.
+        """
         (bx0, by0, _), (bx1, by1, bz1) = info.bounds
         surfaces = [s for s in (surfaces or parent.info.surfaces)
-                    if (s.clearance is None or s.clearance > bz1 + 0.01) and parent.z + s.z >= MIN_SURFACE_HEIGHT]
+                    if (s.clearance is None or s.clearance > bz1 + 0.01)
+                    and min_height <= parent.z + s.z <= MAX_SURFACE_HEIGHT]
         if not surfaces:
             return None
         for _ in range(tries):
@@ -250,10 +340,13 @@ class Plan:
             hy = s * (bx1 - bx0) / 2 + c * (by1 - by0) / 2
             ux0, ux1 = sf.xmin + hx, sf.xmax - hx
             uy0, uy1 = sf.ymin + hy, sf.ymax - hy
+            if region is not None:
+                ux0, uy0 = max(ux0, region[0] + hx), max(uy0, region[1] + hy)
+                ux1, uy1 = min(ux1, region[2] - hx), min(uy1, region[3] - hy)
             if ux1 < ux0 or uy1 < uy0:
                 continue
             u = float(self.rng.uniform(ux0, ux1))
-            v = float(self.rng.uniform(uy0, uy1)) if not face_front else float(self.rng.uniform(uy0, uy1))
+            v = float(self.rng.uniform(uy0, uy1))
             # the object's own footprint centre is offset from its origin by the bounds' centre
             ox, oy = (bx0 + bx1) / 2, (by0 + by1) / 2
             cl, sl = math.cos(local_yaw), math.sin(local_yaw)
@@ -261,13 +354,26 @@ class Plan:
             mine = (u - hx, v - hy, u + hx, v + hy)
             if any(overlap(mine, other) for other in self._local_rects(parent, sf.name)):
                 continue
+            if any(overlap(mine, k) for k in keepout):
+                continue
+            z = parent.z + sf.z + 0.004
+            world = self._world_rect(parent, mine)
+            if any(overlap(world, a) for a in avoid):
+                continue
+            if not self.below_overhead(world, z + bz1, ignore=parent.id):
+                continue
             wx, wy = parent.to_world(u0, v0)
-            b = Placed(self.new_id(info.kind), info, wx, wy, parent.z + sf.z + 0.004,
-                       parent.yaw + local_yaw, parent=parent.id, surface=sf.name, dynamic=True)
+            b = Placed(self.new_id(info.kind), info, wx, wy, z, parent.yaw + local_yaw, parent=parent.id,
+                       surface=sf.name, dynamic=True, clutter=clutter)
             b.local = mine
             self.bodies.append(b)
             return b
         return None
+
+    @staticmethod
+    def _world_rect(parent: Placed, local: Rect) -> Rect:
+        pts = [parent.to_world(x, y) for x in (local[0], local[2]) for y in (local[1], local[3])]
+        return (min(q[0] for q in pts), min(q[1] for q in pts), max(q[0] for q in pts), max(q[1] for q in pts))
 
     def _local_rects(self, parent: Placed, surface: str) -> list[Rect]:
         rects = [b.local for b in self.surface_items(parent, surface)]
@@ -289,7 +395,27 @@ class Plan:
         self.reserved.append((parent.id, surface, b.local))
         return b
 
-    # --- walls -------------------------------------------------------------------------------
+    # --- walls and what hangs on them ----------------------------------------------------------
+    def below_overhead(self, rect: Rect, top: float, ignore: str | None = None) -> bool:
+        """Whether something reaching up to ``top`` over ``rect`` stays under the wall furniture
+        (but ``ignore``, the wall shelf it stands on)."""
+        return not any(overlap(rect, r) and top > z0 - OVERHEAD_GAP
+                       for r, z0, owner in self.overhead if owner != ignore)
+
+    def covered(self, rect: Rect, below: float) -> bool:
+        """Whether ``rect`` lies over floor furniture lower than ``below`` (sampled every 4 cm):
+        a wall body hanging there takes no floor space the agent could have used."""
+        feet = [grow_all(b.rect, 0.01) for b in self.bodies if b.rect is not None and b.top < below]
+        nx = max(2, int(math.ceil((rect[2] - rect[0]) / 0.04)) + 1)
+        ny = max(2, int(math.ceil((rect[3] - rect[1]) / 0.04)) + 1)
+        for i in range(nx):
+            x = rect[0] + 0.001 + (rect[2] - rect[0] - 0.002) * i / (nx - 1)
+            for j in range(ny):
+                y = rect[1] + 0.001 + (rect[3] - rect[1] - 0.002) * j / (ny - 1)
+                if not any(f[0] <= x <= f[2] and f[1] <= y <= f[3] for f in feet):
+                    return False
+        return True
+
     def wall_free(self, wall: Wall, s0: float, s1: float, z0: float, z1: float) -> bool:
         """Nothing on ``wall`` between ``s0..s1`` and heights ``z0..z1`` (floor furniture included)."""
         for w, a0, a1, b0, b1 in self.wall_spans:

@@ -42,7 +42,7 @@ HOMES: dict[str, dict[str, tuple[str, ...]]] = {
         "Television": ("TVStand",),
         "RemoteControl": ("CoffeeTable", "Sofa", "TVStand", "SideTable"),
         "Laptop": ("CoffeeTable", "Desk", "Sofa"),
-        "Book": ("Bookshelf", "CoffeeTable", "SideTable", "Desk"),
+        "Book": ("Bookshelf", "CoffeeTable", "SideTable", "Desk", "OpenShelf"),
         "CellPhone": ("CoffeeTable", "Sofa", "SideTable", "TVStand", "Desk"),
         "DeskLamp": ("SideTable", "Desk"),
     },
@@ -58,8 +58,9 @@ HOMES: dict[str, dict[str, tuple[str, ...]]] = {
 NEAR_STOVE = {"Pot", "Pan", "Kettle"}  # on a counter, these go to the cabinets nearest the stove
 NEAR_STOVE_DISTANCE = 1.8  # metres between the cabinet's and the stove's centres
 FACE_FRONT = {"Microwave", "CoffeeMachine", "Toaster", "Television", "Laptop", "AlarmClock", "DeskLamp"}
-ALWAYS = {"Kitchen": {"Sink", "StoveBurner"}, "LivingRoom": {"Television"}, "Bedroom": set(),
+ALWAYS = {"Kitchen": {"Sink", "StoveBurner", "Fridge"}, "LivingRoom": {"Television"}, "Bedroom": set(),
           "Bathroom": set(TARGETS_BY_ROOM_TYPE["Bathroom"])}
+MIN_CATEGORY_SHARE = 0.8  # every room holds at least this share of its room type's target categories
 
 
 def q(x: float) -> float:
@@ -71,14 +72,16 @@ def q(x: float) -> float:
 
 
 def choose_categories(room_type: str, slot: int, rng: np.random.Generator) -> set[str]:
-    """Target categories of a room: required ones by a round robin over the room's position in
-    its split (``slot``), so every category lands in at least 2 of any 5 consecutive rooms,
-    plus each other category with probability 1/2."""
-    cats = set(ALWAYS[room_type])
-    for j, cat in enumerate(TARGETS_BY_ROOM_TYPE[room_type]):
-        if (slot + j) % 2 == 0 or rng.random() < 0.5:
-            cats.add(cat)
-    return cats
+    """Target categories of a room: all of its room type's but up to ``max_out`` optional ones
+    (so at least :data:`MIN_CATEGORY_SHARE` of the list). How many leave is drawn; which ones
+    is a round robin over the room's position in its split (``slot``), so a category is left
+    out of at most one room in any few consecutive ones."""
+    targets = TARGETS_BY_ROOM_TYPE[room_type]
+    optional = [c for c in targets if c not in ALWAYS[room_type]]
+    max_out = len(targets) - math.ceil(MIN_CATEGORY_SHARE * len(targets) - 1e-9)
+    n_out = int(rng.integers(0, max_out + 1)) if optional else 0
+    out = {optional[(slot * max_out + k) % len(optional)] for k in range(n_out)}
+    return set(targets) - out
 
 
 # --- stage 1: layout -------------------------------------------------------------------------
@@ -246,9 +249,14 @@ def _on_burner(plan: Plan, info: AssetInfo, burner: Placed) -> Placed | None:
 
 
 def surface_objects(plan: Plan, cats: set[str], counts: dict[str, int] | None = None) -> None:
-    """Every chosen surface category of this room type (``counts`` = instances wanted)."""
+    """Every chosen surface category of this room type (``counts`` = instances wanted), the
+    largest first so that the small ones fill the space left."""
     homes = HOMES[plan.room_type]
-    for kind in sorted(homes):
+
+    def size(kind: str) -> float:
+        return -max(v.footprint[0] * v.footprint[1] for v in plan.catalog.variants(kind))
+
+    for kind in sorted(homes, key=lambda k: (size(k), k)):
         if kind not in cats:
             continue
         n = (counts or {}).get(kind, 1)
@@ -263,8 +271,8 @@ def extra_instances(plan: Plan, kinds: dict[str, tuple[int, int]], cats: set[str
 
 
 def chairs_around(plan: Plan, table: Placed, n: int) -> int:
-    """Up to ``n`` chairs facing ``table`` from its sides; returns how many fit."""
-    info = plan.pick("Chair")
+    """Up to ``n`` dining chairs facing ``table`` from its sides; returns how many fit."""
+    info = plan.pick("Chair", "dining")
     _, (_, cy1, _) = info.bounds  # the chair's front reaches the table
     (tx0, ty0, _), (tx1, ty1, _) = table.info.bounds
     spots = []  # (local x, local y, yaw of chair relative to table)
@@ -286,9 +294,9 @@ def chairs_around(plan: Plan, table: Placed, n: int) -> int:
     return placed
 
 
-def chair_at(plan: Plan, desk: Placed) -> Placed | None:
-    """A chair pulled out in front of a desk, facing it."""
-    info = plan.pick("Chair")
+def chair_at(plan: Plan, desk: Placed, info: AssetInfo | None = None) -> Placed | None:
+    """A desk chair (``info``, else one drawn) pulled out in front of a desk, facing it."""
+    info = info or plan.pick("Chair", "desk")
     _, (_, cy1, _) = info.bounds
     _, (_, dy1, _) = desk.info.bounds
     x, y = desk.to_world(0.0, dy1 + 0.08 + cy1)

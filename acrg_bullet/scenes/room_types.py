@@ -1,4 +1,11 @@
-"""The four room types' furniture recipes (stages 2-4); :data:`RECIPES` is the registry."""
+"""The four room types' furniture recipes (stages 2-4); :data:`RECIPES` is the registry.
+
+Each recipe places, in order: furniture against the walls (stage 2); free-standing furniture and
+floor clutter (stage 3), each optional piece only where it leaves the floor walkable in one
+piece (:meth:`Plan.optional`); the target objects on surfaces (stage 4); the wall furniture
+that hangs over floor furniture (wall cabinets, wall shelves, towel rails), high enough to
+clear the targets below; and last the clutter on every surface, under the wall furniture.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +13,8 @@ import math
 from collections.abc import Callable
 
 from acrg_bullet.roomspec.catalog import AssetInfo
-from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, Wall, footprint, rect_in_polygon
+from acrg_bullet.scenes import dressing
+from acrg_bullet.scenes.plan import Placed, PlacementError, Plan, footprint, rect_in_polygon
 from acrg_bullet.scenes.recipes import (
     chair_at,
     chairs_around,
@@ -23,19 +31,14 @@ Recipe = Callable[[Plan, set[str]], None]
 
 
 def snapshot(plan: Plan) -> tuple:
-    return (len(plan.bodies), dict(plan.counts), len(plan.reserved))
+    return plan.snapshot()
 
 
 def restore(plan: Plan, snap: tuple) -> None:
-    n, counts, nres = snap
-    del plan.bodies[n:]
-    del plan.reserved[nres:]
-    plan.counts = counts
+    plan.restore(snap)
 
 
-def wall_s(wall: Wall, b: Placed) -> float:
-    """Position of ``b``'s origin along ``wall``."""
-    return (b.x - wall.a[0]) * wall.u[0] + (b.y - wall.a[1]) * wall.u[1]
+wall_s = dressing.wall_s
 
 
 def place_run(plan: Plan, infos: list[AssetInfo], front: float, tries: int = 40,
@@ -86,7 +89,7 @@ def floor_cover(plan: Plan, kind: str, x: float, y: float, yaw: float) -> Placed
 
 def along_wall(plan: Plan, kind: str, front: float, corner_bias: float = 0.3, gap: float = 0.03,
                required: bool = False, side: float = 0.0) -> Placed | None:
-    b = plan.against_wall(plan.pick(kind), front=front, gap=gap, corner_bias=corner_bias, side=side)
+    b = plan.against_wall(dressing.pick_for(plan, kind), front=front, gap=gap, corner_bias=corner_bias, side=side)
     if b is None and required:
         raise PlacementError(f"no wall space for {kind}")
     return b
@@ -104,6 +107,60 @@ def facing(yaw_of_wall: float) -> float:
     return yaw_of_wall + math.pi
 
 
+def desk_with_chair(plan: Plan, tries: int = 4) -> Placed | None:
+    """A desk against a wall with its desk chair in front; the desk keeps the chair's floor free
+    (its front zone), and a desk whose chair does not fit after all is taken away."""
+    chair = plan.pick("Chair", "desk")
+    front = CHAIR_GAP + (chair.bounds[1][1] - chair.bounds[0][1]) + 0.25
+    for _ in range(tries):
+        snap = snapshot(plan)
+        desk = along_wall(plan, "Desk", front=front)
+        if desk is None:
+            return None
+        if chair_at(plan, desk, chair) is not None:
+            return desk
+        restore(plan, snap)
+    return None
+
+
+def plants(plan: Plan, n: int) -> None:
+    """Up to ``n`` floor plants, in corners first."""
+    for _ in range(n):
+        extra(plan, "HousePlant", front=0.2, corner_bias=0.8)
+
+
+def extra(plan: Plan, kind: str, **kwargs) -> Placed | None:
+    """An optional piece against a wall (see :meth:`Plan.optional`)."""
+    if not dressing.fits_room(plan, kind):
+        return None
+    return plan.optional(along_wall, kind, **kwargs)
+
+
+def maybe(plan: Plan, prob: float) -> bool:
+    return plan.rng.random() < prob
+
+
+CHAIR_GAP = 0.08  # metres between a desk's front and its chair (recipes.chair_at)
+DINING_AREA = 24.0  # square metres from which a living room has room for a dining table
+
+
+def area(plan: Plan) -> float:
+    poly = plan.polygon
+    return 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(poly, poly[1:] + poly[:1]))
+
+
+def dining_set(plan: Plan, n_chairs: int) -> Placed | None:
+    """A dining table standing free with dining chairs round it (none placed unless a chair fits)."""
+    snap = plan.snapshot()
+    table = plan.free_standing(plan.pick("DiningTable"), margin=0.7, tries=30)
+    if table is None:
+        return None
+    if chairs_around(plan, table, n_chairs) == 0:
+        plan.restore(snap)
+        return None
+    return table
+
+
 # --- kitchen ---------------------------------------------------------------------------------
 
 
@@ -113,25 +170,35 @@ def kitchen(plan: Plan, cats: set[str]) -> None:
     style = int(rng.integers(2))
     modules = [plan.pick("Stove"), pick_width(plan, "CounterCabinet", float(rng.choice([0.8, 1.0])), style)]
     modules += [pick_width(plan, "CounterCabinet", float(rng.choice([0.6, 0.8, 1.0])), style)
-                for _ in range(int(rng.integers(1, 4)))]
+                for _ in range(int(rng.integers(2, 5)))]
     modules = plan.shuffled(modules)
-    if "Fridge" in cats:
-        fridge = plan.pick("Fridge")
-        modules = [fridge] + modules if rng.random() < 0.5 else modules + [fridge]
-    run = place_run(plan, modules, front=0.75, avoid_wall=None)
-    while run is None and len(modules) > 3:  # a small kitchen: drop a plain cabinet and retry
+    fridge = plan.pick("Fridge") if "Fridge" in cats else None
+    with_fridge = ([fridge] + modules if rng.random() < 0.5 else modules + [fridge]) if fridge else modules
+    run = place_run(plan, with_fridge, front=0.75)
+    while run is None and len(modules) > 2:  # a small kitchen: drop a plain cabinet and retry
         plain = [i for i, m in enumerate(modules) if m.kind == "CounterCabinet" and not m.anchors.get("Sink")]
         if not plain:
             break
         modules.pop(plain[-1])
+        with_fridge = ([fridge] + modules if with_fridge[0] is fridge else modules + [fridge]) if fridge else modules
+        run = place_run(plan, with_fridge, front=0.75)
+    if run is None and fridge is not None:  # the fridge on a wall of its own
         run = place_run(plan, modules, front=0.75)
+        if run is not None:
+            along_wall(plan, "Fridge", front=0.8, corner_bias=0.7, required=True)
     if run is None:
         raise PlacementError("no wall for the counter run")
-    if rng.random() < 0.5:  # a second, shorter run elsewhere
-        extra = [pick_width(plan, "CounterCabinet", float(rng.choice([0.6, 0.8, 1.0])), style)
+    counters = [b for b in run if b.info.kind != "Fridge"]
+    if rng.random() < 0.75:  # a second, shorter run elsewhere
+        second = [pick_width(plan, "CounterCabinet", float(rng.choice([0.6, 0.8, 1.0])), style)
                  for _ in range(int(rng.integers(1, 3)))]
-        place_run(plan, extra, front=0.75, avoid_wall=run[0].wall, tries=15)
-    # stage 3: dining table or island with chairs, the garbage can, a plant
+        counters += place_run(plan, second, front=0.75, avoid_wall=run[0].wall, tries=15) or []
+    # fixtures: the sink in its cabinet, burners on the stove (the wall cabinets clear them)
+    sink_cabs = [b for b in run if b.info.anchors.get("Sink")]
+    mount_all(plan, sink_cabs[int(rng.integers(len(sink_cabs)))], "Sink", tag="kitchen")
+    stove = next(b for b in run if b.info.kind == "Stove")
+    mount_all(plan, stove, "StoveBurner")
+    # stage 3: dining table or island with chairs, the garbage can, open shelving, plants, baskets
     table = None
     kinds = ["DiningTable", "KitchenIsland"] if rng.random() < 0.65 else ["KitchenIsland", "DiningTable"]
     for kind in kinds:
@@ -143,14 +210,15 @@ def kitchen(plan: Plan, cats: set[str]) -> None:
             raise PlacementError("no table with room for chairs")
     if "GarbageCan" in cats:
         along_wall(plan, "GarbageCan", front=0.3, corner_bias=0.5, required=True)
-    if rng.random() < 0.3:
-        along_wall(plan, "HousePlant", front=0.2, corner_bias=1.0)
-    # stage 4: the sink in its cabinet, burners on the stove, then the objects on surfaces
-    sink_cabs = [b for b in run if b.info.anchors.get("Sink")]
-    mount_all(plan, sink_cabs[int(rng.integers(len(sink_cabs)))], "Sink", tag="kitchen")
-    stove = next(b for b in run if b.info.kind == "Stove")
-    mount_all(plan, stove, "StoveBurner")
+    if maybe(plan, 0.5):
+        extra(plan, "OpenShelf", front=0.6)
+    plants(plan, int(rng.integers(0, 2)))
+    dressing.floor_clutter(plan, {"Basket": 0.4})
+    # stage 4: the objects on surfaces; upper cabinets over the counters, a shelf; the clutter
     surface_objects(plan, cats, extra_instances(plan, {"Bowl": (1, 2), "Plate": (1, 3)}, cats))
+    dressing.wall_cabinets(plan, counters)
+    dressing.wall_shelves(plan, int(rng.integers(2, 4)))
+    dressing.dress_surfaces(plan)
 
 
 # --- living room -----------------------------------------------------------------------------
@@ -177,20 +245,32 @@ def living_room(plan: Plan, cats: set[str]) -> None:
         sofa = plan.add_floor(sofa_info, x, y, facing(tv_wall.yaw), (0.4, 0.5, 0.3, 0.3))
     if sofa is None:
         sofa = along_wall(plan, "Sofa", front=0.9, required=True)
-    # stage 3: coffee table in front of the sofa, armchair, lamps, shelves, desk, rug, plants
+    # stage 3: coffee table in front of the sofa, armchairs and an ottoman around it, lamps,
+    # shelves, desk, rug, plants
     (_, _, _), (_, sy1, _) = sofa.info.bounds
     ct_info = plan.pick("CoffeeTable")
     ct_depth = ct_info.bounds[1][1] - ct_info.bounds[0][1]
-    cx, cy = sofa.to_world(0.0, sy1 + 0.45 + ct_depth / 2)
-    coffee = plan.add_floor(ct_info, cx, cy, sofa.yaw, (0.35, 0.0, 0.35, 0.35), ignore=(sofa.id, tv_stand.id))
+    coffee = None
+    for dx in (0.0, -0.3, 0.3):  # centred on the sofa, else a little to one side
+        cx, cy = sofa.to_world(dx, sy1 + 0.45 + ct_depth / 2)
+        coffee = plan.add_floor(ct_info, cx, cy, sofa.yaw, (0.35, 0.0, 0.35, 0.35), ignore=(sofa.id, tv_stand.id))
+        if coffee is not None:
+            break
     if coffee is not None and rng.random() < 0.6:
         floor_cover(plan, "Rug", coffee.x, coffee.y, coffee.yaw)
-    if coffee is not None and rng.random() < 0.6:
-        arm = plan.pick("Armchair")
-        side = 1 if rng.random() < 0.5 else -1
+    if coffee is not None:
         ct_w = ct_info.bounds[1][0] - ct_info.bounds[0][0]
-        ax, ay = coffee.to_world(side * (ct_w / 2 + 0.35 + arm.footprint[1] / 2), 0.0)
-        plan.add_floor(arm, ax, ay, sofa.yaw - side * math.pi / 2, (0.3, 0.3, 0.2, 0.2), ignore=(coffee.id,))
+        for side in plan.shuffled([1, -1])[:int(rng.integers(1, 3))]:
+            arm = plan.pick("Armchair")
+            ax, ay = coffee.to_world(side * (ct_w / 2 + 0.35 + arm.footprint[1] / 2), 0.0)
+            plan.optional(Plan.add_floor, arm, ax, ay, sofa.yaw - side * math.pi / 2, (0.3, 0.3, 0.2, 0.2),
+                          ignore=(coffee.id,))
+    if not plan.has("Armchair"):  # a reading corner
+        extra(plan, "Armchair", front=0.5, corner_bias=1.0)
+    if dressing.fits_room(plan, "Ottoman") and rng.random() < 0.6:
+        centre = coffee or sofa
+        plan.optional(Plan.free_standing, dressing.pick_for(plan, "Ottoman"), margin=0.3, tries=30,
+                      near=(centre.x, centre.y, 1.5))
     sw = (sofa.info.bounds[1][0] - sofa.info.bounds[0][0]) / 2
     sy0 = sofa.info.bounds[0][1]
     ends = plan.shuffled([1, -1])
@@ -199,28 +279,32 @@ def living_room(plan: Plan, cats: set[str]) -> None:
         lx, ly = sofa.to_world(ends[0] * (sw + 0.05 + lamp.footprint[0] / 2), sy0 + lamp.footprint[1] / 2)
         if plan.add_floor(lamp, lx, ly, sofa.yaw, (0.1, 0.0, 0.05, 0.05), ignore=(sofa.id,)) is None:
             along_wall(plan, "FloorLamp", front=0.2, corner_bias=1.0, gap=0.08, required=True)
-    if "DeskLamp" in cats or rng.random() < 0.5:
+    if "DeskLamp" in cats or rng.random() < 0.6:
         st = plan.pick("SideTable")
         tx, ty = sofa.to_world(ends[1] * (sw + 0.05 + st.footprint[0] / 2), sy0 + st.footprint[1] / 2)
-        plan.add_floor(st, tx, ty, sofa.yaw, (0.1, 0.0, 0.05, 0.05), ignore=(sofa.id,))
+        plan.optional(Plan.add_floor, st, tx, ty, sofa.yaw, (0.1, 0.0, 0.05, 0.05), ignore=(sofa.id,))
     if "DeskLamp" in cats and not plan.has("SideTable"):  # no room at the sofa: beside a wall then
         along_wall(plan, "SideTable", front=0.4, corner_bias=0.5)
-    if "Book" in cats or rng.random() < 0.5:
-        along_wall(plan, "Bookshelf", front=0.6)
-    if ("Chair" in cats and rng.random() < 0.5) or rng.random() < 0.25:
-        desk = along_wall(plan, "Desk", front=0.9)
-        if desk is not None and "Chair" in cats:
-            chair_at(plan, desk)
+    if "Book" in cats or rng.random() < 0.6:
+        extra(plan, "Bookshelf", front=0.6)
+    if rng.random() < 0.6:
+        extra(plan, "OpenShelf", front=0.6)
+    if "Laptop" in cats or ("Chair" in cats and rng.random() < 0.6) or rng.random() < 0.25:
+        plan.optional(desk_with_chair)
     if "Chair" in cats and not plan.has("Chair"):
         along_wall(plan, "Chair", front=0.5, gap=0.1, required=True)
     if "GarbageCan" in cats:
         along_wall(plan, "GarbageCan", front=0.3, corner_bias=0.6, required=True)
-    for _ in range(int(rng.integers(0, 3))):
-        along_wall(plan, "HousePlant", front=0.2, corner_bias=1.0)
-    if rng.random() < 0.3:
-        along_wall(plan, "Box", front=0.3, corner_bias=0.5)
-    # stage 4: objects on surfaces
+    if area(plan) >= DINING_AREA and rng.random() < 0.6:  # a dining corner in a large living room
+        plan.optional(dining_set, int(rng.integers(2, 5)))
+    plants(plan, int(rng.integers(1, 4)))
+    dressing.floor_clutter(plan, {"Basket": 0.5, "Box": 0.2})
+    # stage 4: cushions against the seat backs, objects on surfaces; wall shelves over them; clutter
+    dressing.on_seats(plan, "Sofa", (2, 3))
+    dressing.on_seats(plan, "Armchair", (0, 1))
     surface_objects(plan, cats, extra_instances(plan, {"Book": (1, 3)}, cats))
+    dressing.wall_shelves(plan, int(rng.integers(2, 5)))
+    dressing.dress_surfaces(plan)
 
 
 # --- bedroom ---------------------------------------------------------------------------------
@@ -232,7 +316,7 @@ def bedroom(plan: Plan, cats: set[str]) -> None:
     bed = along_wall(plan, "Bed", front=0.6, side=0.55, corner_bias=0.15, required=True)
     wall = plan.walls[bed.wall]
     bw = (bed.info.bounds[1][0] - bed.info.bounds[0][0]) / 2
-    n_ns = 2 if rng.random() < 0.5 else 1
+    n_ns = 2 if rng.random() < 0.7 else 1
     for side in plan.shuffled([1, -1])[:n_ns]:
         ns = plan.pick("Nightstand")
         s = wall_s(wall, bed) + side * (bw + 0.04 + ns.footprint[0] / 2)
@@ -240,28 +324,40 @@ def bedroom(plan: Plan, cats: set[str]) -> None:
         px, py = wall.point(s, 0.03 - y0)
         plan.add_floor(ns, px, py, wall.yaw, (0.3, 0.0, 0.0, 0.0), wall=wall.index, ignore=(bed.id,))
     if rng.random() < 0.6:
-        along_wall(plan, "Wardrobe", front=0.8)
-    if rng.random() < 0.6 or not plan.has("Nightstand"):
-        along_wall(plan, "Dresser", front=0.7)
-    if "Laptop" in cats or ("Chair" in cats and rng.random() < 0.7) or rng.random() < 0.4:
-        desk = along_wall(plan, "Desk", front=0.9)
-        if desk is not None and "Chair" in cats:
-            chair_at(plan, desk)
+        extra(plan, "Wardrobe", front=0.8)
+    if rng.random() < 0.7 or not plan.has("Nightstand"):
+        extra(plan, "Dresser", front=0.7)
+    if "Laptop" in cats or "Chair" in cats or rng.random() < 0.5:
+        plan.optional(desk_with_chair)
     if "Chair" in cats and not plan.has("Chair"):
         along_wall(plan, "Chair", front=0.5, gap=0.1, required=True)
-    # stage 3: shelves, rug at the foot of the bed, garbage can, plant
-    if rng.random() < 0.3:
-        along_wall(plan, "Bookshelf", front=0.6)
+    # stage 3: shelves, an armchair, rug at the foot of the bed, garbage can, plant, clothes baskets
+    if rng.random() < 0.45:
+        extra(plan, "Bookshelf", front=0.6)
+    if rng.random() < 0.5:
+        extra(plan, "OpenShelf", front=0.6)
+    if rng.random() < 0.5:
+        extra(plan, "Armchair", front=0.5, corner_bias=1.0)
+    if dressing.fits_room(plan, "Ottoman") and rng.random() < 0.4:
+        (_, _, _), (_, by1, _) = bed.info.bounds
+        info = dressing.pick_for(plan, "Ottoman")
+        ox, oy = bed.to_world(0.0, by1 + 0.05 + info.footprint[1] / 2)
+        plan.optional(Plan.add_floor, info, ox, oy, bed.yaw, (0.3, 0.0, 0.1, 0.1), ignore=(bed.id,))
     if rng.random() < 0.5:
         (_, _, _), (_, by1, _) = bed.info.bounds
         rx, ry = bed.to_world(0.0, by1 - 0.3)
         floor_cover(plan, "Rug", rx, ry, bed.yaw)
     if "GarbageCan" in cats:
         along_wall(plan, "GarbageCan", front=0.3, corner_bias=0.6, required=True)
-    if rng.random() < 0.5:
-        along_wall(plan, "HousePlant", front=0.2, corner_bias=1.0)
-    # stage 4: objects on surfaces
+    plants(plan, int(rng.integers(0, 3)))
+    dressing.floor_clutter(plan, {"LaundryBasket": 0.6, "Shoes": 0.8, "Basket": 0.3})
+    dressing.floor_clutter(plan, {"Shoes": 0.5})  # a second pair
+    # stage 4: pillows at the head of the bed, objects on surfaces; wall shelves over them; clutter
+    dressing.on_bed(plan, bed)
     surface_objects(plan, cats, extra_instances(plan, {"Book": (1, 3)}, cats))
+    dressing.wall_shelves(plan, int(rng.integers(2, 5)))
+    dressing.on_seats(plan, "Armchair", (0, 1))
+    dressing.dress_surfaces(plan)
 
 
 # --- bathroom --------------------------------------------------------------------------------
@@ -270,22 +366,11 @@ def bedroom(plan: Plan, cats: set[str]) -> None:
 def bathroom(plan: Plan, cats: set[str]) -> None:
     rng = plan.rng
     # stage 2: bathtub in a corner, vanity with its sink and mirror, toilet
-    if rng.random() < 0.85:
-        along_wall(plan, "Bathtub", front=0.45, corner_bias=1.0)
+    tub = along_wall(plan, "Bathtub", front=0.45, corner_bias=1.0) if rng.random() < 0.85 else None
     vanity = along_wall(plan, "Vanity", front=0.6, required=True)
     sink = mount_all(plan, vanity, "Sink", tag="bathroom")
     along_wall(plan, "Toilet", front=0.5, side=0.15, required=True)
-    # stage 3: garbage can, sometimes a side table
-    if "GarbageCan" in cats:
-        along_wall(plan, "GarbageCan", front=0.25, corner_bias=0.5, required=True)
-    if rng.random() < 0.3:
-        along_wall(plan, "SideTable", front=0.3, corner_bias=0.5)
-    # stage 4: objects on surfaces (a side table is fetched if the vanity top is full)
-    if "CellPhone" in cats and put_on(plan, "CellPhone", ("Vanity", "SideTable")) is None:
-        along_wall(plan, "SideTable", front=0.3, required=True)
-        if put_on(plan, "CellPhone", ("SideTable",)) is None:
-            raise PlacementError("no place for CellPhone")
-    # stage 5 (wall objects) has the mirror above the vanity
+    # the mirror above the vanity (a wall object, hung now so the rails and shelves keep off it)
     mirror = plan.pick("Mirror")
     wall = plan.walls[vanity.wall]
     top = max([b.top for b in sink] + [vanity.top])
@@ -295,6 +380,27 @@ def bathroom(plan: Plan, cats: set[str]) -> None:
     if plan.wall_free(wall, s - half, s + half, z, z + mirror.height):
         hang(plan, mirror, wall, s, z)
         plan.wall_spans.append((wall.index, s - half, s + half, z, z + mirror.height))
+    # stage 3: garbage can, sometimes a side table, a laundry basket, a plant; the bath mat
+    if "GarbageCan" in cats:
+        along_wall(plan, "GarbageCan", front=0.25, corner_bias=0.5, required=True)
+    if rng.random() < 0.7:
+        extra(plan, "SideTable", front=0.3, corner_bias=0.5)
+    if rng.random() < 0.5:
+        extra(plan, "OpenShelf", front=0.4, corner_bias=0.7)
+    dressing.floor_clutter(plan, {"LaundryBasket": 0.4, "Basket": 0.3})
+    if rng.random() < 0.2:
+        plants(plan, 1)
+    if rng.random() < 0.8:
+        dressing.bath_mat(plan, tub if tub is not None and rng.random() < 0.7 else vanity)
+    # stage 4: objects on surfaces (a side table is fetched if the vanity top is full)
+    if "CellPhone" in cats and put_on(plan, "CellPhone", ("Vanity", "SideTable")) is None:
+        along_wall(plan, "SideTable", front=0.3, required=True)
+        if put_on(plan, "CellPhone", ("SideTable",)) is None:
+            raise PlacementError("no place for CellPhone")
+    # wall furniture: towel rails (over the bathtub or the toilet when they fit), shelves; clutter
+    dressing.towel_rails(plan, 2)
+    dressing.wall_shelves(plan, int(rng.integers(2, 4)))
+    dressing.dress_surfaces(plan)
 
 
 RECIPES: dict[str, Recipe] = {

@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0100 0.2050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5200 0.7800 0.2100"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_0_t4.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_0_m4"><color rgba="0.5100 0.2210 0.1955 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3200 0.4750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.8000 0.1600 0.7500"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_0_t5.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_0_m5"><color rgba="0.5100 0.2210 0.1955 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3300 0.0000 0.3650" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1400 0.8000 0.5300"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_0_t6.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_0_m6"><color rgba="0.5100 0.2210 0.1955 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="0.3300 0.0000 0.3650" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1400 0.8000 0.5300"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_0_t7.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_0_m7"><color rgba="0.5100 0.2210 0.1955 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5120 0.6400 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_0_t8.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_0_m8"><color rgba="0.6480 0.2808 0.2484 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.1550 0.6250" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.5120 0.1700 0.3500"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_0_t9.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_0_m9"><color rgba="0.6480 0.2808 0.2484 1.0000"/></material>
     </visual>
     <collision>

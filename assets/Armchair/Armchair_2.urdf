@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0100 0.1850" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5300 0.8300 0.2500"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t4.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m4"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3450 0.4700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.8500 0.1600 0.8200"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t5.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m5"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3450 0.0000 0.3050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1600 0.8500 0.4900"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t6.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m6"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3450 0.0000 0.5500" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0800" length="0.8500"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t7.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m7"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="0.3450 0.0000 0.3050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1600 0.8500 0.4900"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t8.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m8"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="0.3450 0.0000 0.5500" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0800" length="0.8500"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t9.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m9"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -99,7 +99,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5220 0.6900 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t10.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m10"><color rgba="0.9612 0.9072 0.7776 1.0000"/></material>
     </visual>
     <collision>
@@ -108,7 +108,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.1800 0.6400" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.5220 0.1700 0.3800"/></geometry>
+      <geometry><mesh filename="meshes/Armchair_2_t11.obj" scale="1 1 1"/></geometry>
       <material name="Armchair_2_m11"><color rgba="0.9612 0.9072 0.7776 1.0000"/></material>
     </visual>
     <collision>

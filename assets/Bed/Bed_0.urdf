@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0300 0.2100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.4000 1.9400 0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Bed_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="Bed_0_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.9700 0.5000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.4000 0.0600 1.0000"/></geometry>
+      <geometry><mesh filename="meshes/Bed_0_t1.obj" scale="1 1 1"/></geometry>
       <material name="Bed_0_m1"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0200 0.4300" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.3400 1.9200 0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Bed_0_t2.obj" scale="1 1 1"/></geometry>
       <material name="Bed_0_m2"><color rgba="0.7600 0.7505 0.7220 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3400 -0.7200 0.6100" rpy="0.1500 0.0000 0.0000"/>
-      <geometry><box size="0.6000 0.3600 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_0_t7.obj" scale="1 1 1"/></geometry>
       <material name="Bed_0_m7"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="0.3400 -0.7200 0.6100" rpy="0.1500 0.0000 0.0000"/>
-      <geometry><box size="0.6000 0.3600 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_0_t8.obj" scale="1 1 1"/></geometry>
       <material name="Bed_0_m8"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2725 0.5600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.3700 1.4450 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_0_t9.obj" scale="1 1 1"/></geometry>
       <material name="Bed_0_m9"><color rgba="0.2900 0.3800 0.5300 1.0000"/></material>
     </visual>
     <collision>

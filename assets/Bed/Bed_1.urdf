@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0200 0.4300" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.5400 1.9700 0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Bed_1_t2.obj" scale="1 1 1"/></geometry>
       <material name="Bed_1_m2"><color rgba="0.7600 0.7505 0.7220 1.0000"/></material>
     </visual>
     <collision>
@@ -77,7 +77,7 @@
     </visual>
     <visual>
       <origin xyz="-0.3900 -0.7450 0.6100" rpy="0.1500 0.0000 0.0000"/>
-      <geometry><box size="0.7000 0.3600 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_1_t8.obj" scale="1 1 1"/></geometry>
       <material name="Bed_1_m8"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -86,7 +86,7 @@
     </collision>
     <visual>
       <origin xyz="0.3900 -0.7450 0.6100" rpy="0.1500 0.0000 0.0000"/>
-      <geometry><box size="0.7000 0.3600 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_1_t9.obj" scale="1 1 1"/></geometry>
       <material name="Bed_1_m9"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -95,7 +95,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2725 0.5600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.5700 1.4950 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_1_t10.obj" scale="1 1 1"/></geometry>
       <material name="Bed_1_m10"><color rgba="0.7600 0.7000 0.6000 1.0000"/></material>
     </visual>
     <collision>

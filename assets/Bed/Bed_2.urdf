@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0200 0.4300" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.7400 2.0200 0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Bed_2_t2.obj" scale="1 1 1"/></geometry>
       <material name="Bed_2_m2"><color rgba="0.7600 0.7505 0.7220 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="-0.4400 -0.7700 0.6100" rpy="0.1500 0.0000 0.0000"/>
-      <geometry><box size="0.8000 0.3600 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_2_t8.obj" scale="1 1 1"/></geometry>
       <material name="Bed_2_m8"><color rgba="0.8900 0.8400 0.7200 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="0.4400 -0.7700 0.6100" rpy="0.1500 0.0000 0.0000"/>
-      <geometry><box size="0.8000 0.3600 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_2_t9.obj" scale="1 1 1"/></geometry>
       <material name="Bed_2_m9"><color rgba="0.8900 0.8400 0.7200 1.0000"/></material>
     </visual>
     <collision>
@@ -99,7 +99,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2525 0.5600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.7700 1.5050 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bed_2_t10.obj" scale="1 1 1"/></geometry>
       <material name="Bed_2_m10"><color rgba="0.3800 0.4800 0.3800 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.4025" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.0000 0.5500 0.0350"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_0_m0"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.1100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.8500 0.4700 0.0200"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_0_t5.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_0_m5"><color rgba="0.6624 0.4968 0.3128 1.0000"/></material>
     </visual>
     <collision>

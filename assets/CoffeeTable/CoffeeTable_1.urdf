@@ -94,7 +94,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0975" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.0500 0.5500 0.0150"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_1_t13.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_1_m13"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>

@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2700 0.2690 0.2550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5320 0.0180 0.2620"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_2_t3.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_2_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -46,7 +46,7 @@
     </visual>
     <visual>
       <origin xyz="0.2700 0.2690 0.2550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5320 0.0180 0.2620"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_2_t5.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_2_m5"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>

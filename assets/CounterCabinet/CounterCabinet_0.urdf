@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0100 0.8800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6000 0.6200 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_0_t2.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_0_m2"><color rgba="0.8000 0.7900 0.7600 1.0000"/></material>
     </visual>
     <collision>

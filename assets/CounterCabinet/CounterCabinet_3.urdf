@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0100 0.4800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6000 0.5800 0.7600"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_3_t0.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_3_m0"><color rgba="0.5760 0.4320 0.2720 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0100 0.8800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6000 0.6200 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_3_t2.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_3_m2"><color rgba="0.2000 0.2000 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2890 0.7333" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5920 0.0180 0.2453"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_3_t3.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_3_m3"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
@@ -46,7 +46,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2890 0.4800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5920 0.0180 0.2453"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_3_t5.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_3_m5"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
@@ -56,7 +56,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2890 0.2267" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5920 0.0180 0.2453"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_3_t7.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_3_m7"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>

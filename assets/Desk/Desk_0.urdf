@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.7350" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.2000 0.6000 0.0300"/></geometry>
+      <geometry><mesh filename="meshes/Desk_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="Desk_0_m0"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2700 0.5950" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.0700 0.0200 0.2500"/></geometry>
+      <geometry><mesh filename="meshes/Desk_0_t5.obj" scale="1 1 1"/></geometry>
       <material name="Desk_0_m5"><color rgba="0.6480 0.4860 0.3060 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2490 0.6800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4920 0.0180 0.0720"/></geometry>
+      <geometry><mesh filename="meshes/Desk_0_t6.obj" scale="1 1 1"/></geometry>
       <material name="Desk_0_m6"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>

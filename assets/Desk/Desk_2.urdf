@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.7375" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.1000 0.5500 0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Desk_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="Desk_2_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.7325" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.2000 0.8000 0.0350"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_0_m0"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>

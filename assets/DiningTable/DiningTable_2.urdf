@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.7325" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.5000" length="0.0350"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_2_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0100 1.0150" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.8500 0.0400 2.0300"/></geometry>
+      <geometry><mesh filename="meshes/Door_1_t0.obj" scale="1 1 1"/></geometry>
       <material name="Door_1_m0"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.9050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.0000 0.4500 0.0300"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_1_t0.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_1_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0090 0.4850" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.0000 0.4320 0.8100"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_1_t1.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_1_m1"><color rgba="0.3200 0.2080 0.1280 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2160 0.7525" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.9720 0.0180 0.2570"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_1_t3.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_1_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -56,7 +56,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2160 0.4875" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.9720 0.0180 0.2570"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_1_t7.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_1_m7"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -76,7 +76,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2160 0.2225" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.9720 0.0180 0.2570"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_1_t11.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_1_m11"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>

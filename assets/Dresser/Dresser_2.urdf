@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.7850" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.4000 0.5000 0.0300"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m0"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0090 0.4750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.4000 0.4820 0.5900"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t1.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m1"><color rgba="0.6640 0.5520 0.3920 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.4600 0.2410 0.6213" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4520 0.0180 0.2795"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t6.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m6"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <visual>
@@ -83,7 +83,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2410 0.6213" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4520 0.0180 0.2795"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t10.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m10"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <visual>
@@ -103,7 +103,7 @@
     </visual>
     <visual>
       <origin xyz="0.4600 0.2410 0.6213" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4520 0.0180 0.2795"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t14.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m14"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <visual>
@@ -123,7 +123,7 @@
     </visual>
     <visual>
       <origin xyz="-0.4600 0.2410 0.3338" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4520 0.0180 0.2795"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t18.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m18"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <visual>
@@ -143,7 +143,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2410 0.3338" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4520 0.0180 0.2795"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t22.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m22"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <visual>
@@ -163,7 +163,7 @@
     </visual>
     <visual>
       <origin xyz="0.4600 0.2410 0.3338" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4520 0.0180 0.2795"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_t26.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m26"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0480 0.9250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7500 0.6700 1.8500"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_1_t0.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_1_m0"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -53,7 +53,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.3120 0.3650" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7460 0.0500 0.5440"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_1_t8.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_1_m8"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -62,7 +62,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.3120 1.2450" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7460 0.0500 1.2040"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_1_t9.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_1_m9"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0480 0.8900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.9000 0.6900 1.7800"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_2_m0"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>
@@ -53,7 +53,7 @@
     </visual>
     <visual>
       <origin xyz="-0.2610 0.3220 0.9350" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.3720 0.0500 1.6900"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_2_t8.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_2_m8"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>
@@ -62,7 +62,7 @@
     </collision>
     <visual>
       <origin xyz="0.1890 0.3220 0.9350" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5160 0.0500 1.6900"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_2_t9.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_2_m9"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.8800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.5000 0.9000 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/KitchenIsland_1_t2.obj" scale="1 1 1"/></geometry>
       <material name="KitchenIsland_1_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>

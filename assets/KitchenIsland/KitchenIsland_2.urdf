@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.8800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.8000 0.9000 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/KitchenIsland_2_t2.obj" scale="1 1 1"/></geometry>
       <material name="KitchenIsland_2_m2"><color rgba="0.2000 0.2000 0.2200 1.0000"/></material>
     </visual>
     <collision>

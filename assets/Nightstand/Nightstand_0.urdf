@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.5375" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4500 0.3800 0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_0_m0"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.1810 0.4375" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.3720 0.0180 0.1670"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_0_t6.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_0_m6"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.5875" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5000 0.4000 0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_2_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0090 0.2875" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5000 0.3820 0.5750"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_2_t1.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_2_m1"><color rgba="0.3280 0.2132 0.1312 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.1910 0.4790" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4720 0.0180 0.1740"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_2_t2.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_2_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -37,7 +37,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.1910 0.2190" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4720 0.0180 0.3300"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_2_t4.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_2_m4"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>

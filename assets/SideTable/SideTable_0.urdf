@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.5350" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4500 0.4500 0.0300"/></geometry>
+      <geometry><mesh filename="meshes/SideTable_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="SideTable_0_m0"><color rgba="0.8300 0.6900 0.4900 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.5875" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.2300" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/SideTable_1_t0.obj" scale="1 1 1"/></geometry>
       <material name="SideTable_1_m0"><color rgba="0.8000 0.7900 0.7600 1.0000"/></material>
     </visual>
     <collision>

@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0100 0.1950" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.6400 0.8800 0.2300"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t4.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m4"><color rgba="0.2465 0.3230 0.4505 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3700 0.4650" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="2.0000 0.1600 0.7700"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t5.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m5"><color rgba="0.2465 0.3230 0.4505 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.9100 0.0000 0.3550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1800 0.9000 0.5500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t6.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m6"><color rgba="0.2465 0.3230 0.4505 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="0.9100 0.0000 0.3550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1800 0.9000 0.5500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t7.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m7"><color rgba="0.2465 0.3230 0.4505 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="-0.5467 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5387 0.7400 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t8.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m8"><color rgba="0.3132 0.4104 0.5724 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="-0.5467 -0.2050 0.6250" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.5387 0.1700 0.3500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t9.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m9"><color rgba="0.3132 0.4104 0.5724 1.0000"/></material>
     </visual>
     <collision>
@@ -99,7 +99,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5387 0.7400 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t10.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m10"><color rgba="0.3132 0.4104 0.5724 1.0000"/></material>
     </visual>
     <collision>
@@ -108,7 +108,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2050 0.6250" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.5387 0.1700 0.3500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t11.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m11"><color rgba="0.3132 0.4104 0.5724 1.0000"/></material>
     </visual>
     <collision>
@@ -117,7 +117,7 @@
     </collision>
     <visual>
       <origin xyz="0.5467 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5387 0.7400 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t12.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m12"><color rgba="0.3132 0.4104 0.5724 1.0000"/></material>
     </visual>
     <collision>
@@ -126,7 +126,7 @@
     </collision>
     <visual>
       <origin xyz="0.5467 -0.2050 0.6250" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.5387 0.1700 0.3500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_0_t13.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_0_m13"><color rgba="0.3132 0.4104 0.5724 1.0000"/></material>
     </visual>
     <collision>

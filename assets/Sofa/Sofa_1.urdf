@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0100 0.2150" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.5200 0.8300 0.1900"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t4.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m4"><color rgba="0.4675 0.4760 0.4845 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3450 0.4600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.8000 0.1600 0.6800"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t5.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m5"><color rgba="0.4675 0.4760 0.4845 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.8300 0.0000 0.3750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1400 0.8500 0.5100"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t6.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m6"><color rgba="0.4675 0.4760 0.4845 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="0.8300 0.0000 0.3750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.1400 0.8500 0.5100"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t7.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m7"><color rgba="0.4675 0.4760 0.4845 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3800 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7520 0.6900 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t8.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m8"><color rgba="0.5940 0.6048 0.6156 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3800 -0.1800 0.6000" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.7520 0.1700 0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t9.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m9"><color rgba="0.5940 0.6048 0.6156 1.0000"/></material>
     </visual>
     <collision>
@@ -99,7 +99,7 @@
     </collision>
     <visual>
       <origin xyz="0.3800 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7520 0.6900 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t10.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m10"><color rgba="0.5940 0.6048 0.6156 1.0000"/></material>
     </visual>
     <collision>
@@ -108,7 +108,7 @@
     </collision>
     <visual>
       <origin xyz="0.3800 -0.1800 0.6000" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.7520 0.1700 0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_1_t11.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_1_m11"><color rgba="0.5940 0.6048 0.6156 1.0000"/></material>
     </visual>
     <collision>

@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0100 0.1850" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.8600 0.9300 0.2500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t4.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m4"><color rgba="0.3230 0.4080 0.3230 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3950 0.4800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="2.3000 0.1600 0.8400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t5.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m5"><color rgba="0.3230 0.4080 0.3230 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-1.0400 0.0000 0.2900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.2200 0.9500 0.4600"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t6.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m6"><color rgba="0.3230 0.4080 0.3230 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="-1.0400 0.0000 0.5200" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1100" length="0.9500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t7.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m7"><color rgba="0.3230 0.4080 0.3230 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="1.0400 0.0000 0.2900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.2200 0.9500 0.4600"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t8.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m8"><color rgba="0.3230 0.4080 0.3230 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="1.0400 0.0000 0.5200" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1100" length="0.9500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t9.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m9"><color rgba="0.3230 0.4080 0.3230 1.0000"/></material>
     </visual>
     <collision>
@@ -99,7 +99,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6200 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6120 0.7900 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t10.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m10"><color rgba="0.4104 0.5184 0.4104 1.0000"/></material>
     </visual>
     <collision>
@@ -108,7 +108,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6200 -0.2300 0.6500" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.6120 0.1700 0.4000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t11.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m11"><color rgba="0.4104 0.5184 0.4104 1.0000"/></material>
     </visual>
     <collision>
@@ -117,7 +117,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6120 0.7900 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t12.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m12"><color rgba="0.4104 0.5184 0.4104 1.0000"/></material>
     </visual>
     <collision>
@@ -126,7 +126,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2300 0.6500" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.6120 0.1700 0.4000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t13.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m13"><color rgba="0.4104 0.5184 0.4104 1.0000"/></material>
     </visual>
     <collision>
@@ -135,7 +135,7 @@
     </collision>
     <visual>
       <origin xyz="0.6200 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6120 0.7900 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t14.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m14"><color rgba="0.4104 0.5184 0.4104 1.0000"/></material>
     </visual>
     <collision>
@@ -144,7 +144,7 @@
     </collision>
     <visual>
       <origin xyz="0.6200 -0.2300 0.6500" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.6120 0.1700 0.4000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_2_t15.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_2_m15"><color rgba="0.4104 0.5184 0.4104 1.0000"/></material>
     </visual>
     <collision>

@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0100 0.1950" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.7000 0.8800 0.2300"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t4.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m4"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3700 0.4500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="2.1000 0.1600 0.7400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t5.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m5"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.9500 0.0000 0.3050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.2000 0.9000 0.4500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t6.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m6"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="-0.9500 0.0000 0.5300" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.9000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t7.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m7"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="0.9500 0.0000 0.3050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.2000 0.9000 0.4500"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t8.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m8"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -90,7 +90,7 @@
     </collision>
     <visual>
       <origin xyz="0.9500 0.0000 0.5300" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.9000"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t9.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m9"><color rgba="0.7565 0.7140 0.6120 1.0000"/></material>
     </visual>
     <collision>
@@ -99,7 +99,7 @@
     </collision>
     <visual>
       <origin xyz="-0.4250 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.8420 0.7400 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t10.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m10"><color rgba="0.9612 0.9072 0.7776 1.0000"/></material>
     </visual>
     <collision>
@@ -108,7 +108,7 @@
     </collision>
     <visual>
       <origin xyz="-0.4250 -0.2050 0.6100" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.8420 0.1700 0.3200"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t11.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m11"><color rgba="0.9612 0.9072 0.7776 1.0000"/></material>
     </visual>
     <collision>
@@ -117,7 +117,7 @@
     </collision>
     <visual>
       <origin xyz="0.4250 0.0800 0.3800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.8420 0.7400 0.1400"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t12.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m12"><color rgba="0.9612 0.9072 0.7776 1.0000"/></material>
     </visual>
     <collision>
@@ -126,7 +126,7 @@
     </collision>
     <visual>
       <origin xyz="0.4250 -0.2050 0.6100" rpy="0.0800 0.0000 0.0000"/>
-      <geometry><box size="0.8420 0.1700 0.3200"/></geometry>
+      <geometry><mesh filename="meshes/Sofa_3_t13.obj" scale="1 1 1"/></geometry>
       <material name="Sofa_3_m13"><color rgba="0.9612 0.9072 0.7776 1.0000"/></material>
     </visual>
     <collision>

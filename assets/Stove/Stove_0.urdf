@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0100 0.4350" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7600 0.5800 0.8700"/></geometry>
+      <geometry><mesh filename="meshes/Stove_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="Stove_0_m0"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2900 0.4200" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.7200 0.0200 0.5600"/></geometry>
+      <geometry><mesh filename="meshes/Stove_0_t2.obj" scale="1 1 1"/></geometry>
       <material name="Stove_0_m2"><color rgba="0.6510 0.6696 0.6882 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.4890" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.4000 0.4200 0.0220"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_0_t0.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_0_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2000 0.2590" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.4000 0.0200 0.4380"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_0_t1.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_0_m1"><color rgba="0.2800 0.1820 0.1120 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6890 -0.0090 0.2590" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.0220 0.4020 0.4380"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_0_t2.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_0_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.6890 -0.0090 0.2590" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.0220 0.4020 0.4380"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_0_t3.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_0_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.4520 0.2010 0.2700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4440 0.0180 0.4080"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_0_t6.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_0_m6"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -83,7 +83,7 @@
     </visual>
     <visual>
       <origin xyz="0.4520 0.2010 0.2700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4440 0.0180 0.4080"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_0_t10.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_0_m10"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.8050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6000 0.4600 0.0300"/></geometry>
+      <geometry><mesh filename="meshes/Vanity_0_t1.obj" scale="1 1 1"/></geometry>
       <material name="Vanity_0_m1"><color rgba="0.8000 0.7900 0.7600 1.0000"/></material>
     </visual>
     <collision>

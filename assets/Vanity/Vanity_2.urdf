@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0200 0.4850" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.9800 0.4600 0.5700"/></geometry>
+      <geometry><mesh filename="meshes/Vanity_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="Vanity_2_m0"><color rgba="0.5760 0.4320 0.2720 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.7850" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.0000 0.5000 0.0300"/></geometry>
+      <geometry><mesh filename="meshes/Vanity_2_t1.obj" scale="1 1 1"/></geometry>
       <material name="Vanity_2_m1"><color rgba="0.2000 0.2000 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2450 0.2190 0.6600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4820 0.0180 0.2120"/></geometry>
+      <geometry><mesh filename="meshes/Vanity_2_t7.obj" scale="1 1 1"/></geometry>
       <material name="Vanity_2_m7"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
@@ -92,7 +92,7 @@
     </visual>
     <visual>
       <origin xyz="0.2450 0.2190 0.6600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.4820 0.0180 0.2120"/></geometry>
+      <geometry><mesh filename="meshes/Vanity_2_t11.obj" scale="1 1 1"/></geometry>
       <material name="Vanity_2_m11"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>

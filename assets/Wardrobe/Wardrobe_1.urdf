@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0100 1.0700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.2000 0.5800 1.9800"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_1_t0.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_1_m0"><color rgba="0.3200 0.2080 0.1280 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0075 2.0800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.2300 0.6150 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_1_t2.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_1_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3000 0.2890 1.0700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5920 0.0180 1.9720"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_1_t3.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_1_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -56,7 +56,7 @@
     </visual>
     <visual>
       <origin xyz="0.3000 0.2890 1.0700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.5920 0.0180 1.9720"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_1_t7.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_1_m7"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>

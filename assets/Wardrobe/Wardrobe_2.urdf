@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0100 0.9700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.3000 0.5300 1.7800"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_2_t0.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_2_m0"><color rgba="0.5760 0.4320 0.2720 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0075 1.8800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="1.3300 0.5650 0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_2_t2.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_2_m2"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3250 0.2640 1.1658" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6420 0.0180 1.3804"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_2_t3.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_2_m3"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
@@ -56,7 +56,7 @@
     </visual>
     <visual>
       <origin xyz="0.3250 0.2640 1.1658" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6420 0.0180 1.3804"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_2_t7.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_2_m7"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
@@ -76,7 +76,7 @@
     </visual>
     <visual>
       <origin xyz="-0.3250 0.2640 0.2758" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6420 0.0180 0.3836"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_2_t11.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_2_m11"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
@@ -96,7 +96,7 @@
     </visual>
     <visual>
       <origin xyz="0.3250 0.2640 0.2758" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><box size="0.6420 0.0180 0.3836"/></geometry>
+      <geometry><mesh filename="meshes/Wardrobe_2_t15.obj" scale="1 1 1"/></geometry>
       <material name="Wardrobe_2_m15"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <visual>
