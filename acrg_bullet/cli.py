@@ -75,15 +75,12 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
         return 0
     from acrg_bullet.data.dataset import build_dataset, preset_root
 
-    if args.force:
-        for r in rooms:
-            (preset_root(preset, args.data_dir) / f"{r}.h5").unlink(missing_ok=True)
     results, episodes = build_dataset(preset, rooms, args.workers, args.data_dir, args.renderer,
-                                      scenes_dir=scenes, assets_dir=args.assets_dir)
+                                      scenes_dir=scenes, assets_dir=args.assets_dir, force=args.force)
     root = preset_root(preset, args.data_dir)
     for r in results:
-        print(f"cache {r['room']}: {r['states']} states, {r['edges']} edges, {r['seconds']:.1f}s, "
-              f"{r['bytes'] / 1e6:.1f} MB")
+        how = "built by another build-scenes (waited for it)" if r.get("reused") else f"{r['seconds']:.1f}s"
+        print(f"cache {r['room']}: {r['states']} states, {r['edges']} edges, {how}, {r['bytes'] / 1e6:.1f} MB")
         for w in r["warnings"]:
             print(f"  WARNING {w}")
     print(f"caches: {len(results)} built, the rest up to date, in {root}")
@@ -119,6 +116,28 @@ def _cmd_demo(args: argparse.Namespace) -> int:
                 scenes_dir=args.scenes_dir, assets_dir=args.assets_dir)
 
 
+def _cmd_verify(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from acrg_bullet.data.dataset import preset_root
+    from acrg_bullet.data.presets import get_preset
+    from acrg_bullet.data.verify import repair, verify_preset
+
+    preset = get_preset(args.preset)
+    kw = dict(override=args.data_dir, scenes_dir=args.scenes_dir, assets_dir=args.assets_dir)
+    findings = verify_preset(preset, **kw, on_finding=lambda f: tqdm.write(f.line()))
+    bad = [f for f in findings if not f.ok]
+    if bad and args.repair:
+        rooms = repair(preset, findings, renderer=args.renderer, workers=args.workers, **kw)
+        print(f"repair: rebuilt caches {rooms or 'none'} and the episode files; verifying again")
+        findings = verify_preset(preset, **kw, on_finding=lambda f: tqdm.write(f.line()))
+        bad = [f for f in findings if not f.ok]
+    root = preset_root(preset, args.data_dir)
+    print(f"verify: {len(findings) - len(bad)} files ok, {len(bad)} with problems, in {root}"
+          + ("" if not bad or args.repair else "; `acrg-bench verify --repair` rebuilds them"))
+    return 1 if bad else 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="acrg-bench", description=DESCRIPTION)
     ap.add_argument("-v", "--verbose", action="store_true", help="log each stage (rejections and why)")
@@ -149,6 +168,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
                    help="rendering backend (default: $ACRG_RENDERER or auto; see `acrg-bench doctor`)")
     p.set_defaults(fn=_cmd_build_scenes)
+
+    p = sub.add_parser("verify", help="read a preset's caches and episode files end to end; say what is damaged")
+    add_preset_option(p)
+    p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
+    p.add_argument("--repair", action="store_true", help="rebuild the damaged or stale caches and episode files")
+    p.add_argument("--workers", type=int, default=1, help="parallel rebuilds with --repair (default: %(default)s)")
+    p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
+                   help="rendering backend of --repair (default: $ACRG_RENDERER or auto)")
+    add_folder_options(p)
+    p.set_defaults(fn=_cmd_verify)
 
     p = sub.add_parser("show-episode", help="draw an episode's shortest path on the map beside first-person frames")
     add_preset_option(p)

@@ -5,7 +5,7 @@ import pytest
 
 from acrg_bullet.cli import build_parser, main
 
-COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "show-episode", "doctor", "demo"]
+COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "show-episode", "doctor", "demo", "verify"]
 
 
 def test_help_lists_every_command(capsys):

@@ -12,15 +12,21 @@ One HDF5 file per room and preset, ``<data>/<preset>/<Room>.h5``:
 * ``paths/{categories,dist,actions}``: per target category present, actions to a state where it is
   visible and the optimal first action (:mod:`acrg_bullet.sim.paths`).
 
-Attributes hold the cache format, the settings, the room spec's content hash and the frame codec
-(for information); a cache of another format or built for other settings is rebuilt by
+The tables (all but the frames) are read whole on open and checked against SHA-256 digests stored
+at build time (attribute ``table_sha256``, required). Whatever is wrong with a cache (truncated, not
+HDF5, missing dataset or attribute, checksum mismatch, other format) is a :class:`CacheError` naming
+the file and the command that rebuilds it. Attributes hold the cache format, the settings, the room
+spec's content hash and the frame codec (for information); a cache of another format or built for other settings is rebuilt by
 ``build-scenes`` and refused by readers. The Zstd filter comes from :mod:`hdf5plugin`, imported
 here so that every reader has it registered before h5py opens a cache. A build writes
-``<Room>.h5.part`` and renames it when complete; a killed build resumes from the frames done.
+``<Room>.h5.part`` and renames it when complete; a killed build resumes from the frames done. Two
+builds of one file take turns (:class:`build_lock`); a full disk keeps the previous cache.
 """
 
 from __future__ import annotations
 
+import fcntl
+import hashlib
 import json
 import logging
 import multiprocessing as mp
@@ -37,6 +43,7 @@ from tqdm import tqdm
 
 from acrg_bullet.config import FOV_DEG, GRID_SIZE, HORIZONS_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
 from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.io import DataFileError, disk_full, is_disk_full
 from acrg_bullet.roomspec.spec import RoomSpec, content_hash, dumps
 from acrg_bullet.sim.graph import StateGraph, room_graph
 from acrg_bullet.sim.grid import cell_xy
@@ -64,8 +71,33 @@ UNREACHABLE_WARN = 0.5  # a category unreachable from more states than this is a
 log = logging.getLogger(__name__)
 
 
-class CacheError(ValueError):
-    """A cache that is missing, incomplete, damaged, or built for other settings."""
+# the tables (every dataset but the frames): read whole when a cache is opened, and checked
+# against the SHA-256 digests the build stored in the attribute ``table_sha256``
+TABLES = ("graph/format", "graph/states", "graph/next_state", "graph/failed", "graph/horizons", "instances/ids",
+          "instances/kinds", "vis/pixels", "vis/boxes", "vis/mean_depth", "vis/nearest", "paths/categories",
+          "paths/dist", "paths/actions")
+REQUIRED_ATTRS = ("format", "settings", "spec_hash", "room", "complete")
+
+
+class CacheError(DataFileError):
+    """A cache that is missing, incomplete, damaged, or built for other settings.
+
+    ``CacheError(path, problem)`` names the rebuild command of the cache's room and preset (the
+    folder ``<data>/<preset>/`` names the preset); pass ``remedy`` to say something else.
+    """
+
+    def __init__(self, path: str | os.PathLike, problem: str, remedy: str | None = None):
+        super().__init__(path, problem, rebuild_hint(Path(path)) if remedy is None else remedy)
+
+
+def rebuild_hint(path: Path, room: str | None = None) -> str:
+    """The command that rebuilds the cache ``<data>/<preset>/<Room>.h5``."""
+    room = room or path.name.removesuffix(".part").removesuffix(".h5")
+    return f"rebuild it with `acrg-bench build-scenes --preset {path.parent.name} --rooms {room} --force`"
+
+
+def table_digest(array: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(array).tobytes()).hexdigest()
 
 
 @dataclass(frozen=True)
@@ -106,9 +138,13 @@ def spec_hash(spec: RoomSpec) -> str:
 
 
 def check_format(f: h5py.File, path: Path) -> None:
+    """The format version and the attributes every cache has (:class:`CacheError` naming a missing one)."""
     fmt = int(f.attrs.get("format", -1))
     if fmt != CACHE_FORMAT:
-        raise CacheError(f"{path}: cache format {fmt}, this code reads format {CACHE_FORMAT}; rebuild it")
+        raise CacheError(path, f"cache format {fmt}, this code reads format {CACHE_FORMAT}")
+    missing = [a for a in REQUIRED_ATTRS if a not in f.attrs]
+    if missing:
+        raise CacheError(path, f"missing attribute{'s' * (len(missing) > 1)} {', '.join(missing)}")
 
 
 def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpec | None) -> None:
@@ -118,13 +154,28 @@ def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpe
     want = json.loads(settings.to_json())
     diff = [f"{k}: cache {have.get(k)!r} vs expected {v!r}" for k, v in want.items() if have.get(k) != v]
     if diff:
-        raise CacheError(f"{path}: built for different settings ({'; '.join(diff)}); "
-                         f"rebuild with `acrg-bench build-scenes`")
+        raise CacheError(path, f"built for different settings ({'; '.join(diff)})",
+                         "rebuild with `acrg-bench build-scenes`")
     if spec is not None and f.attrs["spec_hash"] != spec_hash(spec):
-        # <data>/<preset>/<Room>.h5: the folder names the preset to rebuild
-        raise CacheError(f"{path}: built from another version of room spec {spec.name} (spec hash "
-                         f"{spec_hash(spec)[:12]}, cache built from {str(f.attrs['spec_hash'])[:12]}); rebuild with "
-                         f"`acrg-bench build-scenes --preset {path.parent.name} --rooms {spec.name} --force`")
+        raise CacheError(path, f"built from another version of room spec {spec.name} (spec hash "
+                               f"{spec_hash(spec)[:12]}, cache built from {str(f.attrs['spec_hash'])[:12]})")
+
+
+def open_h5(path: Path, mode: str = "r") -> h5py.File:
+    """``h5py.File``, with a file that HDF5 cannot open reported as :class:`CacheError` (truncated, not HDF5)."""
+    try:
+        return h5py.File(path, mode)
+    except OSError as err:
+        if isinstance(err, FileNotFoundError) or not path.exists():
+            raise
+        msg = str(err)
+        if "truncated file" in msg:
+            problem = f"truncated ({path.stat().st_size} bytes on disk; HDF5: {msg})"
+        elif "file signature not found" in msg:
+            problem = "not an HDF5 file (no HDF5 signature)"
+        else:
+            problem = f"cannot be opened as HDF5 ({msg})"
+        raise CacheError(path, problem) from err
 
 
 # --- building -------------------------------------------------------------------------------------
@@ -162,13 +213,70 @@ def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: State
     return f
 
 
+class build_lock:  # noqa: N801 (a context manager, used like a function)
+    """Exclusive ``flock`` on ``<Room>.h5.lock`` while a build writes ``<Room>.h5.part`` and renames it.
+
+    Taken without blocking first; when another build (another process, or another ``build-scenes``)
+    holds it, a warning names the file and the build **waits** for the other to finish, then
+    :func:`build_room_cache` reuses the cache that build wrote if it is current. Waiting (not
+    skipping) lets both builds end with a complete dataset. The lock file stays (removing it would
+    race with a waiting build); the kernel drops the lock when its holder exits, even when killed.
+    """
+
+    def __init__(self, final: Path):
+        self.final, self.path = final, final.with_suffix(".h5.lock")
+        self.waited = False
+
+    def __enter__(self) -> build_lock:
+        self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            log.warning("%s: another build is writing this cache (it holds %s); waiting for it to finish",
+                        self.final, self.path)
+            self.waited = True
+            fcntl.flock(self.fd, fcntl.LOCK_EX)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        fcntl.flock(self.fd, fcntl.LOCK_UN)
+        os.close(self.fd)
+
+
 def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, renderer: str | None = None,
-                     on_frames=None, assets_dir: str | os.PathLike | None = None) -> dict:
+                     on_frames=None, assets_dir: str | os.PathLike | None = None, force: bool = False) -> dict:
     """Render every state of ``spec`` and write its cache; returns a summary (states, seconds, warnings).
 
     ``assets_dir`` is the asset library to load the room from (default: :func:`load_catalog`'s).
+    The cache is written under :class:`build_lock`: a second build of the same file waits, then
+    returns the summary of the first one's cache (``"reused": True``) unless ``force``. A full disk
+    raises :class:`~acrg_bullet.roomspec.io.DiskFullError`; the previous cache, if any, is kept.
     """
     out_dir.mkdir(parents=True, exist_ok=True)
+    final = cache_path(out_dir, spec.name)
+    with build_lock(final) as lock:
+        if lock.waited and not force and cache_is_current(final, spec, settings):
+            return _summary_of(final, spec.name)
+        try:
+            return _build_room_cache(spec, out_dir, settings, renderer, on_frames, assets_dir)
+        except OSError as err:
+            if is_disk_full(err):
+                kept = "the previous cache is unchanged" if final.exists() else "no cache was written"
+                raise disk_full(final, err, f"{kept}; the partial build {final.name}.part is kept "
+                                            f"and resumes when rerun") from err
+            raise
+
+
+def _summary_of(final: Path, room: str) -> dict:
+    """The summary of a cache another build just wrote."""
+    with h5py.File(final, "r") as f:
+        graph = StateGraph.from_arrays({k: f[f"graph/{k}"][()] for k in f["graph"]})
+    return {"room": room, "states": graph.n_states, "edges": graph.n_edges, "seconds": 0.0,
+            "bytes": final.stat().st_size, "warnings": [], "reused": True}
+
+
+def _build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, renderer: str | None,
+                      on_frames, assets_dir: str | os.PathLike | None) -> dict:
     final, part = cache_path(out_dir, spec.name), cache_path(out_dir, spec.name).with_suffix(".h5.part")
     t0 = time.perf_counter()
     client, rend = connect_rendering(renderer, settings.size)
@@ -200,6 +308,7 @@ def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, ren
             unreachable = paths.unreachable_fraction()
             f.attrs["unreachable"] = json.dumps(unreachable, sort_keys=True)
             f.attrs["renderer"] = rend.backend  # live observations equal cached ones only with the same backend
+            f.attrs["table_sha256"] = json.dumps({k: table_digest(f[k][()]) for k in TABLES}, sort_keys=True)
             f.attrs["complete"] = True
         os.replace(part, final)
     finally:
@@ -245,22 +354,23 @@ def cache_is_current(path: Path, spec: RoomSpec, settings: CacheSettings) -> boo
 
 
 def _build_one(args):
-    spec, out_dir, settings, renderer, assets_dir = args
-    return build_room_cache(spec, out_dir, settings, renderer, assets_dir=assets_dir)
+    spec, out_dir, settings, renderer, assets_dir, force = args
+    return build_room_cache(spec, out_dir, settings, renderer, assets_dir=assets_dir, force=force)
 
 
 def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, workers: int = 1,
                  renderer: str | None = None, progress: bool = True,
-                 assets_dir: str | os.PathLike | None = None) -> list[dict]:
-    """Build (or resume) the caches of ``specs`` from the library ``assets_dir``; up-to-date ones are skipped."""
-    todo = [s for s in specs if not cache_is_current(cache_path(out_dir, s.name), s, settings)]
+                 assets_dir: str | os.PathLike | None = None, force: bool = False) -> list[dict]:
+    """Build (or resume) the caches of ``specs`` from the library ``assets_dir``; up-to-date ones are
+    skipped unless ``force`` (a forced rebuild replaces the old cache only once the new one is complete)."""
+    todo = [s for s in specs if force or not cache_is_current(cache_path(out_dir, s.name), s, settings)]
     results: list[dict] = []
     bar = tqdm(total=len(todo), unit="room", desc="caches", disable=not progress)
     t0, frames = time.perf_counter(), 0
     try:
         if workers > 1 and len(todo) > 1:
             with mp.get_context("spawn").Pool(workers) as pool:
-                jobs = [(s, out_dir, settings, renderer, assets_dir) for s in todo]
+                jobs = [(s, out_dir, settings, renderer, assets_dir, force) for s in todo]
                 for r in pool.imap_unordered(_build_one, jobs):
                     results.append(r)
                     frames += r["states"]
@@ -272,7 +382,8 @@ def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, 
                     nonlocal frames
                     frames += n
                     bar.set_postfix_str(f"{s.name}: {frames / (time.perf_counter() - t0):.0f} states/s")
-                results.append(build_room_cache(s, out_dir, settings, renderer, on_frames=tick, assets_dir=assets_dir))
+                results.append(build_room_cache(s, out_dir, settings, renderer, on_frames=tick, assets_dir=assets_dir,
+                                                force=force))
                 bar.update()
     finally:
         bar.close()
@@ -293,34 +404,62 @@ class RoomCache:
         if not self.path.exists():
             part = self.path.with_suffix(".h5.part")
             hint = " (a partial build exists: rerun build-scenes to resume)" if part.exists() else ""
-            raise CacheError(f"{self.path}: no cache{hint}; build it with `acrg-bench build-scenes`")
-        self.file = h5py.File(self.path, "r")
-        f = self.file
+            raise CacheError(self.path, f"no cache{hint}", "build it with `acrg-bench build-scenes`")
+        self.file = open_h5(self.path)
         try:
-            if settings is not None:
-                check_attrs(f, self.path, settings, spec)
-            else:
-                check_format(f, self.path)  # the layout and the frame filters, whatever the settings
-            if not f.attrs.get("complete", False):
-                raise CacheError(f"{self.path}: incomplete cache; rerun `acrg-bench build-scenes` to finish it")
-        except CacheError:
-            f.close()  # a refused cache leaves no open handle behind
+            self._read(self.file, settings, spec)
+        except BaseException:
+            self.file.close()  # a refused cache leaves no open handle behind
             raise
+
+    def _read(self, f: h5py.File, settings: CacheSettings | None, spec: RoomSpec | None) -> None:
+        """Check the stamps, read the tables and check their digests; :class:`CacheError` for what is wrong."""
+        if settings is not None:
+            check_attrs(f, self.path, settings, spec)
+        else:
+            check_format(f, self.path)  # the layout and the frame filters, whatever the settings
+        if not f.attrs["complete"]:
+            raise CacheError(self.path, "incomplete cache", "rerun `acrg-bench build-scenes` to finish it")
+        missing = [k for k in (*TABLES, "frames/rgb", "frames/depth") if k not in f]
+        if missing:
+            raise CacheError(self.path, f"missing dataset{'s' * (len(missing) > 1)} {', '.join(missing)}")
+        t = {}
+        for k in TABLES:
+            try:
+                t[k] = f[k][()]
+            except OSError as err:  # a truncated or damaged table (HDF5 read error)
+                raise CacheError(self.path, f"dataset {k} cannot be read ({err})") from err
+        if "table_sha256" not in f.attrs:
+            raise CacheError(self.path, "missing attribute table_sha256 (the tables' checksums)")
+        digests = json.loads(f.attrs["table_sha256"])
+        bad = [k for k in TABLES if digests.get(k) != table_digest(t[k])]
+        if bad:
+            raise CacheError(self.path, f"checksum mismatch in {', '.join(bad)} (the stored data is damaged)")
         self.room = str(f.attrs["room"])
         self.renderer = str(f.attrs.get("renderer", "tiny"))
         self.settings = CacheSettings(**{k: tuple(v) if isinstance(v, list) else v
                                          for k, v in json.loads(f.attrs["settings"]).items()})
-        self.graph = StateGraph.from_arrays({k: f[f"graph/{k}"][()] for k in f["graph"]})
-        self.instances = [s.decode() for s in f["instances/ids"][()]]
-        self.kinds = [s.decode() for s in f["instances/kinds"][()]]
-        self.pixels = f["vis/pixels"][()]
-        self.boxes = f["vis/boxes"][()]
-        self.mean_depth = f["vis/mean_depth"][()]
-        self.nearest = f["vis/nearest"][()]
-        self.categories = [s.decode() for s in f["paths/categories"][()]]
-        self.dist = f["paths/dist"][()].astype(np.int32)
-        self.actions = f["paths/actions"][()]
+        try:
+            self.graph = StateGraph.from_arrays({k.removeprefix("graph/"): t[k] for k in TABLES if k[:6] == "graph/"})
+        except (KeyError, ValueError) as err:
+            raise CacheError(self.path, f"the state graph is inconsistent ({err})") from err
+        self.instances = [s.decode() for s in t["instances/ids"]]
+        self.kinds = [s.decode() for s in t["instances/kinds"]]
+        self.pixels = t["vis/pixels"]
+        self.boxes = t["vis/boxes"]
+        self.mean_depth = t["vis/mean_depth"]
+        self.nearest = t["vis/nearest"]
+        self.categories = [s.decode() for s in t["paths/categories"]]
+        self.dist = t["paths/dist"].astype(np.int32)
+        self.actions = t["paths/actions"]
         self._rgb, self._depth = f["frames/rgb"], f["frames/depth"]
+        n = self.graph.n_states
+        shapes = {"frames/rgb": self._rgb.shape[:1], "frames/depth": self._depth.shape[:1],
+                  **{k: t[k].shape[:1] for k in ("vis/pixels", "vis/boxes", "vis/mean_depth", "vis/nearest",
+                                                  "paths/dist", "paths/actions")}}
+        wrong = [f"{k} has {s[0] if s else 0} rows" for k, s in shapes.items() if s != (n,)]
+        if wrong:
+            raise CacheError(self.path, f"tables disagree with the graph's {n} states ({'; '.join(wrong)})")
 
     @property
     def visible(self) -> np.ndarray:
@@ -331,6 +470,12 @@ class RoomCache:
     def check_spec(self, spec: RoomSpec) -> None:
         """Raise :class:`CacheError` unless this cache was built from ``spec`` (same content hash)."""
         check_attrs(self.file, self.path, self.settings, spec)
+
+    def __enter__(self) -> RoomCache:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
     def category_column(self, category: str) -> int:
         try:
@@ -349,10 +494,24 @@ class RoomCache:
         try:
             return dataset[state]
         except OSError as err:  # h5py reports a failed checksum (or decompression) as "filter returned failure"
-            # <data>/<preset>/<Room>.h5: the folder names the preset to rebuild
-            raise CacheError(f"{self.path}: {dataset.name} of room {self.room}, state {state}, is damaged ({err}); "
-                             f"rebuild it with `acrg-bench build-scenes --preset {self.path.parent.name} "
-                             f"--rooms {self.room} --force`") from err
+            raise CacheError(self.path, f"{dataset.name} of room {self.room}, state {state}, is damaged ({err})",
+                             rebuild_hint(self.path, self.room)) from err
+
+    def check_frames(self, block: int = BLOCK) -> list[str]:
+        """Read every frame chunk (so HDF5 checks each Fletcher-32 checksum); the problems found, one per frame."""
+        problems = []
+        for name, ds in (("rgb", self._rgb), ("depth", self._depth)):
+            for start in range(0, ds.shape[0], block):
+                stop = min(start + block, ds.shape[0])
+                try:
+                    ds[start:stop]
+                except OSError:  # find which frames of the block
+                    for s in range(start, stop):
+                        try:
+                            ds[s]
+                        except OSError as err:
+                            problems.append(f"frames/{name} state {s} is damaged ({err})")
+        return problems
 
     def close(self) -> None:
         self.file.close()

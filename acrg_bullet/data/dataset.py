@@ -46,11 +46,12 @@ def build_episode_files(preset: Preset, root: Path, specs: dict[str, RoomSpec] |
 
 def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int = 1, override: str | Path | None = None,
                   renderer: str | None = None, progress: bool = True, scenes_dir: str | Path | None = None,
-                  assets_dir: str | Path | None = None) -> tuple[list[dict], dict[str, int]]:
+                  assets_dir: str | Path | None = None, force: bool = False) -> tuple[list[dict], dict[str, int]]:
     """Build the caches of ``rooms`` (default: the preset's) and, when all are there, the episode files.
 
     Specs are read from ``scenes_dir`` and rooms loaded from the library ``assets_dir`` (defaults:
     :func:`~acrg_bullet.roomspec.store.scenes_dir`, :func:`~acrg_bullet.roomspec.catalog.assets_dir`).
+    ``force`` rebuilds the caches of ``rooms`` even when up to date (each old one is kept until its new one is done).
     """
     root = preset_root(preset, override)
     wanted = rooms or list(preset.rooms)
@@ -60,7 +61,7 @@ def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int =
     catalog = load_catalog(assets_dir)
     specs = [load_spec(r, scenes_dir, catalog) for r in wanted]
     results = build_caches(specs, root, CacheSettings.for_size(preset.size), workers, renderer, progress,
-                           assets_dir=catalog.root)
+                           assets_dir=catalog.root, force=force)
     episodes: dict[str, int] = {}
     if all(cache_path(root, r).exists() for r in preset.rooms):
         # every room's spec, so that a cache left from an older spec is refused, not sampled from

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from acrg_bullet.config import SPLITS, TARGET_CATEGORIES, parse_room_name
-from acrg_bullet.roomspec.io import atomic_write
+from acrg_bullet.roomspec.io import DataFileError, atomic_write
 from acrg_bullet.sim.graph import StateGraph
 from acrg_bullet.sim.paths import PathTable
 from acrg_bullet.sim.states import ROTATIONS, parse_key
@@ -34,8 +34,22 @@ if TYPE_CHECKING:
 PAPER_EPISODES_PER_ROOM = 50  # 250 per room type and split over 5 rooms
 
 
-class EpisodeFileError(ValueError):
-    """An episode file that is missing, malformed or of another version."""
+class EpisodeFileError(DataFileError):
+    """An episode file that is missing, malformed, truncated or of another version.
+
+    ``EpisodeFileError(path, problem)`` names the command that rewrites the file: for
+    ``<data>/<preset>/episodes_<split>.json``, ``build-scenes`` of that preset.
+    """
+
+    def __init__(self, path: str | Path, problem: str, remedy: str | None = None):
+        super().__init__(path, problem, rewrite_hint(Path(path)) if remedy is None else remedy)
+
+
+def rewrite_hint(path: Path) -> str:
+    if path.name.startswith("episodes_"):
+        return (f"rewrite it with `acrg-bench build-scenes --preset {path.parent.name}` "
+                f"(or `acrg-bench verify --preset {path.parent.name} --repair`)")
+    return "regenerate the episode file"
 
 
 @dataclass(frozen=True)
@@ -204,21 +218,21 @@ _FIELDS = {"episode_id": str, "room": str, "target": str, "start": str, "l_opt":
 
 
 def _check_episode(path: Path, k: int, e: object) -> Episode:
-    where = f"{path}: episodes[{k}]"
+    where = f"episodes[{k}]"
     if not isinstance(e, dict) or set(e) != set(_FIELDS):
-        raise EpisodeFileError(f"{where}: expected an object with fields {sorted(_FIELDS)}")
+        raise EpisodeFileError(path, f"{where}: expected an object with fields {sorted(_FIELDS)}")
     for name, typ in _FIELDS.items():
         if not isinstance(e[name], typ) or isinstance(e[name], bool):
-            raise EpisodeFileError(f"{where}: field {name!r} = {e[name]!r}; expected {typ.__name__}")
+            raise EpisodeFileError(path, f"{where}: field {name!r} = {e[name]!r}; expected {typ.__name__}")
     try:
         parse_room_name(e["room"])
         parse_key(e["start"])
     except ValueError as err:
-        raise EpisodeFileError(f"{where}: {err}") from None
+        raise EpisodeFileError(path, f"{where}: {err}") from None
     if e["target"] not in TARGET_CATEGORIES:
-        raise EpisodeFileError(f"{where}: target {e['target']!r} not a target category")
+        raise EpisodeFileError(path, f"{where}: target {e['target']!r} not a target category")
     if e["l_opt"] < 1:
-        raise EpisodeFileError(f"{where}: l_opt {e['l_opt']}; expected >= 1")
+        raise EpisodeFileError(path, f"{where}: l_opt {e['l_opt']}; expected >= 1")
     return Episode(**e)
 
 
@@ -226,24 +240,33 @@ def load_episodes(path: str | Path, split: str | None = None) -> list[Episode]:
     """Read and check an episode file; ``EpisodeFileError`` naming the file and the bad field."""
     path = Path(path)
     try:
-        data = json.loads(path.read_text())
+        text = path.read_bytes().decode()
     except FileNotFoundError:
-        raise EpisodeFileError(f"{path}: no such episode file") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as err:
-        raise EpisodeFileError(f"{path}: not valid JSON ({err})") from None
+        raise EpisodeFileError(path, "no such episode file") from None
+    except UnicodeDecodeError as err:
+        raise EpisodeFileError(path, f"not valid UTF-8 text, so not an episode file ({err})") from None
+    except OSError as err:
+        raise EpisodeFileError(path, f"cannot be read ({err})") from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as err:
+        # save_episodes ends every file with "}\n": a valid start with no end is a cut-off file
+        cut = text.lstrip().startswith("{") and not text.rstrip().endswith("}")
+        what = f"truncated ({len(text.encode())} bytes; not valid JSON: {err})" if cut else f"not valid JSON ({err})"
+        raise EpisodeFileError(path, what) from None
     if not isinstance(data, dict) or data.get("format") != EPISODES_FORMAT:
-        raise EpisodeFileError(f"{path}: field 'format': expected {EPISODES_FORMAT!r}")
+        raise EpisodeFileError(path, f"field 'format': expected {EPISODES_FORMAT!r}")
     if data.get("version") != EPISODES_VERSION:
-        raise EpisodeFileError(f"{path}: field 'version' = {data.get('version')!r}; expected "
-                               f"{EPISODES_VERSION} (regenerate the episode file)")
+        raise EpisodeFileError(path, f"field 'version' = {data.get('version')!r}; expected {EPISODES_VERSION} "
+                                     f"(episode file format version)")
     if split is not None and data.get("split") != split:
-        raise EpisodeFileError(f"{path}: field 'split' = {data.get('split')!r}; expected {split!r}")
+        raise EpisodeFileError(path, f"field 'split' = {data.get('split')!r}; expected {split!r}")
     eps = data.get("episodes")
     if not isinstance(eps, list) or data.get("count") != len(eps):
-        raise EpisodeFileError(f"{path}: field 'episodes': expected a list of 'count' episodes")
+        raise EpisodeFileError(path, "field 'episodes': expected a list of 'count' episodes")
     out = [_check_episode(path, k, e) for k, e in enumerate(eps)]
     ids = [e.episode_id for e in out]
     if len(set(ids)) != len(ids):
         dup = next(i for i in ids if ids.count(i) > 1)
-        raise EpisodeFileError(f"{path}: episode id {dup!r} appears twice")
+        raise EpisodeFileError(path, f"episode id {dup!r} appears twice")
     return out

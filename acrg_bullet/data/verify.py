@@ -1,0 +1,152 @@
+"""``acrg-bench verify``: read a preset's stored data end to end and say what is wrong with it.
+
+Every room cache of the preset is opened with the preset's settings and the room's current spec
+(:func:`~acrg_bullet.roomspec.store.load_spec`), so the stamps are checked (format version,
+settings, spec hash), the tables against their digests, and every frame chunk is read, so HDF5
+checks each Fletcher-32 checksum. The val/test episode files are loaded and checked against the
+caches: each episode's room is one of the preset's rooms of that split, its start state is in the
+room's graph and its stored ``L_opt`` equals the one the cache's path tables give.
+
+:func:`repair` deletes the bad caches, rebuilds them (:func:`~acrg_bullet.data.dataset.build_dataset`,
+which also rewrites the episode files once every cache is there).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from tqdm import tqdm
+
+from acrg_bullet.config import parse_room_name, split_of
+from acrg_bullet.data.cache import CacheError, CacheSettings, RoomCache, cache_path, rebuild_hint
+from acrg_bullet.data.dataset import build_dataset, preset_root
+from acrg_bullet.data.episodes import EpisodeFileError, load_episodes, rewrite_hint
+from acrg_bullet.data.presets import Preset
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.spec import SpecError
+from acrg_bullet.roomspec.store import load_spec
+
+SPLIT_FILES = ("val", "test")
+MAX_LISTED = 3  # problems listed per file (then "and N more")
+
+
+@dataclass(frozen=True)
+class Finding:
+    """The verdict on one file: ``ok``, or what is wrong and how to fix it."""
+
+    path: Path
+    ok: bool
+    problem: str = ""
+    remedy: str = ""
+    room: str | None = None  # the room of a cache (None for an episode file)
+    note: str = ""  # said of a file that is ok
+
+    def line(self) -> str:
+        if self.ok:
+            return f"ok   {self.path}" + (f" ({self.note})" if self.note else "")
+        return f"BAD  {self.path}: {self.problem}" + (f"; {self.remedy}" if self.remedy else "")
+
+
+def _listed(problems: list[str]) -> str:
+    more = len(problems) - MAX_LISTED
+    return "; ".join(problems[:MAX_LISTED]) + (f"; and {more} more" if more > 0 else "")
+
+
+def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir: str | Path | None = None,
+                  assets_dir: str | Path | None = None, progress: bool = True,
+                  on_finding: Callable[[Finding], None] | None = None) -> list[Finding]:
+    """Check every cache and episode file of ``preset``; one :class:`Finding` per file, in order."""
+    root = preset_root(preset, override)
+    settings = CacheSettings.for_size(preset.size)
+    catalog = load_catalog(assets_dir)
+    findings: list[Finding] = []
+    tables: dict[str, tuple] = {}  # room -> (graph, categories, dist) of the caches that are ok
+
+    def found(f: Finding) -> None:
+        findings.append(f)
+        if on_finding:
+            on_finding(f)
+        bar.update()
+
+    bar = tqdm(total=len(preset.rooms) + len(SPLIT_FILES), unit="file", desc="verify", disable=not progress)
+    try:
+        for room in preset.rooms:
+            path = cache_path(root, room)
+            try:
+                spec = load_spec(room, scenes_dir, catalog)
+            except (SpecError, ValueError) as err:
+                found(Finding(path, False, f"its room spec cannot be loaded, so its spec hash is unchecked ({err})",
+                              f"regenerate the spec with `acrg-bench build-scenes --specs-only --rooms {room}`"))
+                continue
+            try:
+                with RoomCache(path, settings, spec) as cache:
+                    bad = cache.check_frames()
+                    if bad:
+                        found(Finding(path, False, f"{len(bad)} damaged frame chunks: {_listed(bad)}",
+                                      rebuild_hint(path, room), room))
+                        continue
+                    tables[room] = (cache.graph, cache.categories, cache.dist)
+                    found(Finding(path, True, room=room))
+            except CacheError as err:
+                found(Finding(path, False, err.problem, err.remedy, room))
+        for split in SPLIT_FILES:
+            found(_verify_episodes(root / f"episodes_{split}.json", preset, split, tables))
+    finally:
+        bar.close()
+    return findings
+
+
+def _verify_episodes(path: Path, preset: Preset, split: str, tables: dict[str, tuple]) -> Finding:
+    try:
+        episodes = load_episodes(path, split)
+    except EpisodeFileError as err:
+        return Finding(path, False, err.problem, err.remedy)
+    rooms = [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
+    problems, unchecked = [], set()
+    want = preset.episodes_per_room * len(rooms)
+    if len(episodes) != want:
+        problems.append(f"{len(episodes)} episodes; preset {preset.name} has {want} ({preset.episodes_per_room} "
+                        f"per {split} room)")
+    for e in episodes:
+        if e.room not in rooms:
+            problems.append(f"{e.episode_id}: room {e.room} is not a {split} room of preset {preset.name}")
+            continue
+        if e.room not in tables:
+            unchecked.add(e.room)
+            continue
+        graph, categories, dist = tables[e.room]
+        try:
+            index = graph.index(e.start)
+        except (KeyError, ValueError):
+            problems.append(f"{e.episode_id}: start {e.start} is not a state of {e.room}'s graph")
+            continue
+        if e.target not in categories:
+            problems.append(f"{e.episode_id}: target {e.target} has no path table in {e.room}")
+            continue
+        d = int(dist[index, categories.index(e.target)])
+        if d < 0:
+            problems.append(f"{e.episode_id}: target {e.target} is unreachable from start {e.start}")
+        elif d + 1 != e.l_opt:
+            problems.append(f"{e.episode_id}: stored L_opt {e.l_opt}, the cache's path tables give {d + 1}")
+    if problems:
+        return Finding(path, False, f"{len(problems)} problems: {_listed(problems)}", rewrite_hint(path))
+    note = f"not checked against the damaged caches of {', '.join(sorted(unchecked))}" if unchecked else ""
+    return Finding(path, True, note=f"{len(episodes)} episodes" + (f"; {note}" if note else ""))
+
+
+def repair(preset: Preset, findings: list[Finding], override: str | Path | None = None,
+           scenes_dir: str | Path | None = None, assets_dir: str | Path | None = None, renderer: str | None = None,
+           progress: bool = True, workers: int = 1) -> list[str]:
+    """Delete the caches ``findings`` call bad (and their partial builds), rebuild them, rewrite the
+    episode files; returns the rooms rebuilt. A bad spec is not repaired here (``build-scenes --specs-only``)."""
+    rooms = sorted({f.room for f in findings if not f.ok and f.room is not None})
+    root = preset_root(preset, override)
+    for r in rooms:
+        cache_path(root, r).unlink(missing_ok=True)
+        cache_path(root, r).with_suffix(".h5.part").unlink(missing_ok=True)
+    if rooms or any(not f.ok for f in findings):
+        build_dataset(preset, rooms or None, workers, override, renderer, progress, scenes_dir, assets_dir)
+    return rooms
+
