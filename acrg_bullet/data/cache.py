@@ -16,7 +16,8 @@ The tables (all but the frames) are read whole on open and checked against SHA-2
 at build time (attribute ``table_sha256``, required). Whatever is wrong with a cache (truncated, not
 HDF5, missing dataset or attribute, checksum mismatch, other format) is a :class:`CacheError` naming
 the file and the command that rebuilds it. Attributes hold the cache format, the settings, the room
-spec's content hash and the frame codec (for information); a cache of another format or built for other settings is rebuilt by
+spec's content hash and the frame codec (for information); a cache of another format or built for
+other settings is rebuilt by
 ``build-scenes`` and refused by readers. The Zstd filter comes from :mod:`hdf5plugin`, imported
 here so that every reader has it registered before h5py opens a cache. A build writes
 ``<Room>.h5.part`` and renames it when complete; a killed build resumes from the frames done. Two
