@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -167,6 +168,17 @@ def test_live_env_refuses_a_cache_built_from_another_spec(tiny_data, scenes_copy
         env = ObjectNavEnv("tiny", "val", backend="live", data_dir=tiny_data, renderer="tiny",
                            scenes_dir=scenes_copy)
         env.reset(seed=0)
+
+
+def test_live_env_refuses_a_cache_rendered_from_another_asset_library(tiny_data, assets_copy, tmp_path):
+    import shutil
+
+    lib = Path(shutil.copytree(assets_copy, tmp_path / "assets"))
+    tex = sorted((lib / "textures").iterdir())[0]
+    tex.write_bytes(tex.read_bytes()[:-1] + b"\x00")  # one texel changed: frames would differ
+    with pytest.raises(ValueError, match=r"Bathroom_2[12]\.h5: rendered from another asset library"):
+        ObjectNavEnv("tiny", "val", backend="live", data_dir=tiny_data, renderer="tiny", assets_dir=lib)
+    ObjectNavEnv("tiny", "val", backend="live", data_dir=tiny_data, renderer="tiny", assets_dir=assets_copy).close()
 
 
 def test_live_env_reads_specs_and_catalog_from_the_given_folders(tiny_data, scenes_copy, assets_copy, catalog_roots):

@@ -43,7 +43,7 @@ import pybullet as p
 from tqdm import tqdm
 
 from acrg_bullet.config import FOV_DEG, GRID_SIZE, HORIZONS_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
-from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.io import DataFileError, disk_full, is_disk_full
 from acrg_bullet.roomspec.spec import RoomSpec, content_hash, dumps
 from acrg_bullet.sim.graph import StateGraph, room_graph
@@ -77,7 +77,7 @@ log = logging.getLogger(__name__)
 TABLES = ("graph/format", "graph/states", "graph/next_state", "graph/failed", "graph/horizons", "instances/ids",
           "instances/kinds", "vis/pixels", "vis/boxes", "vis/mean_depth", "vis/nearest", "paths/categories",
           "paths/dist", "paths/actions")
-REQUIRED_ATTRS = ("format", "settings", "spec_hash", "room", "complete")
+REQUIRED_ATTRS = ("format", "settings", "spec_hash", "library_hash", "room", "complete")
 
 
 class CacheError(DataFileError):
@@ -148,8 +148,12 @@ def check_format(f: h5py.File, path: Path) -> None:
         raise CacheError(path, f"missing attribute{'s' * (len(missing) > 1)} {', '.join(missing)}")
 
 
-def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpec | None) -> None:
-    """Raise :class:`CacheError` naming what differs between a cache and what is expected."""
+def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpec | None,
+                library: str | None = None) -> None:
+    """Raise :class:`CacheError` naming what differs between a cache and what is expected.
+
+    The stamps name content: the settings, the spec's hash and (``library``) the asset library's hash.
+    """
     check_format(f, path)
     have = json.loads(f.attrs["settings"])
     want = json.loads(settings.to_json())
@@ -160,6 +164,9 @@ def check_attrs(f: h5py.File, path: Path, settings: CacheSettings, spec: RoomSpe
     if spec is not None and f.attrs["spec_hash"] != spec_hash(spec):
         raise CacheError(path, f"built from another version of room spec {spec.name} (spec hash "
                                f"{spec_hash(spec)[:12]}, cache built from {str(f.attrs['spec_hash'])[:12]})")
+    if library is not None and f.attrs["library_hash"] != library:
+        raise CacheError(path, f"rendered from another asset library (library hash {library[:12]}, cache "
+                               f"rendered from {str(f.attrs['library_hash'])[:12]})")
 
 
 def open_h5(path: Path, mode: str = "r") -> h5py.File:
@@ -183,12 +190,12 @@ def open_h5(path: Path, mode: str = "r") -> h5py.File:
 
 
 def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: StateGraph, ids: list[str],
-               kinds: list[str]) -> h5py.File:
+               kinds: list[str], library: str) -> h5py.File:
     """Open the partial file to resume, or start a fresh one."""
     if part.exists():
         try:
             f = h5py.File(part, "a")
-            check_attrs(f, part, settings, spec)
+            check_attrs(f, part, settings, spec, library)
             if np.array_equal(f["graph/states"][()], graph.states):
                 return f
             f.close()
@@ -198,8 +205,8 @@ def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: State
     f = h5py.File(part, "w")
     from acrg_bullet import __version__
 
-    f.attrs.update(format=CACHE_FORMAT, settings=settings.to_json(), spec_hash=spec_hash(spec), room=spec.name,
-                   code_version=__version__, codec=FRAME_CODEC, n_done=0, complete=False)
+    f.attrs.update(format=CACHE_FORMAT, settings=settings.to_json(), spec_hash=spec_hash(spec), library_hash=library,
+                   room=spec.name, code_version=__version__, codec=FRAME_CODEC, n_done=0, complete=False)
     for k, v in graph.to_arrays().items():
         f.create_dataset(f"graph/{k}", data=v)
     f.create_dataset("instances/ids", data=np.array(ids, dtype="S"))
@@ -256,7 +263,7 @@ def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, ren
     out_dir.mkdir(parents=True, exist_ok=True)
     final = cache_path(out_dir, spec.name)
     with build_lock(final) as lock:
-        if lock.waited and not force and cache_is_current(final, spec, settings):
+        if lock.waited and not force and cache_is_current(final, spec, settings, library_hash(assets_dir)):
             return _summary_of(final, spec.name)
         try:
             return _build_room_cache(spec, out_dir, settings, renderer, on_frames, assets_dir)
@@ -287,7 +294,7 @@ def _build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, re
         ids = instance_ids(room)
         kinds = [spec.body(i).kind for i in ids]
         expected = list(room.uids.values())
-        with _open_part(part, spec, settings, graph, ids, kinds) as f:
+        with _open_part(part, spec, settings, graph, ids, kinds, library_hash(assets_dir)) as f:
             done = int(f.attrs["n_done"])
             for start in range(done, graph.n_states, BLOCK):
                 stop = min(start + BLOCK, graph.n_states)
@@ -343,12 +350,12 @@ def _render_block(f: h5py.File, room, rend, graph: StateGraph, ids: list[str], s
     f["vis/nearest"][start:stop] = np.stack([st.nearest for st in stats])
 
 
-def cache_is_current(path: Path, spec: RoomSpec, settings: CacheSettings) -> bool:
+def cache_is_current(path: Path, spec: RoomSpec, settings: CacheSettings, library: str | None = None) -> bool:
     if not path.exists():
         return False
     try:
         with h5py.File(path, "r") as f:
-            check_attrs(f, path, settings, spec)
+            check_attrs(f, path, settings, spec, library)
             return bool(f.attrs["complete"])
     except (OSError, KeyError, CacheError):
         return False
@@ -364,7 +371,8 @@ def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, 
                  assets_dir: str | os.PathLike | None = None, force: bool = False) -> list[dict]:
     """Build (or resume) the caches of ``specs`` from the library ``assets_dir``; up-to-date ones are
     skipped unless ``force`` (a forced rebuild replaces the old cache only once the new one is complete)."""
-    todo = [s for s in specs if force or not cache_is_current(cache_path(out_dir, s.name), s, settings)]
+    library = library_hash(assets_dir)
+    todo = [s for s in specs if force or not cache_is_current(cache_path(out_dir, s.name), s, settings, library)]
     results: list[dict] = []
     bar = tqdm(total=len(todo), unit="room", desc="caches", disable=not progress)
     t0, frames = time.perf_counter(), 0
@@ -400,7 +408,8 @@ def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, 
 class RoomCache:
     """A built room cache, read-only: tables in memory, frames read on demand."""
 
-    def __init__(self, path: Path, settings: CacheSettings | None = None, spec: RoomSpec | None = None):
+    def __init__(self, path: Path, settings: CacheSettings | None = None, spec: RoomSpec | None = None,
+                 library: str | None = None):
         self.path = Path(path)
         if not self.path.exists():
             part = self.path.with_suffix(".h5.part")
@@ -408,15 +417,15 @@ class RoomCache:
             raise CacheError(self.path, f"no cache{hint}", "build it with `acrg-bench build-scenes`")
         self.file = open_h5(self.path)
         try:
-            self._read(self.file, settings, spec)
+            self._read(self.file, settings, spec, library)
         except BaseException:
             self.file.close()  # a refused cache leaves no open handle behind
             raise
 
-    def _read(self, f: h5py.File, settings: CacheSettings | None, spec: RoomSpec | None) -> None:
+    def _read(self, f: h5py.File, settings: CacheSettings | None, spec: RoomSpec | None, library: str | None) -> None:
         """Check the stamps, read the tables and check their digests; :class:`CacheError` for what is wrong."""
         if settings is not None:
-            check_attrs(f, self.path, settings, spec)
+            check_attrs(f, self.path, settings, spec, library)
         else:
             check_format(f, self.path)  # the layout and the frame filters, whatever the settings
         if not f.attrs["complete"]:

@@ -24,7 +24,7 @@ from acrg_bullet.data.cache import CacheError, CacheSettings, RoomCache, cache_p
 from acrg_bullet.data.dataset import build_dataset, preset_root
 from acrg_bullet.data.episodes import EpisodeFileError, load_episodes, rewrite_hint
 from acrg_bullet.data.presets import Preset
-from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.spec import SpecError
 from acrg_bullet.roomspec.store import load_spec
 
@@ -61,6 +61,7 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
     root = preset_root(preset, override)
     settings = CacheSettings.for_size(preset.size)
     catalog = load_catalog(assets_dir)
+    library = library_hash(assets_dir)
     findings: list[Finding] = []
     tables: dict[str, tuple] = {}  # room -> (graph, categories, dist) of the caches that are ok
 
@@ -81,7 +82,7 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
                               f"regenerate the spec with `acrg-bench build-scenes --specs-only --rooms {room}`"))
                 continue
             try:
-                with RoomCache(path, settings, spec) as cache:
+                with RoomCache(path, settings, spec, library) as cache:
                     bad = cache.check_frames()
                     if bad:
                         found(Finding(path, False, f"{len(bad)} damaged frame chunks: {_listed(bad)}",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 from dataclasses import dataclass
@@ -108,3 +109,17 @@ def _load(root: str) -> Catalog:
 def load_catalog(root: str | os.PathLike | None = None) -> Catalog:
     """The catalog of the library in ``root`` (default :func:`assets_dir`)."""
     return _load(str(assets_dir(root)))
+
+
+@lru_cache(maxsize=4)
+def _library_hash(root: str) -> str:
+    h = hashlib.sha256()
+    for path in sorted(Path(root).rglob("*")):
+        if path.is_file() and not path.name.startswith("."):
+            h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()
+
+
+def library_hash(root: str | os.PathLike | None = None) -> str:
+    """Content hash of the asset library (every file's path and bytes): what a cache's frames were rendered from."""
+    return _library_hash(str(assets_dir(root)))

@@ -28,7 +28,7 @@ from acrg_bullet.data.cache import CacheSettings, RoomCache, cache_path, dequant
 from acrg_bullet.data.episodes import Episode, RoomTable, TrainingSampler, load_episodes
 from acrg_bullet.data.presets import DEFAULT_PRESET, get_preset
 from acrg_bullet.data.presets import data_dir as default_data_dir
-from acrg_bullet.roomspec.catalog import Catalog, load_catalog
+from acrg_bullet.roomspec.catalog import Catalog, library_hash, load_catalog
 from acrg_bullet.roomspec.spec import RoomSpec
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy
@@ -161,7 +161,9 @@ class ObjectNavEnv(gym.Env):
         if backend == "live":  # render what the cache's graph was built from: same spec, or refuse now
             self._catalog = load_catalog(assets_dir)
             specs = {n: load_spec(n, scenes_dir, self._catalog) for n in names}
-            self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings, specs[n]), specs[n]) for n in names}
+            library = library_hash(assets_dir)  # and rendered from the same assets
+            self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings, specs[n], library), specs[n])
+                          for n in names}
         else:
             self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings)) for n in names}
         self.size = self.preset.size
