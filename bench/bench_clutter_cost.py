@@ -1,0 +1,53 @@
+"""What share of a room's TinyRenderer time its surface clutter takes: the room with and without it.
+
+Usage: ``python bench/bench_clutter_cost.py [--room Kitchen_01] [--frames 60] [--size 300]``; one core.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import time
+
+import pybullet as p
+from bench_render import cpu_model, states
+
+from acrg_bullet.roomspec.catalog import load_catalog
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.render import Renderer, view_matrix
+from acrg_bullet.sim.world import connect, load_room
+
+
+def fps(spec, frames: int, size: int) -> float:
+    client = connect()
+    try:
+        rend = Renderer(client, "tiny")
+        views = [view_matrix(*s) for s in states(load_room(spec, client), frames)]
+        rend.render(views[0], size)
+        start = time.perf_counter()
+        for v in views:
+            rend.render(v, size)
+        rend.close()
+        return len(views) / (time.perf_counter() - start)
+    finally:
+        p.disconnect(client)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--room", default="Kitchen_01")
+    ap.add_argument("--frames", type=int, default=60)
+    ap.add_argument("--size", type=int, default=300)
+    args = ap.parse_args()
+    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    clutter = {a.kind for a in load_catalog().assets.values() if not a.is_target and a.placement == "surface"}
+    spec = load_spec(args.room)
+    bare = dataclasses.replace(spec, bodies=type(spec.bodies)(b for b in spec.bodies if b.kind not in clutter))
+    print(f"CPU: {cpu_model()}, one core; TinyRenderer, {args.size} px, {args.frames} states of {args.room}")
+    for label, s in (("with clutter", spec), ("without clutter", bare)):
+        print(f"{label:16s} {len(s.bodies):3d} bodies {fps(s, args.frames, args.size):7.1f} fps")
+
+
+if __name__ == "__main__":
+    main()
