@@ -77,8 +77,11 @@ def test_lighting_changes_the_rendered_colours(backend):
     ratio = sum(b.rgb.reshape(-1, 3).sum(0) for b in dim) / sum(a.rgb.reshape(-1, 3).sum(0) for a in plain)
     assert ratio == pytest.approx(gain, abs=0.03)
     _, warm = _frames(replace(spec, lighting=Lighting((1.1, 1.0, 0.9))), backend)
-    r = sum(w.rgb[..., 0].astype(float).sum() for w in warm) / sum(a.rgb[..., 0].astype(float).sum() for a in plain)
-    assert 1.02 < r < 1.101  # brighter red, clipped where a colour is already near white
+    red = sum(w.rgb[..., 0].astype(float).sum() for w in warm)
+    # a gain above 1 saturates at 255: predict the red channel from the neutral frames, clipped the same way
+    predicted = sum(np.minimum(255.0, a.rgb[..., 0].astype(float) * 1.1).sum() for a in plain)
+    assert red == pytest.approx(predicted, rel=0.02)
+    assert red > 1.05 * sum(a.rgb[..., 0].astype(float).sum() for a in plain)  # visibly warmer, not clipped away
 
 
 @pytest.mark.parametrize("backend", ["tiny", "egl"])
