@@ -8,30 +8,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
-import time
 
-import pybullet as p
-from bench_render import cpu_model, states
+from bench_render import cpu_model, render_fps
 
 from acrg_bullet.roomspec.catalog import load_catalog
 from acrg_bullet.roomspec.store import load_spec
-from acrg_bullet.sim.render import Renderer, view_matrix
-from acrg_bullet.sim.world import connect, load_room
-
-
-def fps(spec, frames: int, size: int) -> float:
-    client = connect()
-    try:
-        rend = Renderer(client, "tiny")
-        views = [view_matrix(*s) for s in states(load_room(spec, client), frames)]
-        rend.render(views[0], size)
-        start = time.perf_counter()
-        for v in views:
-            rend.render(v, size)
-        rend.close()
-        return len(views) / (time.perf_counter() - start)
-    finally:
-        p.disconnect(client)
 
 
 def main() -> None:
@@ -46,7 +27,8 @@ def main() -> None:
     bare = dataclasses.replace(spec, bodies=type(spec.bodies)(b for b in spec.bodies if b.kind not in clutter))
     print(f"CPU: {cpu_model()}, one core; TinyRenderer, {args.size} px, {args.frames} states of {args.room}")
     for label, s in (("with clutter", spec), ("without clutter", bare)):
-        print(f"{label:16s} {len(s.bodies):3d} bodies {fps(s, args.frames, args.size):7.1f} fps")
+        fps = render_fps(s, "tiny", [args.size], args.frames)[args.size]
+        print(f"{label:16s} {len(s.bodies):3d} bodies {fps:7.1f} fps")
 
 
 if __name__ == "__main__":

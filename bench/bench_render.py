@@ -36,13 +36,18 @@ def states(room, n: int) -> list[tuple[float, float, int, int]]:
 
 
 def bench(room_name: str, backend: str, sizes: list[int], frames: int) -> dict[int, float] | str:
+    return render_fps(load_spec(room_name), backend, sizes, frames)
+
+
+def render_fps(spec, backend: str, sizes: list[int], frames: int) -> dict[int, float] | str:
+    """Frames per second of ``backend`` per size over ``frames`` states of ``spec``, or why it is unavailable."""
     client = connect()
     try:
         try:
             renderer = Renderer(client, backend)
         except RendererError as e:
             return str(e)
-        room = load_room(load_spec(room_name), client)
+        room = load_room(spec, client)
         views = [view_matrix(*s) for s in states(room, frames)]
         uids = list(room.uids.values())
         out = {}

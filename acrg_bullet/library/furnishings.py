@@ -3,7 +3,7 @@
 The same conventions as :mod:`.furniture`: origin at the footprint centre on the floor, front at
 ``+y``; wall assets (:attr:`Placement.WALL`) have their back face at ``y = -depth / 2`` and their
 bottom at ``z = 0``, and ``mount_height`` is the height of that bottom above the floor. Receptacles
-carry their :class:`Surface` list (shelves below another shelf with their clearance). Every
+carry their :class:`SurfaceInfo` list (shelves below another shelf with their clearance). Every
 variant is tagged with the room types it belongs to.
 """
 
@@ -27,9 +27,10 @@ from acrg_bullet.library.palettes import (
     WALNUT,
     WHITE,
 )
-from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Part, Placement, Surface, Vec3, lathe, torus
+from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Part, Placement, Vec3, lathe, torus
 from acrg_bullet.library.registry import register
 from acrg_bullet.library.shapes import puffy, puffy_top
+from acrg_bullet.roomspec.catalog import SurfaceInfo
 
 ALL_ROOMS = ("kitchen", "livingroom", "bedroom", "bathroom")
 ALONG_X: Vec3 = (0.0, math.pi / 2, 0.0)  # rpy that turns a cylinder's axis onto x
@@ -37,7 +38,7 @@ ALONG_Y: Vec3 = (math.pi / 2, 0.0, 0.0)  # rpy that turns a cylinder's axis onto
 
 
 def _finish(kind: str, v: int, placement: Placement, parts: list[Part], mass: float,
-            meshes: dict[str, Mesh] | None = None, surfaces: list[Surface] | None = None,
+            meshes: dict[str, Mesh] | None = None, surfaces: list[SurfaceInfo] | None = None,
             anchors: dict[str, list[Vec3]] | None = None, **kw) -> AssetSpec:
     """Return the asset moved so that its footprint is centred and its lowest point is at z = 0
     (parts, meshes, surfaces and anchors alike)."""
@@ -47,7 +48,7 @@ def _finish(kind: str, v: int, placement: Placement, parts: list[Part], mass: fl
     dx, dy, dz = -(lo[0] + hi[0]) / 2, -(lo[1] + hi[1]) / 2, -lo[2]
     moved = [q if q.shape == "mesh" else replace(q, xyz=(q.xyz[0] + dx, q.xyz[1] + dy, q.xyz[2] + dz)) for q in parts]
     meshes = {k: Mesh(tuple((x + dx, y + dy, z + dz) for x, y, z in m.vertices), m.faces) for k, m in meshes.items()}
-    surfaces = [Surface(s.name, s.z + dz, s.xmin + dx, s.xmax + dx, s.ymin + dy, s.ymax + dy, s.clearance)
+    surfaces = [SurfaceInfo(s.name, s.z + dz, s.xmin + dx, s.xmax + dx, s.ymin + dy, s.ymax + dy, s.clearance)
                 for s in surfaces or []]
     anchors = {k: [(x + dx, y + dy, z + dz) for x, y, z in pts] for k, pts in (anchors or {}).items()}
     return AssetSpec(kind, v, placement, moved, meshes, surfaces, anchors, mass=mass, **kw)
@@ -210,7 +211,7 @@ def wall_shelf(v: int) -> AssetSpec:
         parts.append(_bx(-w / 2, w / 2, 0.0, d, 0.0, t, wood))
         parts.append(_bx(-w / 2, w / 2, d - 0.012, d, t, t + lip, wood))
         parts.append(_bx(-w / 2, w / 2, 0.0, 0.012, t, t + 0.05, _shade(wood, 0.85)))  # back rail
-        top = Surface("top", t, -w / 2 + 0.02, w / 2 - 0.02, 0.02, d - 0.02, None)
+        top = SurfaceInfo("top", t, -w / 2 + 0.02, w / 2 - 0.02, 0.02, d - 0.02, None)
     return _finish("WallShelf", v, Placement.WALL, parts, 3.0 + 4 * w * d, surfaces=[top], mount_height=mount,
                    tags=ALL_ROOMS)
 

@@ -3,7 +3,7 @@
 Kitchen counters and ranges, tables, seating, storage, beds, bathroom fixtures, house plants and
 cardboard boxes. Every builder follows the frame convention of :mod:`acrg_bullet.library.parts`
 (origin at the footprint centre on the floor, front at ``+y``). Receptacles carry their
-:class:`Surface` list (inset ~3 cm from the edges) and mount-point ``anchors``.
+:class:`SurfaceInfo` list (inset ~3 cm from the edges) and mount-point ``anchors``.
 
 Cabinet-like assets are one collision carcass plus thin non-colliding fronts (doors, drawer
 fronts, handles), so the collision geometry stays a handful of boxes.
@@ -44,7 +44,6 @@ from acrg_bullet.library.parts import (
     Mesh,
     Part,
     Placement,
-    Surface,
     extent_box,
     lathe,
     torus,
@@ -52,6 +51,7 @@ from acrg_bullet.library.parts import (
 )
 from acrg_bullet.library.registry import register
 from acrg_bullet.library.textures import FABRIC, MARBLE, METAL, WOOD
+from acrg_bullet.roomspec.catalog import SurfaceInfo
 
 INSET = 0.03  # surfaces are inset this far from the edges
 
@@ -198,9 +198,9 @@ def _surf(
     y1: float,
     clearance: float | None = None,
     inset: float = INSET,
-) -> Surface:
+) -> SurfaceInfo:
     """Make a surface over ``[x0, x1] x [y0, y1]`` inset ``inset`` from its edges."""
-    return Surface(name, z, x0 + inset, x1 - inset, y0 + inset, y1 - inset, clearance)
+    return SurfaceInfo(name, z, x0 + inset, x1 - inset, y0 + inset, y1 - inset, clearance)
 
 
 def _xform(
@@ -558,7 +558,7 @@ def _seating(
     arm_w: float,
     leg_h: float,
     round_arms: bool,
-) -> tuple[list[Part], Surface]:
+) -> tuple[list[Part], SurfaceInfo]:
     """Upholstered sofa or armchair: base, arms, back, seat and back cushions."""
     hw, hd = w / 2, d / 2
     back_t, cush_d = 0.16, 0.17

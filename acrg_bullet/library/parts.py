@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from acrg_bullet.roomspec.catalog import SurfaceInfo
+
 RGBA = tuple[float, float, float, float]
 Vec3 = tuple[float, float, float]
 
@@ -97,24 +99,6 @@ class Part:
         return [add(self.xyz, rotate_rpy(p, self.rpy)) for p in pts]
 
 
-@dataclass(frozen=True)
-class Surface:
-    """A horizontal area objects can stand on, in the asset frame.
-
-    ``z`` is the height of the surface above the asset origin; the extent is the rectangle
-    ``[xmin, xmax] x [ymin, ymax]``; ``clearance`` is the free height above it (a shelf under
-    another shelf), None when open above.
-    """
-
-    name: str
-    z: float
-    xmin: float
-    xmax: float
-    ymin: float
-    ymax: float
-    clearance: float | None = None
-
-
 @dataclass
 class AssetSpec:
     """What an asset builder returns: geometry plus the metadata the generator reads.
@@ -139,7 +123,7 @@ class AssetSpec:
     placement: Placement
     parts: list[Part]
     meshes: dict[str, Mesh] = field(default_factory=dict)
-    surfaces: list[Surface] = field(default_factory=list)
+    surfaces: list[SurfaceInfo] = field(default_factory=list)
     anchors: dict[str, list[Vec3]] = field(default_factory=dict)
     mount_height: float = 0.0
     mass: float = 1.0

@@ -22,13 +22,20 @@ def assets_dir(override: str | os.PathLike | None = None) -> Path:
 
 @dataclass(frozen=True)
 class SurfaceInfo:
+    """A horizontal area objects can stand on, in the asset frame (written by the library, read here).
+
+    ``z`` is the height of the surface above the asset origin; the extent is the rectangle
+    ``[xmin, xmax] x [ymin, ymax]``; ``clearance`` is the free height above it (a shelf under
+    another shelf), None when open above.
+    """
+
     name: str
     z: float
     xmin: float
     xmax: float
     ymin: float
     ymax: float
-    clearance: float | None
+    clearance: float | None = None
 
 
 @dataclass(frozen=True)
