@@ -47,7 +47,7 @@ def _finish(kind: str, v: int, placement: Placement, parts: list[Part], mass: fl
     lo, hi = raw.bounds()
     dx, dy, dz = -(lo[0] + hi[0]) / 2, -(lo[1] + hi[1]) / 2, -lo[2]
     moved = [q if q.shape == "mesh" else replace(q, xyz=(q.xyz[0] + dx, q.xyz[1] + dy, q.xyz[2] + dz)) for q in parts]
-    meshes = {k: Mesh(tuple((x + dx, y + dy, z + dz) for x, y, z in m.vertices), m.faces) for k, m in meshes.items()}
+    meshes = {k: m.transformed(lambda v: (v[0] + dx, v[1] + dy, v[2] + dz)) for k, m in meshes.items()}
     surfaces = [SurfaceInfo(s.name, s.z + dz, s.xmin + dx, s.xmax + dx, s.ymin + dy, s.ymax + dy, s.clearance)
                 for s in surfaces or []]
     anchors = {k: [(x + dx, y + dy, z + dz) for x, y, z in pts] for k, pts in (anchors or {}).items()}

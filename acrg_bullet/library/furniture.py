@@ -44,6 +44,7 @@ from acrg_bullet.library.parts import (
     Mesh,
     Part,
     Placement,
+    Vec3,
     extent_box,
     lathe,
     torus,
@@ -216,14 +217,15 @@ def _xform(
 ) -> Mesh:
     """Scale ``mesh`` about the origin, rotate it about the x axis at ``pivot`` (y, z), shift it."""
     c, s = math.cos(roll), math.sin(roll)
-    verts = []
-    for x, y, z in mesh.vertices:
-        x, y, z = x * sx, y * sy, z * sz
+
+    def move(v: Vec3) -> Vec3:
+        x, y, z = v[0] * sx, v[1] * sy, v[2] * sz
         if roll:
             yy, zz = y - pivot[0], z - pivot[1]
             y, z = pivot[0] + yy * c - zz * s, pivot[1] + yy * s + zz * c
-        verts.append((x + dx, y + dy, z + dz))
-    return Mesh(tuple(verts), mesh.faces)
+        return (x + dx, y + dy, z + dz)
+
+    return mesh.transformed(move)
 
 
 def _spec(kind: str, v: int, placement: Placement, parts: list[Part], mass: float, **kw) -> AssetSpec:

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import enum
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,10 +37,20 @@ class Placement(str, enum.Enum):
 
 @dataclass(frozen=True)
 class Mesh:
-    """A triangle mesh in the asset frame; faces index ``vertices`` from 0."""
+    """A triangle mesh in the asset frame; faces index ``vertices`` from 0.
+
+    ``visual``, when set, is a coarser version of the same surface that the renderers draw
+    instead (see :func:`visual_segments`); physics keeps this mesh, so settling is unchanged.
+    """
 
     vertices: tuple[Vec3, ...]
     faces: tuple[tuple[int, int, int], ...]
+    visual: Mesh | None = field(default=None, compare=False)
+
+    def transformed(self, fn: Callable[[Vec3], Vec3]) -> Mesh:
+        """The mesh (and its visual) with ``fn`` applied to every vertex."""
+        visual = self.visual.transformed(fn) if self.visual is not None else None
+        return Mesh(tuple(fn(v) for v in self.vertices), self.faces, visual)
 
     def bounds(self) -> tuple[Vec3, Vec3]:
         xs, ys, zs = zip(*self.vertices)
@@ -142,10 +153,29 @@ class AssetSpec:
 
 # --- mesh helpers -------------------------------------------------------------------------
 
+# TinyRenderer transforms every triangle of every body for every frame (it has no culling), so
+# the renderers draw round shapes with as few segments as keep them round at our frame sizes: a
+# chord of at most VISUAL_CHORD (3 cm: on a 4 cm cup the facets are 3 mm off the circle, under a
+# pixel at 1 m in a 300 px frame). Collision shapes keep the builders' segment counts.
+VISUAL_CHORD = 0.03
+MIN_VISUAL_SEGMENTS = 8
+
+
+def visual_segments(radius: float, segments: int) -> int:
+    """Segments that the renderers draw a circle of ``radius`` with: a multiple of 4, 8 to ``segments``."""
+    need = 4 * math.ceil(2 * math.pi * radius / (4 * VISUAL_CHORD))
+    return min(segments, max(MIN_VISUAL_SEGMENTS, need))
+
+
+def with_visual(mesh: Mesh, make, radius: float, segments: int) -> Mesh:
+    """``mesh`` with the visual that ``make(n)`` builds with :func:`visual_segments` segments, when coarser."""
+    n = visual_segments(radius, segments)
+    return Mesh(mesh.vertices, mesh.faces, make(n)) if n < segments else mesh
+
 
 def lathe(profile: list[tuple[float, float]], segments: int = 24, z0: float = 0.0,
           xy: tuple[float, float] = (0.0, 0.0)) -> Mesh:
-    """Surface of revolution about the z axis.
+    """Surface of revolution about the z axis, with a coarser visual (:func:`visual_segments`).
 
     Args:
         profile: ``(radius, z)`` points from bottom to top; a radius of 0 closes the mesh there.
@@ -153,6 +183,11 @@ def lathe(profile: list[tuple[float, float]], segments: int = 24, z0: float = 0.
         z0: added to every z.
         xy: centre of the axis in the asset frame.
     """
+    mesh = _lathe(profile, segments, z0, xy)
+    return with_visual(mesh, lambda n: _lathe(profile, n, z0, xy), max(r for r, _ in profile), segments)
+
+
+def _lathe(profile: list[tuple[float, float]], segments: int, z0: float, xy: tuple[float, float]) -> Mesh:
     verts: list[Vec3] = []
     for r, z in profile:
         for k in range(segments):
@@ -179,7 +214,14 @@ def lathe(profile: list[tuple[float, float]], segments: int = 24, z0: float = 0.
 
 def torus(major: float, minor: float, z: float, segments: int = 24, sides: int = 8,
           xy: tuple[float, float] = (0.0, 0.0)) -> Mesh:
-    """A ring (burner ring, handle loop) lying in the horizontal plane at height ``z``."""
+    """A ring (burner ring, handle loop) lying in the horizontal plane at height ``z``, with a coarser visual."""
+    mesh = _torus(major, minor, z, segments, sides, xy)
+    n = visual_segments(major + minor, segments)
+    k = min(sides, visual_segments(minor, sides))
+    return Mesh(mesh.vertices, mesh.faces, _torus(major, minor, z, n, k, xy)) if (n, k) != (segments, sides) else mesh
+
+
+def _torus(major: float, minor: float, z: float, segments: int, sides: int, xy: tuple[float, float]) -> Mesh:
     verts: list[Vec3] = []
     for i in range(segments):
         a = 2 * math.pi * i / segments

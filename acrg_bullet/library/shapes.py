@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-from acrg_bullet.library.parts import Mesh, Vec3
+from acrg_bullet.library.parts import Mesh, Vec3, with_visual
 
 
 def _spow(v: float, e: float) -> float:
@@ -26,6 +26,13 @@ def sweep(rings: list[tuple[float, float, float, float, float]], power: float = 
     by flat discs (leave them open for bands and rims around another solid). The whole stack is
     turned by ``yaw`` about ``xy`` and moved there.
     """
+    mesh = _sweep(rings, power, segments, xy, yaw, caps)
+    radius = max(max(abs(cx) + hx, abs(cy) + hy) for hx, hy, cx, cy, _ in rings)
+    return with_visual(mesh, lambda n: _sweep(rings, power, n, xy, yaw, caps), radius, segments)
+
+
+def _sweep(rings: list[tuple[float, float, float, float, float]], power: float, segments: int,
+           xy: tuple[float, float], yaw: float, caps: bool) -> Mesh:
     e = 2.0 / power
     c, s = math.cos(yaw), math.sin(yaw)
     unit = [(_spow(math.cos(2 * math.pi * k / segments), e), _spow(math.sin(2 * math.pi * k / segments), e))

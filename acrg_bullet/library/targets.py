@@ -66,11 +66,11 @@ def _tint(c: RGBA, f: float) -> RGBA:
 
 def _moved(mesh: Mesh, rpy: Vec3 = ZERO, xyz: Vec3 = ZERO, scale: Vec3 = (1.0, 1.0, 1.0)) -> Mesh:
     """Return ``mesh`` scaled, then rotated by ``rpy``, then translated by ``xyz``."""
-    verts = []
-    for v in mesh.vertices:
+    def move(v: Vec3) -> Vec3:
         q = rotate_rpy((v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]), rpy)
-        verts.append((q[0] + xyz[0], q[1] + xyz[1], q[2] + xyz[2]))
-    return Mesh(tuple(verts), mesh.faces)
+        return (q[0] + xyz[0], q[1] + xyz[1], q[2] + xyz[2])
+
+    return mesh.transformed(move)
 
 
 def _profile(r0: float, r1: float, z0: float, z1: float, power: float,

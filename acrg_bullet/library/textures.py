@@ -370,6 +370,30 @@ def uv_cylinder_obj(name: str, radius: float, length: float, uv_per_metre: float
     return _obj(name, material, verts, uvs, normals, faces)
 
 
+def uv_sphere_obj(name: str, radius: float, segments: int = 16) -> str:
+    """A sphere centred on the origin, ``segments`` around and ``segments // 2`` from pole to pole,
+    with smooth normals (no texture: its UVs are longitude and latitude)."""
+    rings = max(segments // 2, 2)
+    verts, uvs, normals, faces = [], [], [], []
+    for i in range(rings + 1):
+        th = math.pi * i / rings
+        for k in range(segments + 1):
+            ph = 2 * math.pi * k / segments
+            n = (math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th))
+            verts.append(tuple(radius * c for c in n))
+            normals.append(n)
+            uvs.append((k / segments, 1 - i / rings))
+    row = segments + 1
+    for i in range(rings):
+        for k in range(segments):
+            a, b, c, d = i * row + k, i * row + k + 1, (i + 1) * row + k + 1, (i + 1) * row + k
+            if i > 0:
+                faces.append(((a, a, a), (d, d, d), (b, b, b)))
+            if i < rings - 1:
+                faces.append(((b, b, b), (d, d, d), (c, c, c)))
+    return _obj(name, None, verts, uvs, normals, faces)
+
+
 def mtl_text(names: list[str], texture_dir: str = "../../textures") -> str:
     """A ``textures.mtl`` with one material per texture name, its ``map_Kd`` relative to the OBJ's folder
     (PyBullet resolves it from there, not from the mtl's)."""

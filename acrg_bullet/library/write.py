@@ -17,12 +17,21 @@ import tempfile
 from pathlib import Path
 
 from acrg_bullet.config import TARGET_CATEGORIES
-from acrg_bullet.library.parts import AssetSpec, Mesh, Part, Placement
+from acrg_bullet.library.parts import AssetSpec, Mesh, Part, Placement, visual_segments
 from acrg_bullet.library.registry import build_all
-from acrg_bullet.library.textures import TEXTURES, mtl_text, texture_files, uv_box_obj, uv_cylinder_obj
+from acrg_bullet.library.textures import (
+    TEXTURES,
+    mtl_text,
+    texture_files,
+    uv_box_obj,
+    uv_cylinder_obj,
+    uv_sphere_obj,
+)
 
 CATALOG_FILE = "catalog.json"
-LIBRARY_VERSION = 2
+# 3: coarser visual meshes for round shapes (collision unchanged)
+LIBRARY_VERSION = 3
+PRIMITIVE_SEGMENTS = 32  # what PyBullet draws a cylinder primitive with, the most we draw one with
 
 
 def _f(x: float) -> str:
@@ -88,7 +97,8 @@ def urdf_text(spec: AssetSpec) -> str:
         mesh_file = f"meshes/{spec.asset_id}_{part.mesh}.obj" if part.shape == "mesh" else None
         origin = f'<origin xyz="{_v(part.xyz)}" rpy="{_v(part.rpy)}"/>'
         geom = _geometry(part, mesh_file)
-        visual = f'<mesh filename="{_textured_file(spec, i)}" scale="1 1 1"/>' if part.texture else geom
+        vis_file = _visual_file(spec, i)
+        visual = f'<mesh filename="{vis_file}" scale="1 1 1"/>' if vis_file else geom
         lines += [
             "    <visual>",
             f"      {origin}",
@@ -108,6 +118,31 @@ def _textured_file(spec: AssetSpec, i: int) -> str:
     return f"meshes/{spec.asset_id}_t{i}.obj"
 
 
+def _visual_file(spec: AssetSpec, i: int) -> str | None:
+    """The OBJ that part ``i`` is drawn with, relative to the asset's URDF, or None to draw its primitive.
+
+    Textured parts are UV-mapped meshes; meshes with a coarser visual and untextured cylinders
+    and spheres are drawn with :func:`~acrg_bullet.library.parts.visual_segments` segments
+    (PyBullet's own primitives have 32 and more), their collision staying as it is.
+    """
+    part = spec.parts[i]
+    if part.texture:
+        return _textured_file(spec, i)
+    if part.shape == "mesh":
+        return f"meshes/{spec.asset_id}_{part.mesh}_v.obj" if spec.meshes[part.mesh].visual else None
+    if part.shape in ("cylinder", "sphere"):
+        return f"meshes/{spec.asset_id}_v{i}.obj"
+    return None
+
+
+def primitive_visual_text(part: Part, name: str) -> str:
+    """The visual OBJ of an untextured cylinder or sphere part, in the part's frame, with smooth normals."""
+    n = visual_segments(part.size[0], PRIMITIVE_SEGMENTS)
+    if part.shape == "cylinder":
+        return uv_cylinder_obj(name, part.size[0], part.size[1], 1.0, None, segments=n)
+    return uv_sphere_obj(name, part.size[0], n)
+
+
 def textured_obj_text(part: Part, name: str, i: int) -> str:
     """The UV-mapped visual of a textured box or cylinder part, in the part's frame.
 
@@ -119,7 +154,8 @@ def textured_obj_text(part: Part, name: str, i: int) -> str:
     if part.shape == "box":
         half = (part.size[0] / 2, part.size[1] / 2, part.size[2] / 2)
         return uv_box_obj(name, half, per_m, part.texture, phase=phase)
-    return uv_cylinder_obj(name, part.size[0], part.size[1], per_m, part.texture, phase=phase)
+    return uv_cylinder_obj(name, part.size[0], part.size[1], per_m, part.texture, phase=phase,
+                           segments=visual_segments(part.size[0], PRIMITIVE_SEGMENTS))
 
 
 def obj_text(mesh: Mesh, name: str) -> str:
@@ -181,11 +217,17 @@ def library_files(specs: list[AssetSpec]) -> dict[str, str | bytes]:
         files[f"{spec.kind}/{spec.asset_id}.urdf"] = urdf_text(spec)
         for name, mesh in sorted(spec.meshes.items()):
             files[f"{spec.kind}/meshes/{spec.asset_id}_{name}.obj"] = obj_text(mesh, f"{spec.asset_id}_{name}")
+            if mesh.visual is not None:
+                files[f"{spec.kind}/meshes/{spec.asset_id}_{name}_v.obj"] = obj_text(
+                    mesh.visual, f"{spec.asset_id}_{name}_v")
         for i, part in enumerate(spec.parts):
             if part.texture:
                 rel = _textured_file(spec, i)
                 files[f"{spec.kind}/{rel}"] = textured_obj_text(part, rel.split("/")[-1][:-4], i)
                 used.setdefault(spec.kind, []).append(part.texture)
+            elif part.shape in ("cylinder", "sphere"):
+                rel = _visual_file(spec, i)
+                files[f"{spec.kind}/{rel}"] = primitive_visual_text(part, rel.split("/")[-1][:-4])  # type: ignore[union-attr]
     for kind, names in sorted(used.items()):
         files[f"{kind}/meshes/textures.mtl"] = mtl_text(names)
     files.update(texture_files())

@@ -99,7 +99,7 @@ def settle(spec: RoomSpec, dynamic: list[Placed], catalog: Catalog) -> tuple[dic
     that did not settle, and why the first of those did not."""
     client = connect()
     try:
-        room = load_room(spec, client, catalog, dynamic=[b.id for b in dynamic])
+        room = load_room(spec, client, catalog, dynamic=[b.id for b in dynamic], render_order=False)
         p.setPhysicsEngineParameter(fixedTimeStep=1 / 240, numSolverIterations=50, physicsClientId=client)
         for _ in range(SETTLE_STEPS):
             p.stepSimulation(physicsClientId=client)

@@ -214,8 +214,13 @@ def _surface(client: int, name: str, centre, half, material: Material, gain, tex
 
 
 def load_room(spec: RoomSpec, client: int, catalog: Catalog | None = None,
-              dynamic: Iterable[str] = (), skip: Iterable[str] = ()) -> LoadedRoom:
-    """Load ``spec`` into ``client``; bodies named in ``dynamic`` get mass, those in ``skip`` are left out."""
+              dynamic: Iterable[str] = (), skip: Iterable[str] = (), render_order: bool = True) -> LoadedRoom:
+    """Load ``spec`` into ``client``; bodies named in ``dynamic`` get mass, those in ``skip`` are left out.
+
+    ``render_order`` loads the bodies in the order that renders fastest (below); pass False to
+    load them in the spec's order, as physics settling does: PyBullet's solver visits bodies in
+    load order, so the order changes settled poses (the committed specs were settled in spec order).
+    """
     catalog = catalog or load_catalog()
     dynamic, skip = set(dynamic), set(skip)
     room = LoadedRoom(client, spec)
@@ -229,17 +234,31 @@ def load_room(spec: RoomSpec, client: int, catalog: Catalog | None = None,
     pieces = [("Floor", (cx, cy, -SLAB / 2), (hx, hy, SLAB / 2), mats["floor"]),
               ("Ceiling", (cx, cy, spec.wall_height + SLAB / 2), (hx, hy, SLAB / 2), mats["ceiling"])]
     pieces += [(name, centre, half, mats["wall"]) for name, centre, half in wall_pieces(spec)]
-    for name, centre, half, material in pieces:
-        room.uids[name] = _surface(client, name, centre, half, material, gain, textures, catalog)
-    room.structure = set(room.uids)
-    for body in spec.bodies:
-        if body.id in skip:
-            continue
+    # TinyRenderer draws bodies in load order and shades a pixel only when it passes the depth
+    # test, so for rendering bodies load smallest first and the structure (behind everything)
+    # last: less overdraw, about 8 % more frames per second in a furnished kitchen
+    # (bench/bench_render.py); the picture is the same. room.uids keeps structure-then-spec order.
+    bodies = [b for b in spec.bodies if b.id not in skip]
+    if render_order:
+        bodies.sort(key=lambda b: catalog[b.asset].height)
+
+    def load_structure() -> None:
+        for name, centre, half, material in pieces:
+            room.uids[name] = _surface(client, name, centre, half, material, gain, textures, catalog)
+
+    if not render_order:
+        load_structure()
+    uids = {}
+    for body in bodies:
         info = catalog[body.asset]
-        room.uids[body.id] = p.loadURDF(
+        uids[body.id] = p.loadURDF(
             str(lit_urdf(info.urdf_path(catalog.root), gain)), body.pose.xyz, body.pose.quat,
             useFixedBase=body.id not in dynamic, physicsClientId=client,
             flags=p.URDF_ENABLE_CACHED_GRAPHICS_SHAPES,
         )
+    if render_order:
+        load_structure()
+    room.structure = set(room.uids)
+    room.uids.update((b.id, uids[b.id]) for b in spec.bodies if b.id in uids)
     return room
 

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0245 0.0880" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.1500"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_0_v2.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_0_m2"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0215 0.0880" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.1500"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_0_m3"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -155,7 +155,7 @@
     </visual>
     <visual>
       <origin xyz="0.0525 -0.0115 0.1020" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0050" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_0_v26.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_0_m26"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
   </link>

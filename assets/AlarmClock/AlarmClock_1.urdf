@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="-0.0260 0.0000 0.0160" rpy="0.0000 2.3562 3.1416"/>
-      <geometry><cylinder radius="0.0040" length="0.0113"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m1"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/AlarmClock_1_bell0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_bell0_v.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m2"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -37,17 +37,17 @@
     </collision>
     <visual>
       <origin xyz="0.0260 0.0000 0.0160" rpy="0.0000 2.3562 0.0000"/>
-      <geometry><cylinder radius="0.0040" length="0.0113"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/AlarmClock_1_bell2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_bell2_v.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m5"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0520" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0400" length="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v6.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m6"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <collision>
@@ -56,27 +56,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.1100" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0680"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v7.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m7"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v8.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m8"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1180" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0050"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v9.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m9"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0210 0.0520" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0352" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v10.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m10"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/AlarmClock_1_bezel.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_bezel_v.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m11"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -151,7 +151,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0230 0.0520" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0030" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_1_v26.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_1_m26"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
   </link>

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0005 0.0650" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0550" length="0.0650"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_2_m2"><color rgba="0.7600 0.6000 0.4200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,12 +36,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0330 0.0650" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0400" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_2_m3"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/AlarmClock_2_bezel.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_2_bezel_v.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_2_m4"><color rgba="0.8000 0.6400 0.2800 1.0000"/></material>
     </visual>
     <visual>
@@ -116,7 +116,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0350 0.0650" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0030" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_2_v19.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_2_m19"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
   </link>

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0023 -0.0295 0.0980" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.1300"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_3_v2.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_3_m2"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0023 0.0265 0.0980" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.1300"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_3_m3"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -155,7 +155,7 @@
     </visual>
     <visual>
       <origin xyz="0.0478 -0.0115 0.1120" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0050" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/AlarmClock_3_v26.obj" scale="1 1 1"/></geometry>
       <material name="AlarmClock_3_m26"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
   </link>

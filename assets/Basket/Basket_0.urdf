@@ -63,12 +63,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Basket_0_handle0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Basket_0_handle0_v.obj" scale="1 1 1"/></geometry>
       <material name="Basket_0_m10"><color rgba="0.7600 0.7000 0.6000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Basket_0_handle2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Basket_0_handle2_v.obj" scale="1 1 1"/></geometry>
       <material name="Basket_0_m11"><color rgba="0.7600 0.7000 0.6000 1.0000"/></material>
     </visual>
   </link>

@@ -73,12 +73,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Basket_2_throw.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Basket_2_throw_v.obj" scale="1 1 1"/></geometry>
       <material name="Basket_2_m12"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Basket_2_fold.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Basket_2_fold_v.obj" scale="1 1 1"/></geometry>
       <material name="Basket_2_m13"><color rgba="0.7120 0.3600 0.3440 1.0000"/></material>
     </visual>
   </link>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1500 0.0000 0.0060" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.2250" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/BathMat_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="BathMat_1_m1"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.1500 0.0000 0.0060" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.2250" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/BathMat_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="BathMat_1_m2"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
     <collision>
@@ -41,12 +41,12 @@
     </visual>
     <visual>
       <origin xyz="-0.1500 0.0000 0.0125" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1850" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/BathMat_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="BathMat_1_m4"><color rgba="0.8130 0.6005 0.6005 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1500 0.0000 0.0125" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1850" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/BathMat_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="BathMat_1_m5"><color rgba="0.8130 0.6005 0.6005 1.0000"/></material>
     </visual>
   </link>

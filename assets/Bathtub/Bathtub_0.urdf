@@ -88,27 +88,27 @@
     </visual>
     <visual>
       <origin xyz="-0.6000 0.0000 0.0915" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_0_m11"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7600 0.0000 0.6050" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1100"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_0_v12.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_0_m12"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.6850 0.0000 0.6450" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0170" length="0.1500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_0_v13.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_0_m13"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7600 -0.1000 0.5750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_0_v14.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_0_m14"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7600 0.1000 0.5750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_0_v15.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_0_m15"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>

@@ -88,27 +88,27 @@
     </visual>
     <visual>
       <origin xyz="-0.5500 0.0000 0.0915" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_1_m11"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7100 0.0000 0.5550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1100"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_1_v12.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_1_m12"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.6350 0.0000 0.5950" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0170" length="0.1500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_1_v13.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_1_m13"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7100 -0.1000 0.5250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_1_v14.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_1_m14"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7100 0.1000 0.5250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_1_v15.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_1_m15"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>

@@ -88,12 +88,12 @@
     </visual>
     <visual>
       <origin xyz="-0.6500 0.0000 0.1915" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v11.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m11"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7000 -0.3000 0.0500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v12.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m12"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -102,12 +102,12 @@
     </collision>
     <visual>
       <origin xyz="-0.7000 -0.3000 0.0400" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m13"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7000 0.3000 0.0500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v14.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m14"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -116,12 +116,12 @@
     </collision>
     <visual>
       <origin xyz="-0.7000 0.3000 0.0400" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v15.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m15"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.7000 -0.3000 0.0500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v16.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m16"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -130,12 +130,12 @@
     </collision>
     <visual>
       <origin xyz="0.7000 -0.3000 0.0400" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v17.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m17"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.7000 0.3000 0.0500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v18.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m18"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -144,27 +144,27 @@
     </collision>
     <visual>
       <origin xyz="0.7000 0.3000 0.0400" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v19.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m19"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.8100 0.0000 0.6550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1100"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v20.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m20"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.7350 0.0000 0.6950" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0170" length="0.1500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v21.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m21"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.8100 -0.1000 0.6250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v22.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m22"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.8100 0.1000 0.6250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Bathtub_2_v23.obj" scale="1 1 1"/></geometry>
       <material name="Bathtub_2_m23"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_1_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_1_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_1_m0"><color rgba="0.2600 0.3600 0.5500 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_1_glaze.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_1_glaze_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_1_m1"><color rgba="0.9000 0.8800 0.8200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_1_rim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_1_rim_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_1_m2"><color rgba="0.2600 0.3600 0.5500 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_2_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_2_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_2_m0"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_2_rim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_2_rim_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_2_m1"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
   </link>

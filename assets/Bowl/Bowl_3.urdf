@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_3_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_3_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_3_m0"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_3_glaze.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_3_glaze_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_3_m1"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Bowl_3_rim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Bowl_3_rim_v.obj" scale="1 1 1"/></geometry>
       <material name="Bowl_3_m2"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Candle_2_glass.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Candle_2_glass_v.obj" scale="1 1 1"/></geometry>
       <material name="Candle_2_m0"><color rgba="0.5200 0.3000 0.1000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,17 +18,17 @@
     </collision>
     <visual>
       <origin xyz="-0.0513 0.0000 0.0600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0420" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/Candle_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="Candle_2_m1"><color rgba="0.9500 0.9300 0.8500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Candle_2_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Candle_2_label_v.obj" scale="1 1 1"/></geometry>
       <material name="Candle_2_m2"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Candle_2_lid.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Candle_2_lid_v.obj" scale="1 1 1"/></geometry>
       <material name="Candle_2_m3"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -37,7 +37,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0513 0.0000 0.0680" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0012" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Candle_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Candle_2_m4"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
   </link>

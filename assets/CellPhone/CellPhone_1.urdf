@@ -28,7 +28,7 @@
     </visual>
     <visual>
       <origin xyz="0.0116 0.0600 0.0098" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0018" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_1_m3"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
@@ -38,7 +38,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0004 -0.0600 0.0094" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0055" length="0.0008"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_1_m5"><color rgba="0.7820 0.7820 0.7650 1.0000"/></material>
     </visual>
   </link>

@@ -28,37 +28,37 @@
     </visual>
     <visual>
       <origin xyz="-0.0244 0.0630 0.0095" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0042" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m3"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0244 0.0630 0.0098" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0012"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m4"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0244 0.0510 0.0095" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0042" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m5"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0244 0.0510 0.0098" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0012"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m6"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0134 0.0570 0.0095" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0042" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m7"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0134 0.0570 0.0098" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0012"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v8.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m8"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0004 0.0000 0.0082" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.0004"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_2_v9.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_2_m9"><color rgba="0.6150 0.6290 0.6500 1.0000"/></material>
     </visual>
   </link>

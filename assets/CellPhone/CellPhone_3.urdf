@@ -28,7 +28,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0004 0.0730 0.0093" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0018" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/CellPhone_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="CellPhone_3_m3"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
   </link>

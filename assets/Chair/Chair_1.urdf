@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.1950 -0.1570 0.1906" rpy="0.0000 0.0372 -2.3562"/>
-      <geometry><cylinder radius="0.0160" length="0.3803"/></geometry>
+      <geometry><mesh filename="meshes/Chair_1_v0.obj" scale="1 1 1"/></geometry>
       <material name="Chair_1_m0"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1950 0.2130 0.1906" rpy="0.0000 0.0372 2.3562"/>
-      <geometry><cylinder radius="0.0160" length="0.3803"/></geometry>
+      <geometry><mesh filename="meshes/Chair_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="Chair_1_m1"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.1950 -0.1570 0.1906" rpy="0.0000 0.0372 -0.7854"/>
-      <geometry><cylinder radius="0.0160" length="0.3803"/></geometry>
+      <geometry><mesh filename="meshes/Chair_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="Chair_1_m2"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.1950 0.2130 0.1906" rpy="0.0000 0.0372 0.7854"/>
-      <geometry><cylinder radius="0.0160" length="0.3803"/></geometry>
+      <geometry><mesh filename="meshes/Chair_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="Chair_1_m3"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <collision>

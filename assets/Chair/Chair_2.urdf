@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.3029 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m1"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -41,7 +41,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2853 0.0956 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m4"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -64,7 +64,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1763 -0.2398 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m7"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -87,7 +87,7 @@
     </collision>
     <visual>
       <origin xyz="0.1763 -0.2398 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v10.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m10"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -110,7 +110,7 @@
     </collision>
     <visual>
       <origin xyz="0.2853 0.0956 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m13"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -124,7 +124,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0029 0.0750" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0450" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v15.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m15"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -133,7 +133,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0029 0.2500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0280" length="0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Chair_2_v16.obj" scale="1 1 1"/></geometry>
       <material name="Chair_2_m16"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.1850 -0.1387 0.2101" rpy="0.0000 0.2342 0.7854"/>
-      <geometry><cylinder radius="0.0110" length="0.4266"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v0.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m0"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1850 0.2113 0.2101" rpy="0.0000 0.2342 -0.7854"/>
-      <geometry><cylinder radius="0.0110" length="0.4266"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v1.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m1"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -27,17 +27,17 @@
     </collision>
     <visual>
       <origin xyz="-0.1500 0.0363 0.4176" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0100" length="0.2800"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v2.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m2"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1450 -0.1787 0.5426" rpy="0.0000 0.2278 -1.7682"/>
-      <geometry><cylinder radius="0.0100" length="0.2258"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m3"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1850 -0.1387 0.2101" rpy="0.0000 0.2342 2.3562"/>
-      <geometry><cylinder radius="0.0110" length="0.4266"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v4.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -46,7 +46,7 @@
     </collision>
     <visual>
       <origin xyz="0.1850 0.2113 0.2101" rpy="0.0000 0.2342 -2.3562"/>
-      <geometry><cylinder radius="0.0110" length="0.4266"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v5.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m5"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -55,12 +55,12 @@
     </collision>
     <visual>
       <origin xyz="0.1500 0.0363 0.4176" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0100" length="0.2800"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v6.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m6"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1450 -0.1787 0.5426" rpy="0.0000 0.2278 -1.3734"/>
-      <geometry><cylinder radius="0.0100" length="0.2258"/></geometry>
+      <geometry><mesh filename="meshes/Chair_3_v7.obj" scale="1 1 1"/></geometry>
       <material name="Chair_3_m7"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>

@@ -23,7 +23,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2924 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v2.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -32,7 +32,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2924 0.0250" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v3.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m3"><color rgba="0.4540 0.4540 0.4680 1.0000"/></material>
     </visual>
     <visual>
@@ -51,7 +51,7 @@
     </visual>
     <visual>
       <origin xyz="-0.2948 0.0782 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v6.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m6"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -60,7 +60,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2948 0.0782 0.0250" rpy="0.0000 1.5708 2.8274"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v7.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m7"><color rgba="0.4540 0.4540 0.4680 1.0000"/></material>
     </visual>
     <visual>
@@ -79,7 +79,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1822 -0.2684 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v10.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m10"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -88,7 +88,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1822 -0.2684 0.0250" rpy="0.0000 1.5708 4.0841"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v11.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m11"><color rgba="0.4540 0.4540 0.4680 1.0000"/></material>
     </visual>
     <visual>
@@ -107,7 +107,7 @@
     </visual>
     <visual>
       <origin xyz="0.1822 -0.2684 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v14.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m14"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -116,7 +116,7 @@
     </collision>
     <visual>
       <origin xyz="0.1822 -0.2684 0.0250" rpy="0.0000 1.5708 5.3407"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v15.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m15"><color rgba="0.4540 0.4540 0.4680 1.0000"/></material>
     </visual>
     <visual>
@@ -135,7 +135,7 @@
     </visual>
     <visual>
       <origin xyz="0.2948 0.0782 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v18.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m18"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -144,12 +144,12 @@
     </collision>
     <visual>
       <origin xyz="0.2948 0.0782 0.0250" rpy="0.0000 1.5708 6.5973"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v19.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m19"><color rgba="0.4540 0.4540 0.4680 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0176 0.0910" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0400" length="0.0600"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v20.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m20"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -158,7 +158,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0176 0.2710" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0240" length="0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v21.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m21"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>
@@ -190,7 +190,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2176 0.4860" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.4900"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v25.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m25"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -199,7 +199,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2024 0.4860" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.4900"/></geometry>
+      <geometry><mesh filename="meshes/Chair_4_v26.obj" scale="1 1 1"/></geometry>
       <material name="Chair_4_m26"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>

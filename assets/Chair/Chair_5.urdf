@@ -23,7 +23,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2854 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v2.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m2"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -32,7 +32,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2854 0.0250" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v3.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m3"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -51,7 +51,7 @@
     </visual>
     <visual>
       <origin xyz="-0.2853 0.0781 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v6.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m6"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -60,7 +60,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2853 0.0781 0.0250" rpy="0.0000 1.5708 2.8274"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v7.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m7"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -79,7 +79,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1763 -0.2573 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v10.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m10"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -88,7 +88,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1763 -0.2573 0.0250" rpy="0.0000 1.5708 4.0841"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v11.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m11"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -107,7 +107,7 @@
     </visual>
     <visual>
       <origin xyz="0.1763 -0.2573 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v14.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m14"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -116,7 +116,7 @@
     </collision>
     <visual>
       <origin xyz="0.1763 -0.2573 0.0250" rpy="0.0000 1.5708 5.3407"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v15.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m15"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -135,7 +135,7 @@
     </visual>
     <visual>
       <origin xyz="0.2853 0.0781 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v18.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m18"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -144,12 +144,12 @@
     </collision>
     <visual>
       <origin xyz="0.2853 0.0781 0.0250" rpy="0.0000 1.5708 6.5973"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v19.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m19"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0146 0.0810" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v20.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m20"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -158,7 +158,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0146 0.2510" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0220" length="0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v21.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m21"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -190,7 +190,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2046 0.4760" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0300" length="0.4600"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v25.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m25"><color rgba="0.2600 0.3600 0.5500 1.0000"/></material>
     </visual>
     <collision>
@@ -199,7 +199,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.1754 0.4760" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0300" length="0.4600"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v26.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m26"><color rgba="0.2600 0.3600 0.5500 1.0000"/></material>
     </visual>
     <collision>
@@ -208,27 +208,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.1646 0.4360" rpy="0.0000 1.4995 -1.5708"/>
-      <geometry><cylinder radius="0.0160" length="0.1404"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v27.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m27"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2571 0.4710" rpy="0.0000 0.6435 -1.5708"/>
-      <geometry><cylinder radius="0.0160" length="0.0750"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v28.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m28"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2821 0.5610" rpy="0.0000 0.0416 -1.5708"/>
-      <geometry><cylinder radius="0.0160" length="0.1201"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v29.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m29"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2346 0.4410" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0160"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v30.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m30"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2796 0.5010" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0160"/></geometry>
+      <geometry><mesh filename="meshes/Chair_5_v31.obj" scale="1 1 1"/></geometry>
       <material name="Chair_5_m31"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>

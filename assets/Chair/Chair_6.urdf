@@ -23,7 +23,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.3425 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v2.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m2"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -32,7 +32,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.3425 0.0250" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v3.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m3"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -51,7 +51,7 @@
     </visual>
     <visual>
       <origin xyz="-0.3138 0.1145 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v6.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m6"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -60,7 +60,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3138 0.1145 0.0250" rpy="0.0000 1.5708 2.8274"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v7.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m7"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -79,7 +79,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1940 -0.2545 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v10.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m10"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -88,7 +88,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1940 -0.2545 0.0250" rpy="0.0000 1.5708 4.0841"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v11.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m11"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -107,7 +107,7 @@
     </visual>
     <visual>
       <origin xyz="0.1940 -0.2545 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v14.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m14"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -116,7 +116,7 @@
     </collision>
     <visual>
       <origin xyz="0.1940 -0.2545 0.0250" rpy="0.0000 1.5708 5.3407"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v15.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m15"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
@@ -135,7 +135,7 @@
     </visual>
     <visual>
       <origin xyz="0.3138 0.1145 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0240"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v18.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m18"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -144,12 +144,12 @@
     </collision>
     <visual>
       <origin xyz="0.3138 0.1145 0.0250" rpy="0.0000 1.5708 6.5973"/>
-      <geometry><cylinder radius="0.0250" length="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v19.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m19"><color rgba="0.3560 0.3560 0.3630 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0125 0.0960" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0450" length="0.0600"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v20.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m20"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -158,7 +158,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0125 0.2710" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0260" length="0.2800"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v21.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m21"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -190,7 +190,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.1975 0.4860" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0400" length="0.5200"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v25.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m25"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -199,7 +199,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.2225 0.4860" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0400" length="0.5200"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v26.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m26"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -255,7 +255,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.3095 0.9360" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.3400"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v34.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m34"><color rgba="0.4950 0.3420 0.1980 1.0000"/></material>
     </visual>
     <collision>
@@ -264,7 +264,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2795 0.9360" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.3400"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v35.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m35"><color rgba="0.4950 0.3420 0.1980 1.0000"/></material>
     </visual>
     <collision>
@@ -296,7 +296,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2700 -0.1775 0.6910" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0900"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v39.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m39"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -305,7 +305,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2700 0.1225 0.6910" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0900"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v40.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m40"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -337,7 +337,7 @@
     </collision>
     <visual>
       <origin xyz="0.2700 -0.1775 0.6910" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0900"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v44.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m44"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -346,7 +346,7 @@
     </collision>
     <visual>
       <origin xyz="0.2700 0.1225 0.6910" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0900"/></geometry>
+      <geometry><mesh filename="meshes/Chair_6_v45.obj" scale="1 1 1"/></geometry>
       <material name="Chair_6_m45"><color rgba="0.5500 0.3800 0.2200 1.0000"/></material>
     </visual>
     <collision>

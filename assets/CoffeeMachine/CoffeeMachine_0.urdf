@@ -71,12 +71,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/CoffeeMachine_0_carafe.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_0_carafe_v.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_0_m10"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0175 0.0697 0.1670" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0500" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_0_m11"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -86,7 +86,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/CoffeeMachine_0_basket.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_0_basket_v.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_0_m13"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>

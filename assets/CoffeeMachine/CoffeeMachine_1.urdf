@@ -71,42 +71,42 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0473 0.2600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0300"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v10.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m10"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0473 0.2350" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0330" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m11"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.1223 0.2325" rpy="0.0000 1.6162 1.5708"/>
-      <geometry><cylinder radius="0.0100" length="0.1101"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v12.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m12"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/CoffeeMachine_1_cup.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_cup_v.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m13"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0550 -0.0357 0.2100" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0280" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v14.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m14"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1150 0.0398 0.1900" rpy="0.0000 2.4857 1.4841"/>
-      <geometry><cylinder radius="0.0050" length="0.1893"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v15.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m15"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1300 -0.0377 0.3700" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0040" length="0.2600"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v16.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m16"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1300 -0.0377 0.3700" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0040" length="0.2600"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_1_v17.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_1_m17"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>

@@ -71,7 +71,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/CoffeeMachine_2_mug.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_2_mug_v.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_2_m10"><color rgba="0.8000 0.6400 0.2800 1.0000"/></material>
     </visual>
     <visual>
@@ -81,7 +81,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.1402 0.3075" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0425" length="0.2000"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_2_v12.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_2_m12"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
@@ -91,7 +91,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.1828 0.3075" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeMachine_2_v14.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeMachine_2_m14"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>

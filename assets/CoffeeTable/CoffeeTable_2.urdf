@@ -41,7 +41,7 @@
     </visual>
     <visual>
       <origin xyz="-0.2700 0.2880 0.3200" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_2_m4"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -51,7 +51,7 @@
     </visual>
     <visual>
       <origin xyz="0.2700 0.2880 0.3200" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/CoffeeTable_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="CoffeeTable_2_m6"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
   </link>

@@ -41,7 +41,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0450 0.3080 0.7600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_4_v4.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_4_m4"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -51,7 +51,7 @@
     </visual>
     <visual>
       <origin xyz="0.0450 0.3080 0.7600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/CounterCabinet_4_v6.obj" scale="1 1 1"/></geometry>
       <material name="CounterCabinet_4_m6"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
   </link>

@@ -78,7 +78,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1260" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0150" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Cushion_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="Cushion_2_m13"><color rgba="0.1760 0.3760 0.3920 1.0000"/></material>
     </visual>
   </link>

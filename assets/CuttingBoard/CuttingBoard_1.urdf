@@ -23,7 +23,7 @@
     </visual>
     <visual>
       <origin xyz="0.1550 0.0000 0.0140" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/CuttingBoard_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="CuttingBoard_1_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.1500 -0.1000 0.0020" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/CuttingBoard_2_v0.obj" scale="1 1 1"/></geometry>
       <material name="CuttingBoard_2_m0"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1500 0.1000 0.0020" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/CuttingBoard_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="CuttingBoard_2_m1"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.1500 -0.1000 0.0020" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/CuttingBoard_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="CuttingBoard_2_m2"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.1500 0.1000 0.0020" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/CuttingBoard_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="CuttingBoard_2_m3"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <collision>

@@ -68,7 +68,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2680 0.6800" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Desk_0_v7.obj" scale="1 1 1"/></geometry>
       <material name="Desk_0_m7"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0656 0.0150" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0850" length="0.0300"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v0.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m0"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0856 0.0550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m1"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0656 0.0315" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0833" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m2"><color rgba="0.6150 0.6290 0.6500 1.0000"/></material>
     </visual>
     <visual>
@@ -37,37 +37,37 @@
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0756 0.2150" rpy="0.0000 0.0689 1.5708"/>
-      <geometry><cylinder radius="0.0070" length="0.2907"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m4"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0406 0.3900" rpy="0.0000 0.6947 1.5708"/>
-      <geometry><cylinder radius="0.0070" length="0.0781"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m5"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0244 0.4200" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0070" length="0.0800"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v6.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m6"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0656 0.3600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0070"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v7.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m7"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0156 0.4200" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0070"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v8.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m8"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DeskLamp_1_shade.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_shade_v.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m9"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0716 0.3725" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0262"/></geometry>
+      <geometry><mesh filename="meshes/DeskLamp_1_v10.obj" scale="1 1 1"/></geometry>
       <material name="DeskLamp_1_m10"><color rgba="1.0000 0.9300 0.7000 1.0000"/></material>
     </visual>
   </link>

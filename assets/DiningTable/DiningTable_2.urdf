@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.6900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.4200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_2_m1"><color rgba="0.3400 0.2210 0.1360 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.3625" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0600" length="0.6050"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_2_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -32,7 +32,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0150" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.2600" length="0.0300"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_2_m3"><color rgba="0.3200 0.2080 0.1280 1.0000"/></material>
     </visual>
     <collision>
@@ -41,7 +41,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1200" length="0.0500"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_2_m4"><color rgba="0.3200 0.2080 0.1280 1.0000"/></material>
     </visual>
   </link>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6300 -0.3550 0.3575" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0325" length="0.7150"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_3_v1.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_3_m1"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6300 0.3550 0.3575" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0325" length="0.7150"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_3_v2.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_3_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.6300 -0.3550 0.3575" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0325" length="0.7150"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_3_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.6300 0.3550 0.3575" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0325" length="0.7150"/></geometry>
+      <geometry><mesh filename="meshes/DiningTable_3_v4.obj" scale="1 1 1"/></geometry>
       <material name="DiningTable_3_m4"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>

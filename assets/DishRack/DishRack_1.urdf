@@ -128,27 +128,27 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_1_cup.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_1_cup_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_1_m19"><color rgba="0.2200 0.4700 0.4900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1000 -0.0125 0.1180" rpy="0.0000 1.4508 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_1_v20.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_1_m20"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_1_plate1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_1_plate1_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_1_m21"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0400 -0.0125 0.1180" rpy="0.0000 1.4508 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_1_v22.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_1_m22"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_1_plate2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_1_plate2_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_1_m23"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
   </link>

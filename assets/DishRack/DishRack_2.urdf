@@ -47,57 +47,57 @@
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1200 0.1100" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.4200"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m6"><color rgba="0.6840 0.5400 0.3780 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.1200 0.0620" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.4200"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m7"><color rgba="0.6840 0.5400 0.3780 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0400 0.0200" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.4200"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v8.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m8"><color rgba="0.6840 0.5400 0.3780 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0400 0.0200" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.4200"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v9.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m9"><color rgba="0.6840 0.5400 0.3780 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_2_bowl.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_bowl_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m10"><color rgba="0.9000 0.8800 0.8200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1200 0.0000 0.1180" rpy="0.0000 1.4508 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v11.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m11"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_2_plate1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_plate1_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m12"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0600 0.0000 0.1130" rpy="0.0000 1.4508 0.0000"/>
-      <geometry><cylinder radius="0.0950" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m13"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_2_plate2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_plate2_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m14"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1180" rpy="0.0000 1.4508 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_v15.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m15"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/DishRack_2_plate3.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/DishRack_2_plate3_v.obj" scale="1 1 1"/></geometry>
       <material name="DishRack_2_m16"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
   </link>

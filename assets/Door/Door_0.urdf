@@ -65,7 +65,7 @@
     </visual>
     <visual>
       <origin xyz="0.3300 0.0140 1.0000" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Door_0_v8.obj" scale="1 1 1"/></geometry>
       <material name="Door_0_m8"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
@@ -80,7 +80,7 @@
     </visual>
     <visual>
       <origin xyz="0.3300 0.0120 0.9300" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/Door_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="Door_0_m11"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
   </link>

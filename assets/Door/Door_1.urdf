@@ -65,7 +65,7 @@
     </visual>
     <visual>
       <origin xyz="0.3550 0.0140 1.0000" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Door_1_v8.obj" scale="1 1 1"/></geometry>
       <material name="Door_1_m8"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -80,7 +80,7 @@
     </visual>
     <visual>
       <origin xyz="0.3550 0.0120 0.9300" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/Door_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="Door_1_m11"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
   </link>

@@ -55,7 +55,7 @@
     </visual>
     <visual>
       <origin xyz="0.3800 0.0140 1.0000" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Door_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="Door_2_m6"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
@@ -70,7 +70,7 @@
     </visual>
     <visual>
       <origin xyz="0.3800 0.0120 0.9300" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/Door_2_v9.obj" scale="1 1 1"/></geometry>
       <material name="Door_2_m9"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
   </link>

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6500 -0.2000 0.0900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1800"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m2"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="-0.6500 0.2000 0.0900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1800"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m3"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.6500 -0.2000 0.0900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1800"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m4"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.6500 0.2000 0.0900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.1800"/></geometry>
+      <geometry><mesh filename="meshes/Dresser_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="Dresser_2_m5"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>

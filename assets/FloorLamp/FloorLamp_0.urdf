@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0150" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1500" length="0.0300"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_0_v0.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_0_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.7550" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="1.4500"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_0_m1"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 1.6800" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0150"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_0_m3"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.1073 0.5042" rpy="0.0000 0.2637 -1.5708"/>
-      <geometry><cylinder radius="0.0160" length="1.0358"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_1_v0.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_1_m0"><color rgba="0.7600 0.6000 0.4200 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1429 -0.1402 0.5042" rpy="0.0000 0.2637 0.5236"/>
-      <geometry><cylinder radius="0.0160" length="1.0358"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_1_m1"><color rgba="0.7600 0.6000 0.4200 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.1429 -0.1402 0.5042" rpy="0.0000 0.2637 2.6180"/>
-      <geometry><cylinder radius="0.0160" length="1.0358"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_1_m2"><color rgba="0.7600 0.6000 0.4200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0577 1.0042" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0600"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_1_m3"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0577 1.2042" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0110" length="0.3500"/></geometry>
+      <geometry><mesh filename="meshes/FloorLamp_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="FloorLamp_1_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2830 1.6300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0700" length="0.6200"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_3_v2.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_3_m2"><color rgba="0.5840 0.6750 0.5840 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.1870 1.6300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0700" length="0.6200"/></geometry>
+      <geometry><mesh filename="meshes/Fridge_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="Fridge_3_m3"><color rgba="0.5840 0.6750 0.5840 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0162 0.0125" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1440" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/GarbageCan_0_v0.obj" scale="1 1 1"/></geometry>
       <material name="GarbageCan_0_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0162 0.2125" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1400" length="0.3750"/></geometry>
+      <geometry><mesh filename="meshes/GarbageCan_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="GarbageCan_0_m1"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>

@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.1575 0.5300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0300" length="0.2500"/></geometry>
+      <geometry><mesh filename="meshes/GarbageCan_3_v2.obj" scale="1 1 1"/></geometry>
       <material name="GarbageCan_3_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.1125 0.5300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0300" length="0.2500"/></geometry>
+      <geometry><mesh filename="meshes/GarbageCan_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="GarbageCan_3_m3"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.2775" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1235" length="0.0150"/></geometry>
+      <geometry><mesh filename="meshes/HousePlant_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="HousePlant_1_m1"><color rgba="0.2500 0.1800 0.1200 1.0000"/></material>
     </visual>
     <visual>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.2375" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1425" length="0.0150"/></geometry>
+      <geometry><mesh filename="meshes/HousePlant_3_v1.obj" scale="1 1 1"/></geometry>
       <material name="HousePlant_3_m1"><color rgba="0.2500 0.1800 0.1200 1.0000"/></material>
     </visual>
     <visual>

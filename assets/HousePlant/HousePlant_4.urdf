@@ -18,17 +18,17 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.3975" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1805" length="0.0150"/></geometry>
+      <geometry><mesh filename="meshes/HousePlant_4_v1.obj" scale="1 1 1"/></geometry>
       <material name="HousePlant_4_m1"><color rgba="0.2500 0.1800 0.1200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.7950" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0240" length="0.8100"/></geometry>
+      <geometry><mesh filename="meshes/HousePlant_4_v2.obj" scale="1 1 1"/></geometry>
       <material name="HousePlant_4_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0600 0.0000 1.1200" rpy="0.0000 0.3000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.4000"/></geometry>
+      <geometry><mesh filename="meshes/HousePlant_4_v3.obj" scale="1 1 1"/></geometry>
       <material name="HousePlant_4_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_0_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_0_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_0_m0"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <collision>
@@ -18,17 +18,17 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_0_lid.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_0_lid_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_0_m1"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_0_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_0_label_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_0_m2"><color rgba="0.9000 0.8800 0.8200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_0_cloth.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_0_cloth_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_0_m3"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
   </link>

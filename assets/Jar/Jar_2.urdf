@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_2_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_2_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_2_m0"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_2_contents.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_2_contents_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_2_m1"><color rgba="0.7600 0.7000 0.6000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Jar_2_cork.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Jar_2_cork_v.obj" scale="1 1 1"/></geometry>
       <material name="Jar_2_m2"><color rgba="0.6600 0.5000 0.3400 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.0850 -0.0515 0.0040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_0_v0.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_0_m0"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0850 0.0485 0.0040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_0_m1"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0850 -0.0515 0.0040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_0_v2.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_0_m2"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0850 0.0485 0.0040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_0_m3"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <collision>

@@ -32,7 +32,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0762 0.0250" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_1_m3"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <visual>
@@ -42,7 +42,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0762 0.0700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_1_m5"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <visual>

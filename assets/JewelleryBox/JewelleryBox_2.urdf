@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/JewelleryBox_2_pot.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_2_pot_v.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_2_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/JewelleryBox_2_lid.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_2_lid_v.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_2_m1"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
     <collision>
@@ -27,12 +27,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/JewelleryBox_2_knob.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_2_knob_v.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_2_m2"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/JewelleryBox_2_trim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/JewelleryBox_2_trim_v.obj" scale="1 1 1"/></geometry>
       <material name="JewelleryBox_2_m3"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
   </link>

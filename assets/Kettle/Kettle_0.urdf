@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Kettle_0_plate.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Kettle_0_plate_v.obj" scale="1 1 1"/></geometry>
       <material name="Kettle_0_m0"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Kettle_0_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Kettle_0_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Kettle_0_m1"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Kettle_0_lid.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Kettle_0_lid_v.obj" scale="1 1 1"/></geometry>
       <material name="Kettle_0_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>

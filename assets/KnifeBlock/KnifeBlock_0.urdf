@@ -42,12 +42,12 @@
     </visual>
     <visual>
       <origin xyz="-0.0300 -0.0342 0.2726" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v5.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m5"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0300 -0.0483 0.3101" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v6.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m6"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -67,12 +67,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0342 0.2726" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v10.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m10"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0483 0.3101" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m11"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -92,12 +92,12 @@
     </visual>
     <visual>
       <origin xyz="0.0300 -0.0342 0.2726" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v15.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m15"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0300 -0.0483 0.3101" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v16.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m16"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -117,12 +117,12 @@
     </visual>
     <visual>
       <origin xyz="-0.0250 -0.0682 0.2550" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v20.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m20"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0250 -0.0802 0.2869" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v21.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m21"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -142,12 +142,12 @@
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0682 0.2550" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v25.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m25"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0802 0.2869" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v26.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m26"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -167,12 +167,12 @@
     </visual>
     <visual>
       <origin xyz="0.0380 -0.0701 0.2543" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v30.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m30"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0380 -0.0821 0.2862" rpy="1.9308 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_0_v31.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_0_m31"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
   </link>

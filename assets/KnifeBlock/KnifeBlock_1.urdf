@@ -42,12 +42,12 @@
     </visual>
     <visual>
       <origin xyz="-0.0300 0.0180 0.2580" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m5"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0300 0.0180 0.2980" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v6.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m6"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -67,12 +67,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0180 0.2580" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v10.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m10"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0180 0.2980" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m11"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -92,12 +92,12 @@
     </visual>
     <visual>
       <origin xyz="0.0300 0.0180 0.2580" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v15.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m15"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0300 0.0180 0.2980" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v16.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m16"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -117,12 +117,12 @@
     </visual>
     <visual>
       <origin xyz="-0.0250 -0.0200 0.2535" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v20.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m20"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0250 -0.0200 0.2875" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v21.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m21"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -142,12 +142,12 @@
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0200 0.2535" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v25.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m25"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0200 0.2875" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0020" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_1_v26.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_1_m26"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/KnifeBlock_2_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_2_body_v.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_2_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.2010" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0520" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_2_m1"><color rgba="0.2000 0.2000 0.2200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/KnifeBlock_2_rim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/KnifeBlock_2_rim_v.obj" scale="1 1 1"/></geometry>
       <material name="KnifeBlock_2_m2"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>

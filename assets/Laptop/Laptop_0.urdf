@@ -67,12 +67,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1154 0.1170" rpy="1.9199 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Laptop_0_v10.obj" scale="1 1 1"/></geometry>
       <material name="Laptop_0_m10"><color rgba="0.7900 0.7975 0.8125 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0735 0.0180" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.2310"/></geometry>
+      <geometry><mesh filename="meshes/Laptop_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="Laptop_0_m11"><color rgba="0.5760 0.5840 0.6000 1.0000"/></material>
     </visual>
   </link>

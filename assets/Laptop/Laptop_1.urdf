@@ -67,12 +67,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1254 0.1299" rpy="1.8326 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Laptop_1_v10.obj" scale="1 1 1"/></geometry>
       <material name="Laptop_1_m10"><color rgba="0.3100 0.3100 0.3175 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0900 0.0180" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.2520"/></geometry>
+      <geometry><mesh filename="meshes/Laptop_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="Laptop_1_m11"><color rgba="0.0640 0.0640 0.0720 1.0000"/></material>
     </visual>
   </link>

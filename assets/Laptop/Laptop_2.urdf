@@ -67,12 +67,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1053 0.1039" rpy="2.0071 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Laptop_2_v10.obj" scale="1 1 1"/></geometry>
       <material name="Laptop_2_m10"><color rgba="0.9400 0.9400 0.9250 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0589 0.0180" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.2100"/></geometry>
+      <geometry><mesh filename="meshes/Laptop_2_v11.obj" scale="1 1 1"/></geometry>
       <material name="Laptop_2_m11"><color rgba="0.7360 0.7360 0.7200 1.0000"/></material>
     </visual>
   </link>

@@ -133,17 +133,17 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/LaundryBasket_0_cloth0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_0_cloth0_v.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_0_m24"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/LaundryBasket_0_cloth1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_0_cloth1_v.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_0_m25"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/LaundryBasket_0_cloth2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_0_cloth2_v.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_0_m26"><color rgba="0.1500 0.1900 0.3100 1.0000"/></material>
     </visual>
   </link>

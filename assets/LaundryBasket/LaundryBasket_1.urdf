@@ -87,7 +87,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/LaundryBasket_1_knob.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_1_knob_v.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_1_m14"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.2100 -0.1800 0.3100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.6200"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v0.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m0"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2100 0.1800 0.3100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.6200"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m1"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -27,12 +27,12 @@
     </collision>
     <visual>
       <origin xyz="-0.2100 0.0000 0.6200" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0070" length="0.3600"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.2100 -0.1800 0.3100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.6200"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m3"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -41,7 +41,7 @@
     </collision>
     <visual>
       <origin xyz="0.2100 0.1800 0.3100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.6200"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m4"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -50,17 +50,17 @@
     </collision>
     <visual>
       <origin xyz="0.2100 0.0000 0.6200" rpy="0.0000 1.5708 1.5708"/>
-      <geometry><cylinder radius="0.0070" length="0.3600"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m5"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1800 0.6200" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0070" length="0.4200"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m6"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.1800 0.6200" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0070" length="0.4200"/></geometry>
+      <geometry><mesh filename="meshes/LaundryBasket_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="LaundryBasket_2_m7"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>

@@ -28,12 +28,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0017 0.0120" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_0_m3"><color rgba="0.6900 0.6900 0.6750 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0017 0.1080" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_0_v4.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_0_m4"><color rgba="0.6900 0.6900 0.6750 1.0000"/></material>
     </visual>
   </link>

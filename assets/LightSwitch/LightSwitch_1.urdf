@@ -33,12 +33,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0017 0.0120" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_1_m4"><color rgba="0.6750 0.6300 0.5100 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0017 0.1080" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_1_m5"><color rgba="0.6750 0.6300 0.5100 1.0000"/></material>
     </visual>
   </link>

@@ -28,17 +28,17 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0033 0.0630" rpy="0.0000 0.6435 1.5708"/>
-      <geometry><cylinder radius="0.0030" length="0.0075"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_2_m3"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0012 0.0120" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_2_m4"><color rgba="0.5400 0.5475 0.5625 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0012 0.1080" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0025" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/LightSwitch_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="LightSwitch_2_m5"><color rgba="0.5400 0.5475 0.5625 1.0000"/></material>
     </visual>
   </link>

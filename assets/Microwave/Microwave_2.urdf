@@ -244,7 +244,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1610 0.1668 0.0600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0220" length="0.0150"/></geometry>
+      <geometry><mesh filename="meshes/Microwave_2_v43.obj" scale="1 1 1"/></geometry>
       <material name="Microwave_2_m43"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 -0.0020 0.3500" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.3500" length="0.0260"/></geometry>
+      <geometry><mesh filename="meshes/Mirror_2_v0.obj" scale="1 1 1"/></geometry>
       <material name="Mirror_2_m0"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0130 0.3500" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.3200" length="0.0040"/></geometry>
+      <geometry><mesh filename="meshes/Mirror_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="Mirror_2_m1"><color rgba="0.8000 0.8600 0.9000 1.0000"/></material>
     </visual>
   </link>

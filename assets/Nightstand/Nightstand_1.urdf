@@ -32,7 +32,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.1850 0.3650" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_1_m3"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
@@ -42,7 +42,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.1850 0.1550" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Nightstand_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="Nightstand_1_m5"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>

@@ -48,7 +48,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.4000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_1_v7.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_1_m7"><color rgba="0.6000 0.4650 0.2100 1.0000"/></material>
     </visual>
   </link>

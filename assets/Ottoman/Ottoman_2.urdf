@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.3900 -0.1650 0.0522" rpy="-0.0800 0.0800 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v0.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m0"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.3900 0.1650 0.0522" rpy="0.0800 0.0800 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m1"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.3900 -0.1650 0.0522" rpy="-0.0800 -0.0800 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m2"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.3900 0.1650 0.0522" rpy="0.0800 -0.0800 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.1000"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m3"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <collision>
@@ -63,42 +63,42 @@
     </collision>
     <visual>
       <origin xyz="-0.3000 -0.0900 0.4475" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m6"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.3000 0.0900 0.4475" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m7"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1000 -0.0900 0.4486" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v8.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m8"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1000 0.0900 0.4486" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v9.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m9"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1000 -0.0900 0.4486" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v10.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m10"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1000 0.0900 0.4486" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v11.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m11"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.3000 -0.0900 0.4475" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v12.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m12"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.3000 0.0900 0.4475" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0090"/></geometry>
+      <geometry><mesh filename="meshes/Ottoman_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="Ottoman_2_m13"><color rgba="0.2030 0.2660 0.3710 1.0000"/></material>
     </visual>
   </link>

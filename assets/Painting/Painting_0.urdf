@@ -59,7 +59,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1372 0.0015 0.2289" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0586" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_0_v6.obj" scale="1 1 1"/></geometry>
       <material name="Painting_0_m6"><color rgba="0.8000 0.6200 0.2800 1.0000"/></material>
     </visual>
     <visual>
@@ -69,7 +69,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1391 0.0035 0.1646" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0659" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_0_v8.obj" scale="1 1 1"/></geometry>
       <material name="Painting_0_m8"><color rgba="0.6000 0.2600 0.2300 1.0000"/></material>
     </visual>
     <visual>

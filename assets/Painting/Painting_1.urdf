@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0438 0.0015 0.2525" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1068" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="Painting_1_m5"><color rgba="0.8500 0.5500 0.4500 1.0000"/></material>
     </visual>
     <visual>
@@ -64,7 +64,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1355 0.0035 0.3046" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1044" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_1_v7.obj" scale="1 1 1"/></geometry>
       <material name="Painting_1_m7"><color rgba="0.8000 0.6200 0.2800 1.0000"/></material>
     </visual>
     <visual>

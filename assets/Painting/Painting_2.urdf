@@ -59,7 +59,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0245 0.0015 0.2369" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0655" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="Painting_2_m6"><color rgba="0.4000 0.2600 0.1600 1.0000"/></material>
     </visual>
     <visual>
@@ -69,7 +69,7 @@
     </visual>
     <visual>
       <origin xyz="0.0467 0.0035 0.2760" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0827" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_2_v8.obj" scale="1 1 1"/></geometry>
       <material name="Painting_2_m8"><color rgba="0.2900 0.3800 0.5300 1.0000"/></material>
     </visual>
     <visual>

@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.1100 0.0015 0.3150" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1332" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_3_v5.obj" scale="1 1 1"/></geometry>
       <material name="Painting_3_m5"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
@@ -64,7 +64,7 @@
     </visual>
     <visual>
       <origin xyz="0.1665 0.0035 0.4281" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1490" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Painting_3_v7.obj" scale="1 1 1"/></geometry>
       <material name="Painting_3_m7"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>

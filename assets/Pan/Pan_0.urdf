@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pan_0_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pan_0_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Pan_0_m0"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1002 0.0000 0.0046" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0974" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Pan_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="Pan_0_m1"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -28,12 +28,12 @@
     </visual>
     <visual>
       <origin xyz="0.0178 -0.0060 0.0343" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Pan_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="Pan_0_m3"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0178 0.0060 0.0343" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Pan_0_v4.obj" scale="1 1 1"/></geometry>
       <material name="Pan_0_m4"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
@@ -43,7 +43,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pan_0_hole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pan_0_hole_v.obj" scale="1 1 1"/></geometry>
       <material name="Pan_0_m6"><color rgba="0.0400 0.0400 0.0450 1.0000"/></material>
     </visual>
   </link>

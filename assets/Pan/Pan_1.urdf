@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1052 0.0000 0.0046" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1052" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Pan_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="Pan_1_m1"><color rgba="0.6120 0.6205 0.6375 1.0000"/></material>
     </visual>
     <visual>
@@ -28,12 +28,12 @@
     </visual>
     <visual>
       <origin xyz="0.0228 -0.0060 0.0385" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Pan_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="Pan_1_m3"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0228 0.0060 0.0385" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Pan_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="Pan_1_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -43,7 +43,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pan_1_hole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pan_1_hole_v.obj" scale="1 1 1"/></geometry>
       <material name="Pan_1_m6"><color rgba="0.3600 0.3650 0.3750 1.0000"/></material>
     </visual>
   </link>

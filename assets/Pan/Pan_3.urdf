@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.1102 0.0000 0.0046" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1130" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Pan_3_v1.obj" scale="1 1 1"/></geometry>
       <material name="Pan_3_m1"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -28,12 +28,12 @@
     </visual>
     <visual>
       <origin xyz="0.0278 -0.0060 0.0427" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Pan_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="Pan_3_m3"><color rgba="0.7000 0.4500 0.3000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0278 0.0060 0.0427" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Pan_3_v4.obj" scale="1 1 1"/></geometry>
       <material name="Pan_3_m4"><color rgba="0.7000 0.4500 0.3000 1.0000"/></material>
     </visual>
     <visual>
@@ -43,7 +43,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pan_3_hole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pan_3_hole_v.obj" scale="1 1 1"/></geometry>
       <material name="Pan_3_m6"><color rgba="0.2750 0.1900 0.1100 1.0000"/></material>
     </visual>
   </link>

@@ -18,27 +18,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.1590" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Pillow_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="Pillow_2_m1"><color rgba="0.5460 0.3710 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1100 -0.1100 0.1445" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Pillow_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="Pillow_2_m2"><color rgba="0.5460 0.3710 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1100 -0.1100 0.1445" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Pillow_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="Pillow_2_m3"><color rgba="0.5460 0.3710 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1100 0.1100 0.1445" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Pillow_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Pillow_2_m4"><color rgba="0.5460 0.3710 0.3710 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1100 0.1100 0.1445" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/Pillow_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="Pillow_2_m5"><color rgba="0.5460 0.3710 0.3710 1.0000"/></material>
     </visual>
   </link>

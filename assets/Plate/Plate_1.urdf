@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Plate_1_plate.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Plate_1_plate_v.obj" scale="1 1 1"/></geometry>
       <material name="Plate_1_m0"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Plate_1_band.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Plate_1_band_v.obj" scale="1 1 1"/></geometry>
       <material name="Plate_1_m1"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Plate_3_plate.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Plate_3_plate_v.obj" scale="1 1 1"/></geometry>
       <material name="Plate_3_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Plate_3_band.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Plate_3_band_v.obj" scale="1 1 1"/></geometry>
       <material name="Plate_3_m1"><color rgba="0.2600 0.3600 0.5500 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_1_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_1_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_1_m0"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <collision>
@@ -18,27 +18,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_1_rim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_1_rim_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_1_m1"><color rgba="0.5440 0.1700 0.1530 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_1_lid.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_1_lid_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_1_m2"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_1_lidrim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_1_lidrim_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_1_m3"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1580" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/Pot_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="Pot_1_m4"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1720" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Pot_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="Pot_1_m5"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_2_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_2_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_2_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,27 +18,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_2_rim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_2_rim_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_2_m1"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_2_lid.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_2_lid_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_2_m2"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Pot_2_lidrim.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Pot_2_lidrim_v.obj" scale="1 1 1"/></geometry>
       <material name="Pot_2_m3"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1480" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.0180"/></geometry>
+      <geometry><mesh filename="meshes/Pot_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Pot_2_m4"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1620" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Pot_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="Pot_2_m5"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>

@@ -27,77 +27,77 @@
     </collision>
     <visual>
       <origin xyz="-0.0125 0.0790 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0050" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v2.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m2"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/RemoteControl_0_nav.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_nav_v.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m3"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0370 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0055" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v4.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m4"><color rgba="0.6850 0.6920 0.6990 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0050 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v5.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m5"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0170 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v6.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m6"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0290 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v7.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m7"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0410 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v8.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m8"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0050 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v9.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m9"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0170 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v10.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m10"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0290 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m11"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0410 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v12.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m12"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0050 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v13.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m13"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0170 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v14.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m14"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0290 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v15.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m15"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0410 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_0_v16.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_0_m16"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>

@@ -27,77 +27,77 @@
     </collision>
     <visual>
       <origin xyz="-0.0138 0.0890 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0050" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m2"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/RemoteControl_2_nav.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_nav_v.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m3"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0470 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0055" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m4"><color rgba="0.4540 0.4540 0.4680 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0050 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m5"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0170 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m6"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0290 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m7"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0120 -0.0410 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v8.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m8"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0050 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v9.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m9"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0170 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v10.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m10"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0290 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v11.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m11"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0410 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v12.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m12"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0050 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m13"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0170 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v14.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m14"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0290 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v15.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m15"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0120 -0.0410 0.0230" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0035" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/RemoteControl_2_v16.obj" scale="1 1 1"/></geometry>
       <material name="RemoteControl_2_m16"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>

@@ -38,12 +38,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0055" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.4500" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Rug_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="Rug_2_m5"><color rgba="0.8900 0.8400 0.7200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0065" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.2800" length="0.0010"/></geometry>
+      <geometry><mesh filename="meshes/Rug_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="Rug_2_m6"><color rgba="0.6000 0.2600 0.2300 1.0000"/></material>
     </visual>
     <visual>

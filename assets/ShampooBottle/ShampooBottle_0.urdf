@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_0_bottle.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_0_bottle_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_0_m0"><color rgba="0.2200 0.4700 0.4900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_0_cap.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_0_cap_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_0_m1"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_0_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_0_label_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_0_m2"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_1_cap.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_1_cap_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_1_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_1_bottle.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_1_bottle_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_1_m1"><color rgba="0.8800 0.5000 0.1500 1.0000"/></material>
     </visual>
     <collision>

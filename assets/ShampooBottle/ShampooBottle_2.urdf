@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_2_bottle.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_2_bottle_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_2_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_2_collar.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_2_collar_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_2_m1"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0030 0.2150" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0050" length="0.0300"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_2_m2"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -33,7 +33,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ShampooBottle_2_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ShampooBottle_2_label_v.obj" scale="1 1 1"/></geometry>
       <material name="ShampooBottle_2_m4"><color rgba="0.4400 0.4400 0.2400 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Shoes_0_shoe0_sole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Shoes_0_shoe0_sole_v.obj" scale="1 1 1"/></geometry>
       <material name="Shoes_0_m0"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <collision>
@@ -52,7 +52,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Shoes_0_shoe2_sole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Shoes_0_shoe2_sole_v.obj" scale="1 1 1"/></geometry>
       <material name="Shoes_0_m7"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Shoes_1_shoe0_sole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Shoes_1_shoe0_sole_v.obj" scale="1 1 1"/></geometry>
       <material name="Shoes_1_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -32,7 +32,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Shoes_1_shoe2_sole.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Shoes_1_shoe2_sole_v.obj" scale="1 1 1"/></geometry>
       <material name="Shoes_1_m3"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.2975" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0200" length="0.5550"/></geometry>
+      <geometry><mesh filename="meshes/SideTable_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="SideTable_1_m1"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1700" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/SideTable_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="SideTable_1_m2"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>

@@ -37,7 +37,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.2380 0.3850" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/SideTable_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="SideTable_2_m4"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
   </link>

@@ -74,97 +74,97 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0250 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v9.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m9"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0250 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v10.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m10"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2050 0.2100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m11"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2050 0.3600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.2800"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v12.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m12"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1989 0.5240" rpy="0.0000 0.2500 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.0495"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v13.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m13"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1759 0.5660" rpy="0.0000 0.7500 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.0495"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v14.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m14"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1356 0.5919" rpy="0.0000 1.2500 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.0495"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v15.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m15"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0877 0.5953" rpy="0.0000 1.7500 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.0495"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v16.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m16"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0441 0.5754" rpy="0.0000 2.2500 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.0495"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v17.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m17"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0149 0.5299" rpy="0.0000 2.8208 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.0631"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v18.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m18"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0050 0.4800" rpy="0.0000 3.1416 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0400"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v19.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m19"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2050 0.5000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v20.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m20"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1928 0.5479" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v21.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m21"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1590 0.5841" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v22.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m22"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1121 0.5997" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v23.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m23"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0634 0.5909" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v24.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m24"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0249 0.5598" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v25.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m25"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0050 0.5000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v26.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m26"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0450 -0.2100 0.2600" rpy="0.0000 1.1970 -0.1974"/>
-      <geometry><cylinder radius="0.0050" length="0.0548"/></geometry>
+      <geometry><mesh filename="meshes/Sink_0_v27.obj" scale="1 1 1"/></geometry>
       <material name="Sink_0_m27"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
   </link>

@@ -83,47 +83,47 @@
     </collision>
     <visual>
       <origin xyz="-0.1825 0.0250 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v10.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m10"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1825 0.0250 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m11"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1825 0.0250 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v12.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m12"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1825 0.0250 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v13.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m13"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2150 0.2100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v14.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m14"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2150 0.3100" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.1800"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v15.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m15"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1150 0.3950" rpy="0.0000 1.6208 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.2002"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v16.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m16"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.2150 0.4000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v17.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m17"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0450 -0.2200 0.2600" rpy="0.0000 1.1970 -0.1974"/>
-      <geometry><cylinder radius="0.0050" length="0.0548"/></geometry>
+      <geometry><mesh filename="meshes/Sink_1_v18.obj" scale="1 1 1"/></geometry>
       <material name="Sink_1_m18"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
   </link>

@@ -74,37 +74,37 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0300 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v9.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m9"><color rgba="0.5500 0.5600 0.5700 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0300 0.0210" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0030"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v10.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m10"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1600 0.1500" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v11.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m11"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1600 0.2000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.0800"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v12.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m12"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1100 0.2350" rpy="0.0000 1.6705 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.1005"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v13.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m13"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1600 0.2400" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v14.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m14"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0450 -0.1650 0.2000" rpy="0.0000 1.1970 -0.1974"/>
-      <geometry><cylinder radius="0.0050" length="0.0548"/></geometry>
+      <geometry><mesh filename="meshes/Sink_3_v15.obj" scale="1 1 1"/></geometry>
       <material name="Sink_3_m15"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
   </link>

@@ -23,7 +23,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0300 0.0135" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0300" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/Sink_4_v2.obj" scale="1 1 1"/></geometry>
       <material name="Sink_4_m2"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -37,27 +37,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.1640 0.0160" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Sink_4_v4.obj" scale="1 1 1"/></geometry>
       <material name="Sink_4_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1640 0.1410" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0120" length="0.2300"/></geometry>
+      <geometry><mesh filename="meshes/Sink_4_v5.obj" scale="1 1 1"/></geometry>
       <material name="Sink_4_m5"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1040 0.2510" rpy="0.0000 1.6539 1.5708"/>
-      <geometry><cylinder radius="0.0120" length="0.1204"/></geometry>
+      <geometry><mesh filename="meshes/Sink_4_v6.obj" scale="1 1 1"/></geometry>
       <material name="Sink_4_m6"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.1640 0.2560" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Sink_4_v7.obj" scale="1 1 1"/></geometry>
       <material name="Sink_4_m7"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0450 -0.1690 0.0660" rpy="0.0000 1.1970 -0.1974"/>
-      <geometry><cylinder radius="0.0050" length="0.0548"/></geometry>
+      <geometry><mesh filename="meshes/Sink_4_v8.obj" scale="1 1 1"/></geometry>
       <material name="Sink_4_m8"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_0_dish.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_0_dish_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_0_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -43,7 +43,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_0_bar.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_0_bar_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_0_m6"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_1_bottle.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_1_bottle_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_1_m0"><color rgba="0.5200 0.3000 0.1000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_1_collar.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_1_collar_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_1_m1"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0065 0.1600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0050" length="0.0300"/></geometry>
+      <geometry><mesh filename="meshes/Soap_1_v2.obj" scale="1 1 1"/></geometry>
       <material name="Soap_1_m2"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
@@ -33,12 +33,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0375 0.1760" rpy="0.5000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0030" length="0.0120"/></geometry>
+      <geometry><mesh filename="meshes/Soap_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="Soap_1_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_1_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_1_label_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_1_m5"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
   </link>

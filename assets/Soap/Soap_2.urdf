@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_2_bottle.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_2_bottle_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_2_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_2_collar.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_2_collar_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_2_m1"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -28,7 +28,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Soap_2_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Soap_2_label_v.obj" scale="1 1 1"/></geometry>
       <material name="Soap_2_m3"><color rgba="0.3600 0.5000 0.3600 1.0000"/></material>
     </visual>
   </link>

@@ -77,22 +77,22 @@
     </visual>
     <visual>
       <origin xyz="-0.3000 0.3025 0.7950" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Stove_0_v12.obj" scale="1 1 1"/></geometry>
       <material name="Stove_0_m12"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.1500 0.3025 0.7950" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Stove_0_v13.obj" scale="1 1 1"/></geometry>
       <material name="Stove_0_m13"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.1500 0.3025 0.7950" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Stove_0_v14.obj" scale="1 1 1"/></geometry>
       <material name="Stove_0_m14"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.3000 0.3025 0.7950" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0180" length="0.0250"/></geometry>
+      <geometry><mesh filename="meshes/Stove_0_v15.obj" scale="1 1 1"/></geometry>
       <material name="Stove_0_m15"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>

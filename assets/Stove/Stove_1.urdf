@@ -81,22 +81,22 @@
     </collision>
     <visual>
       <origin xyz="-0.2200 -0.2300 0.9600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Stove_1_v12.obj" scale="1 1 1"/></geometry>
       <material name="Stove_1_m12"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0733 -0.2300 0.9600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Stove_1_v13.obj" scale="1 1 1"/></geometry>
       <material name="Stove_1_m13"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0733 -0.2300 0.9600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Stove_1_v14.obj" scale="1 1 1"/></geometry>
       <material name="Stove_1_m14"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.2200 -0.2300 0.9600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/Stove_1_v15.obj" scale="1 1 1"/></geometry>
       <material name="Stove_1_m15"><color rgba="0.2400 0.2400 0.2600 1.0000"/></material>
     </visual>
     <visual>

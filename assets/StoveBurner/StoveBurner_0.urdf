@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1000" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_0_v0.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_0_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,17 +18,17 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0120" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0510" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_0_m1"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_0_ring0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_0_ring0_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_0_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0185" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0315" length="0.0050"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_0_m3"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -89,7 +89,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_0_grate.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_0_grate_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_0_m12"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_1_pan.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_1_pan_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_1_m0"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_1_coil0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_1_coil0_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_1_m1"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -27,7 +27,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_1_coil1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_1_coil1_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_1_m2"><color rgba="0.2800 0.0700 0.0500 1.0000"/></material>
     </visual>
     <collision>
@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_1_coil2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_1_coil2_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_1_m3"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_1_coil3.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_1_coil3_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_1_m4"><color rgba="0.2800 0.0700 0.0500 1.0000"/></material>
     </visual>
     <collision>
@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_1_coil4.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_1_coil4_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_1_m5"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0075" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1100" length="0.0150"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_2_v0.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_2_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_2_outline.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_2_outline_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_2_m1"><color rgba="0.7750 0.7800 0.7850 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_2_inner.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_2_inner_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_2_m2"><color rgba="0.6400 0.6480 0.6560 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0040" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.1200" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_v0.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m0"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,27 +18,27 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0120" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0460" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_v1.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m1"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_3_ring0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_ring0_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m2"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0120" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0810" length="0.0080"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_v3.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m3"><color rgba="0.4500 0.4700 0.5000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_3_ring1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_ring1_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m4"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0185" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0280" length="0.0050"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_v5.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m5"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -127,7 +127,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/StoveBurner_3_grate.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/StoveBurner_3_grate_v.obj" scale="1 1 1"/></geometry>
       <material name="StoveBurner_3_m18"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
   </link>

@@ -54,7 +54,7 @@
     </collision>
     <visual>
       <origin xyz="-0.7400 -0.1400 0.0600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0175" length="0.1200"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_1_m5"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="-0.7400 0.1400 0.0600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0175" length="0.1200"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_1_v6.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_1_m6"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -72,7 +72,7 @@
     </collision>
     <visual>
       <origin xyz="0.7400 -0.1400 0.0600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0175" length="0.1200"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_1_v7.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_1_m7"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -81,7 +81,7 @@
     </collision>
     <visual>
       <origin xyz="0.7400 0.1400 0.0600" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0175" length="0.1200"/></geometry>
+      <geometry><mesh filename="meshes/TVStand_1_v8.obj" scale="1 1 1"/></geometry>
       <material name="TVStand_1_m8"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>

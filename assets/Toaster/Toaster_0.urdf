@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0113 -0.0492 0.1550" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.2700"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_0_m3"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0113 0.0408 0.1550" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0350" length="0.2700"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_0_v4.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_0_m4"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <collision>
@@ -84,7 +84,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0923 0.0808 0.0665" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0130" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_0_v11.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_0_m11"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>

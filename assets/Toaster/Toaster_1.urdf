@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0363 0.1400" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0600" length="0.2600"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_1_m3"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0138 0.1400" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0600" length="0.2600"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_1_m4"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <collision>
@@ -84,7 +84,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0780 0.0788 0.0700" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0130" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_1_v11.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_1_m11"><color rgba="0.7200 0.7300 0.7500 1.0000"/></material>
     </visual>
     <visual>

@@ -36,7 +36,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0113 -0.0542 0.1550" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_2_v3.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_2_m3"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0113 0.0457 0.1550" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.3000"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_2_m4"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <collision>
@@ -84,7 +84,7 @@
     </visual>
     <visual>
       <origin xyz="-0.1013 0.0758 0.0630" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0130" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/Toaster_2_v11.obj" scale="1 1 1"/></geometry>
       <material name="Toaster_2_m11"><color rgba="0.2200 0.2200 0.2400 1.0000"/></material>
     </visual>
     <visual>

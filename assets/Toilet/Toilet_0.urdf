@@ -64,7 +64,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.2450 0.7830" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0250" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/Toilet_0_v7.obj" scale="1 1 1"/></geometry>
       <material name="Toilet_0_m7"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
   </link>

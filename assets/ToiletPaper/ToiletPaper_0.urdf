@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_0_roll.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_0_roll_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_0_m0"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_0_roll_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_0_roll_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_0_m1"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
     <visual>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_1_roll0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_1_roll0_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_1_m0"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_1_roll0_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_1_roll0_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_1_m1"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_1_roll1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_1_roll1_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_1_m2"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -32,7 +32,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_1_roll1_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_1_roll1_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_1_m3"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
   </link>

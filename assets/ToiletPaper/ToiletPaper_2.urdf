@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll0_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m0"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll0_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll0_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m1"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll1_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m2"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -32,12 +32,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll1_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll1_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m3"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll2_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m4"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -46,12 +46,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll2_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll2_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m5"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll3.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll3_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m6"><color rgba="0.9600 0.9600 0.9300 1.0000"/></material>
     </visual>
     <collision>
@@ -60,7 +60,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToiletPaper_2_roll3_core.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToiletPaper_2_roll3_core_v.obj" scale="1 1 1"/></geometry>
       <material name="ToiletPaper_2_m7"><color rgba="0.7100 0.5600 0.3800 1.0000"/></material>
     </visual>
     <visual>

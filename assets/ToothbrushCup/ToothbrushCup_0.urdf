@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToothbrushCup_0_cup.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_0_cup_v.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_0_m0"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <collision>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToothbrushCup_1_cup.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_1_cup_v.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_1_m0"><color rgba="0.7400 0.8500 0.8800 1.0000"/></material>
     </visual>
     <collision>
@@ -28,12 +28,12 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToothbrushCup_1_tube.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_1_tube_v.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_1_m3"><color rgba="0.9200 0.9200 0.9000 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="-0.0466 0.0120 0.1729" rpy="0.0000 -0.3000 0.0000"/>
-      <geometry><cylinder radius="0.0090" length="0.0160"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_1_m4"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/ToothbrushCup_2_holder.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_2_holder_v.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_2_m0"><color rgba="0.2000 0.2000 0.2200 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.0250 0.0000 0.1110" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_2_m1"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -33,7 +33,7 @@
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.1110" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_2_m4"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>
@@ -48,7 +48,7 @@
     </visual>
     <visual>
       <origin xyz="0.0250 0.0000 0.1110" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0060" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/ToothbrushCup_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="ToothbrushCup_2_m7"><color rgba="0.0800 0.0800 0.0900 1.0000"/></material>
     </visual>
     <visual>

@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Towel_1_hand.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Towel_1_hand_v.obj" scale="1 1 1"/></geometry>
       <material name="Towel_1_m1"><color rgba="0.8500 0.8100 0.7200 1.0000"/></material>
     </visual>
     <collision>

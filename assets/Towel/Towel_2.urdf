@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.0380 -0.0015 0.0380" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0380" length="0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Towel_2_v0.obj" scale="1 1 1"/></geometry>
       <material name="Towel_2_m0"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
     <collision>
@@ -18,12 +18,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Towel_2_spiral0.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Towel_2_spiral0_v.obj" scale="1 1 1"/></geometry>
       <material name="Towel_2_m1"><color rgba="0.5850 0.3975 0.3975 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0380 -0.0015 0.0380" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0380" length="0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Towel_2_v2.obj" scale="1 1 1"/></geometry>
       <material name="Towel_2_m2"><color rgba="0.7800 0.5300 0.5300 1.0000"/></material>
     </visual>
     <collision>
@@ -32,12 +32,12 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Towel_2_spiral1.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Towel_2_spiral1_v.obj" scale="1 1 1"/></geometry>
       <material name="Towel_2_m3"><color rgba="0.5850 0.3975 0.3975 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 -0.0015 0.1034" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0380" length="0.2200"/></geometry>
+      <geometry><mesh filename="meshes/Towel_2_v4.obj" scale="1 1 1"/></geometry>
       <material name="Towel_2_m4"><color rgba="0.9300 0.8100 0.2800 1.0000"/></material>
     </visual>
     <collision>
@@ -46,7 +46,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Towel_2_spiral2.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Towel_2_spiral2_v.obj" scale="1 1 1"/></geometry>
       <material name="Towel_2_m5"><color rgba="0.6975 0.6075 0.2100 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.2800 -0.0395 0.0270" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0270" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v0.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m0"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="-0.2800 -0.0070 0.0270" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0090" length="0.0750"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m1"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -27,12 +27,12 @@
     </collision>
     <visual>
       <origin xyz="-0.2800 0.0305 0.0270" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v2.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m2"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.2800 -0.0395 0.0270" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0270" length="0.0100"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v3.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m3"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -41,7 +41,7 @@
     </collision>
     <visual>
       <origin xyz="0.2800 -0.0070 0.0270" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0090" length="0.0750"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v4.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m4"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>
@@ -50,12 +50,12 @@
     </collision>
     <visual>
       <origin xyz="0.2800 0.0305 0.0270" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><sphere radius="0.0140"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v5.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m5"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0305 0.0270" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0095" length="0.6000"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_0_v6.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_0_m6"><color rgba="0.7000 0.7200 0.7400 1.0000"/></material>
     </visual>
     <collision>

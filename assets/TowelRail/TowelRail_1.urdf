@@ -45,7 +45,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 -0.0025 0.0300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.6500"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_1_v4.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_1_m4"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -54,17 +54,17 @@
     </collision>
     <visual>
       <origin xyz="-0.3250 -0.0025 0.0300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_1_v5.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_1_m5"><color rgba="0.0880 0.0880 0.0960 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.3250 -0.0025 0.0300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_1_v6.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_1_m6"><color rgba="0.0880 0.0880 0.0960 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0475 0.0300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0080" length="0.6500"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_1_v7.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_1_m7"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <collision>
@@ -73,12 +73,12 @@
     </collision>
     <visual>
       <origin xyz="-0.3250 0.0475 0.0300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_1_v8.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_1_m8"><color rgba="0.0880 0.0880 0.0960 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.3250 0.0475 0.0300" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0100" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_1_v9.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_1_m9"><color rgba="0.0880 0.0880 0.0960 1.0000"/></material>
     </visual>
   </link>

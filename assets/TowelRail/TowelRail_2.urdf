@@ -63,7 +63,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0270 0.0350" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.5000"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_2_v6.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_2_m6"><color rgba="0.7200 0.5400 0.3400 1.0000"/></material>
     </visual>
     <collision>
@@ -72,12 +72,12 @@
     </collision>
     <visual>
       <origin xyz="-0.2500 0.0270 0.0350" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_2_v7.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_2_m7"><color rgba="0.5760 0.4320 0.2720 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.2500 0.0270 0.0350" rpy="0.0000 1.5708 0.0000"/>
-      <geometry><cylinder radius="0.0160" length="0.0060"/></geometry>
+      <geometry><mesh filename="meshes/TowelRail_2_v8.obj" scale="1 1 1"/></geometry>
       <material name="TowelRail_2_m8"><color rgba="0.5760 0.4320 0.2720 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/Vase_2_body.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/Vase_2_body_v.obj" scale="1 1 1"/></geometry>
       <material name="Vase_2_m0"><color rgba="0.2200 0.4700 0.4900 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0589 -0.0032 0.2850" rpy="0.0000 0.4784 0.0000"/>
-      <geometry><cylinder radius="0.0030" length="0.3041"/></geometry>
+      <geometry><mesh filename="meshes/Vase_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="Vase_2_m1"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -38,7 +38,7 @@
     </visual>
     <visual>
       <origin xyz="0.0105 0.0634 0.3050" rpy="0.0000 0.4242 1.2566"/>
-      <geometry><cylinder radius="0.0030" length="0.3401"/></geometry>
+      <geometry><mesh filename="meshes/Vase_2_v5.obj" scale="1 1 1"/></geometry>
       <material name="Vase_2_m5"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -58,7 +58,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0677 0.0380 0.2850" rpy="0.0000 0.4784 2.5133"/>
-      <geometry><cylinder radius="0.0030" length="0.3041"/></geometry>
+      <geometry><mesh filename="meshes/Vase_2_v9.obj" scale="1 1 1"/></geometry>
       <material name="Vase_2_m9"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -78,7 +78,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0677 -0.0443 0.3050" rpy="0.0000 0.4242 -2.5133"/>
-      <geometry><cylinder radius="0.0030" length="0.3401"/></geometry>
+      <geometry><mesh filename="meshes/Vase_2_v13.obj" scale="1 1 1"/></geometry>
       <material name="Vase_2_m13"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -98,7 +98,7 @@
     </visual>
     <visual>
       <origin xyz="0.0105 -0.0697 0.2850" rpy="0.0000 0.4784 -1.2566"/>
-      <geometry><cylinder radius="0.0030" length="0.3041"/></geometry>
+      <geometry><mesh filename="meshes/Vase_2_v17.obj" scale="1 1 1"/></geometry>
       <material name="Vase_2_m17"><color rgba="0.3300 0.2100 0.1200 1.0000"/></material>
     </visual>
     <visual>

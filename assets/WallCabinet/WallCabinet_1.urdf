@@ -28,7 +28,7 @@
     </visual>
     <visual>
       <origin xyz="-0.0400 0.1550 0.0600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/WallCabinet_1_v3.obj" scale="1 1 1"/></geometry>
       <material name="WallCabinet_1_m3"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
     <visual>
@@ -43,7 +43,7 @@
     </visual>
     <visual>
       <origin xyz="0.0400 0.1550 0.0600" rpy="1.5708 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0140" length="0.0200"/></geometry>
+      <geometry><mesh filename="meshes/WallCabinet_1_v6.obj" scale="1 1 1"/></geometry>
       <material name="WallCabinet_1_m6"><color rgba="0.1100 0.1100 0.1200 1.0000"/></material>
     </visual>
   </link>

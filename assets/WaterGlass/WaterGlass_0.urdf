@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WaterGlass_0_glass.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WaterGlass_0_glass_v.obj" scale="1 1 1"/></geometry>
       <material name="WaterGlass_0_m0"><color rgba="0.6200 0.7200 0.7600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0700" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0330" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/WaterGlass_0_v1.obj" scale="1 1 1"/></geometry>
       <material name="WaterGlass_0_m1"><color rgba="0.5270 0.6120 0.6460 1.0000"/></material>
     </visual>
   </link>

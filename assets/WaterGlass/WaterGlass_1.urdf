@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WaterGlass_1_glass.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WaterGlass_1_glass_v.obj" scale="1 1 1"/></geometry>
       <material name="WaterGlass_1_m0"><color rgba="0.7400 0.8500 0.8800 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0900" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0330" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/WaterGlass_1_v1.obj" scale="1 1 1"/></geometry>
       <material name="WaterGlass_1_m1"><color rgba="0.6290 0.7225 0.7480 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WaterGlass_2_glass.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WaterGlass_2_glass_v.obj" scale="1 1 1"/></geometry>
       <material name="WaterGlass_2_m0"><color rgba="0.6600 0.7800 0.8600 1.0000"/></material>
     </visual>
     <collision>
@@ -18,7 +18,7 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.1300" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><cylinder radius="0.0370" length="0.0020"/></geometry>
+      <geometry><mesh filename="meshes/WaterGlass_2_v1.obj" scale="1 1 1"/></geometry>
       <material name="WaterGlass_2_m1"><color rgba="0.5610 0.6630 0.7310 1.0000"/></material>
     </visual>
   </link>

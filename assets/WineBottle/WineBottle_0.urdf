@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_0_glass.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_0_glass_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_0_m0"><color rgba="0.1100 0.2500 0.1500 1.0000"/></material>
     </visual>
     <collision>
@@ -18,17 +18,17 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_0_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_0_label_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_0_m1"><color rgba="0.9000 0.8400 0.6800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_0_label_top.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_0_label_top_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_0_m2"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_0_foil.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_0_foil_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_0_m3"><color rgba="0.6400 0.2000 0.1800 1.0000"/></material>
     </visual>
   </link>

@@ -9,7 +9,7 @@
     </inertial>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_1_glass.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_1_glass_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_1_m0"><color rgba="0.4400 0.4400 0.2400 1.0000"/></material>
     </visual>
     <collision>
@@ -18,17 +18,17 @@
     </collision>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_1_label.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_1_label_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_1_m1"><color rgba="0.9000 0.8800 0.8200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_1_label_top.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_1_label_top_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_1_m2"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
     <visual>
       <origin xyz="0.0000 0.0000 0.0000" rpy="0.0000 0.0000 0.0000"/>
-      <geometry><mesh filename="meshes/WineBottle_1_foil.obj" scale="1 1 1"/></geometry>
+      <geometry><mesh filename="meshes/WineBottle_1_foil_v.obj" scale="1 1 1"/></geometry>
       <material name="WineBottle_1_m3"><color rgba="0.7200 0.6000 0.3200 1.0000"/></material>
     </visual>
   </link>
