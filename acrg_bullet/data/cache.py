@@ -447,6 +447,9 @@ class RoomCache:
             raise CacheError(self.path, f"checksum mismatch in {', '.join(bad)} (the stored data is damaged)")
         self.room = str(f.attrs["room"])
         self.renderer = str(f.attrs.get("renderer", "tiny"))
+        self._content = {"settings": {k: v for k, v in json.loads(f.attrs["settings"]).items() if k != "format"},
+                         "spec_hash": str(f.attrs["spec_hash"]), "library_hash": str(f.attrs["library_hash"]),
+                         "renderer": self.renderer, "table_sha256": digests}
         self.settings = CacheSettings(**{k: tuple(v) if isinstance(v, list) else v
                                          for k, v in json.loads(f.attrs["settings"]).items()})
         try:
@@ -470,6 +473,15 @@ class RoomCache:
         wrong = [f"{k} has {s[0] if s else 0} rows" for k, s in shapes.items() if s != (n,)]
         if wrong:
             raise CacheError(self.path, f"tables disagree with the graph's {n} states ({'; '.join(wrong)})")
+
+    @property
+    def content_stamp(self) -> str:
+        """SHA-256 of what this cache holds: settings, spec and library hashes, renderer, table digests.
+
+        What data derived from the cache (feature stores) records and readers compare. The cache
+        format (the frame codec) is left out: it changes the storage, not the content.
+        """
+        return hashlib.sha256(json.dumps(self._content, sort_keys=True).encode()).hexdigest()
 
     @property
     def visible(self) -> np.ndarray:

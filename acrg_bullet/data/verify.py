@@ -5,10 +5,14 @@ Every room cache of the preset is opened with the preset's settings and the room
 settings, spec hash), the tables against their digests, and every frame chunk is read, so HDF5
 checks each Fletcher-32 checksum. The val/test episode files are loaded and checked against the
 caches: each episode's room is one of the preset's rooms of that split, its start state is in the
-room's graph and its stored ``L_opt`` equals the one the cache's path tables give.
+room's graph and its stored ``L_opt`` equals the one the cache's path tables give. Every feature
+store under ``<root>/features/`` (:mod:`~acrg_bullet.data.features`) is checked per room: complete,
+of this format, every file's SHA-256, and made from the room's cache as it is now (its ``cache``
+stamp and state count).
 
 :func:`repair` deletes the bad caches, rebuilds them (:func:`~acrg_bullet.data.dataset.build_dataset`,
-which also rewrites the episode files once every cache is there).
+which also rewrites the episode files once every cache is there). Feature stores are made by the
+agents' ``acrg-bench features``, so repair only names that command for them.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from acrg_bullet.config import parse_room_name, split_of
 from acrg_bullet.data.cache import CacheError, CacheSettings, RoomCache, cache_path, rebuild_hint
 from acrg_bullet.data.dataset import build_dataset, preset_root
 from acrg_bullet.data.episodes import EpisodeFileError, load_episodes, rewrite_hint
+from acrg_bullet.data.features import FeatureStore, FeatureStoreError, list_stores, store_folder
 from acrg_bullet.data.presets import Preset
 from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.spec import SpecError
@@ -42,6 +47,7 @@ class Finding:
     remedy: str = ""
     room: str | None = None  # the room of a cache (None for an episode file)
     note: str = ""  # said of a file that is ok
+    store: str | None = None  # the feature store of a store's room folder (its room in ``room``)
 
     def line(self) -> str:
         if self.ok:
@@ -57,13 +63,15 @@ def _listed(problems: list[str]) -> str:
 def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir: str | Path | None = None,
                   assets_dir: str | Path | None = None, progress: bool = True,
                   on_finding: Callable[[Finding], None] | None = None) -> list[Finding]:
-    """Check every cache and episode file of ``preset``; one :class:`Finding` per file, in order."""
+    """Check every cache, episode file and feature store room of ``preset``; one :class:`Finding` each, in order."""
     root = preset_root(preset, override)
+    stores = list_stores(root)
     settings = CacheSettings.for_size(preset.size)
     catalog = load_catalog(assets_dir)
     library = library_hash(assets_dir)
     findings: list[Finding] = []
     tables: dict[str, tuple] = {}  # room -> (graph, categories, dist) of the caches that are ok
+    stamps: dict[str, tuple[str, int]] = {}  # room -> (content stamp, states) of the caches that are ok
 
     def found(f: Finding) -> None:
         findings.append(f)
@@ -71,7 +79,8 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
             on_finding(f)
         bar.update()
 
-    bar = tqdm(total=len(preset.rooms) + len(SPLIT_FILES), unit="file", desc="verify", disable=not progress)
+    bar = tqdm(total=len(preset.rooms) * (1 + len(stores)) + len(SPLIT_FILES), unit="file", desc="verify",
+               disable=not progress)
     try:
         for room in preset.rooms:
             path = cache_path(root, room)
@@ -89,11 +98,15 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
                                       rebuild_hint(path, room), room))
                         continue
                     tables[room] = (cache.graph, cache.categories, cache.dist)
+                    stamps[room] = (cache.content_stamp, cache.graph.n_states)
                     found(Finding(path, True, room=room))
             except CacheError as err:
                 found(Finding(path, False, err.problem, err.remedy, room))
         for split in SPLIT_FILES:
             found(_verify_episodes(root / f"episodes_{split}.json", preset, split, tables))
+        for store in stores:
+            for room in preset.rooms:
+                found(_verify_store(store_folder(root, store, room), store, room, stamps.get(room)))
     finally:
         bar.close()
     return findings
@@ -137,11 +150,30 @@ def _verify_episodes(path: Path, preset: Preset, split: str, tables: dict[str, t
     return Finding(path, True, note=f"{len(episodes)} episodes" + (f"; {note}" if note else ""))
 
 
+def _verify_store(folder: Path, store: str, room: str, cache: tuple[str, int] | None) -> Finding:
+    """One room of a feature store: complete, digests, and made from the room's cache (``(stamp, states)``)."""
+    try:
+        with FeatureStore(folder, verify=True) as fs:
+            if cache is None:
+                return Finding(folder, True, room=room, store=store, note="not checked against the damaged cache")
+            stamp, n = cache
+            if fs.stamps.get("cache") != stamp:
+                raise FeatureStoreError(fs.meta_path, "made from another version of the room cache (stamp 'cache' "
+                                                      f"is {str(fs.stamps.get('cache'))[:12]}, the cache's is "
+                                                      f"{stamp[:12]})")
+            if fs.n_states != n:
+                raise FeatureStoreError(fs.meta_path, f"{fs.n_states} states, the room cache has {n}")
+            return Finding(folder, True, room=room, store=store)
+    except FeatureStoreError as err:
+        return Finding(folder, False, err.problem, err.remedy, room, store=store)
+
+
 def repair(preset: Preset, findings: list[Finding], override: str | Path | None = None,
            scenes_dir: str | Path | None = None, assets_dir: str | Path | None = None, renderer: str | None = None,
            progress: bool = True, workers: int = 1) -> list[str]:
     """Delete the caches ``findings`` call bad (and their partial builds), rebuild them, rewrite the
     episode files; returns the rooms rebuilt. A bad spec is not repaired here (``build-scenes --specs-only``)."""
+    findings = [f for f in findings if f.store is None]  # feature stores: `acrg-bench features` rebuilds them
     rooms = sorted({f.room for f in findings if not f.ok and f.room is not None})
     root = preset_root(preset, override)
     for r in rooms:

@@ -26,6 +26,7 @@ from acrg_bullet.config import (
 )
 from acrg_bullet.data.cache import CacheSettings, RoomCache, cache_path, dequantise_depth, quantise_depth
 from acrg_bullet.data.episodes import Episode, RoomTable, TrainingSampler, load_episodes
+from acrg_bullet.data.features import FeatureStore, FeatureStoreError, list_stores, store_folder
 from acrg_bullet.data.presets import DEFAULT_PRESET, get_preset
 from acrg_bullet.data.presets import data_dir as default_data_dir
 from acrg_bullet.roomspec.catalog import Catalog, library_hash, load_catalog
@@ -37,6 +38,7 @@ from acrg_bullet.sim.states import DONE
 from acrg_bullet.sim.visibility import instance_stats
 
 OBSERVATIONS = ("rgb", "depth", "detections")
+BUILT_IN = ("target", *OBSERVATIONS)  # what ``observations`` may name besides a feature store's arrays
 MAX_DETECTIONS = 32
 DETECTION_COLUMNS = ("category", "x1", "y1", "x2", "y2", "area", "mean_depth", "nearest")
 BACKENDS = ("offline", "live")
@@ -66,8 +68,9 @@ def detection_rows(pixels: np.ndarray, boxes: np.ndarray, mean_depth: np.ndarray
 class _Room:
     """One room as the env sees it: the cache tables, detections per state, live renderer."""
 
-    def __init__(self, cache: RoomCache, spec: RoomSpec | None = None):
+    def __init__(self, cache: RoomCache, spec: RoomSpec | None = None, features: FeatureStore | None = None):
         self.cache = cache
+        self.features = features  # the chosen feature store's arrays of this room, if any
         self.spec = spec  # the live backend's, checked against the cache's spec hash
         size = cache.settings.size
         cat_idx = np.array([TARGET_CATEGORIES.index(k) if k in TARGET_CATEGORIES else -1 for k in cache.kinds])
@@ -79,6 +82,7 @@ class _Room:
         self.goal = {c: vis[:, [k for k, kind in enumerate(cache.kinds) if kind == c]].any(axis=1)
                      for c in cache.categories}
         self.live = None  # (client, renderer, loaded room) once a live frame is asked for
+        self.getters: tuple = ()  # (name, state -> array) per stored observation
 
 
 class ObjectNavEnv(gym.Env):
@@ -96,7 +100,10 @@ class ObjectNavEnv(gym.Env):
     ## Observation Space
     A ``Dict`` with ``target`` (``Discrete(22)``, index into ``TARGET_CATEGORIES``) and the chosen
     of ``rgb`` (``uint8 [S, S, 3]``), ``depth`` (``float32 [S, S]`` metres, millimetre steps) and
-    ``detections`` (``float32 [32, 8]``, see :func:`detection_rows`).
+    ``detections`` (``float32 [32, 8]``, see :func:`detection_rows`). With ``features=STORE``, any
+    array of that feature store (:mod:`acrg_bullet.data.features`, e.g. ``resnet``, ``detr``) is
+    served per state as a ``Box`` of the stored dtype and padded shape, bounded by the dtype's
+    finite range.
 
     ## Rewards
     +5 for Done with the target visible; -0.01 for every other step (a wrong Done included).
@@ -117,7 +124,11 @@ class ObjectNavEnv(gym.Env):
         split: ``train`` | ``val`` | ``test``.
         backend: ``offline`` (frames from the cache) or ``live`` (rendered by PyBullet now; the
             graph and paths still come from the cache).
-        observations: which of :data:`OBSERVATIONS` to return.
+        observations: which of :data:`OBSERVATIONS` to return (``target`` is always returned), and
+            arrays of the ``features`` store.
+        features: a feature store of the preset (``<data>/<preset>/features/<features>/``) whose
+            arrays may be observed; refused if it was made from other caches (its ``cache`` stamp)
+            or for another number of states.
         data_dir: cache folder (default: ``$ACRG_DATA_DIR`` or the user cache directory).
         rooms: restrict to these rooms of the split.
         max_steps: override the step limit.
@@ -134,14 +145,11 @@ class ObjectNavEnv(gym.Env):
                  observations: Sequence[str] = OBSERVATIONS, data_dir: str | Path | None = None,
                  rooms: Sequence[str] | None = None, max_steps: int | None = None, renderer: str | None = None,
                  render_mode: str | None = None, scenes_dir: str | Path | None = None,
-                 assets_dir: str | Path | None = None):
+                 assets_dir: str | Path | None = None, features: str | None = None):
         if split not in SPLITS:
             raise ValueError(f"split {split!r}; expected one of {SPLITS}")
         if backend not in BACKENDS:
             raise ValueError(f"backend {backend!r}; expected one of {BACKENDS}")
-        bad = [o for o in observations if o not in OBSERVATIONS]
-        if bad:
-            raise ValueError(f"observations {bad}; expected a subset of {OBSERVATIONS}")
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r}; expected None or 'rgb_array'")
         self.preset = get_preset(preset)
@@ -149,6 +157,8 @@ class ObjectNavEnv(gym.Env):
         self.observations = tuple(observations)
         self.render_mode = render_mode
         self.root = default_data_dir(data_dir) / self.preset.name
+        self.features = features
+        stored = self._stored_observations(features)
         names = [r for r in self.preset.rooms if _split_of_name(r) == split]
         if rooms is not None:
             unknown = [r for r in rooms if r not in names]
@@ -162,10 +172,16 @@ class ObjectNavEnv(gym.Env):
             self._catalog = load_catalog(assets_dir)
             specs = {n: load_spec(n, scenes_dir, self._catalog) for n in names}
             library = library_hash(assets_dir)  # and rendered from the same assets
-            self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings, specs[n], library), specs[n])
-                          for n in names}
+            caches = {n: RoomCache(cache_path(self.root, n), settings, specs[n], library) for n in names}
         else:
-            self.rooms = {n: _Room(RoomCache(cache_path(self.root, n), settings)) for n in names}
+            specs = {}
+            caches = {n: RoomCache(cache_path(self.root, n), settings) for n in names}
+        try:
+            self.rooms = {n: _Room(c, specs.get(n), self._open_features(c)) for n, c in caches.items()}
+        except BaseException:
+            for c in caches.values():
+                c.close()
+            raise
         self.size = self.preset.size
         self.max_steps_override = max_steps
         self.action_space = spaces.Discrete(len(ACTIONS))
@@ -176,6 +192,7 @@ class ObjectNavEnv(gym.Env):
             obs["depth"] = spaces.Box(0.0, 65.535, (self.size, self.size), np.float32)
         if "detections" in self.observations:
             obs["detections"] = spaces.Box(0.0, DETECTION_HIGH, (MAX_DETECTIONS, len(DETECTION_COLUMNS)), np.float32)
+        obs.update(self._feature_spaces(stored))
         self.observation_space = spaces.Dict(obs)
         if split == "train":
             self.episodes: list[Episode] = []
@@ -186,6 +203,49 @@ class ObjectNavEnv(gym.Env):
         self._next_episode = 0
         self._episode: Episode | None = None
         self._done = True
+
+    # --- feature stores ----------------------------------------------------------------------
+    def _stored_observations(self, features: str | None) -> tuple[str, ...]:
+        """The observation names that are not built in (checked against the store once it is open)."""
+        stored = tuple(o for o in self.observations if o not in BUILT_IN)
+        if stored and features is None:
+            found = list_stores(self.root)
+            raise ValueError(f"observations {list(stored)}; expected built-in ones {list(BUILT_IN)}, or arrays "
+                             f"of a feature store chosen with features=NAME (stores in {self.root}: "
+                             f"{found or 'none'})")
+        return stored
+
+    def _open_features(self, cache: RoomCache) -> FeatureStore | None:
+        """The room's folder of the chosen store, checked against its cache and the observation names."""
+        if self.features is None:
+            return None
+        store = FeatureStore(store_folder(self.root, self.features, cache.room), expect={"cache": cache.content_stamp})
+        if store.n_states != cache.graph.n_states:
+            raise FeatureStoreError(store.meta_path, f"{store.n_states} states, but the room cache {cache.path} "
+                                                     f"has {cache.graph.n_states}")
+        bad = [o for o in self._stored_observations(self.features) if o not in store.names]
+        if bad:
+            raise ValueError(f"observations {bad}; expected built-in ones {list(BUILT_IN)} or arrays of feature "
+                             f"store {self.features!r} {list(store.names)}")
+        return store
+
+    def _feature_spaces(self, stored: tuple[str, ...]) -> dict[str, spaces.Box]:
+        """One ``Box`` per stored observation, the same in every room (else a ``ValueError``)."""
+        out = {}
+        for name in stored:
+            kinds = {(r.features.space_shape(name), r.features.dtype(name)) for r in self.rooms.values()}
+            if len(kinds) > 1:
+                raise ValueError(f"feature store {self.features!r}: array {name!r} differs between rooms: "
+                                 f"{sorted((s, str(d)) for s, d in kinds)}")
+            shape, dtype = kinds.pop()
+            # the dtype's finite range: the writer refuses inf and NaN, and infinite bounds make the
+            # env checker warn; a store's values have no tighter bound that holds for every store
+            info = np.finfo(dtype) if dtype.kind == "f" else np.iinfo(dtype)
+            lo, hi = info.min, info.max
+            out[name] = spaces.Box(lo, hi, shape, dtype)
+        for r in self.rooms.values():  # the per-state readers, looked up once rather than on every step
+            r.getters = tuple((name, r.features.getter(name, copy=True)) for name in stored)
+        return out
 
     # --- episode control ---------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -250,6 +310,8 @@ class ObjectNavEnv(gym.Env):
     # --- observations ------------------------------------------------------------------------
     def _observation(self) -> dict[str, Any]:
         obs: dict[str, Any] = {"target": self._target}
+        for name, get in self._room.getters:
+            obs[name] = get(self._state)
         want = self.observations
         if self.backend == "offline":
             c = self._room.cache
@@ -323,6 +385,8 @@ class ObjectNavEnv(gym.Env):
                 p.disconnect(client)
                 room.live = None
             room.cache.close()
+            if room.features is not None:
+                room.features.close()
         self.rooms = {}
 
 

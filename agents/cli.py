@@ -1,0 +1,52 @@
+"""The agents' commands, mounted into ``acrg-bench`` through the ``acrg_bench.commands`` entry-point group.
+
+``acrg-bench pretrain depth|backbone|depth-baseline`` and ``acrg-bench features``; their options
+are the fields of :class:`~agents.config.PretrainArgs` and :class:`~agents.config.FeaturesArgs`.
+Heavy imports (torch and the models) wait until a command runs, so ``acrg-bench --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from agents.config import FeaturesArgs, PretrainArgs, add_arguments, from_namespace
+
+# `pretrain` targets -> PerceptionNet models
+PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add ``pretrain`` and ``features`` to the ``acrg-bench`` sub-parsers (the entry point)."""
+    p = sub.add_parser("pretrain", help="pretrain perception on the train rooms: SARPN depth (with the backbone's "
+                                        "presence head), the backbone alone, or the small depth baseline")
+    p.add_argument("target", choices=sorted(PRETRAIN_TARGETS),
+                   help="depth: SARPN + presence head (its encoder is the backbone); backbone: encoder + presence "
+                        "head; depth-baseline: the FastDepth-class baseline")
+    add_arguments(p, PretrainArgs, exclude=("model",))
+    p.set_defaults(fn=_cmd_pretrain)
+
+    p = sub.add_parser("features", help="write every state's backbone map, detections and depths into a "
+                                        "feature store, for training without a CNN")
+    add_arguments(p, FeaturesArgs)
+    p.set_defaults(fn=_cmd_features)
+
+
+def _cmd_pretrain(args: argparse.Namespace) -> int:
+    from agents.perception.train import format_table, pretrain
+
+    model = PRETRAIN_TARGETS[args.target]
+    result = pretrain(from_namespace(PretrainArgs, args, model=model))
+    print(json.dumps({k: v for k, v in result.items() if not isinstance(v, dict)}, indent=1))
+    if "depth" in result:
+        print(format_table({model: result}))
+    if "backbone" in result:
+        print("backbone probes (test rooms):", json.dumps(result["backbone"]))
+    return 0
+
+
+def _cmd_features(args: argparse.Namespace) -> int:
+    from agents.perception.features import extract
+
+    print(json.dumps(extract(from_namespace(FeaturesArgs, args)), indent=1))
+    return 0

@@ -1,0 +1,68 @@
+"""Perception checkpoints: atomic writes, refusal of other architectures or presets, a content hash.
+
+A checkpoint is a ``torch.save`` dict with ``kind`` (:data:`KIND`), ``format``, ``arch`` (the
+constructor numbers: model, encoder), ``preset``, ``step``, the model ``state``, the optimiser
+state, the random states and the run's arguments. :func:`weights_hash` names the weights alone
+(not the optimiser or the step), so that a feature store stamped with it changes exactly when the
+network does.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from acrg_bullet.roomspec.io import DataFileError
+
+KIND = "acrg-bench perception"
+FORMAT = 1
+
+
+class CheckpointError(DataFileError):
+    """A checkpoint that is missing, unreadable, or made for another architecture or preset."""
+
+
+def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
+    """Write ``payload`` to ``path`` atomically (a temp file in the same folder, then a rename)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save({"kind": KIND, "format": FORMAT, **payload}, tmp)
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
+                    preset: str | None = None) -> dict[str, Any]:
+    """Read a checkpoint; refuse one of another kind, format, architecture (``arch``) or ``preset``."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(path, "no such checkpoint", "train one with `acrg-bench pretrain depth`")
+    try:
+        ck = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as e:  # noqa: BLE001 (torch raises many kinds for a bad file)
+        raise CheckpointError(path, f"not a readable torch checkpoint ({type(e).__name__}: {e})") from None
+    kind = ck.get("kind") if isinstance(ck, dict) else type(ck).__name__
+    if kind != KIND:
+        raise CheckpointError(path, f"not an acrg-bench perception checkpoint (kind {kind!r}, expected {KIND!r})")
+    if ck.get("format") != FORMAT:
+        raise CheckpointError(path, f"checkpoint format {ck.get('format')}, expected {FORMAT}", "retrain it")
+    if arch is not None and ck["arch"] != arch:
+        diff = ", ".join(f"{k}: {ck['arch'].get(k)!r} vs {v!r}" for k, v in arch.items() if ck["arch"].get(k) != v)
+        raise CheckpointError(path, f"made for architecture {ck['arch']}, expected {arch} (differs in {diff})")
+    if preset is not None and ck.get("preset") != preset:
+        raise CheckpointError(path, f"trained on preset {ck.get('preset')!r}, expected {preset!r}",
+                              f"pass --preset {ck.get('preset')} or retrain")
+    return ck
+
+
+def weights_hash(state: dict[str, torch.Tensor]) -> str:
+    """SHA-256 (first 16 hex digits) of a state dict's names, shapes, dtypes and values."""
+    h = hashlib.sha256()
+    for name in sorted(state):
+        t = state[name].detach().cpu().contiguous()
+        h.update(f"{name}:{tuple(t.shape)}:{t.dtype}".encode())
+        h.update(t.reshape(-1).view(torch.uint8).numpy().tobytes() if t.numel() else b"")
+    return h.hexdigest()[:16]

@@ -1,0 +1,164 @@
+"""``acrg-bench features``: every state's perception outputs, written once into a feature store.
+
+Per state, one encoder pass of the pretrained SARPN gives the backbone map (layer4, 512 x 7 x 7),
+layer3 for the DETR rows' RoI features, and the predicted depth; the detector (``oracle`` by
+default, see :mod:`.detect`) turns the cache's ground-truth boxes into DETR rows, ORG rows and
+per-row depths. The store (:mod:`acrg_bullet.data.features`) is named after the detector, sits
+next to the room caches, and is stamped with the checkpoint's weights hash, the detector and its
+settings, and the cache's content stamp, so that readers refuse a stale one. Arrays:
+
+* ``resnet`` float16 [512,7,7] (dense);
+* ``detr`` float16 rows [264], up to 100 per state, padded with label 23 (DETR's format);
+* ``detr_depth`` float16 rows [2]: mean SARPN-predicted and ground-truth depth in each DETR box;
+* ``org`` float16 rows [517] in 22 category slots (ORG's format), ``org_depth`` likewise [2];
+* ``depth_map`` float16 [28,28], the predicted depth at 28 x 28 (with ``--depth-map``, for figures).
+
+Writes are resumable block by block and the finished store is renamed into place atomically.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from tqdm import tqdm
+
+from acrg_bullet.config import TARGET_CATEGORIES
+from acrg_bullet.data.cache import RoomCache, cache_path
+from acrg_bullet.data.features import FeatureSpec, FeatureWriter, features_root
+from acrg_bullet.data.presets import data_dir, get_preset
+from agents.config import FeaturesArgs
+from agents.perception.backbone import load_backbone_weights, normalise01
+from agents.perception.checkpoint import load_checkpoint, weights_hash
+from agents.perception.detect import (
+    DETR_PAD_ROW,
+    MAX_DETR_ROWS,
+    Detector,
+    DetectorInputs,
+    NoiseModel,
+    OracleDetector,
+    target_labels,
+)
+from agents.perception.train import PerceptionNet, autocast, pick_device, set_threads, to_input
+
+log = logging.getLogger(__name__)
+FEATURES_FORMAT = 1
+DEPTH_MAP_SIZE = 28
+N_CATEGORIES = len(TARGET_CATEGORIES)
+
+
+def store_specs(depth_map: bool = False) -> list[FeatureSpec]:
+    """The arrays of a store written by this command."""
+    specs = [
+        FeatureSpec("resnet", "dense", "float16", (512, 7, 7)),
+        FeatureSpec("detr", "rows", "float16", (264,), max_rows=MAX_DETR_ROWS, pad=DETR_PAD_ROW.tolist()),
+        FeatureSpec("detr_depth", "rows", "float16", (2,), max_rows=MAX_DETR_ROWS, pad=[0.0, 0.0]),
+        FeatureSpec("org", "rows", "float16", (517,), max_rows=N_CATEGORIES, pad=[0.0] * 517),
+        FeatureSpec("org_depth", "rows", "float16", (2,), max_rows=N_CATEGORIES, pad=[0.0, 0.0]),
+    ]
+    if depth_map:
+        specs.append(FeatureSpec("depth_map", "dense", "float16", (DEPTH_MAP_SIZE, DEPTH_MAP_SIZE)))
+    return specs
+
+
+def make_detector(name: str, noise_seed: int = 0) -> Detector:
+    if name == "oracle":
+        return OracleDetector()
+    if name == "oracle-noisy":
+        return OracleDetector(noise=NoiseModel(seed=noise_seed))
+    raise ValueError(f"detector {name!r}; expected oracle or oracle-noisy (a learned DETR is a later issue)")
+
+
+def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
+    """The SARPN network of a ``pretrain depth`` checkpoint, and the hash naming its weights."""
+    ck = load_checkpoint(path)
+    if ck["arch"]["model"] != "sarpn":
+        raise ValueError(f"{path}: a {ck['arch']['model']!r} checkpoint; features need a sarpn one "
+                         f"(acrg-bench pretrain depth)")
+    net = PerceptionNet("sarpn", ck["arch"]["encoder"])
+    net.load_state_dict(ck["state"])
+    if backbone_weights:
+        load_backbone_weights(net.encoder, backbone_weights)
+    return net.eval(), weights_hash(net.state_dict())
+
+
+def room_stamps(cache: RoomCache, weights: str, detector: Detector, depth_map: bool,
+                depth_scales: int) -> dict[str, str]:
+    return {"features_format": str(FEATURES_FORMAT), "checkpoint": weights, "detector": detector.name,
+            "detector_settings": json.dumps(detector.settings(), sort_keys=True), "cache": cache.content_stamp,
+            "depth_map": str(depth_map), "depth_scales": str(depth_scales)}
+
+
+@torch.no_grad()
+def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Path, detector: Detector,
+                 batch: int, device: torch.device, bf16: str, depth_map: bool = False, depth_scales: int = 4,
+                 bar: tqdm | None = None) -> int:
+    """Write the store of one room (resuming a partial one); returns the states computed now."""
+    writer = FeatureWriter(folder, cache.graph.n_states, store_specs(depth_map),
+                           room_stamps(cache, weights, detector, depth_map, depth_scales))
+    todo = np.array(writer.pending(), dtype=np.int64)
+    labels = target_labels(cache.kinds)
+    for a in range(0, len(todo), batch):
+        states = todo[a:a + batch]
+        rgb = np.stack([cache.rgb(int(s)) for s in states])
+        depth_gt = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
+        with autocast(device, bf16):
+            depths, _, levels = net(normalise01(to_input(rgb, device)), depth_scales)
+        pred = depths[-1].float()[:, 0].cpu()
+        inputs = DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=labels,
+                                frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
+                                layer4=levels[4].float().cpu(), depth_pred=pred, depth_gt=depth_gt,
+                                states=states, room=cache.room)
+        dets = detector.detect(inputs)
+        dense = {"resnet": levels[4].float().cpu().numpy().astype(np.float16)}
+        if depth_map:
+            small = F.adaptive_avg_pool2d(pred[:, None], DEPTH_MAP_SIZE)[:, 0]
+            dense["depth_map"] = small.numpy().astype(np.float16)
+        packed = [np.arange(len(d.detr), dtype=np.int16) for d in dets]
+        slots = [np.flatnonzero(d.org_present).astype(np.int16) for d in dets]
+        rows = {"detr": [(d.detr.astype(np.float16), s) for d, s in zip(dets, packed)],
+                "detr_depth": [(d.detr_depth.astype(np.float16), s) for d, s in zip(dets, packed)],
+                "org": [(d.org[sl].astype(np.float16), sl) for d, sl in zip(dets, slots)],
+                "org_depth": [(d.org_depth[sl].astype(np.float16), sl) for d, sl in zip(dets, slots)]}
+        writer.write(states.tolist(), dense, rows)
+        if bar is not None:
+            bar.update(len(states))
+    writer.finish()
+    return len(todo)
+
+
+def extract(args: FeaturesArgs, progress: bool = True) -> dict:
+    """Write the store ``args.detector`` for every room of the preset; returns timings and sizes."""
+    preset = get_preset(args.preset)
+    root = data_dir(args.data_dir) / preset.name
+    set_threads(args.threads)
+    device = pick_device(args.device)
+    ck = Path(args.checkpoint) if args.checkpoint else root / "perception" / "sarpn" / "best.pt"
+    net, weights = load_perception(ck, args.backbone_weights)
+    net.to(device, memory_format=torch.channels_last)
+    detector = make_detector(args.detector, args.noise_seed)
+    rooms = args.rooms or list(preset.rooms)
+    unknown = [r for r in rooms if r not in preset.rooms]
+    if unknown:
+        raise ValueError(f"rooms {unknown} are not in preset {preset.name!r}")
+    caches = [RoomCache(cache_path(root, r)) for r in rooms]
+    store = features_root(root, detector.name)
+    total = sum(c.graph.n_states for c in caches)
+    bar = tqdm(total=total, desc=f"features {detector.name}", unit="state", disable=not progress)
+    t0, done = time.perf_counter(), 0
+    for c in caches:
+        done += extract_room(net, weights, c, store / c.room, detector, args.batch_size, device, args.bf16,
+                             args.depth_map, args.depth_scales, bar)
+        bar.refresh()
+        c.close()
+    bar.close()
+    seconds = time.perf_counter() - t0
+    size = sum(f.stat().st_size for f in store.rglob("*") if f.is_file())
+    return {"store": str(store), "rooms": len(rooms), "states": total, "computed": done,
+            "seconds": round(seconds, 1), "states_per_s": round(done / seconds, 1) if done else None,
+            "bytes": size, "bytes_per_state": round(size / max(total, 1)), "checkpoint": str(ck), "weights": weights}

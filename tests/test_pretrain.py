@@ -1,0 +1,181 @@
+"""Perception pretraining and feature extraction on the tiny preset: resumable, guarded, stamped, served.
+
+One fixture (``perception_run``) trains SARPN for a few steps on tiny (a randomly initialised
+network, a handful of SARPN batches, two extra views per room); the tests read its outputs.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import shutil
+
+import numpy as np
+import pytest
+import torch
+
+from agents.config import PretrainArgs
+
+STEPS = 4
+
+
+def _args(root, out, **kw) -> PretrainArgs:
+    base = dict(preset="tiny", data_dir=str(root), out=str(out), steps=STEPS, batch_size=2, extra_views=2,
+                views_renderer="tiny", val_every=2, val_states=4, test_states=6, probe_states=24, log_every=1,
+                threads=1, seed=3)
+    return PretrainArgs(**{**base, **kw})
+
+
+@pytest.fixture(scope="session")
+def perception_run(tiny_data, tmp_path_factory):
+    from agents.perception.train import pretrain
+
+    torch.set_num_threads(1)
+    out = tmp_path_factory.mktemp("perception") / "sarpn"
+    result = pretrain(_args(tiny_data, out), progress=False)
+    return tiny_data, out, result
+
+
+def test_pretrain_writes_its_run_folder(perception_run):
+    _, out, result = perception_run
+    for name in ("best.pt", "last.pt", "metrics.json", "log.csv", "config.json"):
+        assert (out / name).is_file(), name
+    assert any((out / "tb").iterdir())
+    m = json.loads((out / "metrics.json").read_text())
+    assert m == json.loads(json.dumps(result))
+    assert m["steps"] == STEPS and m["extra_views"] == 2 * 2  # two train rooms in tiny
+    for key in ("AbsRel", "RMSE", "delta1"):
+        assert np.isfinite(m["depth"][key]) and np.isfinite(m["mean_depth_baseline"][key])
+    assert 0 <= m["backbone"]["presence_map"] <= 1
+    rows = (out / "log.csv").read_text().splitlines()
+    assert rows[0] == "group,step,name,value" and any(r.startswith("val,") for r in rows)
+
+
+def test_resume_continues_exactly(perception_run, tmp_path):
+    from agents.perception.checkpoint import load_checkpoint, weights_hash
+    from agents.perception.train import pretrain
+
+    root, out, _ = perception_run
+    part = tmp_path / "resumed"
+    assert pretrain(_args(root, part), progress=False, stop_after=3) is None  # killed after step 3
+    assert load_checkpoint(part / "last.pt")["step"] == 2  # step 3 was lost with the kill
+    pretrain(_args(root, part, resume=True), progress=False)
+    a, b = load_checkpoint(out / "last.pt"), load_checkpoint(part / "last.pt")
+    assert a["step"] == b["step"] == STEPS
+    assert weights_hash(a["state"]) == weights_hash(b["state"])
+
+
+def test_non_finite_loss_stops_with_the_step(perception_run, tmp_path, monkeypatch):
+    import agents.perception.train as T
+
+    root, out, _ = perception_run
+    real = T.sarpn_loss
+    calls = {"n": 0}
+
+    def broken(*a, **k):
+        calls["n"] += 1
+        total, terms = real(*a, **k)
+        return (total * float("nan"), terms) if calls["n"] == 3 else (total, terms)
+
+    monkeypatch.setattr(T, "sarpn_loss", broken)
+    with pytest.raises(T.NonFiniteLoss, match="step 2"):
+        T.pretrain(_args(root, tmp_path / "nan"), progress=False)
+    assert T.load_checkpoint(tmp_path / "nan" / "last.pt")["step"] == 2
+
+
+def test_checkpoints_of_another_architecture_or_preset_are_refused(perception_run, tmp_path):
+    from agents.perception.checkpoint import CheckpointError, load_checkpoint
+
+    _, out, _ = perception_run
+    with pytest.raises(CheckpointError, match="architecture"):
+        load_checkpoint(out / "best.pt", {"model": "small", "encoder": None})
+    with pytest.raises(CheckpointError, match="preset 'tiny'"):
+        load_checkpoint(out / "best.pt", preset="mini")
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="junk.pt"):
+        load_checkpoint(tmp_path / "junk.pt")
+
+
+def test_training_is_deterministic(perception_run, tmp_path):
+    from agents.perception.checkpoint import load_checkpoint, weights_hash
+    from agents.perception.train import pretrain
+
+    root, out, _ = perception_run
+    pretrain(_args(root, tmp_path / "again"), progress=False, stop_after=3)
+    a = load_checkpoint(tmp_path / "again" / "last.pt")
+    pretrain(_args(root, tmp_path / "again2"), progress=False, stop_after=3)
+    b = load_checkpoint(tmp_path / "again2" / "last.pt")
+    assert weights_hash(a["state"]) == weights_hash(b["state"])
+
+
+@pytest.fixture(scope="session")
+def feature_store(perception_run, tmp_path_factory):
+    """The oracle store of the smallest tiny room, written with the fixture's checkpoint."""
+    from acrg_bullet.data.cache import RoomCache, cache_path
+    from acrg_bullet.data.presets import get_preset
+    from agents.config import FeaturesArgs
+    from agents.perception.features import extract
+
+    root, out, _ = perception_run
+    preset = get_preset("tiny")
+    sizes = {r: RoomCache(cache_path(root / "tiny", r)).graph.n_states for r in preset.rooms}
+    room = min(sizes, key=sizes.get)
+    data = tmp_path_factory.mktemp("feat")
+    shutil.copytree(root / "tiny", data / "tiny")
+    args = FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(out / "best.pt"), rooms=[room],
+                        batch_size=32, threads=1, depth_map=True)
+    return data, room, extract(args, progress=False), args
+
+
+def test_features_store_holds_every_state(feature_store):
+    from acrg_bullet.data.cache import RoomCache, cache_path
+    from acrg_bullet.data.features import FeatureStore, features_root
+
+    data, room, summary, _ = feature_store
+    cache = RoomCache(cache_path(data / "tiny", room))
+    store = FeatureStore(features_root(data / "tiny", "oracle") / room, verify=True)
+    assert store.n_states == cache.graph.n_states == summary["states"]
+    assert store.space_shape("resnet") == (512, 7, 7) and store.space_shape("detr") == (100, 264)
+    assert store.space_shape("org") == (22, 517) and store.space_shape("depth_map") == (28, 28)
+    detr = store.get_batch("detr", np.arange(store.n_states)).astype(np.float32)
+    real = detr[..., 257] != 23
+    assert real.any() and (detr[~real][:, :257] == 0).all()
+    assert set(np.unique(detr[real][:, 257])) <= set(range(1, 23))
+    assert (detr[real][:, 260:264] <= 300).all()
+    assert store.stamps["cache"] == cache.content_stamp
+    assert store.stamps["detector"] == "oracle"
+
+
+def test_features_resume_and_skip_finished_rooms(feature_store):
+    from agents.perception.features import extract
+
+    data, room, summary, args = feature_store
+    again = extract(args, progress=False)  # complete and current: nothing to compute
+    assert again["computed"] == 0 and again["states"] == summary["states"]
+
+
+def test_env_serves_the_feature_store(feature_store):
+    from gymnasium.utils.env_checker import check_env
+
+    from acrg_bullet.config import parse_room_name, split_of
+    from acrg_bullet.task.env import ObjectNavEnv
+
+    data, room, _, _ = feature_store
+    split = split_of(parse_room_name(room)[1])
+    env = ObjectNavEnv("tiny", split, data_dir=data, rooms=[room], features="oracle",
+                       observations=("resnet", "detr", "detr_depth"))
+    obs, _ = env.reset(seed=0)
+    assert obs["resnet"].shape == (512, 7, 7) and obs["detr"].shape == (100, 264)
+    check_env(env, skip_render_check=True)
+    env.close()
+
+
+def test_config_is_the_help(capsys):
+    from acrg_bullet.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["pretrain", "--help"])
+    text = capsys.readouterr().out
+    for f in dataclasses.fields(PretrainArgs):
+        if f.name != "model":
+            assert "--" + f.name.replace("_", "-") in text
