@@ -13,6 +13,7 @@ anything else is rebuilt.
 from __future__ import annotations
 
 import json
+import logging
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,11 +27,12 @@ from acrg_bullet.data.cache import DEPTH_SCALE, quantise_depth, spec_hash
 from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.spec import RoomSpec
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
-from acrg_bullet.sim.render import connect_rendering, view_matrix
+from acrg_bullet.sim.render import RendererError, connect_rendering, view_matrix
 from acrg_bullet.sim.visibility import instance_ids, instance_stats, min_pixels
 from acrg_bullet.sim.world import load_room
 
-VIEWS_FORMAT = 1
+log = logging.getLogger(__name__)
+VIEWS_FORMAT = 2  # 2: "auto" asks for EGL first (1 took resolve_backend's auto, TinyRenderer here)
 PITCH_RANGE = (-15.0, 45.0)  # degrees down; the grid has 0 and 30
 OFFSET = GRID_SIZE / 4  # how far off the lattice point a view may stand, metres
 
@@ -58,7 +60,7 @@ def _stamps(spec: RoomSpec, n: int, size: int, seed: int, renderer: str) -> dict
 def render_views(spec: RoomSpec, n: int, size: int, seed: int, renderer: str = "auto") -> ViewSet:
     """Render ``n`` random off-grid views of ``spec`` (seeded by ``seed`` and the room name)."""
     rng = np.random.default_rng([seed, *spec.name.encode()])
-    client, rend = connect_rendering(None if renderer == "auto" else renderer, size)
+    client, rend = _connect(renderer, size)
     try:
         room = load_room(spec, client, load_catalog())
         cells = walkable_cells(room, walk_on_ids(room))
@@ -81,6 +83,18 @@ def render_views(spec: RoomSpec, n: int, size: int, seed: int, renderer: str = "
     finally:
         rend.close()
         p.disconnect(client)
+
+
+def _connect(renderer: str, size: int):
+    """A rendering client: ``auto`` asks for EGL (its shading differs from the caches' TinyRenderer, which
+    is augmentation too) and falls back to TinyRenderer where EGL does not work."""
+    if renderer != "auto":
+        return connect_rendering(renderer, size)
+    try:
+        return connect_rendering("egl", size)
+    except RendererError as e:
+        log.info("extra views: EGL unavailable (%s); using TinyRenderer", e)
+        return connect_rendering("tiny", size)
 
 
 def load_or_render_views(preset_root: Path, spec: RoomSpec, n: int, size: int, seed: int,

@@ -1,0 +1,101 @@
+"""Method and variant names -> networks and agents (the one place that maps a name to a constructor).
+
+``build(method, variant)`` gives the trainable network (``random`` has none); ``make_agent`` gives
+an :class:`~acrg_bullet.task.agent.Agent` for any method, ``random`` included. ``acrg``'s variants
+live in :mod:`agents.methods.acrg` (``VARIANTS``, ``build_acrg``), imported when first asked for.
+"""
+
+from __future__ import annotations
+
+from torch import nn
+
+from acrg_bullet.task.agent import Agent
+from agents.methods.base import NavigationModel
+
+METHODS = ("random", "bc", "org", "vtnet", "acrg")
+_FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
+    "random": ("random",),
+    "bc": ("bc",),
+    "org": ("org",),
+    "vtnet": ("vtnet", "vtnet-release"),
+}
+
+
+def _check_method(method: str) -> None:
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}")
+
+
+def variants(method: str) -> list[str]:
+    """The variant names of ``method``; the first is its default (the method's own name)."""
+    _check_method(method)
+    if method == "acrg":
+        from agents.methods.acrg import VARIANTS  # lazily: written separately, heavy variant table
+
+        return list(VARIANTS)
+    return list(_FIXED_VARIANTS[method])
+
+
+def _check_variant(method: str, variant: str | None) -> str:
+    names = variants(method)
+    variant = names[0] if variant is None else variant
+    if variant not in names:
+        raise ValueError(f"unknown variant {variant!r} of method {method!r}; expected one of {', '.join(names)}")
+    return variant
+
+
+def build(method: str, variant: str | None = None) -> nn.Module:
+    """The network of ``method`` (and ``variant``; None: the default), freshly initialised.
+
+    Returns:
+        A :class:`~agents.methods.base.NavigationModel` (``org``, ``vtnet``, ``acrg``) or a
+        :class:`~agents.methods.reactive.ReactiveModel` (``bc``); both have ``observations``,
+        ``initial_state``, ``forward`` and ``forward_sequence``.
+
+    Raises:
+        ValueError: an unknown method or variant (the message lists the valid names), or ``random``,
+            which has no network (use :func:`make_agent`).
+    """
+    variant = _check_variant(method, variant)
+    if method == "random":
+        raise ValueError("method 'random' has no network to build; use make_agent('random', seed=...)")
+    if method == "bc":
+        from agents.methods.reactive import ReactiveModel
+
+        return ReactiveModel()
+    if method == "org":
+        from agents.methods.org import ORGVisual
+
+        return NavigationModel(ORGVisual())
+    if method == "vtnet":
+        from agents.methods.vtnet import VARIANTS, VTNetVisual
+
+        return NavigationModel(VTNetVisual(**VARIANTS[variant]))
+    from agents.methods.acrg import build_acrg
+
+    return build_acrg(variant)
+
+
+def make_agent(method: str, variant: str | None = None, *, model: nn.Module | None = None, seed: int = 0,
+               greedy: bool = True, device: str | None = None) -> Agent:
+    """An :class:`~acrg_bullet.task.agent.Agent` for ``method``.
+
+    Args:
+        method: one of :data:`METHODS`.
+        variant: its variant (None: the default); checked even when ``model`` is given.
+        model: trained network to act with (None: a fresh one from :func:`build`); ignored by ``random``.
+        seed: the random stream of ``random``, and of sampling when ``greedy`` is False.
+        greedy: argmax actions (evaluation) rather than sampled ones.
+        device: where the network runs (None: where its parameters are).
+
+    Raises:
+        ValueError: an unknown method or variant.
+    """
+    variant = _check_variant(method, variant)
+    if method == "random":
+        from agents.methods.random import RandomAgent
+
+        return RandomAgent(seed)
+    from agents.methods.agent import ModelAgent
+
+    return ModelAgent(build(method, variant) if model is None else model, greedy=greedy, seed=seed, device=device)

@@ -1,0 +1,154 @@
+"""VTNet: the visual transformer network of Du et al. 2021 ("VTNet: Visual Transformer Network for ObjectNav").
+
+A spatial-aware local descriptor (one token per DETR row: its feature, label, box, score and
+whether it is the target) is encoded by a transformer encoder; a position-aware global descriptor
+(the ResNet map plus a fixed sine embedding of its 7 x 7 positions) gives the decoder's 49 queries;
+the decoder's 49 x 256 output is reduced to 49 x 64 and the previous action becomes a 50th token
+(3200 inputs to the shared policy). Layer sizes follow the public code's ``VTNetModel``; the paper's
+table sets 4 heads and 2 layers (the release: 8 heads, 6 + 6 layers, variant ``vtnet-release``).
+The transformer and the sine embedding are ACRG's (:mod:`agents.methods.attention`): the same
+DETR blocks, so each is defined once. See ``docs/methods/vtnet.md``.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from agents.methods.attention import Transformer, sine_position_embedding
+from agents.methods.base import Observations, Visual
+from agents.methods.policy import N_ACTIONS, weights_init
+from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_FEATURE, DETR_LABEL, DETR_SCORE, NO_OBJECT
+
+RELU_GAIN = nn.init.calculate_gain("relu")
+VARIANTS: dict[str, dict[str, int]] = {
+    "vtnet": {"nhead": 4, "num_encoder_layers": 2, "num_decoder_layers": 2},  # the paper's complexity table
+    "vtnet-release": {"nhead": 8, "num_encoder_layers": 6, "num_decoder_layers": 6},  # the public code's defaults
+}
+
+
+def top_per_label(rows: torch.Tensor, n_labels: int = NO_OBJECT + 1) -> torch.Tensor:
+    """The public code's DETR preprocessing: the top-scoring row of each label, in label order, then zeros.
+
+    The "no object" row (label 23) is zeroed too (``--detr-padding``, on by default), so a state
+    without detections gives all-zero rows.
+
+    Args:
+        rows: [N, R, 264] DETR rows (label 1..22, 23 = no object).
+        n_labels: labels 0 .. n_labels - 1 that are looked for (the public code: 0..23).
+
+    Returns:
+        [N, R, 264]: the kept rows first (ascending label; ties go to the first row), zeros after.
+    """
+    n, r, _ = rows.shape
+    labels = rows[..., DETR_LABEL].round().long()  # [N, R]
+    match = labels.unsqueeze(1) == torch.arange(n_labels, device=rows.device)[None, :, None]  # [N, L, R]
+    scores = rows[..., DETR_SCORE].unsqueeze(1).masked_fill(~match, float("-inf"))
+    best = scores.argmax(-1)  # [N, L]: first maximum
+    keep = match.any(-1)
+    keep[:, NO_OBJECT:] = False
+    picked = rows.gather(1, best.unsqueeze(-1).expand(-1, -1, rows.shape[-1])) * keep.unsqueeze(-1)
+    order = torch.argsort((~keep).to(torch.uint8), dim=1, stable=True)  # kept labels first, in label order
+    picked = picked.gather(1, order.unsqueeze(-1).expand_as(picked))
+    out = rows.new_zeros(rows.shape)
+    m = min(r, n_labels)
+    out[:, :m] = picked[:, :m]
+    return out
+
+
+class LocalDescriptor(nn.Module):
+    """Spatial-aware local descriptor: ``[ReLU(Linear(feature)), label, box / 300, score, indicator]`` per row.
+
+    Args:
+        feature_dim: DETR feature width, 256.
+        d_model: token width, 256 (the feature goes to ``d_model - 7``: 249).
+    """
+
+    def __init__(self, feature_dim: int = 256, d_model: int = 256):
+        super().__init__()
+        self.embed = nn.Sequential(nn.Linear(feature_dim, d_model - 7), nn.ReLU())
+
+    def forward(self, rows: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+        """``rows`` [N, R, 264] (after :func:`top_per_label`), ``target`` long [N] -> tokens [N, R, 256]."""
+        label = rows[..., DETR_LABEL:DETR_LABEL + 1]
+        # the target's label is its index + 1; zeroed rows have label 0 and never match
+        indicator = (label.round() == (target.long() + 1)[:, None, None]).to(rows.dtype)
+        return torch.cat([self.embed(rows[..., DETR_FEATURE]), label,  # the raw label 1..22, as the public code
+                          rows[..., DETR_BOX] / BOX_FRAME, rows[..., DETR_SCORE:DETR_SCORE + 1], indicator], dim=-1)
+
+
+class GlobalDescriptor(nn.Module):
+    """Position-aware global descriptor: ``ReLU(Conv1x1(resnet)) + P``, ``P`` the fixed sine embedding.
+
+    ``P`` is :func:`~agents.methods.attention.sine_position_embedding` (DETR's, y half then x half;
+    the public code's ``get_gloabal_pos_embedding``), [1, d_model, size, size].
+
+    Args:
+        in_channels: backbone channels, 512.
+        d_model: token width, 256.
+        size: side of the map, 7.
+    """
+
+    def __init__(self, in_channels: int = 512, d_model: int = 256, size: int = 7):
+        super().__init__()
+        self.conv = nn.Conv2d(in_channels, d_model, 1)
+        self.register_buffer("position", sine_position_embedding(size, d_model), persistent=False)
+
+    def forward(self, resnet: torch.Tensor) -> torch.Tensor:
+        """[N, 512, 7, 7] -> queries [N, 49, 256]."""
+        return (F.relu(self.conv(resnet)) + self.position).flatten(2).transpose(1, 2)
+
+
+class VTNetVisual(Visual):
+    """VTNet's visual representation: 49 transformer outputs reduced to 64-d, plus a 64-d action token (50 x 64).
+
+    Args:
+        nhead: attention heads (4 in the paper's table, 8 in the release).
+        num_encoder_layers: encoder layers (2; release 6).
+        num_decoder_layers: decoder layers (2; release 6).
+        dim_feedforward: feed-forward width, 512.
+        dropout: dropout inside the transformer, 0.1.
+        d_model: token width, 256.
+        token_dim: width of each of the 50 output tokens, 64.
+        rep_dropout: dropout after the token reduction (the public code's ``dropout_rate``, 0).
+    """
+
+    observations = ("resnet", "detr")
+    output_dim = 3200
+
+    def __init__(self, nhead: int = 4, num_encoder_layers: int = 2, num_decoder_layers: int = 2,
+                 dim_feedforward: int = 512, dropout: float = 0.1, d_model: int = 256, token_dim: int = 64,
+                 rep_dropout: float = 0.0):
+        super().__init__()
+        self.local_descriptor = LocalDescriptor(256, d_model)
+        self.global_descriptor = GlobalDescriptor(512, d_model)
+        # DETR's post-norm encoder-decoder: no positions in the encoder; the decoder's input is zeros and
+        # the global descriptor enters as its query positions, then a final LayerNorm
+        self.transformer = Transformer(d_model, nhead, num_encoder_layers, dim_feedforward, dropout,
+                                       decoder_layers=num_decoder_layers)
+        self.visual_rep_embedding = nn.Sequential(
+            nn.Linear(d_model, 128), nn.ReLU(), nn.Linear(128, token_dim), nn.ReLU(), nn.Dropout(rep_dropout))
+        self.embed_action = nn.Linear(N_ACTIONS, token_dim)
+        self.output_dim = (7 * 7 + 1) * token_dim
+        self.reset_parameters()
+
+    def reset_parameters(self) -> None:
+        """The public code's init order: the transformer's xavier, then ``weights_init``, then the ReLU gain.
+
+        ``weights_init`` reaches every ``Linear``/``Conv`` (the attention's ``out_proj`` included, not
+        its ``in_proj``); the global descriptor's conv is then scaled by the ReLU gain.
+        """
+        self.transformer.reset_parameters()
+        self.apply(weights_init)
+        with torch.no_grad():
+            self.global_descriptor.conv.weight.mul_(RELU_GAIN)
+
+    def forward(self, obs: Observations, prev_action: torch.Tensor) -> torch.Tensor:
+        """``resnet`` [N,512,7,7], ``detr`` [N,100,264], ``target`` [N], ``prev_action`` [N,6] -> [N, 3200]."""
+        local = self.local_descriptor(top_per_label(obs["detr"]), obs["target"])  # [N, 100, 256]
+        queries = self.global_descriptor(obs["resnet"])  # [N, 49, 256]
+        out = self.transformer(local, queries)  # [N, 49, 256]
+        tokens = self.visual_rep_embedding(out)  # [N, 49, 64]
+        action = F.relu(self.embed_action(prev_action)).unsqueeze(1)  # [N, 1, 64]
+        return torch.cat([tokens, action], dim=1).flatten(1)
