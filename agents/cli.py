@@ -1,8 +1,10 @@
 """The agents' commands, mounted into ``acrg-bench`` through the ``acrg_bench.commands`` entry-point group.
 
-``acrg-bench pretrain depth|backbone|depth-baseline`` and ``acrg-bench features``; their options
-are the fields of :class:`~agents.config.PretrainArgs` and :class:`~agents.config.FeaturesArgs`.
-Heavy imports (torch and the models) wait until a command runs, so ``acrg-bench --help`` stays fast.
+``acrg-bench pretrain depth|backbone|depth-baseline``, ``acrg-bench features`` and ``acrg-bench
+train``; their options are the fields of :class:`~agents.config.PretrainArgs`,
+:class:`~agents.config.FeaturesArgs` and :class:`~agents.config.TrainArgs`. Heavy imports (torch and
+the models) wait until a command runs, so ``acrg-bench --help`` stays fast; the variant list of
+``train --help`` is read only when that help is shown.
 """
 
 from __future__ import annotations
@@ -10,7 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from agents.config import FeaturesArgs, PretrainArgs, add_arguments, from_namespace
+from agents.config import FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
 
 # `pretrain` targets -> PerceptionNet models
 PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}
@@ -31,6 +33,36 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     add_arguments(p, FeaturesArgs)
     p.set_defaults(fn=_cmd_features)
 
+    p = sub.add_parser("train", help="train a navigation method on the feature store: imitation, then A3C; "
+                                     "the best val checkpoint is kept")
+    p.add_argument("--method", required=True, help="random, bc, org, vtnet or acrg")
+    p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
+    add_arguments(p, TrainArgs, exclude=("method", "variant"))
+    p.set_defaults(fn=_cmd_train)
+
+
+class _LazyHelp:
+    """A help text computed when argparse formats it (the variant names need torch and the models)."""
+
+    def __init__(self, make):
+        self.make = make
+
+    def __str__(self) -> str:
+        return self.make()
+
+    def strip(self) -> str:
+        return str(self).strip()
+
+    def __mod__(self, params) -> str:
+        return str(self) % params
+
+
+def _variant_help() -> str:
+    from agents.methods.registry import METHODS, variants
+
+    listed = "; ".join(f"{m}: {', '.join(variants(m))}" for m in METHODS if m != "random")
+    return f"the method's variant (default: the method's own). Variants: {listed}"
+
 
 def _cmd_pretrain(args: argparse.Namespace) -> int:
     from agents.perception.train import format_table, pretrain
@@ -49,4 +81,19 @@ def _cmd_features(args: argparse.Namespace) -> int:
     from agents.perception.features import extract
 
     print(json.dumps(extract(from_namespace(FeaturesArgs, args)), indent=1))
+    return 0
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    import sys
+
+    from agents.perception.train import NonFiniteLoss
+    from agents.train.run import train
+
+    try:
+        result = train(from_namespace(TrainArgs, args))
+    except NonFiniteLoss as e:
+        print(f"acrg-bench train: error: {e}", file=sys.stderr)
+        return 2
+    print(json.dumps(result, indent=1))
     return 0

@@ -3,8 +3,8 @@
 CleanRL's ``Args`` habit: every hyperparameter is a field with a default and a one-line doc
 (``field(metadata={"help": ...})``); :func:`add_arguments` turns a dataclass into argparse options
 and :func:`from_namespace` back, and the full config is saved into every run directory.
-Per-preset defaults (the pretraining budget, the extra views) live in :data:`PRETRAIN_BUDGET` and
-:data:`EXTRA_VIEWS`, one place each.
+Per-preset defaults (the pretraining budget, the extra views, the training scale) live in
+:data:`PRETRAIN_BUDGET`, :data:`EXTRA_VIEWS` and :data:`TRAIN_SCALE`, one place each.
 """
 
 from __future__ import annotations
@@ -26,6 +26,11 @@ EXTRA_VIEWS = {"tiny": 4, "mini": 400, "paper": 1000}
 
 def _help(text: str, default: Any = dataclasses.MISSING) -> Any:
     return field(default=default, metadata={"help": text})
+
+
+def _scale(text: str) -> Any:
+    """A field whose default comes from the preset's :data:`TRAIN_SCALE` entry."""
+    return _help(text + " (default: the preset's, TRAIN_SCALE in agents/config.py)", None)
 
 
 @dataclass
@@ -80,6 +85,90 @@ class FeaturesArgs:
     device: str = _help("auto, cpu or cuda", "auto")
     bf16: str = _help("bf16 autocast: auto, on or off", "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
+
+
+# `train` per preset: the fields of TrainArgs whose default is None. tiny is the test suite's few
+# seconds; mini is sized to about an hour per method on this 2-core machine (bench/bench_train.py
+# gives the frames per second); paper is the paper's schedule (2M episodes, 16 workers).
+TRAIN_SCALE: dict[str, dict[str, int]] = {
+    "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
+             "dagger_rounds": 2, "dagger_episodes": 4, "val_every": 4, "checkpoint_every": 4, "log_every": 2},
+    "mini": {"workers": 2, "envs": 8, "episodes": 10_000, "imitation_epochs": 20, "imitation_samples": 2048,
+             "dagger_rounds": 6, "dagger_episodes": 256, "val_every": 1000, "checkpoint_every": 500, "log_every": 64},
+    "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
+              "dagger_rounds": 10, "dagger_episodes": 2000, "val_every": 20_000, "checkpoint_every": 5000,
+              "log_every": 1000},
+}
+IMITATION_MODES = ("auto", "attention", "dagger", "none")
+
+
+@dataclass
+class TrainArgs:
+    """``acrg-bench train``: imitation (where the method has it), then A3C; selection on val, never test.
+
+    Fields left at None take the preset's value from :data:`TRAIN_SCALE` (:meth:`resolved`).
+    """
+
+    method: str = _help("random, bc, org, vtnet or acrg", "acrg")
+    variant: str | None = _help("the method's variant (default: the method's own)", None)
+    preset: str = _help("preset whose train rooms are trained on (val selects the checkpoint)", "mini")
+    data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
+    out: str | None = _help("run folder (default: <data>/<preset>/runs/<method>[-<variant>]-s<seed>)", None)
+    features: str = _help("feature store the env serves observations from", "oracle")
+    rooms: list[str] | None = _help("only these train rooms", None)
+    seed: int = _help("seed of episodes, sampling, dropout and initialisation", 0)
+    device: str = _help("auto, cpu or cuda (the workers' forward and backward passes)", "auto")
+    threads: int = _help("torch CPU threads per A3C worker (1 with workers = cores; imitation uses threads x "
+                         "workers)", 1)
+    workers: int | None = _scale("A3C worker processes (Hogwild); 1 runs in this process, deterministically")
+    envs: int | None = _scale("environments per worker, stepped in lockstep with batched forward passes")
+    episodes: int | None = _scale("A3C training episodes (bc: 0, behaviour cloning only)")
+    max_steps: int = _help("training step limit per episode (one update per episode)", 50)
+    lr: float = _help("SharedAdam learning rate of the parameters not pretrained", 1e-4)
+    lr_pretrained: float = _help("learning rate of the parameters that imitation trained", 1e-5)
+    adam_eps: float = _help("SharedAdam epsilon (public code: 1e-3; amsgrad, betas 0.9 / 0.999)", 1e-3)
+    gamma: float = _help("discount", 0.99)
+    tau: float = _help("GAE lambda", 1.0)
+    entropy: float = _help("entropy bonus weight", 0.01)
+    value_weight: float = _help("value loss weight (loss = policy + value_weight x value)", 0.5)
+    grad_clip: float = _help("gradient norm clip of each A3C update", 100.0)
+    bf16: str = _help("bf16 autocast of the learning pass: on or off (bench/bench_train.py measures both)", "off")
+    learn_chunk: int = _help("frames per checkpointed chunk of the learning pass beyond which the visual part is "
+                             "recomputed in the backward: bounds a worker's memory, about 8 MB per ACRG frame and "
+                             "15 per VTNet frame (0: no bound)", 32)
+    imitation: str = _help("auto (attention pretraining for vtnet and acrg unless the variant skips it, DAgger "
+                           "for bc, none for org), attention, dagger or none", "auto")
+    imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
+    imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
+    imitation_batch: int = _help("imitation batch size (states; DAgger: episodes x steps)", 128)
+    imitation_lr: float = _help("AdamW learning rate of imitation", 1e-4)
+    imitation_weight_decay: float = _help("AdamW weight decay of imitation", 1e-4)
+    imitation_lr_step: int = _help("epochs between x0.1 cuts of the imitation learning rate (StepLR)", 10)
+    imitation_clip: float = _help("gradient norm clip of imitation", 0.1)
+    dagger_rounds: int | None = _scale("DAgger rounds (round 0 follows the expert)")
+    dagger_episodes: int | None = _scale("episodes collected per DAgger round")
+    dagger_epochs: int = _help("epochs over the aggregated DAgger data per round", 4)
+    dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
+    val_every: int | None = _scale("A3C episodes between validations (keeps best.pt by val success)")
+    val_episodes: int | None = _help("val episodes per validation (default: all)", None)
+    val_max_steps: int | None = _help("step limit of validation episodes (default: the task's 100 / 200; "
+                                      "smaller only for smoke tests)", None)
+    val_envs: int = _help("environments stepped together in validation", 8)
+    checkpoint_every: int | None = _scale("A3C episodes between checkpoints (last.pt)")
+    log_every: int | None = _scale("A3C episodes between TensorBoard/CSV rows")
+    resume: bool = _help("continue from the run folder's last checkpoint", False)
+
+    def resolved(self) -> TrainArgs:
+        """A copy with every None scale field filled from :data:`TRAIN_SCALE` of the preset (bc: 0 episodes)."""
+        if self.preset not in TRAIN_SCALE:
+            raise ValueError(f"unknown preset {self.preset!r}; expected one of {sorted(TRAIN_SCALE)}")
+        if self.imitation not in IMITATION_MODES:
+            raise ValueError(f"imitation {self.imitation!r}; expected one of {', '.join(IMITATION_MODES)}")
+        scale = dict(TRAIN_SCALE[self.preset])
+        if self.method == "bc":
+            scale["episodes"] = 0  # the reactive baseline is behaviour cloning only
+        fill = {k: v for k, v in scale.items() if getattr(self, k) is None}
+        return dataclasses.replace(self, **fill)
 
 
 def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...] = ()) -> argparse.ArgumentParser:

@@ -5,7 +5,7 @@ network, so ``pretrain`` adds ``--extra-views`` views per train room at random p
 walkable area (up to a quarter cell off the lattice), random headings (0-360) and random pitches
 (-15 to 45 degrees down). EGL's shading differs from TinyRenderer's, which is augmentation as
 well; where EGL fails, TinyRenderer renders them. One HDF5 file per room,
-``<data>/<preset>/perception/views/<Room>.h5``, written atomically and stamped with the room
+``<data>/<preset>/perception/views/<renderer>/<Room>.h5``, written atomically and stamped with the room
 spec's hash, the asset library's hash, the renderer, the seed and the count: a file made from
 anything else is rebuilt.
 """
@@ -48,8 +48,9 @@ class ViewSet:
     renderer: str
 
 
-def views_path(preset_root: Path, room: str) -> Path:
-    return preset_root / "perception" / "views" / f"{room}.h5"
+def views_path(preset_root: Path, room: str, renderer: str = "auto") -> Path:
+    """One file per room and requested renderer, so that runs asking for different ones do not take turns."""
+    return preset_root / "perception" / "views" / renderer / f"{room}.h5"
 
 
 def _stamps(spec: RoomSpec, n: int, size: int, seed: int, renderer: str) -> dict[str, str]:
@@ -100,7 +101,7 @@ def _connect(renderer: str, size: int):
 def load_or_render_views(preset_root: Path, spec: RoomSpec, n: int, size: int, seed: int,
                          renderer: str = "auto") -> ViewSet:
     """The room's extra views from its file when its stamps match, else rendered and written (atomically)."""
-    path = views_path(preset_root, spec.name)
+    path = views_path(preset_root, spec.name, renderer)
     want = _stamps(spec, n, size, seed, renderer)
     if path.exists():
         try:

@@ -1,0 +1,356 @@
+"""A3C as the public code (SAVN / ORG / VTNet) trains it, with lockstep environments and one batched learning pass.
+
+* Hogwild (Recht et al. 2011): ``workers`` processes (torch.multiprocessing, spawn) share the
+  parameters (``share_memory``) and one :class:`SharedAdam` (amsgrad, betas 0.9 / 0.999, eps 1e-3,
+  its moments in shared memory); each copies the shared weights, acts, computes its gradients and
+  writes them into the shared optimiser without a lock. One worker runs in this process and is
+  deterministic on CPU for a seed.
+* One update per rollout of ``K`` episodes that start together and run to their end (Done or the
+  50-step limit), as the public code's one update per episode: :func:`a3c_loss` sums over the steps
+  of each episode and averages over the ``K`` episodes, so the step size is one episode's.
+* Returns and advantages (:func:`gae`): ``R_t = r_t + gamma R_{t+1}`` from ``R = 0`` after Done or
+  ``V(s_T)`` where the step limit cut the episode; GAE with ``tau`` (1.0: the n-step advantage);
+  loss ``= sum_t [-log pi(a_t) A_t - beta H_t] + 0.5 sum_t 0.5 (R_t - V_t)^2`` (the public code's
+  value term has both halves); gradient norm clipped at 100.
+* Sampling in training, argmax in evaluation. Where the public code acts and learns in one
+  forward pass (train mode: dropout 0.1 in the transformers), here the acting pass runs without
+  gradients in eval mode (no dropout: the mean network acts, 30% cheaper) and the learning pass
+  recomputes the rollout in train mode with dropout. The learner's masks are then independent of
+  the action taken, as they would be between two passes of the public code's model; a small
+  off-policy effect for dropout 0.1, the price of batching.
+* Memory: beyond ``learn_chunk`` frames the learning pass recomputes the visual part chunk by
+  chunk in its backward (activation checkpointing, same dropout masks), so a worker holds one
+  chunk's activations (ACRG: about 8 MB per frame) rather than its 8 x 50 frames'.
+
+:class:`A3CWorker` implements the :class:`~agents.train.rollout.Worker` interface; :func:`run_a3c`
+is the local backend (in-process or Hogwild) and reports every rollout's stats to a callback.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import logging
+import queue
+import time
+import traceback
+from collections.abc import Callable, Iterable, Mapping
+from contextlib import nullcontext
+
+import numpy as np
+import torch
+import torch.multiprocessing as mp
+import torch.nn.functional as F
+from torch import nn
+
+from agents.config import TrainArgs
+from agents.methods.registry import build
+from agents.perception.train import pick_device, set_threads
+from agents.train.rollout import (
+    LockstepEnvs,
+    RolloutResult,
+    RolloutStats,
+    collect,
+    previous_actions,
+    rollout_seed,
+    sequence_forward,
+    valid_observations,
+)
+
+log = logging.getLogger(__name__)
+Tensor = torch.Tensor
+SAMPLING, DROPOUT, EPISODES = 0, 1, 2  # rollout_seed streams
+
+
+# --- returns and loss ------------------------------------------------------------------------------
+def gae(rewards: Tensor, values: Tensor, bootstrap: Tensor, valid: Tensor, gamma: float, tau: float
+        ) -> tuple[Tensor, Tensor]:
+    """Discounted returns and GAE advantages of ``K`` episodes padded to ``T`` steps (no gradient).
+
+    Args:
+        rewards: ``[T, K]``.
+        values: ``[T, K]`` the critic's values (detached).
+        bootstrap: ``[K]`` the value after the last step (0 after Done).
+        valid: bool ``[T, K]``, a prefix of each column.
+        gamma: discount.
+        tau: GAE's lambda.
+
+    Returns:
+        ``(returns, advantages)``, ``[T, K]`` each, zero where not valid.
+    """
+    returns, advantages = torch.zeros_like(rewards), torch.zeros_like(rewards)
+    R, next_v, adv = bootstrap.clone(), bootstrap.clone(), torch.zeros_like(bootstrap)
+    for t in reversed(range(rewards.shape[0])):  # padded steps keep the carry at its bootstrap value
+        m = valid[t]
+        R = torch.where(m, rewards[t] + gamma * R, R)
+        delta = rewards[t] + gamma * next_v - values[t]
+        adv = torch.where(m, adv * gamma * tau + delta, adv)
+        next_v = torch.where(m, values[t], next_v)
+        returns[t], advantages[t] = R * m, adv * m
+    return returns, advantages
+
+
+def a3c_loss(logits: Tensor, values: Tensor, actions: Tensor, rewards: Tensor, bootstrap: Tensor, valid: Tensor,
+             gamma: float, tau: float, entropy: float, value_weight: float) -> tuple[Tensor, dict[str, Tensor]]:
+    """The public code's actor-critic loss, summed over each episode's steps, averaged over episodes.
+
+    Args:
+        logits: ``[T, K, 6]`` (with gradient).
+        values: ``[T, K]`` (with gradient).
+        actions: long ``[T, K]`` the actions taken (-1 where not valid).
+        rewards, bootstrap, valid, gamma, tau: as :func:`gae`.
+        entropy: the entropy bonus weight.
+        value_weight: the value loss weight.
+
+    Returns:
+        ``(loss, terms)`` with terms ``policy``, ``value``, ``entropy`` (per-step mean), detached.
+    """
+    logp = F.log_softmax(logits.float(), -1)
+    h = -(logp.exp() * logp).sum(-1)
+    logp_a = logp.gather(-1, actions.clamp(min=0)[..., None])[..., 0]
+    v = values.float()
+    R, A = gae(rewards, v.detach(), bootstrap, valid, gamma, tau)
+    m = valid.float()
+    value_loss = (0.5 * (R - v).pow(2) * m).sum(0)
+    policy_loss = ((-logp_a * A - entropy * h) * m).sum(0)
+    loss = (policy_loss + value_weight * value_loss).mean()
+    terms = {"policy": policy_loss.mean().detach(), "value": value_loss.mean().detach(),
+             "entropy": ((h * m).sum() / m.sum()).detach()}
+    return loss, terms
+
+
+# --- the shared optimiser ----------------------------------------------------------------------------
+class SharedAdam(torch.optim.Adam):
+    """Adam whose moments live in shared memory, created eagerly (SAVN's ``SharedAdam``; amsgrad by default).
+
+    Param groups may carry a ``names`` list (the parameters' names), used to apply gradients by name.
+    Call :meth:`share_memory` after loading a state dict and before starting the workers.
+    """
+
+    def __init__(self, params: Iterable, lr: float = 1e-4, betas: tuple[float, float] = (0.9, 0.999),
+                 eps: float = 1e-3, weight_decay: float = 0.0, amsgrad: bool = True):
+        super().__init__(params, lr=lr, betas=betas, eps=eps, weight_decay=weight_decay, amsgrad=amsgrad,
+                         foreach=False)
+        for group in self.param_groups:
+            for p in group["params"]:
+                state = self.state[p]
+                state["step"] = torch.zeros((), dtype=torch.float32)
+                state["exp_avg"] = torch.zeros_like(p, memory_format=torch.preserve_format)
+                state["exp_avg_sq"] = torch.zeros_like(p, memory_format=torch.preserve_format)
+                if amsgrad:
+                    state["max_exp_avg_sq"] = torch.zeros_like(p, memory_format=torch.preserve_format)
+
+    def share_memory(self) -> SharedAdam:
+        for state in self.state.values():
+            for v in state.values():
+                if torch.is_tensor(v):
+                    v.share_memory_()
+        return self
+
+
+def make_optimizer(model: nn.Module, pretrained: set[str], args: TrainArgs) -> SharedAdam:
+    """SharedAdam over ``model``: the ``pretrained`` parameters at ``lr_pretrained``, the others at ``lr``."""
+    groups = []
+    for want, lr in ((False, args.lr), (True, args.lr_pretrained)):
+        named = [(n, p) for n, p in model.named_parameters() if (n in pretrained) == want]
+        if named:
+            groups.append({"params": [p for _, p in named], "names": [n for n, _ in named], "lr": lr,
+                           "pretrained": want})
+    return SharedAdam(groups, lr=args.lr, eps=args.adam_eps)
+
+
+def apply_gradients(optimizer: torch.optim.Optimizer, gradients: Mapping[str, Tensor]) -> None:
+    """Set each parameter's gradient by name (none: skipped this step) and take one optimiser step."""
+    for group in optimizer.param_groups:
+        for name, p in zip(group["names"], group["params"]):
+            g = gradients.get(name)
+            p.grad = None if g is None else g.to(p.device, p.dtype)
+    optimizer.step()
+    for group in optimizer.param_groups:
+        for p in group["params"]:
+            p.grad = None
+
+
+# --- the worker ------------------------------------------------------------------------------------
+class A3CWorker:
+    """A :class:`~agents.train.rollout.Worker`: ``args.envs`` lockstep envs, a local model, the A3C gradients.
+
+    Args:
+        args: the run's resolved arguments (method, variant, preset, envs, step limit, loss settings).
+    """
+
+    def __init__(self, args: TrainArgs):
+        self.args = args
+        self.device = pick_device(args.device)
+        self.model = build(args.method, args.variant).to(self.device).train()
+        self.envs = LockstepEnvs(args.envs, self.model.observations, preset=args.preset, data_dir=args.data_dir,
+                                 features=args.features, rooms=args.rooms, max_steps=args.max_steps)
+
+    def run_rollout(self, weights: Mapping[str, Tensor] | None, index: int) -> RolloutResult:
+        """Act ``K`` episodes seeded by ``index`` (eval mode, sampling), then one learning pass; the clipped grads."""
+        a = self.args
+        if weights is not None:
+            self.model.load_state_dict(weights)
+        torch.manual_seed(rollout_seed(a.seed, index, DROPOUT))
+        gen = torch.Generator().manual_seed(rollout_seed(a.seed, index, SAMPLING))
+        t0 = time.perf_counter()
+        self.model.eval()  # acting: no dropout (see the module doc)
+        ro = collect(self.model, self.envs, self.envs.sample_episodes(rollout_seed(a.seed, index, EPISODES)), gen,
+                     device=self.device)
+        self.model.train()
+        t1 = time.perf_counter()
+        stats = ro.stats(index)
+        stats.act_seconds = t1 - t0
+        valid = torch.as_tensor(ro.valid, device=self.device)
+        with _autocast(self.device, a.bf16):
+            logits, values = sequence_forward(self.model, valid_observations(ro.obs, ro.valid, self.model.observations,
+                                                                             self.device),
+                                              previous_actions(ro.actions).to(self.device), valid, a.learn_chunk)
+        loss, terms = a3c_loss(logits, values, torch.as_tensor(ro.actions, device=self.device),
+                               torch.as_tensor(ro.rewards, device=self.device),
+                               torch.as_tensor(ro.bootstrap, device=self.device), valid,
+                               a.gamma, a.tau, a.entropy, a.value_weight)
+        stats.loss = {"loss": loss.item(), **{k: v.item() for k, v in terms.items()}}
+        if not torch.isfinite(loss):
+            stats.nonfinite, stats.learn_seconds = True, time.perf_counter() - t1
+            return RolloutResult(None, stats)
+        self.model.zero_grad(set_to_none=True)
+        loss.backward()
+        nn.utils.clip_grad_norm_(self.model.parameters(), a.grad_clip)
+        grads = {n: p.grad.detach().cpu() for n, p in self.model.named_parameters() if p.grad is not None}
+        del logits, values, loss
+        _release_heap()
+        stats.learn_seconds = time.perf_counter() - t1
+        return RolloutResult(grads, stats)
+
+    def close(self) -> None:
+        self.envs.close()
+
+
+def _release_heap() -> None:
+    """Give the learning pass's freed activations back to the OS (glibc keeps them in its arenas otherwise).
+
+    Without it a worker's resident memory stays at its largest rollout's (measured: 856 MiB USS
+    against 428 MiB for ACRG with 8 envs); elsewhere than glibc it does nothing.
+    """
+    global _MALLOC_TRIM
+    if _MALLOC_TRIM is None:
+        try:
+            _MALLOC_TRIM = ctypes.CDLL("libc.so.6").malloc_trim
+        except (OSError, AttributeError):
+            _MALLOC_TRIM = False
+    if _MALLOC_TRIM:
+        _MALLOC_TRIM(0)
+
+
+_MALLOC_TRIM = None  # glibc's malloc_trim, looked up once (False where there is none)
+
+
+def _autocast(device: torch.device, bf16: str):
+    if bf16 not in ("on", "off"):
+        raise ValueError(f"bf16 {bf16!r}; expected on or off")
+    return torch.autocast(device.type, dtype=torch.bfloat16) if bf16 == "on" else nullcontext()
+
+
+# --- the local backend --------------------------------------------------------------------------------
+OnResult = Callable[[RolloutStats], None]
+WorkerFactory = Callable[[TrainArgs], A3CWorker]
+
+
+def run_a3c(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first_rollout: int, rollouts: int,
+            on_result: OnResult, make_worker: WorkerFactory = A3CWorker) -> None:
+    """Run rollouts ``first_rollout .. rollouts - 1`` on ``args.workers`` workers, ``on_result`` after each.
+
+    One worker runs here, in order (deterministic); several are Hogwild processes that claim
+    rollout numbers from a shared counter, and the callback runs here as their stats arrive.
+    ``on_result`` may raise (e.g. a non-finite loss): the workers are then stopped and it propagates.
+    ``make_worker`` builds each worker (a picklable class or function; the bench passes its naive layout).
+    """
+    if args.workers <= 1:
+        worker = make_worker(args)
+        try:
+            for index in range(first_rollout, rollouts):
+                result = worker.run_rollout(shared.state_dict(), index)
+                if result.gradients is not None:
+                    apply_gradients(optimizer, result.gradients)
+                on_result(result.stats)
+        finally:
+            worker.close()
+        return
+    _run_hogwild(args, shared, optimizer, first_rollout, rollouts, on_result, make_worker)
+
+
+def _run_hogwild(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first_rollout: int, rollouts: int,
+                 on_result: OnResult, make_worker: WorkerFactory) -> None:
+    ctx = mp.get_context("spawn")  # fork after OpenMP has run can hang the children
+    shared.share_memory()
+    optimizer.share_memory()
+    counter = ctx.Value("q", first_rollout)
+    stop = ctx.Event()
+    results = ctx.Queue()
+    procs = [ctx.Process(target=_hogwild_loop, name=f"a3c-worker-{w}", daemon=True,
+                         args=(args, make_worker, w, shared, optimizer, counter, rollouts, stop, results))
+             for w in range(args.workers)]
+    for p in procs:
+        p.start()
+    running = len(procs)
+    try:
+        while running:
+            try:
+                item = results.get(timeout=5.0)
+            except queue.Empty:
+                dead = [p for p in procs if p.exitcode not in (None, 0)]
+                if dead:
+                    raise RuntimeError(f"A3C worker {dead[0].name} died (exit code {dead[0].exitcode})") from None
+                continue
+            if item is None:
+                running -= 1
+            elif isinstance(item, str):
+                raise RuntimeError(f"an A3C worker failed:\n{item}")
+            else:
+                on_result(item)
+    finally:
+        _stop(procs, stop, results)
+
+
+def _stop(procs: list, stop, results) -> None:
+    """Ask the workers to stop after their rollout; drain their reports (a full pipe blocks their exit)."""
+    stop.set()
+    deadline = time.monotonic() + 60
+    while any(p.is_alive() for p in procs) and time.monotonic() < deadline:
+        try:
+            results.get(timeout=0.2)
+        except queue.Empty:
+            pass
+    for p in procs:
+        if p.is_alive():
+            p.terminate()
+        p.join()
+
+
+def _hogwild_loop(args: TrainArgs, make_worker: WorkerFactory, worker_id: int, shared: nn.Module,
+                  optimizer: SharedAdam, counter, rollouts: int, stop, results) -> None:
+    """One Hogwild process: claim a rollout number, run it on the shared weights, apply, report; repeat."""
+    try:
+        set_threads(args.threads)
+        worker = make_worker(args)
+        while not stop.is_set():
+            with counter.get_lock():
+                index = counter.value
+                if index >= rollouts:
+                    break
+                counter.value = index + 1
+            result = worker.run_rollout(shared.state_dict(), index)
+            if result.gradients is not None:
+                apply_gradients(optimizer, result.gradients)  # Hogwild: no lock around the shared update
+            results.put(result.stats)
+            if result.stats.nonfinite:
+                break
+        worker.close()
+        results.put(None)
+    except Exception:  # noqa: BLE001 (reported to the driver, which raises it)
+        results.put(f"worker {worker_id}: {traceback.format_exc()}")
+
+
+def running_mean(values: list[float], window: int = 100) -> float:
+    """Mean of the last ``window`` values (NaN if none)."""
+    return float(np.mean(values[-window:])) if values else float("nan")

@@ -1,0 +1,89 @@
+"""Training checkpoints: atomic writes, refusal of another method, variant or preset, and the model back.
+
+A checkpoint is a ``torch.save`` dict (:func:`save_checkpoint`) with ``kind`` (:data:`KIND`),
+``format``, ``arch`` (``{"method", "variant"}``: what :func:`agents.methods.registry.build` needs),
+``preset``, ``stage`` (``imitation`` or ``a3c``), the counters, the model ``state``, the optimiser
+state, the random states, the names of the parameters that imitation trained, the best validation
+so far, the run's arguments and the digest of the feature store it read. It mirrors
+:mod:`agents.perception.checkpoint` (same temp-file-then-rename write, same error class) with its
+own kind, so that a perception checkpoint is refused here and the other way round.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import torch
+from torch import nn
+
+from acrg_bullet.data.features import META, store_folder
+from agents.perception.checkpoint import CheckpointError
+
+KIND = "acrg-bench navigation"
+FORMAT = 1
+
+__all__ = ["KIND", "CheckpointError", "features_digest", "load_checkpoint", "load_model", "save_checkpoint"]
+
+
+def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
+    """Write ``payload`` to ``path`` atomically (a temp file in the same folder, then a rename)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save({"kind": KIND, "format": FORMAT, **payload}, tmp)
+    os.replace(tmp, path)  # a kill during torch.save leaves the previous checkpoint whole
+
+
+def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
+                    preset: str | None = None) -> dict[str, Any]:
+    """Read a training checkpoint; refuse one of another kind, format, method/variant (``arch``) or ``preset``.
+
+    Raises:
+        CheckpointError: naming the file, what differs and what to do.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(path, "no such checkpoint", "train one with `acrg-bench train --method NAME`")
+    try:
+        ck = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as e:  # noqa: BLE001 (torch raises many kinds for a bad file)
+        raise CheckpointError(path, f"not a readable torch checkpoint ({type(e).__name__}: {e})") from None
+    kind = ck.get("kind") if isinstance(ck, dict) else type(ck).__name__
+    if kind != KIND:
+        raise CheckpointError(path, f"not an acrg-bench navigation checkpoint (kind {kind!r}, expected {KIND!r})")
+    if ck.get("format") != FORMAT:
+        raise CheckpointError(path, f"checkpoint format {ck.get('format')}, expected {FORMAT}", "retrain it")
+    if arch is not None and ck["arch"] != arch:
+        raise CheckpointError(path, f"made for method {ck['arch']['method']!r} variant {ck['arch']['variant']!r}, "
+                                    f"expected method {arch['method']!r} variant {arch['variant']!r}",
+                              "pass the matching --method/--variant, or another --out folder")
+    if preset is not None and ck.get("preset") != preset:
+        raise CheckpointError(path, f"trained on preset {ck.get('preset')!r}, expected {preset!r}",
+                              f"pass --preset {ck.get('preset')} or another --out folder")
+    return ck
+
+
+def load_model(path: str | os.PathLike) -> tuple[nn.Module, dict[str, Any]]:
+    """The trained network of a checkpoint (eval mode, on CPU) and the checkpoint dict."""
+    from agents.methods.registry import build
+
+    ck = load_checkpoint(path)
+    model = build(ck["arch"]["method"], ck["arch"]["variant"])
+    model.load_state_dict(ck["state"])
+    return model.eval(), ck
+
+
+def features_digest(preset_root: Path, store: str, rooms: list[str]) -> str:
+    """SHA-256 (16 hex digits) of the stamps of ``rooms`` in feature store ``store``: what a run trained on.
+
+    A resume refuses a run whose feature store was rebuilt since (other stamps: other inputs).
+    """
+    h = hashlib.sha256()
+    for room in sorted(rooms):
+        meta = store_folder(preset_root, store, room) / META
+        stamps = json.loads(meta.read_text()).get("stamps", {}) if meta.is_file() else None
+        h.update(json.dumps([room, stamps], sort_keys=True).encode())
+    return h.hexdigest()[:16]

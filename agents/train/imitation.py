@@ -1,0 +1,306 @@
+"""Imitation before (or instead of) A3C: attention pretraining on expert first actions, and DAgger.
+
+* :func:`pretrain_attention`, the paper's section III-E "Pretraining Networks" and VTNet's recipe
+  (SPEC 5): every (state, target) of the train rooms is labelled with the first action of a
+  shortest path (the cache's path table: Dijkstra / BFS on the state graph). The method's visual
+  part runs as in RL (its own ``forward`` on the same stored features, the same detection
+  preprocessing: the public code's pretraining differs there) with no previous action, and a linear
+  head (the release's ``pretrain_fc``, here over the whole visual output) predicts the action.
+  ACRG "skips the graph module" (the paper): its transformer gets the detection features ``f`` as
+  ``F`` (``skip_graph``). Cross-entropy on the logits (the public code applies a second softmax
+  first), AdamW (lr 1e-4, weight decay 1e-4), StepLR x0.1 every 10 epochs, batch 128, gradient norm
+  clip 0.1. The head is dropped afterwards; the parameters it trained (:func:`trained_names`) take
+  the smaller RL learning rate.
+* :func:`dagger`: behaviour cloning of the whole agent with DAgger relabelling (Ross et al. 2011):
+  round ``r`` rolls out the learner, following the expert with probability ``beta^r`` (round 0: the
+  expert alone), labels every visited state with the expert's action, aggregates, and trains
+  cross-entropy over the aggregate's episodes with the same batched sequence pass as A3C. It trains
+  the ``bc`` baseline, and optionally warm-starts any method (``--imitation dagger``).
+
+Both resume from a per-epoch / per-round ``state`` dict (optimiser, scheduler, head, data).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from acrg_bullet.config import TARGET_CATEGORIES
+from agents.config import TrainArgs
+from agents.methods.agent import obs_to_tensors
+from agents.methods.policy import N_ACTIONS
+from agents.perception.train import NonFiniteLoss
+from agents.train.rollout import (
+    LockstepEnvs,
+    collect,
+    previous_actions,
+    rollout_seed,
+    sequence_forward,
+    valid_observations,
+)
+
+Tensor = torch.Tensor
+OnEpoch = Callable[[int, dict[str, float], dict[str, Any]], None]
+IMITATION_STREAM, DAGGER_STREAM = 10, 11  # rollout_seed streams
+
+
+class ImitationSamples:
+    """Every (room, state, target) of the envs' rooms whose target is reachable, with its expert first action.
+
+    Args:
+        envs: lockstep envs of the split (their rooms, caches and feature stores are read).
+    """
+
+    def __init__(self, envs: LockstepEnvs):
+        self.envs = envs
+        rooms, states, targets, labels = [], [], [], []
+        self.room_names = list(envs.base.rooms)
+        for r, (name, room) in enumerate(envs.base.rooms.items()):
+            acts = np.asarray(room.cache.actions)
+            for j, cat in enumerate(room.cache.categories):
+                ok = np.flatnonzero(acts[:, j] >= 0)
+                rooms.append(np.full(len(ok), r))
+                states.append(ok)
+                targets.append(np.full(len(ok), TARGET_CATEGORIES.index(cat)))
+                labels.append(acts[ok, j].astype(np.int64))
+        self.room = np.concatenate(rooms)
+        self.state = np.concatenate(states)
+        self.target = np.concatenate(targets)
+        self.label = np.concatenate(labels)
+
+    def __len__(self) -> int:
+        return len(self.label)
+
+    def batch(self, idx: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """Observations (the store arrays and ``target``) and labels of samples ``idx``, in that order."""
+        parts: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
+        for r in np.unique(self.room[idx]):
+            pos = np.flatnonzero(self.room[idx] == r)
+            for t in np.unique(self.target[idx[pos]]):
+                sel = pos[self.target[idx[pos]] == t]
+                parts.append((sel, self.envs.observe(self.room_names[r], int(t), self.state[idx[sel]])))
+        names = parts[0][1].keys()
+        out = {}
+        for k in names:
+            first = parts[0][1][k]
+            arr = np.empty((len(idx), *first.shape[1:]), first.dtype)
+            for sel, obs in parts:
+                arr[sel] = obs[k]
+            out[k] = arr
+        return out, self.label[idx]
+
+
+def imitation_logits(model: nn.Module, head: nn.Module, obs: dict[str, Tensor], skip_graph: bool) -> Tensor:
+    """The pretraining prediction: the visual part (no previous action; ACRG without its graphs) then ``head``."""
+    prev = torch.zeros(len(obs["target"]), N_ACTIONS, device=obs["target"].device)
+    x = model.visual(obs, prev, skip_graph=True) if skip_graph else model.visual(obs, prev)
+    return head(x)
+
+
+def trained_names(model: nn.Module, touched: dict[str, bool]) -> set[str]:
+    """Full parameter names of ``model.visual`` that imitation changed (a non-zero gradient at some step)."""
+    return {f"visual.{n}" for n, hit in touched.items() if hit}
+
+
+def _mark(module: nn.Module, touched: dict[str, bool]) -> None:
+    for n, p in module.named_parameters():
+        if p.grad is not None and not touched.get(n, False):
+            touched[n] = bool(p.grad.abs().sum() > 0)
+
+
+def _check(loss: Tensor, where: str) -> None:
+    if not torch.isfinite(loss):
+        raise NonFiniteLoss(f"{where}: imitation loss is {loss.item()}; the last good checkpoint is kept "
+                            "(lower --imitation-lr)")
+
+
+def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainArgs, device: torch.device, *,
+                       skip_graph: bool, val: ImitationSamples | None = None, state: dict | None = None,
+                       on_epoch: OnEpoch | None = None) -> set[str]:
+    """Supervised pretraining of ``model.visual`` on the expert first actions; returns the trained names.
+
+    Args:
+        model: a NavigationModel (its ``visual`` is trained, its policy is not).
+        samples: the train rooms' labelled samples.
+        args: ``imitation_*`` settings, ``seed``.
+        device: where it runs.
+        skip_graph: ACRG: feed the detection features to the transformer (the paper's pretraining).
+        val: val rooms' samples: accuracy on a fixed subset (up to 512) after each epoch.
+        state: a previous call's per-epoch state (resume).
+        on_epoch: ``(epoch, metrics, state)`` after each epoch, to log and checkpoint.
+    """
+    head = nn.Linear(model.visual.output_dim, N_ACTIONS).to(device)
+    params = list(model.visual.parameters()) + list(head.parameters())
+    opt = torch.optim.AdamW(params, lr=args.imitation_lr, weight_decay=args.imitation_weight_decay)
+    sched = torch.optim.lr_scheduler.StepLR(opt, step_size=args.imitation_lr_step, gamma=0.1)
+    start, touched = 0, {}
+    if state:
+        head.load_state_dict(state["head"])
+        opt.load_state_dict(state["optimizer"])
+        sched.load_state_dict(state["scheduler"])
+        start, touched = state["epoch"], dict(state["touched"])
+    per_epoch = args.imitation_samples or len(samples)
+    # a fixed val subset, at most an epoch's size (512 at most: a cheap check, not a selection)
+    val_idx = np.random.default_rng(args.seed).permutation(len(val))[:min(512, per_epoch)] \
+        if val is not None else None
+    model.train()
+    for epoch in range(start, args.imitation_epochs):
+        rng = np.random.default_rng(rollout_seed(args.seed, epoch, IMITATION_STREAM))
+        order = rng.choice(len(samples), size=per_epoch, replace=per_epoch > len(samples))
+        torch.manual_seed(rollout_seed(args.seed, epoch, IMITATION_STREAM + 1))
+        t0, total, correct, losses = time.perf_counter(), 0, 0, []
+        for a in range(0, len(order), args.imitation_batch):
+            obs, y = samples.batch(order[a:a + args.imitation_batch])
+            labels = torch.as_tensor(y, device=device)
+            logits = imitation_logits(model, head, obs_to_tensors(obs, model.observations, device), skip_graph)
+            loss = F.cross_entropy(logits.float(), labels)  # on logits: no second softmax
+            _check(loss, f"imitation epoch {epoch}")
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            _mark(model.visual, touched)
+            nn.utils.clip_grad_norm_(params, args.imitation_clip)
+            opt.step()
+            losses.append(loss.item())
+            correct += int((logits.argmax(-1) == labels).sum())
+            total += len(y)
+        sched.step()
+        metrics = {"loss": float(np.mean(losses)), "accuracy": correct / max(total, 1),
+                   "samples_per_s": total / (time.perf_counter() - t0), "lr": opt.param_groups[0]["lr"]}
+        if val_idx is not None:
+            metrics["val_accuracy"] = _accuracy(model, head, val, val_idx, args.imitation_batch, device, skip_graph)
+        if on_epoch is not None:
+            on_epoch(epoch + 1, metrics, {"epoch": epoch + 1, "head": head.state_dict(), "optimizer": opt.state_dict(),
+                                          "scheduler": sched.state_dict(), "touched": touched})
+    return trained_names(model, touched)
+
+
+@torch.no_grad()
+def _accuracy(model: nn.Module, head: nn.Module, samples: ImitationSamples, idx: np.ndarray, batch: int,
+              device: torch.device, skip_graph: bool) -> float:
+    was = model.training
+    model.eval()
+    correct = 0
+    for a in range(0, len(idx), batch):
+        obs, y = samples.batch(idx[a:a + batch])
+        logits = imitation_logits(model, head, obs_to_tensors(obs, model.observations, device), skip_graph)
+        correct += int((logits.argmax(-1).cpu().numpy() == y).sum())
+    model.train(was)
+    return correct / max(len(idx), 1)
+
+
+# --- DAgger ----------------------------------------------------------------------------------------
+def _episode_batches(lengths: np.ndarray, order: np.ndarray, steps: int) -> list[np.ndarray]:
+    """Consecutive episodes of ``order`` grouped until each group holds at least ``steps`` steps."""
+    out, cur, n = [], [], 0
+    for e in order:
+        cur.append(e)
+        n += int(lengths[e])
+        if n >= steps:
+            out.append(np.array(cur))
+            cur, n = [], 0
+    if cur:
+        out.append(np.array(cur))
+    return out
+
+
+def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
+    """Observations ``[T, B, ...]``, taken actions, labels and validity (``[T, B]``) of episodes ``batch``."""
+    eps = [data[e] for e in batch]
+    t_max, b = max(len(e["states"]) for e in eps), len(eps)
+    actions, labels = np.full((t_max, b), -1, np.int64), np.full((t_max, b), -1, np.int64)
+    valid = np.zeros((t_max, b), np.bool_)
+    obs: dict[str, np.ndarray] = {}
+    for j, e in enumerate(eps):
+        n = len(e["states"])
+        o = envs.observe(e["room"], e["target"], e["states"])
+        for k, v in o.items():
+            if k not in obs:
+                obs[k] = np.zeros((t_max, b, *v.shape[1:]), v.dtype)
+            obs[k][:n, j] = v
+        actions[:n, j], labels[:n, j], valid[:n, j] = e["actions"], e["labels"], True
+    return obs, actions, labels, valid
+
+
+def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device, *,
+           state: dict | None = None, on_round: OnEpoch | None = None) -> None:
+    """Behaviour cloning with DAgger relabelling from the path tables (see the module doc).
+
+    Args:
+        model: any network with ``forward`` and ``forward_sequence`` (trained whole).
+        envs: lockstep train envs.
+        args: ``dagger_*`` and ``imitation_*`` settings, ``seed``.
+        device: where it runs.
+        state: a previous call's per-round state (resume): optimiser, scheduler, aggregated data.
+        on_round: ``(round, metrics, state)`` after each round.
+    """
+    opt = torch.optim.AdamW(model.parameters(), lr=args.imitation_lr, weight_decay=args.imitation_weight_decay)
+    sched = torch.optim.lr_scheduler.StepLR(opt, step_size=args.imitation_lr_step, gamma=0.1)
+    data: list[dict] = []
+    start = 0
+    if state:
+        opt.load_state_dict(state["optimizer"])
+        sched.load_state_dict(state["scheduler"])
+        data, start = list(state["data"]), state["round"]
+    k = len(envs)
+    for r in range(start, args.dagger_rounds):
+        beta = args.dagger_beta ** r
+        t0, new = time.perf_counter(), _dagger_collect(model, envs, args, r, beta, device)
+        data.extend(new)
+        success = float(np.mean([e["success"] for e in new])) if new else float("nan")
+        collect_s = time.perf_counter() - t0
+        losses, correct, total = [], 0, 0
+        model.train()
+        lengths = np.array([len(e["states"]) for e in data])
+        for epoch in range(args.dagger_epochs):
+            rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
+            torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
+            for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
+                obs, actions, labels, valid = _padded(envs, data, batch)
+                v = torch.as_tensor(valid, device=device)
+                logits, _ = sequence_forward(model, valid_observations(obs, valid, model.observations, device),
+                                             previous_actions(actions).to(device), v)
+                y = torch.as_tensor(labels, device=device)[v]
+                loss = F.cross_entropy(logits[v].float(), y, ignore_index=-1)
+                _check(loss, f"DAgger round {r}")
+                opt.zero_grad(set_to_none=True)
+                loss.backward()
+                nn.utils.clip_grad_norm_(model.parameters(), args.imitation_clip)
+                opt.step()
+                losses.append(loss.item())
+                correct += int((logits[v].argmax(-1) == y).sum())
+                total += int(v.sum())
+            sched.step()
+        metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
+                   "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
+                   "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k}
+        if on_round is not None:
+            on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+                                      "data": data})
+
+
+def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,
+                    device: torch.device) -> list[dict]:
+    """One round's episodes: the learner acts (sampling, eval mode), the expert takes over with probability ``beta``."""
+    out: list[dict] = []
+    was = model.training
+    model.eval()
+    k, j = len(envs), 0
+    while len(out) < args.dagger_episodes:
+        seed = rollout_seed(args.seed, r * 1_000_000 + j, DAGGER_STREAM + 2)
+        gen = torch.Generator().manual_seed(seed)
+        ro = collect(model, envs, envs.sample_episodes(seed, min(k, args.dagger_episodes - len(out))), gen,
+                     expert_p=beta, device=device)
+        for c, ep in enumerate(ro.episodes):
+            n = int(ro.lengths[c])
+            out.append({"room": ep.room, "target": TARGET_CATEGORIES.index(ep.target),
+                        "states": ro.states[:n, c].copy(), "actions": ro.actions[:n, c].copy(),
+                        "labels": ro.expert[:n, c].copy(), "success": bool(ro.success[c])})
+        j += 1
+    model.train(was)
+    return out

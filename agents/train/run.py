@@ -1,0 +1,368 @@
+"""``acrg-bench train``: imitation, then A3C, with validation, checkpoints, logs and resume; one trainer for all.
+
+Reads top to bottom (:func:`train`):
+
+1. resolve the arguments (preset scale from :data:`agents.config.TRAIN_SCALE`), check method and
+   variant (the registry lists the valid ones), open the train and val envs on the feature store
+   (a missing or stale store names the command that builds it);
+2. resume from ``last.pt`` if asked (refused for another method, variant, preset or feature store);
+3. imitation (:mod:`agents.train.imitation`): attention pretraining for VTNet and ACRG, DAgger for
+   ``bc``, none for ORG (``--imitation`` overrides), checkpointed every epoch or round;
+4. A3C (:mod:`agents.train.a3c`): the pretrained parameters at ``lr_pretrained``, the new ones at
+   ``lr``; every ``log_every`` episodes a TensorBoard / CSV row, every ``val_every`` a validation on
+   the val episodes (argmax actions) that keeps ``best.pt`` by val success, every
+   ``checkpoint_every`` an atomic ``last.pt`` (model, optimiser, counters, RNG states);
+5. ``result.json``: counters, time, frames per second, the best validation.
+
+Determinism: with one worker, a seed gives the same run on CPU and a resume continues it exactly
+(every rollout is seeded by its number, see :mod:`agents.train.rollout`). With several Hogwild
+workers the order of updates varies, so runs differ: compare them over repeated seeds.
+The run folder is ``<data>/<preset>/runs/<method>[-<variant>]-s<seed>/`` (``config.json`` holds
+the full resolved config). ``random`` needs no training: a run record is written, no checkpoint.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+from tqdm import tqdm
+
+from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.task.evaluate import evaluate
+from agents.config import TrainArgs
+from agents.methods.agent import ModelAgent
+from agents.methods.registry import build, variants
+from agents.perception.train import NonFiniteLoss, pick_device, set_threads
+from agents.train.a3c import make_optimizer, run_a3c, running_mean
+from agents.train.checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
+from agents.train.imitation import ImitationSamples, dagger, pretrain_attention
+from agents.train.rollout import LockstepEnvs, RolloutStats
+
+log = logging.getLogger(__name__)
+
+
+class Interrupted(Exception):
+    """Raised inside a run by ``stop_after`` (tests): the run stops as a kill would, after its last checkpoint."""
+
+
+# --- names, folders, modes -------------------------------------------------------------------------------
+def resolve_variant(method: str, variant: str | None) -> str:
+    """The variant's name (None: the method's default); ``ValueError`` listing the valid ones otherwise."""
+    names = variants(method)
+    if variant is None:
+        return names[0]
+    if variant not in names:
+        raise ValueError(f"unknown variant {variant!r} of method {method!r}; expected one of {', '.join(names)}")
+    return variant
+
+
+def run_folder(args: TrainArgs) -> Path:
+    """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>]-s<seed>`` (the default variant is not named)."""
+    if args.out:
+        return Path(args.out)
+    variant = resolve_variant(args.method, args.variant)
+    name = args.method if variant == args.method else f"{args.method}-{variant}"
+    return data_dir(args.data_dir) / args.preset / "runs" / f"{name}-s{args.seed}"
+
+
+def imitation_mode(method: str, variant: str, asked: str) -> str:
+    """``attention``, ``dagger`` or ``none``: ``auto`` picks the paper's (and bc's) recipe."""
+    if asked == "auto":
+        if method == "bc":
+            return "dagger"
+        if method == "vtnet":
+            return "attention"
+        if method == "acrg":
+            from agents.methods.acrg import pretrains_attention
+
+            return "attention" if pretrains_attention(variant) else "none"
+        return "none"
+    if asked == "attention" and method == "bc":
+        raise ValueError("imitation 'attention': bc has no attention block to pretrain; use --imitation dagger")
+    return asked
+
+
+# --- logs -------------------------------------------------------------------------------------------------
+class Logs:
+    """TensorBoard scalars and a long CSV (``group, step, name, value``) in the run folder."""
+
+    def __init__(self, folder: Path):
+        self.csv = folder / "log.csv"
+        try:
+            from torch.utils.tensorboard import SummaryWriter
+
+            self.tb = SummaryWriter(str(folder / "tb"))
+        except ImportError:  # tensorboard is a dependency; a broken install should not stop a run
+            log.warning("tensorboard is not importable; logging to the CSV only")
+            self.tb = None
+
+    def row(self, group: str, step: int, values: dict[str, float]) -> None:
+        new = not self.csv.exists()
+        with self.csv.open("a", newline="") as f:
+            w = csv.writer(f)
+            if new:
+                w.writerow(["group", "step", "name", "value"])
+            for k, v in values.items():
+                w.writerow([group, step, k, v])
+                if self.tb is not None:
+                    self.tb.add_scalar(f"{group}/{k}", v, step)
+
+    def close(self) -> None:
+        if self.tb is not None:
+            self.tb.close()
+
+
+# --- validation -------------------------------------------------------------------------------------------
+class Validator:
+    """Argmax episodes of the val split with a copy of the network (:func:`acrg_bullet.task.evaluate.evaluate`)."""
+
+    def __init__(self, args: TrainArgs, variant: str, names: tuple[str, ...]):
+        self.envs = LockstepEnvs(args.val_envs, names, preset=args.preset, split="val", data_dir=args.data_dir,
+                                 features=args.features, max_steps=args.val_max_steps)
+        episodes = len(self.envs.base.episodes)
+        self.episodes = episodes if args.val_episodes is None else min(args.val_episodes, episodes)
+        self.envs.keep(self.episodes)  # an env beyond the episodes would only step fillers
+        self.vec = self.envs.vector_env()
+        self.model = build(args.method, variant)
+
+    def __call__(self, state: dict[str, torch.Tensor]) -> dict[str, float]:
+        self.model.load_state_dict(state)
+        summary = evaluate(self.vec, ModelAgent(self.model, greedy=True, device="cpu"), self.episodes)
+        table = summary.table()["all"]
+        return {"success": table["SR"], "spl": table["SPL"], "episodes": len(summary.results),
+                "length": float(np.mean([r.length for r in summary.results]))}
+
+    def close(self) -> None:
+        self.vec.close()
+
+
+# --- the run's state ---------------------------------------------------------------------------------------
+@dataclass
+class Counters:
+    """What a resume restores besides the weights: how far each stage got."""
+
+    episodes: int = 0
+    frames: int = 0
+    rollouts: int = 0  # the next rollout number
+    updates: int = 0
+    seconds: float = 0.0  # A3C wall time over all calls
+
+
+@dataclass
+class RunState:
+    stage: str = "imitation"
+    counters: Counters = field(default_factory=Counters)
+    pretrained: list[str] = field(default_factory=list)
+    imitation: dict | None = None  # the imitation stage's resume state
+    best: dict = field(default_factory=lambda: {"episode": -1, "success": -math.inf, "spl": -math.inf})
+    last_val: dict | None = None
+
+
+def _payload(args: TrainArgs, variant: str, digest: str, model: nn.Module, st: RunState,
+             optimizer: torch.optim.Optimizer | None) -> dict[str, Any]:
+    return {"arch": {"method": args.method, "variant": variant}, "preset": args.preset, "stage": st.stage,
+            "counters": asdict(st.counters), "state": model.state_dict(), "pretrained": st.pretrained,
+            "optimizer": None if optimizer is None else optimizer.state_dict(), "imitation": st.imitation,
+            "best": st.best, "last_val": st.last_val, "args": asdict(args), "features": digest,
+            "rng": {"torch": torch.get_rng_state(), "numpy": np.random.get_state()}}
+
+
+def _restore(ck: dict, model: nn.Module, digest: str, path: Path) -> RunState:
+    if ck.get("features") != digest:
+        raise CheckpointError(path, "the feature store changed since this run started (other stamps)",
+                              "start a new run (another --out or --seed), or rebuild the features it trained on")
+    model.load_state_dict(ck["state"])
+    torch.set_rng_state(ck["rng"]["torch"])
+    np.random.set_state(ck["rng"]["numpy"])
+    return RunState(stage=ck["stage"], counters=Counters(**ck["counters"]), pretrained=list(ck["pretrained"]),
+                    imitation=ck["imitation"], best=dict(ck["best"]), last_val=ck.get("last_val"))
+
+
+# --- the command ------------------------------------------------------------------------------------------
+def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None) -> dict | None:
+    """Train ``args.method`` (imitation, then A3C); returns the run's summary (also in ``result.json``).
+
+    ``stop_after`` ends this call after that many A3C rollouts (or imitation epochs / rounds), as a
+    kill would (nothing saved beyond the last checkpoint; returns None): the resume tests use it.
+
+    Raises:
+        ValueError: an unknown method, variant or preset, features missing or stale (the message
+            names the command that builds them), a checkpoint of another run.
+        NonFiniteLoss: a NaN or infinite loss; the last good checkpoint stays.
+    """
+    args = args.resolved()
+    get_preset(args.preset)
+    variant = resolve_variant(args.method, args.variant)
+    out = run_folder(args)
+    if args.method == "random":
+        return _random_record(args, out)
+    device = pick_device(args.device)
+    set_threads(args.threads * max(args.workers, 1))  # imitation and validation use every worker's share
+    torch.manual_seed(args.seed)
+    model = build(args.method, variant)
+    mode = imitation_mode(args.method, variant, args.imitation)
+    envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
+                        features=args.features, rooms=args.rooms, max_steps=args.max_steps)
+    validate = Validator(args, variant, model.observations)
+    root = data_dir(args.data_dir) / args.preset
+    digest = features_digest(root, args.features, list(envs.base.rooms) + list(validate.envs.base.rooms))
+    last = out / "last.pt"
+    st = RunState()
+    if last.exists() and not args.resume:
+        raise ValueError(f"{out} already holds a run (last.pt); pass --resume to continue it, or another --out/--seed")
+    ck = load_checkpoint(last, {"method": args.method, "variant": variant}, args.preset) if args.resume and \
+        last.exists() else None
+    if ck is not None:
+        st = _restore(ck, model, digest, last)
+        log.info("resumed %s: stage %s, %d episodes", last, st.stage, st.counters.episodes)
+    out.mkdir(parents=True, exist_ok=True)
+    config = {**asdict(args), "variant": variant, "imitation": mode, "train_rooms": list(envs.base.rooms),
+              "val_episodes": validate.episodes, "features_digest": digest, "device": str(device)}
+    (out / "config.json").write_text(json.dumps(config, indent=1) + "\n")
+    logs = Logs(out)
+
+    def save(optimizer: torch.optim.Optimizer | None = None, path: Path = last) -> None:
+        save_checkpoint(path, _payload(args, variant, digest, model, st, optimizer))
+
+    try:
+        if st.stage == "imitation":
+            _imitation(args, mode, model, envs, validate, device, st, logs, save, stop_after)
+            model.cpu()
+            st.stage, st.imitation = "a3c", None
+            save()
+        envs.close()  # the A3C workers open their own
+        _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after)
+    except Interrupted:
+        return None
+    finally:
+        logs.close()
+        validate.close()
+        envs.close()
+    result = {"method": args.method, "variant": variant, "preset": args.preset, "seed": args.seed,
+              "imitation": mode, **asdict(st.counters), "fps": st.counters.frames / max(st.counters.seconds, 1e-9),
+              "best": st.best, "last_val": st.last_val, "run": str(out)}
+    (out / "result.json").write_text(json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def _random_record(args: TrainArgs, out: Path) -> dict:
+    out.mkdir(parents=True, exist_ok=True)
+    record = {"method": "random", "preset": args.preset, "seed": args.seed, "trained": False,
+              "note": "random needs no training: uniform actions (Done included); evaluate it directly"}
+    (out / "config.json").write_text(json.dumps(asdict(args), indent=1) + "\n")
+    (out / "result.json").write_text(json.dumps(record, indent=1) + "\n")
+    return {**record, "run": str(out)}
+
+
+def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
+               device: torch.device, st: RunState, logs: Logs, save, stop_after: int | None) -> None:
+    """The imitation stage, checkpointed after every epoch (attention) or round (DAgger)."""
+    if mode == "none":
+        return
+    model.to(device)
+    calls = 0
+
+    def on_epoch(epoch: int, metrics: dict[str, float], state: dict) -> None:
+        nonlocal calls
+        logs.row(f"imitation-{mode}", epoch, metrics)
+        st.imitation = state
+        if mode == "attention":
+            st.pretrained = sorted(_pretrained_so_far(state))
+        save()
+        calls += 1
+        if stop_after is not None and calls >= stop_after:
+            raise Interrupted
+
+    if mode == "attention":
+        val = ImitationSamples(validate.envs)
+        names = pretrain_attention(model, ImitationSamples(envs), args, device, skip_graph=args.method == "acrg",
+                                   val=val, state=st.imitation, on_epoch=on_epoch)
+        st.pretrained = sorted(names)
+    else:
+        dagger(model, envs, args, device, state=st.imitation, on_round=on_epoch)
+
+
+def _pretrained_so_far(state: dict) -> set[str]:
+    return {f"visual.{n}" for n, hit in state["touched"].items() if hit}
+
+
+def _crossed(total: int, added: int, every: int) -> bool:
+    """Whether ``total - added .. total`` passed a multiple of ``every``."""
+    return every > 0 and total // every > (total - added) // every
+
+
+def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, logs: Logs, save, ck: dict | None,
+         out: Path, progress: bool, stop_after: int | None) -> None:
+    """The A3C stage, then a last validation (unless one just ran) and checkpoint."""
+    set_threads(args.threads)
+    c = st.counters
+    rollouts = math.ceil(args.episodes / args.envs)
+    optimizer = make_optimizer(model, set(st.pretrained), args)
+    if ck is not None and ck["stage"] == "a3c" and ck["optimizer"] is not None:
+        optimizer.load_state_dict(ck["optimizer"])
+    window: list[RolloutStats] = []
+    successes: list[float] = []
+    bar = tqdm(total=rollouts * args.envs, initial=c.episodes, desc=f"a3c {args.method}", unit="ep",
+               disable=not progress or rollouts == 0)
+    t0, frames0, seconds0, calls = time.perf_counter(), c.frames, c.seconds, 0
+
+    def validation() -> None:
+        st.last_val = {"episode": c.episodes, **validate(model.state_dict())}
+        logs.row("val", c.episodes, st.last_val)
+        if (st.last_val["success"], st.last_val["spl"]) > (st.best["success"], st.best["spl"]):
+            st.best = dict(st.last_val)
+            save(optimizer, out / "best.pt")
+
+    def on_result(s: RolloutStats) -> None:
+        nonlocal calls
+        if s.nonfinite:
+            raise NonFiniteLoss(f"rollout {s.index}: A3C loss is {s.loss.get('loss')}; the last good checkpoint "
+                                f"is {out / 'last.pt'} (lower --lr, or --bf16 off)")
+        c.episodes += s.episodes
+        c.frames += s.frames
+        c.updates += 1
+        c.rollouts = max(c.rollouts, s.index + 1)
+        c.seconds = seconds0 + time.perf_counter() - t0
+        window.append(s)
+        successes.extend(s.success)
+        fps = (c.frames - frames0) / max(time.perf_counter() - t0, 1e-9)
+        bar.update(s.episodes)
+        bar.set_postfix(success=f"{running_mean(successes):.2f}", fps=f"{fps:.0f}")
+        if _crossed(c.episodes, s.episodes, args.log_every):
+            logs.row("train", c.episodes, _summary(window, fps))
+            window.clear()
+        if _crossed(c.episodes, s.episodes, args.val_every):
+            validation()
+        if _crossed(c.episodes, s.episodes, args.checkpoint_every):
+            save(optimizer)
+        calls += 1
+        if stop_after is not None and calls >= stop_after:
+            raise Interrupted
+
+    try:
+        run_a3c(args, model, optimizer, c.rollouts, rollouts, on_result)
+    finally:
+        bar.close()
+    if st.last_val is None or st.last_val["episode"] != c.episodes:
+        validation()
+    save(optimizer)
+
+
+def _summary(window: list[RolloutStats], fps: float) -> dict[str, float]:
+    """Means over the episodes (and rollouts) since the last row."""
+    ep = lambda key: float(np.mean([v for s in window for v in getattr(s, key)]))  # noqa: E731
+    loss = {k: float(np.mean([s.loss[k] for s in window])) for k in window[0].loss}
+    act = sum(s.act_seconds for s in window)
+    learn = sum(s.learn_seconds for s in window)
+    return {"reward": ep("reward"), "success": ep("success"), "spl": ep("spl"), "length": ep("length"), **loss,
+            "fps": fps, "learn_share": learn / max(act + learn, 1e-9)}

@@ -1,0 +1,279 @@
+"""Training speed and memory of A3C: the lockstep, batched layout against the public code's naive one.
+
+Usage: ``python bench/bench_train.py [--data-dir D --preset P] [--methods bc org vtnet acrg] [--seconds 8]``.
+
+Prints, in one run:
+
+* the machine, and its 1024 x 1024 matrix-product rate in float32 and bf16 at 1 thread (one
+  worker's) and at the trainer's total thread count (workers x threads);
+* per method, the multiply-accumulates and FLOPs of one training frame, forward plus backward
+  (``torch.utils.flop_counter`` in train mode over a batched rollout; ``nn.LSTM`` counts nothing
+  there, so its 4 H (I + H) MACs per layer and step are added, times 3 for the backward);
+* training frames per second of the trainer's layout (``workers`` Hogwild processes, each ``envs``
+  lockstep envs, no-grad acting and one batched learning pass, 1 thread each), and of the naive
+  layout measured the same way (one env per worker, a forward with autograd at every step, one
+  backward at the end, fp32, 1 thread, the same workers); ACRG also with bf16 autocast;
+* the ratios: frames/s x FLOPs per frame / matrix-product rate, and the speed-up over naive;
+* memory per worker as USS and PSS (psutil if installed, else ``/proc/<pid>/smaps_rollup``), so
+  that the memory-mapped feature store shared by the workers is not counted once per worker,
+  sampled between rollouts, and the peak resident set (``VmHWM``, shared pages included);
+* the time the paper's schedule (2 million episodes) would take at the measured rate.
+
+Without ``--data-dir`` the tiny preset's caches and the test suite's synthetic feature store are
+built in a temporary folder first (about 30 s). Each rate is the frames reported by the workers in
+a window of ``--seconds`` after every worker's first rollout, over the window's wall time. Episodes
+are the untrained policy's (it chooses Done early), so they are short: both layouts see the same.
+About 3 minutes with the defaults on a quiet 2-core machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import multiprocessing
+import os
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.flop_counter import FlopCounterMode
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import machine  # noqa: E402
+
+from acrg_bullet.task.metrics import spl  # noqa: E402
+from agents.config import TrainArgs  # noqa: E402
+from agents.methods.agent import obs_to_tensors  # noqa: E402
+from agents.methods.base import NavigationModel, one_hot_actions  # noqa: E402
+from agents.methods.registry import build  # noqa: E402
+from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c  # noqa: E402
+from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack  # noqa: E402
+
+PAPER_EPISODES = 2_000_000
+
+
+# --- the machine ------------------------------------------------------------------------------------------
+def matmul_gflops(dtype: torch.dtype, threads: int, n: int = 1024, seconds: float = 1.0) -> float:
+    """GFLOP/s of an ``n x n`` matrix product at ``threads`` threads (best of a few timed batches)."""
+    old = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    a, b = torch.randn(n, n).to(dtype), torch.randn(n, n).to(dtype)
+    a @ b
+    best, end = 0.0, time.perf_counter() + seconds
+    while time.perf_counter() < end:
+        t = time.perf_counter()
+        for _ in range(4):
+            a @ b
+        best = max(best, 4 * 2 * n**3 / (time.perf_counter() - t) / 1e9)
+    torch.set_num_threads(old)
+    return best
+
+
+# --- FLOPs per frame -------------------------------------------------------------------------------------
+def synthetic_rollout(t: int, k: int, seed: int = 0) -> dict[str, torch.Tensor]:
+    """Random store-shaped observations of ``t x k`` frames, a few real DETR and ORG rows each."""
+    g = torch.Generator().manual_seed(seed)
+    n = t * k
+    detr = torch.zeros(n, 100, 264)
+    detr[..., 257] = 23
+    detr[:, :5] = torch.rand(n, 5, 264, generator=g)
+    detr[:, :5, 257] = torch.randint(1, 23, (n, 5), generator=g).float()
+    detr[:, :5, 260:264] = torch.rand(n, 5, 4, generator=g).sort(-1).values * 300
+    return {"target": torch.randint(0, 22, (n,), generator=g), "resnet": torch.randn(n, 512, 7, 7, generator=g),
+            "detr": detr, "detr_depth": torch.rand(n, 100, 2, generator=g), "org": torch.rand(n, 22, 517, generator=g),
+            "org_depth": torch.rand(n, 22, 2, generator=g)}
+
+
+def lstm_macs(model: torch.nn.Module) -> int:
+    """Forward MACs of one step of the model's LSTM (0 without one): ``4 H (I + H)`` per layer."""
+    if not isinstance(model, NavigationModel):
+        return 0
+    lstm = model.policy.lstm
+    return sum(4 * lstm.hidden_size * ((lstm.input_size if i == 0 else lstm.hidden_size) + lstm.hidden_size)
+               for i in range(lstm.num_layers))
+
+
+def frame_macs(method: str, t: int = 8, k: int = 4) -> int:
+    """MACs of one training frame, forward + backward (train mode; the LSTM added analytically, x3)."""
+    model = build(method).train()
+    obs = synthetic_rollout(t, k)
+    valid = torch.ones(t, k, dtype=torch.bool)
+    prev = one_hot_actions(torch.randint(-1, 6, (t, k)))
+    with FlopCounterMode(display=False) as fc:
+        logits, values = sequence_forward(model, obs, prev, valid)
+        (logits.sum() + values.sum()).backward()
+    return fc.get_total_flops() // 2 // (t * k) + 3 * lstm_macs(model)
+
+
+# --- the naive layout --------------------------------------------------------------------------------------
+class NaiveWorker(A3CWorker):
+    """The public code's layout: one env, a forward pass with autograd at every step, one backward at the end."""
+
+    def __init__(self, args: TrainArgs):
+        super().__init__(dataclasses.replace(args, envs=1, bf16="off"))
+
+    def run_rollout(self, weights, index: int) -> RolloutResult:
+        a, model, names = self.args, self.model, self.model.observations
+        if weights is not None:
+            model.load_state_dict(weights)
+        torch.manual_seed(rollout_seed(a.seed, index, 1))
+        gen = torch.Generator().manual_seed(rollout_seed(a.seed, index, 0))
+        ep = self.envs.sample_episodes(rollout_seed(a.seed, index, 2), 1)[0]
+        env = self.envs.envs[0]
+        t0 = time.perf_counter()
+        obs, hidden, prev = env.reset(options={"episode": ep})[0], model.initial_state(1), torch.tensor([-1])
+        logits_t, values_t, actions, rewards, success, cut = [], [], [], [], False, False
+        for _ in range(a.max_steps):
+            logits, value, hidden = model(obs_to_tensors(stack([obs], names), names), one_hot_actions(prev), hidden)
+            prev = torch.multinomial(torch.softmax(logits.detach(), -1), 1, generator=gen)[:, 0]
+            obs, reward, terminated, truncated, info = env.step(int(prev))
+            logits_t.append(logits)
+            values_t.append(value[:, 0])
+            actions.append(int(prev))
+            rewards.append(reward)
+            if terminated or truncated:
+                success, cut = bool(info["success"]), bool(truncated and not terminated)
+                break
+        bootstrap = torch.zeros(1)
+        if cut:
+            with torch.no_grad():
+                bootstrap = model(obs_to_tensors(stack([obs], names), names), one_hot_actions(prev), hidden)[1][:, 0]
+        n = len(actions)
+        loss, terms = a3c_loss(torch.stack(logits_t), torch.stack(values_t), torch.tensor(actions)[:, None],
+                               torch.tensor(rewards, dtype=torch.float32)[:, None], bootstrap,
+                               torch.ones(n, 1, dtype=torch.bool), a.gamma, a.tau, a.entropy, a.value_weight)
+        model.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), a.grad_clip)
+        grads = {k: p.grad for k, p in model.named_parameters() if p.grad is not None}
+        stats = RolloutStats(index, n, [float(sum(rewards))], [float(success)], [spl(success, ep.l_opt, n)], [n],
+                             {"loss": loss.item(), **{k: v.item() for k, v in terms.items()}},
+                             act_seconds=time.perf_counter() - t0)
+        return RolloutResult(grads, stats)
+
+
+# --- frames per second and memory ----------------------------------------------------------------------------
+def peak_rss_mib(pid: int) -> float:
+    """The largest resident set of process ``pid`` so far (``VmHWM``; shared pages included), MiB."""
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def memory_mib(pid: int) -> tuple[float, float]:
+    """(USS, PSS) of process ``pid`` in MiB."""
+    try:
+        import psutil
+
+        m = psutil.Process(pid).memory_full_info()
+        return m.uss / 2**20, m.pss / 2**20
+    except ImportError:
+        fields = {}
+        for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines()[1:]:
+            key, value = line.split(":", 1)
+            fields[key] = int(value.split()[0])  # kB
+        uss = fields.get("Private_Clean", 0) + fields.get("Private_Dirty", 0)
+        return uss / 1024, fields.get("Pss", 0) / 1024
+
+
+class _Done(Exception):
+    pass
+
+
+def training_fps(args: TrainArgs, seconds: float, naive: bool = False) -> dict:
+    """Frames/s of ``args.workers`` Hogwild workers over a window after each worker's first rollout."""
+    model = build(args.method, args.variant)
+    optimizer = make_optimizer(model, set(), args)
+    state = {"seen": 0, "t0": None, "frames": 0, "episodes": 0, "lengths": [], "mem": []}
+
+    def on_result(s) -> None:
+        state["seen"] += 1
+        if state["t0"] is None:
+            if state["seen"] >= args.workers:  # every worker is past its warm-up rollout
+                state["t0"] = time.perf_counter()
+            return
+        state["frames"] += s.frames
+        state["episodes"] += s.episodes
+        state["lengths"] += s.length
+        if time.perf_counter() - state["t0"] >= seconds:
+            pids = [p.pid for p in multiprocessing.active_children()] or [os.getpid()]
+            state["mem"] = [(*memory_mib(pid), peak_rss_mib(pid)) for pid in pids]
+            raise _Done
+
+    try:
+        run_a3c(args, model, optimizer, 0, 10**9, on_result, NaiveWorker if naive else A3CWorker)
+    except _Done:
+        pass
+    wall = time.perf_counter() - state["t0"]
+    return {"fps": state["frames"] / wall, "episode_length": float(np.mean(state["lengths"])),
+            "episodes": state["episodes"], "uss": max(m[0] for m in state["mem"]),
+            "pss": max(m[1] for m in state["mem"]), "peak_rss": max(m[2] for m in state["mem"])}
+
+
+def tiny_store() -> Path:
+    """The tiny caches and the test suite's synthetic feature store, in a temporary folder."""
+    from acrg_bullet.data.dataset import build_dataset
+    from acrg_bullet.data.presets import get_preset
+    from agents.perception.synthetic import write_synthetic_store
+
+    root = Path(tempfile.mkdtemp(prefix="acrg-bench-train-"))
+    build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)
+    write_synthetic_store(root)
+    return root
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--data-dir", default=None, help="cache folder with a feature store (default: build tiny)")
+    ap.add_argument("--preset", default="tiny")
+    ap.add_argument("--methods", nargs="+", default=["bc", "org", "vtnet", "acrg"])
+    ap.add_argument("--workers", type=int, default=len(os.sched_getaffinity(0)))
+    ap.add_argument("--envs", type=int, default=8, help="lockstep envs per worker")
+    ap.add_argument("--seconds", type=float, default=10.0, help="measuring window per layout")
+    ap.add_argument("--no-naive", action="store_true", help="skip the naive layout")
+    opts = ap.parse_args()
+    torch.set_num_threads(1)
+    print(machine())
+    total = opts.workers
+    rates = {(d, th): matmul_gflops(d, th) for d in (torch.float32, torch.bfloat16) for th in sorted({1, total})}
+    for (d, th), r in rates.items():
+        print(f"matmul 1024x1024 {str(d).removeprefix('torch.'):8s} {th} thread(s): {r:7.1f} GFLOP/s")
+    peak = total * rates[(torch.float32, 1)]  # the trainer's threads, each at the one-thread rate
+    t0 = time.perf_counter()
+    data = Path(opts.data_dir) if opts.data_dir else tiny_store()
+    print(f"data: {data} ({opts.preset}){'' if opts.data_dir else f', built in {time.perf_counter() - t0:.0f} s'}")
+    base = TrainArgs(preset=opts.preset, data_dir=str(data), device="cpu", threads=1, workers=opts.workers,
+                     envs=opts.envs, episodes=10**9, imitation="none")
+    print(f"layout: {opts.workers} workers x 1 thread, {opts.envs} lockstep envs each, learning pass checkpointed "
+          f"beyond {base.learn_chunk} frames; naive: 1 env per worker")
+    head = (f"{'method':12s} {'MACs/frame':>11s} {'GFLOP/frame':>11s} {'fps':>7s} {'naive fps':>9s} {'speed-up':>8s} "
+            f"{'of matmul':>9s} {'ep len':>6s} {'USS MiB':>8s} {'PSS MiB':>8s} {'peak RSS':>8s} {'2M episodes':>12s}")
+    print(head)
+    runs = [(m, "off") for m in opts.methods] + [("acrg", "on")] * ("acrg" in opts.methods)
+    for method, bf16 in runs:
+        macs = frame_macs(method)
+        args = dataclasses.replace(base, method=method, bf16=bf16).resolved()
+        fast = training_fps(args, opts.seconds)
+        slow = None if opts.no_naive or bf16 == "on" else training_fps(args, opts.seconds, naive=True)
+        flops = 2 * macs
+        days = PAPER_EPISODES * fast["episode_length"] / fast["fps"] / 86400
+        name = method + ("-bf16" if bf16 == "on" else "")
+        naive = "-" if slow is None else f"{slow['fps']:.1f}"
+        gain = "-" if slow is None else f"{fast['fps'] / slow['fps']:.1f}x"
+        print(f"{name:12s} {macs / 1e6:9.1f} M {flops / 1e9:11.3f} {fast['fps']:7.1f} {naive:>9s} {gain:>8s} "
+              f"{fast['fps'] * flops / (peak * 1e9):9.3f} {fast['episode_length']:6.1f} {fast['uss']:8.0f} "
+              f"{fast['pss']:8.0f} {fast['peak_rss']:8.0f} {days:9.1f} d", flush=True)
+    print("of matmul = fps x FLOPs/frame / fp32 matmul rate at the trainer's thread count; 2M episodes at the "
+          "measured fps and episode length (an untrained policy's: trained episodes are longer); "
+          f"the paper's: 43 h on a GPU. Total {time.perf_counter() - t0:.0f} s.")
+    if not opts.data_dir:
+        shutil.rmtree(data, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()

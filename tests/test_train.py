@@ -1,0 +1,269 @@
+"""Training on a synthetic tiny feature store: every method trains, checkpoints round-trip, resume is exact.
+
+The store is written like ``acrg-bench features`` writes it (same arrays, stamps and layout), but
+without SARPN: the backbone maps are random, the oracle detector turns the caches' ground-truth
+boxes into DETR and ORG rows (so the target's row is there to learn from), and depths are the
+cache's ground truth. Torch runs on one thread (the machine's cores are shared).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import shutil
+
+import numpy as np
+import pytest
+import torch
+
+from acrg_bullet.data.features import store_folder
+from acrg_bullet.data.presets import get_preset
+from agents.config import TrainArgs
+from agents.perception.checkpoint import CheckpointError
+from agents.perception.train import NonFiniteLoss
+from agents.train import a3c as a3c_mod
+from agents.train.a3c import SharedAdam, a3c_loss, gae
+from agents.train.checkpoint import load_checkpoint, load_model
+from agents.train.run import train
+
+TINY = get_preset("tiny")
+
+
+@pytest.fixture(scope="session")
+def tiny_store(tiny_data):
+    """``tiny_data`` with a synthetic ``oracle`` feature store."""
+    from agents.perception.synthetic import write_synthetic_store
+
+    torch.set_num_threads(1)
+    write_synthetic_store(tiny_data)
+    return tiny_data
+
+
+def tiny_args(data, out, **kw) -> TrainArgs:
+    """A few seconds of training: 2 envs, 6-step episodes, short validations."""
+    base = dict(method="acrg", preset="tiny", data_dir=str(data), out=str(out), device="cpu", threads=1, workers=1,
+                envs=2, episodes=4, max_steps=6, imitation_epochs=1, imitation_samples=16, imitation_batch=8,
+                dagger_rounds=2, dagger_episodes=2, dagger_epochs=1, val_every=4, val_episodes=2, val_max_steps=6,
+                val_envs=2, checkpoint_every=4, log_every=2)
+    return TrainArgs(**{**base, **kw})
+
+
+# --- numerics ------------------------------------------------------------------------------------------
+def _reference_episode(rewards, values, bootstrap, gamma, tau):
+    """The public code's loop (SAVN a3c_loss) for one episode: returns and GAE, newest step first."""
+    R, gae_t, next_v = bootstrap, 0.0, bootstrap
+    rets, advs = [0.0] * len(rewards), [0.0] * len(rewards)
+    for i in reversed(range(len(rewards))):
+        R = gamma * R + rewards[i]
+        delta = rewards[i] + gamma * next_v - values[i]
+        gae_t = gae_t * gamma * tau + delta
+        next_v = values[i]
+        rets[i], advs[i] = R, gae_t
+    return rets, advs
+
+
+@pytest.mark.parametrize("tau", [1.0, 0.95])
+def test_gae_matches_the_reference_loop(tau):
+    rng = np.random.default_rng(0)
+    t, k = 9, 5
+    lengths = rng.integers(1, t + 1, k)
+    valid = np.arange(t)[:, None] < lengths[None]
+    rewards = rng.normal(size=(t, k)) * valid
+    values = rng.normal(size=(t, k))
+    bootstrap = rng.normal(size=k) * (rng.random(k) < 0.5)
+    R, A = gae(*(torch.tensor(x, dtype=torch.float64) for x in (rewards, values, bootstrap)),
+               torch.tensor(valid), 0.99, tau)
+    for c in range(k):
+        n = lengths[c]
+        rets, advs = _reference_episode(rewards[:n, c], values[:n, c], bootstrap[c], 0.99, tau)
+        np.testing.assert_allclose(R[:n, c].numpy(), rets, rtol=1e-12)
+        np.testing.assert_allclose(A[:n, c].numpy(), advs, rtol=1e-12)
+        assert not R[n:, c].any() and not A[n:, c].any()
+
+
+def test_a3c_loss_is_the_public_codes_sum():
+    rng = np.random.default_rng(1)
+    t, k = 6, 3
+    logits = torch.tensor(rng.normal(size=(t, k, 6)), requires_grad=True)
+    values = torch.tensor(rng.normal(size=(t, k)), requires_grad=True)
+    actions = torch.tensor(rng.integers(0, 6, (t, k)))
+    rewards = torch.tensor(rng.normal(size=(t, k)))
+    valid = torch.ones(t, k, dtype=torch.bool)
+    loss, _ = a3c_loss(logits, values, actions, rewards, torch.zeros(k, dtype=torch.float64), valid,
+                       0.99, 1.0, 0.01, 0.5)
+    ref = 0.0
+    for c in range(k):
+        rets, advs = _reference_episode(rewards[:, c].tolist(), values[:, c].tolist(), 0.0, 0.99, 1.0)
+        logp = torch.log_softmax(logits[:, c].double(), -1)
+        ent = -(logp.exp() * logp).sum(-1)
+        pol = sum(-logp[i, actions[i, c]] * advs[i] - 0.01 * ent[i] for i in range(t))
+        val = sum(0.5 * (rets[i] - values[i, c]) ** 2 for i in range(t))
+        ref = ref + (pol + 0.5 * val) / k
+    assert torch.allclose(loss.double(), ref)
+
+
+def test_shared_adam_is_amsgrad_with_eager_state():
+    p = torch.nn.Parameter(torch.ones(3))
+    opt = SharedAdam([p]).share_memory()
+    assert opt.defaults["amsgrad"] and opt.defaults["eps"] == 1e-3 and opt.defaults["betas"] == (0.9, 0.999)
+    assert opt.state[p]["exp_avg"].is_shared()
+    p.grad = torch.ones(3)
+    opt.step()
+    assert float(opt.state[p]["step"]) == 1 and (p < 1).all()
+
+
+def test_acting_step_equals_the_models_forward(tiny_store):
+    from agents.methods.agent import obs_to_tensors
+    from agents.methods.base import one_hot_actions
+    from agents.methods.registry import build
+    from agents.train.rollout import LockstepEnvs, act_step, stack
+
+    model = build("org").eval()
+    envs = LockstepEnvs(2, model.observations, preset="tiny", data_dir=str(tiny_store))
+    first, second = envs.sample_episodes(0)
+    obs = envs.reset([first, second])
+    envs.envs[0].step(0)  # the second env shares the rooms, not the episode state
+    assert envs.envs[1].state_index == envs.envs[1].room_cache.graph.index(second.start)
+    x = obs_to_tensors(stack(obs, model.observations), model.observations)
+    prev = one_hot_actions(torch.tensor([-1, 2]))
+    hidden = tuple(torch.randn_like(h) for h in model.initial_state(2))
+    with torch.no_grad():
+        want, got = model(x, prev, hidden), act_step(model, x, prev, hidden)
+    for a, b in zip([want[0], want[1], *want[2]], [got[0], got[1], *got[2]]):
+        torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-5)
+    envs.close()
+
+
+def test_the_chunked_learning_pass_equals_one_pass():
+    from agents.methods.base import one_hot_actions
+    from agents.methods.registry import build
+    from agents.train.rollout import sequence_forward
+
+    model = build("acrg").eval()  # no dropout: both passes see the same network
+    g = torch.Generator().manual_seed(0)
+    valid = torch.tensor([[True, True], [True, False], [True, False]])
+    n = int(valid.sum())
+    detr = torch.zeros(n, 100, 264)
+    detr[..., 257] = 23
+    detr[:, :3, 257] = torch.tensor([3.0, 7.0, 3.0])
+    detr[:, :3, 260:] = torch.tensor([10.0, 20.0, 100.0, 200.0])
+    obs = {"target": torch.tensor([2, 2, 6, 2]), "resnet": torch.randn(n, 512, 7, 7, generator=g), "detr": detr,
+           "detr_depth": torch.rand(n, 100, 2, generator=g)}
+    prev = one_hot_actions(torch.tensor([[-1, -1], [0, -1], [1, -1]]))
+    grads = []
+    for chunk in (0, 2):
+        model.zero_grad()
+        logits, values = sequence_forward(model, obs, prev, valid, chunk)
+        (logits[valid].logsumexp(-1).sum() + values[valid].sum()).backward()
+        grads.append({k: p.grad.clone() for k, p in model.named_parameters() if p.grad is not None})
+    assert grads[0].keys() == grads[1].keys()
+    for k in grads[0]:
+        torch.testing.assert_close(grads[0][k], grads[1][k], rtol=1e-4, atol=1e-6)
+
+
+# --- training -------------------------------------------------------------------------------------------
+@pytest.mark.parametrize("method", ["bc", "org", "vtnet", "acrg"])
+def test_each_method_trains_a_few_seconds(tiny_store, tmp_path, method):
+    episodes = None if method == "bc" else 4  # bc: the preset's 0 A3C episodes
+    result = train(tiny_args(tiny_store, tmp_path / method, method=method, episodes=episodes), progress=False)
+    ck = load_checkpoint(tmp_path / method / "last.pt", {"method": method, "variant": method}, "tiny")
+    assert ck["stage"] == "a3c" and math.isfinite(result["best"]["success"])
+    rows = (tmp_path / method / "log.csv").read_text().splitlines()
+    losses = [float(r.split(",")[3]) for r in rows[1:] if ",loss," in r]
+    assert losses and all(math.isfinite(v) for v in losses)
+    if method == "bc":  # DAgger only
+        assert result["episodes"] == 0 and any(r.startswith("imitation-dagger") for r in rows)
+    else:
+        assert result["episodes"] == 4 and result["frames"] > 0
+    if method in ("vtnet", "acrg"):  # attention pretraining ran; its parameters get the smaller rate
+        assert ck["pretrained"] and all(n.startswith("visual.") for n in ck["pretrained"])
+        assert not any(n.startswith("visual.graph.") for n in ck["pretrained"])  # ACRG skips its graphs
+        groups = {g["lr"] for g in ck["optimizer"]["param_groups"]}
+        assert groups == {1e-4, 1e-5}
+    model, _ = load_model(tmp_path / method / "best.pt")
+    state = torch.load(tmp_path / method / "best.pt", weights_only=False)["state"]
+    assert all(torch.equal(v, state[k]) for k, v in model.state_dict().items())  # round trip
+
+
+def test_resume_continues_exactly_with_one_worker(tiny_store, tmp_path):
+    full = train(tiny_args(tiny_store, tmp_path / "full", method="org", episodes=6), progress=False)
+    args = tiny_args(tiny_store, tmp_path / "cut", method="org", episodes=6)
+    assert train(args, progress=False, stop_after=3) is None  # killed after rollout 3; last.pt after rollout 2
+    ck = load_checkpoint(tmp_path / "cut" / "last.pt")
+    assert ck["counters"]["episodes"] == 4 and ck["counters"]["rollouts"] == 2
+    resumed = train(dataclasses.replace(args, resume=True), progress=False)
+    keys = ("episodes", "frames", "updates", "rollouts")
+    assert {k: resumed[k] for k in keys} == {k: full[k] for k in keys}
+    a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)
+    b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)
+    assert all(torch.equal(a["state"][k], b["state"][k]) for k in a["state"])
+
+
+def test_two_hogwild_workers_train(tiny_store, tmp_path):
+    result = train(tiny_args(tiny_store, tmp_path / "hog", method="bc", imitation="none", episodes=4, workers=2),
+                   progress=False)
+    assert result["episodes"] == 4 and result["updates"] == 2
+
+
+def test_a_checkpoint_of_another_run_is_refused(tiny_store, tmp_path):
+    train(tiny_args(tiny_store, tmp_path / "bc", method="bc"), progress=False)
+    with pytest.raises(ValueError, match="already holds a run"):
+        train(tiny_args(tiny_store, tmp_path / "bc", method="bc"), progress=False)
+    with pytest.raises(CheckpointError, match="made for method 'bc'.*expected method 'org'"):
+        train(tiny_args(tiny_store, tmp_path / "bc", method="org", resume=True), progress=False)
+    shutil.copytree(tmp_path / "bc", tmp_path / "other")
+    ck = torch.load(tmp_path / "other" / "last.pt", weights_only=False)
+    ck["preset"] = "mini"
+    torch.save(ck, tmp_path / "other" / "last.pt")
+    with pytest.raises(CheckpointError, match="trained on preset 'mini', expected 'tiny'"):
+        train(tiny_args(tiny_store, tmp_path / "other", method="bc", resume=True), progress=False)
+
+
+def test_a_nan_loss_stops_and_keeps_the_last_good_checkpoint(tiny_store, tmp_path, monkeypatch):
+    real, calls = a3c_mod.a3c_loss, []
+
+    def poisoned(*a, **kw):
+        loss, terms = real(*a, **kw)
+        calls.append(1)
+        return (loss * float("nan"), terms) if len(calls) >= 3 else (loss, terms)
+
+    monkeypatch.setattr(a3c_mod, "a3c_loss", poisoned)
+    args = tiny_args(tiny_store, tmp_path / "nan", method="bc", imitation="none", episodes=8)
+    with pytest.raises(NonFiniteLoss, match="last good checkpoint"):
+        train(args, progress=False)
+    ck = load_checkpoint(tmp_path / "nan" / "last.pt")
+    assert ck["counters"]["episodes"] == 4
+    assert all(torch.isfinite(v).all() for v in ck["state"].values())
+
+
+def test_bad_input_names_the_valid_choices_and_the_features_command(tiny_store, tmp_path):
+    with pytest.raises(ValueError, match="unknown method 'acgr'; expected one of random, bc, org"):
+        train(tiny_args(tiny_store, tmp_path / "x", method="acgr"), progress=False)
+    with pytest.raises(ValueError, match="unknown variant 'nope' of method 'acrg'; expected one of acrg, ohrg"):
+        train(tiny_args(tiny_store, tmp_path / "x", variant="nope"), progress=False)
+    with pytest.raises(ValueError, match="acrg-bench features --preset tiny --detector missing"):
+        train(tiny_args(tiny_store, tmp_path / "x", features="missing"), progress=False)
+    result = train(tiny_args(tiny_store, tmp_path / "random", method="random"), progress=False)
+    assert result["trained"] is False and not (tmp_path / "random" / "last.pt").exists()
+
+
+def test_stale_features_give_the_command_that_rebuilds_them(tiny_store, tmp_path):
+    stale = tmp_path / "data"
+    shutil.copytree(tiny_store, stale)
+    meta = store_folder(stale / "tiny", "oracle", "Bathroom_01") / "meta.json"
+    meta.write_text(meta.read_text().replace('"cache": "', '"cache": "0'))
+    with pytest.raises(ValueError, match="stamp 'cache'.*acrg-bench features --preset tiny --detector oracle"):
+        train(tiny_args(stale, tmp_path / "x"), progress=False)
+
+
+def test_the_train_command(tiny_store, tmp_path, capsys):
+    from acrg_bullet.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["train", "--help"])
+    assert "ohrg-only" in capsys.readouterr().out  # every variant is listed in --help
+    argv = ["train", "--preset", "tiny", "--data-dir", str(tiny_store), "--out", str(tmp_path / "r")]
+    assert main(argv + ["--method", "acrg", "--variant", "nope"]) == 2
+    assert "unknown variant 'nope' of method 'acrg'" in capsys.readouterr().err
+    assert main(argv + ["--method", "random"]) == 0
+    assert '"trained": false' in capsys.readouterr().out
