@@ -16,11 +16,13 @@ from typing import Any, TypeVar
 
 T = TypeVar("T")
 
-# Optimiser steps of `pretrain` per preset (batch 16): mini is sized to about 30 minutes on this
-# 2-core machine (bench/bench_perception.py gives the images per second); paper is SARPN's own
-# schedule, 20 epochs of batch 16 over the train states, for a GPU box.
+# Optimiser steps of `pretrain` per preset (batch 16). mini: about 30 minutes on this 2-core machine
+# (1,000 steps took 33 min at 2 threads, docs/perception.md). paper: about 14 epochs over the paper
+# preset's ~284,000 train samples (204,000 cached states + 80,000 extra views), for a GPU box (SARPN's
+# release: 20 epochs from an ImageNet encoder).
 PRETRAIN_BUDGET = {"tiny": 4, "mini": 1000, "paper": 250_000}
-# Off-grid views rendered live per train room, added to the cached states (see perception/views.py).
+# Off-grid views rendered live per train room, added to the cached states (see perception/views.py): in
+# mini, 400 per room add 14 % to the 33,440 train states. Their gain on depth is not measured yet.
 EXTRA_VIEWS = {"tiny": 4, "mini": 400, "paper": 1000}
 
 
