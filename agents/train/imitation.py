@@ -275,7 +275,9 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                 losses.append(loss.item())
                 correct += int((logits[v].argmax(-1) == y).sum())
                 total += int(v.sum())
-            sched.step()
+        # the step decay counts DAgger rounds, not epochs: per epoch, 6 rounds of 4 epochs took the rate
+        # to 1e-6 by round 5 and the mini bc run never learned to stop (val success 0)
+        sched.step()
         metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
                    "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
                    "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k}
