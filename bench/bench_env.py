@@ -15,14 +15,11 @@ from __future__ import annotations
 import argparse
 import sys
 import tempfile
-import time
 from pathlib import Path
-
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 import gymnasium as gym  # noqa: E402
-from common import machine  # noqa: E402
+from common import env_steps_per_second, machine  # noqa: E402
 
 import acrg_bullet  # noqa: E402,F401
 from acrg_bullet.data.dataset import build_dataset  # noqa: E402
@@ -31,17 +28,6 @@ from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
 
 ROOM = "Bathroom_01"
 OBSERVATIONS = ("detections", "rgb+detections", "rgb+depth+detections")
-
-
-def rate(env, steps: int, seed: int = 0) -> float:
-    actions = np.random.default_rng(seed).integers(0, 5, size=steps)  # no Done: long episodes
-    env.reset(seed=seed)
-    t0 = time.perf_counter()
-    for a in actions:
-        _, _, term, trunc, _ = env.step(int(a))
-        if term or trunc:
-            env.reset()
-    return steps / (time.perf_counter() - t0)
 
 
 def main() -> None:
@@ -64,18 +50,19 @@ def main() -> None:
             for obs in args.observations:
                 env = ObjectNavEnv(name, "train", observations=tuple(obs.split("+")), data_dir=tmp)
                 n = args.steps if obs == "detections" else args.steps // 10
-                best = max(rate(env, n) for _ in range(args.repeat))
+                best = max(env_steps_per_second(env, n) for _ in range(args.repeat))
                 print(f"{size:>5} {'offline':<8} {obs:<24} {'none':<9} {best:>10.0f}")
                 env.close()
             if not args.no_gym:
                 env = gym.make("acrg_bullet/ObjectNav-v0", preset=name, split="train", observations=("detections",),
                                data_dir=tmp)
-                print(f"{size:>5} {'offline':<8} {'detections':<24} {'gym.make':<9} {rate(env, args.steps):>10.0f}")
+                sps = env_steps_per_second(env, args.steps)
+                print(f"{size:>5} {'offline':<8} {'detections':<24} {'gym.make':<9} {sps:>10.0f}")
                 env.close()
             if args.live_steps:
                 env = ObjectNavEnv(name, "train", backend="live", renderer="tiny", data_dir=tmp)
                 print(f"{size:>5} {'live':<8} {'rgb+depth+detections':<24} {'none':<9} "
-                      f"{rate(env, args.live_steps):>10.1f}")
+                      f"{env_steps_per_second(env, args.live_steps):>10.1f}")
                 env.close()
 
 

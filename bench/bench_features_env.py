@@ -27,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 from bench_render import cpu_model  # noqa: E402
+from common import env_steps_per_second  # noqa: E402
 
 from acrg_bullet.data.cache import RoomCache, cache_path  # noqa: E402
 from acrg_bullet.data.dataset import build_dataset  # noqa: E402
@@ -58,17 +59,6 @@ def synthetic_store(folder: Path, cache: RoomCache) -> None:
             w.write(states, {"resnet": rng.standard_normal((len(states), 512, 7, 7)).astype(np.float16)},
                     {"detr": detr, "org": org})
         w.finish()
-
-
-def steps_per_second(env: ObjectNavEnv, steps: int, seed: int = 0) -> float:
-    actions = np.random.default_rng(seed).integers(0, 5, size=steps)  # no Done: long episodes
-    env.reset(seed=seed)
-    t0 = time.perf_counter()
-    for a in actions:
-        _, _, term, trunc, _ = env.step(int(a))
-        if term or trunc:
-            env.reset()
-    return steps / (time.perf_counter() - t0)
 
 
 def get_us(fn, states: list[int], repeat: int) -> float:
@@ -144,7 +134,7 @@ def main() -> None:
             obs = tuple(o for o in obs if o == "target" or o in store.names)
             env = ObjectNavEnv(preset, "train", data_dir=data, rooms=[args.room], features=store_name,
                                observations=obs)
-            best = max(steps_per_second(env, args.steps) for _ in range(args.repeat))
+            best = max(env_steps_per_second(env, args.steps) for _ in range(args.repeat))
             print(f"{'+'.join(obs):<32} {best:>10.0f}")
             env.close()
 

@@ -20,3 +20,19 @@ def machine() -> str:
 
     return (f"machine: {cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, "
             f"Python {platform.python_version()}, numpy {np.__version__}")
+
+
+def env_steps_per_second(env, steps: int, seed: int = 0) -> float:
+    """Steps per second of ``env`` under ``steps`` random actions without Done (long episodes), resets included."""
+    import time
+
+    import numpy as np
+
+    actions = np.random.default_rng(seed).integers(0, 5, size=steps)
+    env.reset(seed=seed)
+    t0 = time.perf_counter()
+    for a in actions:
+        _, _, term, trunc, _ = env.step(int(a))
+        if term or trunc:
+            env.reset()
+    return steps / (time.perf_counter() - t0)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from acrg_bullet.config import parse_room_name, split_of
 from acrg_bullet.data.cache import CacheSettings, RoomCache, build_caches, cache_path
 from acrg_bullet.data.episodes import RoomTable, make_episodes, save_episodes
 from acrg_bullet.data.presets import Preset, data_dir
@@ -31,7 +30,7 @@ def build_episode_files(preset: Preset, root: Path, specs: dict[str, RoomSpec] |
     specs = specs or {}
     counts = {}
     for split in ("val", "test"):
-        rooms = [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
+        rooms = preset.split_rooms(split)
         caches = [RoomCache(cache_path(root, r), settings, specs.get(r)) for r in rooms]
         try:
             tables = [RoomTable.from_cache(c) for c in caches]

@@ -10,7 +10,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-from acrg_bullet.config import ROOM_TYPES, all_room_names, room_name
+from acrg_bullet.config import ROOM_TYPES, all_room_names, parse_room_name, room_name, split_of
 
 DATA_ENV = "ACRG_DATA_DIR"
 
@@ -30,6 +30,10 @@ class Preset:
     rooms: tuple[str, ...]
     size: int
     episodes_per_room: int
+
+    def split_rooms(self, split: str) -> list[str]:
+        """The preset's rooms of ``split`` (``train`` | ``val`` | ``test``), in preset order."""
+        return [r for r in self.rooms if split_of(parse_room_name(r)[1]) == split]
 
 
 def _per_type(indices: tuple[int, ...], types: tuple[str, ...] = ROOM_TYPES) -> tuple[str, ...]:

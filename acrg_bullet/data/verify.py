@@ -23,7 +23,6 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from acrg_bullet.config import parse_room_name, split_of
 from acrg_bullet.data.cache import CacheError, CacheSettings, RoomCache, cache_path, rebuild_hint
 from acrg_bullet.data.dataset import build_dataset, preset_root
 from acrg_bullet.data.episodes import EpisodeFileError, load_episodes, rewrite_hint
@@ -117,7 +116,7 @@ def _verify_episodes(path: Path, preset: Preset, split: str, tables: dict[str, t
         episodes = load_episodes(path, split)
     except EpisodeFileError as err:
         return Finding(path, False, err.problem, err.remedy)
-    rooms = [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
+    rooms = preset.split_rooms(split)
     problems, unchecked = [], set()
     want = preset.episodes_per_room * len(rooms)
     if len(episodes) != want:

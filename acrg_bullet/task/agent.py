@@ -92,9 +92,7 @@ class PerEnvAgent(ABC):
         start = check_episode_start(episode_start)
         n = len(start)
         if self._copies is None or len(self._copies) != n:
-            if not start.all():
-                raise ValueError(f"episode_start {start.tolist()} on the first batched call for {n} environments; "
-                                 "expected all true (every sub-environment starts an episode after the reset)")
+            check_first_batch(start)
             template = copy.copy(self)
             template._copies = None  # the copies must not copy each other
             self._copies = [copy.deepcopy(template) for _ in range(n)]
@@ -117,6 +115,14 @@ def check_episode_start(episode_start: np.ndarray) -> np.ndarray:
     if start.ndim != 1 or start.dtype != np.bool_:
         raise ValueError(f"episode_start of shape {start.shape} and dtype {start.dtype}; expected bool [num_envs]")
     return start
+
+
+def check_first_batch(start: np.ndarray) -> None:
+    """Refuse a first batched call (or one for a new number of environments) that does not start every row:
+    an agent would act for a row it was never reset for."""
+    if not start.all():
+        raise ValueError(f"episode_start {start.tolist()} on the first batched call for {len(start)} environments; "
+                         "expected all true (every sub-environment starts an episode after the reset)")
 
 
 def as_action(action: Any) -> int:

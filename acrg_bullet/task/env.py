@@ -159,7 +159,7 @@ class ObjectNavEnv(gym.Env):
         self.root = default_data_dir(data_dir) / self.preset.name
         self.features = features
         stored = self._stored_observations(features)
-        names = [r for r in self.preset.rooms if _split_of_name(r) == split]
+        names = self.preset.split_rooms(split)
         if rooms is not None:
             unknown = [r for r in rooms if r not in names]
             if unknown:
@@ -389,8 +389,3 @@ class ObjectNavEnv(gym.Env):
                 room.features.close()
         self.rooms = {}
 
-
-def _split_of_name(name: str) -> str:
-    from acrg_bullet.config import parse_room_name, split_of
-
-    return split_of(parse_room_name(name)[1])

@@ -14,7 +14,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from acrg_bullet.task.agent import check_episode_start
+from acrg_bullet.task.agent import check_episode_start, check_first_batch
 from agents.methods.base import one_hot_actions
 
 
@@ -87,9 +87,7 @@ class ModelAgent:
         start = check_episode_start(episode_start)
         n = len(start)
         if self.prev_action is None or len(self.prev_action) != n:
-            if not start.all():
-                raise ValueError(f"episode_start {start.tolist()} on the first batched call for {n} environments; "
-                                 "expected all true (every sub-environment starts an episode after the reset)")
+            check_first_batch(start)
             self.hidden = self.model.initial_state(n, self.device)
             self.prev_action = torch.full((n,), -1, dtype=torch.long, device=self.device)
         elif start.any():

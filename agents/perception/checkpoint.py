@@ -26,29 +26,37 @@ class CheckpointError(DataFileError):
     """A checkpoint that is missing, unreadable, or made for another architecture or preset."""
 
 
-def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
-    """Write ``payload`` to ``path`` atomically (a temp file in the same folder, then a rename)."""
+def save_checkpoint(path: Path, payload: dict[str, Any], kind: str = KIND) -> None:
+    """Write ``payload`` as a checkpoint of ``kind`` to ``path`` atomically (a temp file, then a rename)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
-    torch.save({"kind": KIND, "format": FORMAT, **payload}, tmp)
-    os.replace(tmp, path)
+    torch.save({"kind": kind, "format": FORMAT, **payload}, tmp)
+    os.replace(tmp, path)  # a kill during torch.save leaves the previous checkpoint whole
+
+
+def read_checkpoint(path: str | os.PathLike, kind: str, missing: str) -> dict[str, Any]:
+    """Read a checkpoint of ``kind``; refuse a missing (``missing`` says how to make one), unreadable,
+    other-kind or other-format file. Perception and training checkpoints share this reader."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(path, "no such checkpoint", missing)
+    try:
+        ck = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as e:  # noqa: BLE001 (torch raises many kinds for a bad file)
+        raise CheckpointError(path, f"not a readable torch checkpoint ({type(e).__name__}: {e})") from None
+    found = ck.get("kind") if isinstance(ck, dict) else type(ck).__name__
+    if found != kind:
+        raise CheckpointError(path, f"not an {kind} checkpoint (kind {found!r}, expected {kind!r})")
+    if ck.get("format") != FORMAT:
+        raise CheckpointError(path, f"checkpoint format {ck.get('format')}, expected {FORMAT}", "retrain it")
+    return ck
 
 
 def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
                     preset: str | None = None) -> dict[str, Any]:
     """Read a checkpoint; refuse one of another kind, format, architecture (``arch``) or ``preset``."""
     path = Path(path)
-    if not path.is_file():
-        raise CheckpointError(path, "no such checkpoint", "train one with `acrg-bench pretrain depth`")
-    try:
-        ck = torch.load(path, map_location="cpu", weights_only=False)
-    except Exception as e:  # noqa: BLE001 (torch raises many kinds for a bad file)
-        raise CheckpointError(path, f"not a readable torch checkpoint ({type(e).__name__}: {e})") from None
-    kind = ck.get("kind") if isinstance(ck, dict) else type(ck).__name__
-    if kind != KIND:
-        raise CheckpointError(path, f"not an acrg-bench perception checkpoint (kind {kind!r}, expected {KIND!r})")
-    if ck.get("format") != FORMAT:
-        raise CheckpointError(path, f"checkpoint format {ck.get('format')}, expected {FORMAT}", "retrain it")
+    ck = read_checkpoint(path, KIND, "train one with `acrg-bench pretrain depth`")
     if arch is not None and ck["arch"] != arch:
         diff = ", ".join(f"{k}: {ck['arch'].get(k)!r} vs {v!r}" for k, v in arch.items() if ck["arch"].get(k) != v)
         raise CheckpointError(path, f"made for architecture {ck['arch']}, expected {arch} (differs in {diff})")

@@ -26,12 +26,6 @@ from agents.perception.views import ViewSet, load_or_render_views
 JITTER = 0.2  # colour jitter: brightness, contrast and saturation factors in 1 +- JITTER
 
 
-def split_rooms(preset: Preset, split: str) -> list[str]:
-    from acrg_bullet.config import parse_room_name, split_of
-
-    return [r for r in preset.rooms if split_of(parse_room_name(r)[1]) == split]
-
-
 def presence_table(cache: RoomCache, size: int) -> np.ndarray:
     """Bool [n_states, 22]: which target categories show at least ``min_pixels(size)`` pixels per state."""
     out = np.zeros((cache.graph.n_states, len(TARGET_CATEGORIES)), bool)
@@ -57,7 +51,7 @@ class PerceptionSamples:
     def __init__(self, preset: Preset, root: Path, split: str, extra_views: int = 0, seed: int = 0,
                  views_renderer: str = "auto", rooms: list[str] | None = None):
         self.preset, self.size = preset, preset.size
-        self.rooms = rooms or split_rooms(preset, split)
+        self.rooms = rooms or preset.split_rooms(split)
         if not self.rooms:
             raise ValueError(f"preset {preset.name!r} has no {split} rooms")
         self.caches = [RoomCache(cache_path(root, r)) for r in self.rooms]

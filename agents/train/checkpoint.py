@@ -4,8 +4,8 @@ A checkpoint is a ``torch.save`` dict (:func:`save_checkpoint`) with ``kind`` (:
 ``format``, ``arch`` (``{"method", "variant"}``: what :func:`agents.methods.registry.build` needs),
 ``preset``, ``stage`` (``imitation`` or ``a3c``), the counters, the model ``state``, the optimiser
 state, the random states, the names of the parameters that imitation trained, the best validation
-so far, the run's arguments and the digest of the feature store it read. It mirrors
-:mod:`agents.perception.checkpoint` (same temp-file-then-rename write, same error class) with its
+so far, the run's arguments and the digest of the feature store it read. It uses
+:mod:`agents.perception.checkpoint`'s writer and reader (temp file then rename, one error class) with its
 own kind, so that a perception checkpoint is refused here and the other way round.
 """
 
@@ -17,24 +17,20 @@ import os
 from pathlib import Path
 from typing import Any
 
-import torch
 from torch import nn
 
 from acrg_bullet.data.features import META, store_folder
-from agents.perception.checkpoint import CheckpointError
+from agents.perception.checkpoint import CheckpointError, read_checkpoint
+from agents.perception.checkpoint import save_checkpoint as write_checkpoint
 
 KIND = "acrg-bench navigation"
-FORMAT = 1
 
 __all__ = ["KIND", "CheckpointError", "features_digest", "load_checkpoint", "load_model", "save_checkpoint"]
 
 
 def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
     """Write ``payload`` to ``path`` atomically (a temp file in the same folder, then a rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    torch.save({"kind": KIND, "format": FORMAT, **payload}, tmp)
-    os.replace(tmp, path)  # a kill during torch.save leaves the previous checkpoint whole
+    write_checkpoint(path, payload, KIND)
 
 
 def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
@@ -45,17 +41,7 @@ def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
         CheckpointError: naming the file, what differs and what to do.
     """
     path = Path(path)
-    if not path.is_file():
-        raise CheckpointError(path, "no such checkpoint", "train one with `acrg-bench train --method NAME`")
-    try:
-        ck = torch.load(path, map_location="cpu", weights_only=False)
-    except Exception as e:  # noqa: BLE001 (torch raises many kinds for a bad file)
-        raise CheckpointError(path, f"not a readable torch checkpoint ({type(e).__name__}: {e})") from None
-    kind = ck.get("kind") if isinstance(ck, dict) else type(ck).__name__
-    if kind != KIND:
-        raise CheckpointError(path, f"not an acrg-bench navigation checkpoint (kind {kind!r}, expected {KIND!r})")
-    if ck.get("format") != FORMAT:
-        raise CheckpointError(path, f"checkpoint format {ck.get('format')}, expected {FORMAT}", "retrain it")
+    ck = read_checkpoint(path, KIND, "train one with `acrg-bench train --method NAME`")
     if arch is not None and ck["arch"] != arch:
         raise CheckpointError(path, f"made for method {ck['arch']['method']!r} variant {ck['arch']['variant']!r}, "
                                     f"expected method {arch['method']!r} variant {arch['variant']!r}",
