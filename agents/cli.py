@@ -1,7 +1,7 @@
 """The agents' commands, mounted into ``acrg-bench`` through the ``acrg_bench.commands`` entry-point group.
 
-``acrg-bench pretrain depth|backbone|depth-baseline``, ``acrg-bench features`` and ``acrg-bench
-train``; their options are the fields of :class:`~agents.config.PretrainArgs`,
+``acrg-bench pretrain depth|backbone|depth-baseline``, ``acrg-bench features``, ``acrg-bench
+train`` and ``acrg-bench curves``; their options are the fields of :class:`~agents.config.PretrainArgs`,
 :class:`~agents.config.FeaturesArgs` and :class:`~agents.config.TrainArgs`. Heavy imports (torch and
 the models) wait until a command runs, so ``acrg-bench --help`` stays fast; the variant list of
 ``train --help`` is read only when that help is shown.
@@ -39,6 +39,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
     add_arguments(p, TrainArgs, exclude=("method", "variant"))
     p.set_defaults(fn=_cmd_train)
+
+    p = sub.add_parser("curves", help="learning curves of training runs (val and training success and episode "
+                                      "length against episodes and wall time), all runs on one PNG")
+    p.add_argument("runs", nargs="+", help="run folders of `acrg-bench train` (each with its log.csv)")
+    p.add_argument("--out", required=True, help="PNG to write; a JSON summary of each run is written beside it")
+    p.add_argument("--title", default="", help="the figure's title (say the preset and the budget)")
+    p.set_defaults(fn=_cmd_curves)
 
 
 class _LazyHelp:
@@ -96,4 +103,19 @@ def _cmd_train(args: argparse.Namespace) -> int:
         print(f"acrg-bench train: error: {e}", file=sys.stderr)
         return 2
     print(json.dumps(result, indent=1))
+    return 0
+
+
+def _cmd_curves(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from agents.train.curves import plot_curves, read_run, summary_rows
+
+    runs = [read_run(r) for r in args.runs]
+    out = plot_curves(runs, args.out, args.title)
+    rows = summary_rows(runs)
+    out.with_suffix(".json").write_text(json.dumps({"runs": [str(Path(r)) for r in args.runs], "summary": rows},
+                                                   indent=1) + "\n")
+    print(json.dumps(rows, indent=1))
+    print(f"wrote {out}")
     return 0

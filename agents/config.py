@@ -101,7 +101,7 @@ TRAIN_SCALE: dict[str, dict[str, int]] = {
               "dagger_rounds": 10, "dagger_episodes": 2000, "val_every": 20_000, "checkpoint_every": 5000,
               "log_every": 1000},
 }
-IMITATION_MODES = ("auto", "attention", "dagger", "none")
+IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
 
 @dataclass
@@ -139,7 +139,8 @@ class TrainArgs:
                              "recomputed in the backward: bounds a worker's memory, about 8 MB per ACRG frame and "
                              "15 per VTNet frame (0: no bound)", 32)
     imitation: str = _help("auto (attention pretraining for vtnet and acrg unless the variant skips it, DAgger "
-                           "for bc, none for org), attention, dagger or none", "auto")
+                           "for bc, none for org), attention, dagger, attention+dagger (the paper's pretraining, "
+                           "then DAgger of the whole agent as a warm start for A3C) or none", "auto")
     imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
     imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
     imitation_batch: int = _help("imitation batch size (states; DAgger: episodes x steps)", 128)
@@ -158,6 +159,8 @@ class TrainArgs:
     val_envs: int = _help("environments stepped together in validation", 8)
     checkpoint_every: int | None = _scale("A3C episodes between checkpoints (last.pt)")
     log_every: int | None = _scale("A3C episodes between TensorBoard/CSV rows")
+    time_limit: float = _help("wall-clock budget of the whole run in minutes, imitation included (0: none): A3C "
+                              "stops after the rollout that crosses it, then validates and checkpoints", 0.0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
     def resolved(self) -> TrainArgs:

@@ -267,3 +267,33 @@ def test_the_train_command(tiny_store, tmp_path, capsys):
     assert "unknown variant 'nope' of method 'acrg'" in capsys.readouterr().err
     assert main(argv + ["--method", "random"]) == 0
     assert '"trained": false' in capsys.readouterr().out
+
+
+def test_attention_then_dagger_then_a3c_within_a_time_limit(tiny_store, tmp_path):
+    from agents.train.curves import plot_curves, read_run, summary_rows
+
+    out = tmp_path / "both"
+    result = train(tiny_args(tiny_store, out, imitation="attention+dagger", episodes=8, time_limit=1e-6),
+                   progress=False)
+    assert result["episodes"] == 2  # the first rollout (2 envs) crossed the limit; the other 3 never ran
+    groups = [r.split(",")[0] for r in (out / "log.csv").read_text().splitlines()[1:]]
+    assert groups.index("imitation-attention") < groups.index("imitation-dagger") < groups.index("val")
+    ck = load_checkpoint(out / "last.pt")
+    assert ck["stage"] == "a3c" and ck["pretrained"] and ck["counters"]["wall"] > 0
+    run = read_run(out)
+    assert run.val.episode == [0, 2] and all(w > 0 for w in run.val.wall) and run.imitation_seconds > 0
+    assert summary_rows([run])[0]["validations"] == 2
+    assert plot_curves([run], tmp_path / "curves.png").stat().st_size > 10_000
+
+
+def test_resume_across_the_imitation_stages_is_exact(tiny_store, tmp_path):
+    kw = dict(imitation="attention+dagger", episodes=2)
+    train(tiny_args(tiny_store, tmp_path / "full", **kw), progress=False)
+    args = tiny_args(tiny_store, tmp_path / "cut", **kw)
+    assert train(args, progress=False, stop_after=1) is None  # killed after the attention epoch
+    assert load_checkpoint(tmp_path / "cut" / "last.pt")["stage"] == "attention"
+    train(dataclasses.replace(args, resume=True), progress=False)
+    a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)
+    b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)
+    assert a["pretrained"] == b["pretrained"]
+    assert all(torch.equal(a["state"][k], b["state"][k]) for k in a["state"])

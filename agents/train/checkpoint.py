@@ -2,9 +2,9 @@
 
 A checkpoint is a ``torch.save`` dict (:func:`save_checkpoint`) with ``kind`` (:data:`KIND`),
 ``format``, ``arch`` (``{"method", "variant"}``: what :func:`agents.methods.registry.build` needs),
-``preset``, ``stage`` (``imitation`` or ``a3c``), the counters, the model ``state``, the optimiser
-state, the random states, the names of the parameters that imitation trained, the best validation
-so far, the run's arguments and the digest of the feature store it read. It uses
+``preset``, ``stage`` (an imitation part, ``attention`` or ``dagger``, then ``a3c``), the counters,
+the model ``state``, the optimiser state, the random states, the names of the parameters that
+imitation trained, the best validation so far, the run's arguments and the digest of the feature store it read. It uses
 :mod:`agents.perception.checkpoint`'s writer and reader (temp file then rename, one error class) with its
 own kind, so that a perception checkpoint is refused here and the other way round.
 """

@@ -7,11 +7,14 @@ Reads top to bottom (:func:`train`):
    (a missing or stale store names the command that builds it);
 2. resume from ``last.pt`` if asked (refused for another method, variant, preset or feature store);
 3. imitation (:mod:`agents.train.imitation`): attention pretraining for VTNet and ACRG, DAgger for
-   ``bc``, none for ORG (``--imitation`` overrides), checkpointed every epoch or round;
-4. A3C (:mod:`agents.train.a3c`): the pretrained parameters at ``lr_pretrained``, the new ones at
-   ``lr``; every ``log_every`` episodes a TensorBoard / CSV row, every ``val_every`` a validation on
-   the val episodes (argmax actions) that keeps ``best.pt`` by val success, every
-   ``checkpoint_every`` an atomic ``last.pt`` (model, optimiser, counters, RNG states);
+   ``bc``, none for ORG (``--imitation`` overrides; ``attention+dagger`` runs both, DAgger of the
+   whole agent as a warm start for A3C), checkpointed every epoch or round;
+4. A3C (:mod:`agents.train.a3c`), after a validation of the starting weights: the pretrained
+   parameters at ``lr_pretrained``, the new ones at ``lr``; every ``log_every`` episodes a
+   TensorBoard / CSV row, every ``val_every`` a validation on the val episodes (argmax actions)
+   that keeps ``best.pt`` by val success, every ``checkpoint_every`` an atomic ``last.pt`` (model,
+   optimiser, counters, RNG states); ``--time-limit`` ends it after the rollout that crosses the
+   run's wall-clock budget;
 5. ``result.json``: counters, time, frames per second, the best validation.
 
 Determinism: with one worker, a seed gives the same run on CPU and a resume continues it exactly
@@ -55,6 +58,10 @@ class Interrupted(Exception):
     """Raised inside a run by ``stop_after`` (tests): the run stops as a kill would, after its last checkpoint."""
 
 
+class OverBudget(Exception):
+    """Raised by the A3C callback once the run's wall time passes ``--time-limit``: A3C ends there."""
+
+
 # --- names, folders, modes -------------------------------------------------------------------------------
 def resolve_variant(method: str, variant: str | None) -> str:
     """The variant's name (None: the method's default); ``ValueError`` listing the valid ones otherwise."""
@@ -76,7 +83,7 @@ def run_folder(args: TrainArgs) -> Path:
 
 
 def imitation_mode(method: str, variant: str, asked: str) -> str:
-    """``attention``, ``dagger`` or ``none``: ``auto`` picks the paper's (and bc's) recipe."""
+    """``attention``, ``dagger``, ``attention+dagger`` or ``none``: ``auto`` picks the paper's (and bc's) recipe."""
     if asked == "auto":
         if method == "bc":
             return "dagger"
@@ -87,17 +94,27 @@ def imitation_mode(method: str, variant: str, asked: str) -> str:
 
             return "attention" if pretrains_attention(variant) else "none"
         return "none"
-    if asked == "attention" and method == "bc":
-        raise ValueError("imitation 'attention': bc has no attention block to pretrain; use --imitation dagger")
+    if asked.startswith("attention") and method in ("bc", "org"):
+        raise ValueError(f"imitation {asked!r}: {method} has no attention block to pretrain; use --imitation dagger")
     return asked
+
+
+def imitation_parts(mode: str) -> tuple[str, ...]:
+    """The imitation stages of ``mode`` in order (each a checkpoint ``stage``; A3C follows)."""
+    return () if mode == "none" else tuple(mode.split("+"))
 
 
 # --- logs -------------------------------------------------------------------------------------------------
 class Logs:
-    """TensorBoard scalars and a long CSV (``group, step, name, value``) in the run folder."""
+    """TensorBoard scalars and a long CSV (``group, step, name, value``) in the run folder.
 
-    def __init__(self, folder: Path):
+    ``clock`` gives the run's wall seconds (over resumes); every row then also records it as ``wall``,
+    the x axis of the learning curves against time (:mod:`agents.train.curves`).
+    """
+
+    def __init__(self, folder: Path, clock=None):
         self.csv = folder / "log.csv"
+        self.clock = clock
         try:
             from torch.utils.tensorboard import SummaryWriter
 
@@ -107,6 +124,8 @@ class Logs:
             self.tb = None
 
     def row(self, group: str, step: int, values: dict[str, float]) -> None:
+        if self.clock is not None:
+            values = {**values, "wall": self.clock()}
         new = not self.csv.exists()
         with self.csv.open("a", newline="") as f:
             w = csv.writer(f)
@@ -156,11 +175,12 @@ class Counters:
     rollouts: int = 0  # the next rollout number
     updates: int = 0
     seconds: float = 0.0  # A3C wall time over all calls
+    wall: float = 0.0  # the whole run's wall time (imitation, A3C, validations) over all calls
 
 
 @dataclass
 class RunState:
-    stage: str = "imitation"
+    stage: str = "a3c"  # an imitation part (attention, dagger), then a3c
     counters: Counters = field(default_factory=Counters)
     pretrained: list[str] = field(default_factory=list)
     imitation: dict | None = None  # the imitation stage's resume state
@@ -217,7 +237,8 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     root = data_dir(args.data_dir) / args.preset
     digest = features_digest(root, args.features, list(envs.base.rooms) + list(validate.envs.base.rooms))
     last = out / "last.pt"
-    st = RunState()
+    parts = imitation_parts(mode)
+    st = RunState(stage=parts[0] if parts else "a3c")
     if last.exists() and not args.resume:
         raise ValueError(f"{out} already holds a run (last.pt); pass --resume to continue it, or another --out/--seed")
     ck = load_checkpoint(last, {"method": args.method, "variant": variant}, args.preset) if args.resume and \
@@ -229,19 +250,27 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     config = {**asdict(args), "variant": variant, "imitation": mode, "train_rooms": list(envs.base.rooms),
               "val_episodes": validate.episodes, "features_digest": digest, "device": str(device)}
     (out / "config.json").write_text(json.dumps(config, indent=1) + "\n")
-    logs = Logs(out)
+    t_call, wall0 = time.perf_counter(), st.counters.wall
+
+    def elapsed() -> float:
+        return wall0 + time.perf_counter() - t_call
+
+    logs = Logs(out, elapsed)
 
     def save(optimizer: torch.optim.Optimizer | None = None, path: Path = last) -> None:
+        st.counters.wall = elapsed()
         save_checkpoint(path, _payload(args, variant, digest, model, st, optimizer))
 
     try:
-        if st.stage == "imitation":
-            _imitation(args, mode, model, envs, validate, device, st, logs, save, stop_after)
+        for i, part in enumerate(parts):
+            if st.stage != part:
+                continue
+            _imitation(args, part, model, envs, validate, device, st, logs, save, stop_after)
             model.cpu()
-            st.stage, st.imitation = "a3c", None
+            st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) else "a3c"), None
             save()
         envs.close()  # the A3C workers open their own
-        _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after)
+        _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after, elapsed)
     except Interrupted:
         return None
     finally:
@@ -249,7 +278,8 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
         validate.close()
         envs.close()
     result = {"method": args.method, "variant": variant, "preset": args.preset, "seed": args.seed,
-              "imitation": mode, **asdict(st.counters), "fps": st.counters.frames / max(st.counters.seconds, 1e-9),
+              "imitation": mode, "time_limit_minutes": args.time_limit, **asdict(st.counters),
+              "fps": st.counters.frames / max(st.counters.seconds, 1e-9),
               "best": st.best, "last_val": st.last_val, "run": str(out)}
     (out / "result.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
@@ -266,9 +296,7 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
 
 def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
                device: torch.device, st: RunState, logs: Logs, save, stop_after: int | None) -> None:
-    """The imitation stage, checkpointed after every epoch (attention) or round (DAgger)."""
-    if mode == "none":
-        return
+    """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round."""
     model.to(device)
     calls = 0
 
@@ -302,8 +330,12 @@ def _crossed(total: int, added: int, every: int) -> bool:
 
 
 def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, logs: Logs, save, ck: dict | None,
-         out: Path, progress: bool, stop_after: int | None) -> None:
-    """The A3C stage, then a last validation (unless one just ran) and checkpoint."""
+         out: Path, progress: bool, stop_after: int | None, elapsed) -> None:
+    """A validation of the starting weights, the A3C stage, then a last validation (unless one just ran) and checkpoint.
+
+    The first validation puts the imitation result (or the initial policy) at episode 0 of the
+    curves, and lets ``best.pt`` keep it when A3C never improves on it.
+    """
     set_threads(args.threads)
     c = st.counters
     rollouts = math.ceil(args.episodes / args.envs)
@@ -348,9 +380,16 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
         calls += 1
         if stop_after is not None and calls >= stop_after:
             raise Interrupted
+        if args.time_limit > 0 and elapsed() >= 60 * args.time_limit:
+            raise OverBudget
 
+    if st.last_val is None:
+        validation()
+        save(optimizer)
     try:
         run_a3c(args, model, optimizer, c.rollouts, rollouts, on_result)
+    except OverBudget:
+        log.info("time limit of %.1f min reached after %d episodes", args.time_limit, c.episodes)
     finally:
         bar.close()
     if st.last_val is None or st.last_val["episode"] != c.episodes:
