@@ -1,8 +1,9 @@
 """The agents' commands, mounted into ``acrg-bench`` through the ``acrg_bench.commands`` entry-point group.
 
 ``acrg-bench pretrain depth|backbone|depth-baseline``, ``acrg-bench features``, ``acrg-bench
-train`` and ``acrg-bench curves``; their options are the fields of :class:`~agents.config.PretrainArgs`,
-:class:`~agents.config.FeaturesArgs` and :class:`~agents.config.TrainArgs`. Heavy imports (torch and
+train``, ``acrg-bench eval`` and ``acrg-bench curves``; their options are the fields of
+:class:`~agents.config.PretrainArgs`, :class:`~agents.config.FeaturesArgs`,
+:class:`~agents.config.TrainArgs` and :class:`~agents.config.EvalArgs`. Heavy imports (torch and
 the models) wait until a command runs, so ``acrg-bench --help`` stays fast; the variant list of
 ``train --help`` is read only when that help is shown.
 """
@@ -12,7 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from agents.config import FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
+from agents.config import EvalArgs, FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
 
 # `pretrain` targets -> PerceptionNet models
 PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}
@@ -39,6 +40,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
     add_arguments(p, TrainArgs, exclude=("method", "variant"))
     p.set_defaults(fn=_cmd_train)
+
+    p = sub.add_parser("eval", help="evaluate a trained agent on a split's fixed episodes (argmax actions): "
+                                    "per-episode records and SR / SPL per L_opt bucket")
+    add_arguments(p, EvalArgs)
+    p.set_defaults(fn=_cmd_eval)
 
     p = sub.add_parser("curves", help="learning curves of training runs (val and training success and episode "
                                       "length against episodes and wall time), all runs on one PNG")
@@ -103,6 +109,15 @@ def _cmd_train(args: argparse.Namespace) -> int:
         print(f"acrg-bench train: error: {e}", file=sys.stderr)
         return 2
     print(json.dumps(result, indent=1))
+    return 0
+
+
+def _cmd_eval(args: argparse.Namespace) -> int:
+    from agents.evaluate.run import eval_agent, format_summary
+
+    result = eval_agent(from_namespace(EvalArgs, args))
+    print(format_summary(result))
+    print(f"wrote {result['out']}/records.json and summary.json")
     return 0
 
 

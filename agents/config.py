@@ -176,6 +176,24 @@ class TrainArgs:
         return dataclasses.replace(self, **fill)
 
 
+@dataclass
+class EvalArgs:
+    """``acrg-bench eval``: a trained agent on a split's fixed episodes, argmax actions, evaluation step limits."""
+
+    method: str = _help("random, bc, org, vtnet or acrg", "acrg")
+    checkpoint: str | None = _help("the run's checkpoint (best.pt: chosen on val); not for random", None)
+    split: str = _help("val or test (test only reports: checkpoints are chosen on val)", "val")
+    preset: str | None = _help("preset of the episodes (default: the checkpoint's)", None)
+    data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
+    features: str | None = _help("feature store (default: the one the run trained on)", None)
+    out: str | None = _help("folder for records.json and summary.json (default: eval-<split> beside the "
+                            "checkpoint; random: <data>/<preset>/runs/random-s<seed>/eval-<split>)", None)
+    episodes: int | None = _help("only the first this many episodes (default: all)", None)
+    envs: int = _help("environments stepped together (the records do not depend on it)", 8)
+    seed: int = _help("random's action stream", 0)
+    threads: int = _help("torch CPU threads", 1)
+
+
 def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...] = ()) -> argparse.ArgumentParser:
     """One ``--option`` per field of dataclass ``cls`` (but ``exclude``), its metadata help and default in the help."""
     for f in dataclasses.fields(cls):

@@ -1,0 +1,134 @@
+"""``acrg-bench eval``: one agent on a split's fixed episodes, per-episode records and the summary.
+
+The agent acts greedily (argmax; ``random`` samples uniformly from its seed) under the task's
+evaluation step limits (100, living rooms 200), on the feature store its run trained on. Output,
+in ``--out`` (default ``eval-<split>/`` beside the checkpoint):
+
+* ``records.json``: one record per episode (:class:`~acrg_bullet.task.metrics.EpisodeResult`):
+  episode id, room, target, L_opt, steps, success, the states visited (start first) and the
+  actions; SPL follows from them (:attr:`EpisodeResult.spl`);
+* ``summary.json``: SR and SPL over all episodes and those with L_opt >= 5, 10, 15, 20, 25 (the
+  paper's Table II buckets), with the method, variant, checkpoint, split, preset, feature store,
+  git commit and the arguments.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+from acrg_bullet.data.presets import data_dir
+from acrg_bullet.task.evaluate import evaluate
+from acrg_bullet.task.metrics import Summary
+from agents.config import EvalArgs
+from agents.methods.registry import make_agent
+from agents.perception.train import set_threads
+from agents.train.checkpoint import load_model
+from agents.train.rollout import LockstepEnvs
+
+BUCKETS = (1, 5, 10, 15, 20, 25)  # "all", then Table II's L_opt >= 5 .. 25
+SPLITS = ("val", "test")
+
+
+def git_commit() -> str:
+    """The repository's HEAD commit (with ``+dirty`` if the tree has changes), or ``unknown`` outside git."""
+    here = Path(__file__).resolve().parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, check=True)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
+                               capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+
+
+def summary_table(summary: Summary) -> dict[str, dict[str, float | None]]:
+    """``{"all" | "L>=5" ..: {"n", "SR", "SPL"}}`` over :data:`BUCKETS`: fractions, None for an empty bucket."""
+    return {key: {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in row.items()}
+            for key, row in summary.table(BUCKETS).items()}
+
+
+def eval_agent(args: EvalArgs, progress: bool = False) -> dict:
+    """Evaluate ``args.method`` (its checkpoint) on ``args.split``; write and return the summary.
+
+    Raises:
+        ValueError: an unknown method or split, a checkpoint missing or of another method, random
+            given a checkpoint, features missing for the preset (the message names the command).
+    """
+    if args.split not in SPLITS:
+        raise ValueError(f"split {args.split!r}; expected one of {', '.join(SPLITS)}")
+    set_threads(args.threads)
+    model, ck, variant = None, None, args.method
+    if args.method == "random":
+        if args.checkpoint:
+            raise ValueError("method 'random' has no checkpoint; leave --checkpoint out")
+        if args.preset is None:
+            raise ValueError("method 'random': pass --preset (there is no checkpoint to take it from)")
+        preset, features, observations = args.preset, args.features or "oracle", ()
+    else:
+        if not args.checkpoint:
+            raise ValueError(f"method {args.method!r}: pass --checkpoint (a run's best.pt, chosen on val)")
+        model, ck = load_model(args.checkpoint)
+        variant = ck["arch"]["variant"]
+        if ck["arch"]["method"] != args.method:
+            raise ValueError(f"{args.checkpoint}: a checkpoint of method {ck['arch']['method']!r}, not "
+                             f"{args.method!r}; pass --method {ck['arch']['method']}")
+        preset = args.preset or ck["preset"]
+        if preset != ck["preset"]:
+            raise ValueError(f"{args.checkpoint}: trained on preset {ck['preset']!r}, asked to evaluate on "
+                             f"{preset!r}; features and episodes differ between presets")
+        features = args.features or ck["args"]["features"]
+        observations = model.observations
+    out = _out_folder(args, preset)
+    envs = LockstepEnvs(args.envs, observations, preset=preset, split=args.split, data_dir=args.data_dir,
+                        features=features)
+    n = len(envs.base.episodes) if args.episodes is None else min(args.episodes, len(envs.base.episodes))
+    envs.keep(n)
+    vec = envs.vector_env()
+    agent = make_agent(args.method, variant, model=model, seed=args.seed, greedy=True, device="cpu")
+    t0 = time.perf_counter()
+    try:
+        summary = evaluate(vec, agent, n)
+    finally:
+        vec.close()
+        envs.close()
+    seconds = time.perf_counter() - t0
+    frames = sum(r.length for r in summary.results)
+    result = {"method": args.method, "variant": variant, "split": args.split, "preset": preset,
+              "features": features, "checkpoint": args.checkpoint, "episodes": len(summary.results),
+              "table": summary_table(summary), "seconds": seconds, "frames_per_s": frames / max(seconds, 1e-9),
+              "commit": git_commit(), "args": asdict(args),
+              "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")}}
+    out.mkdir(parents=True, exist_ok=True)
+    _write(out / "records.json", summary.to_json())
+    _write(out / "summary.json", json.dumps(result, indent=1) + "\n")
+    return {**result, "out": str(out)}
+
+
+def _out_folder(args: EvalArgs, preset: str) -> Path:
+    if args.out:
+        return Path(args.out)
+    if args.checkpoint:
+        return Path(args.checkpoint).parent / f"eval-{args.split}"
+    return data_dir(args.data_dir) / preset / "runs" / f"random-s{args.seed}" / f"eval-{args.split}"
+
+
+def _write(path: Path, text: str) -> None:
+    """Atomically: a temp file beside ``path``, then a rename."""
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
+
+
+def format_summary(result: dict) -> str:
+    """The summary as a few lines: SR and SPL (percent) per L_opt bucket."""
+    lines = [f"{result['method']} ({result['variant']}) on {result['preset']} {result['split']}: "
+             f"{result['episodes']} episodes, {result['seconds']:.0f} s"]
+    for key, row in result["table"].items():
+        if row["n"]:
+            lines.append(f"  {key:>6}  n={row['n']:4d}  SR {100 * row['SR']:5.1f}  SPL {100 * row['SPL']:5.1f}")
+    return "\n".join(lines)
