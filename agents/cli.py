@@ -1,19 +1,19 @@
 """The agents' commands, mounted into ``acrg-bench`` through the ``acrg_bench.commands`` entry-point group.
 
-``acrg-bench pretrain depth|backbone|depth-baseline``, ``acrg-bench features``, ``acrg-bench
-train``, ``acrg-bench eval`` and ``acrg-bench curves``; their options are the fields of
-:class:`~agents.config.PretrainArgs`, :class:`~agents.config.FeaturesArgs`,
-:class:`~agents.config.TrainArgs` and :class:`~agents.config.EvalArgs`. Heavy imports (torch and
-the models) wait until a command runs, so ``acrg-bench --help`` stays fast; the variant list of
-``train --help`` is read only when that help is shown.
+``acrg-bench pretrain depth|backbone|depth-baseline``, ``features``, ``train``, ``eval``,
+``compare`` and ``curves``; their options are the fields of the ``*Args`` dataclasses of
+:mod:`agents.config`. Heavy imports (torch and the models) wait until a command runs, so
+``acrg-bench --help`` stays fast; the variant list of ``train --help`` is read only when that help
+is shown.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+from pathlib import Path
 
-from agents.config import EvalArgs, FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
+from agents.config import CompareArgs, EvalArgs, FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
 
 # `pretrain` targets -> PerceptionNet models
 PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}
@@ -45,6 +45,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                                     "per-episode records and SR / SPL per L_opt bucket")
     add_arguments(p, EvalArgs)
     p.set_defaults(fn=_cmd_eval)
+
+    p = sub.add_parser("compare", help="train what is missing, evaluate every method's repeats on the test "
+                                       "episodes, and write compare.json, compare.md (Tables I, II) and figures")
+    add_arguments(p, CompareArgs)
+    p.set_defaults(fn=_cmd_compare)
 
     p = sub.add_parser("curves", help="learning curves of training runs (val and training success and episode "
                                       "length against episodes and wall time), all runs on one PNG")
@@ -121,9 +126,16 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_curves(args: argparse.Namespace) -> int:
-    from pathlib import Path
+def _cmd_compare(args: argparse.Namespace) -> int:
+    from agents.evaluate.compare import compare
 
+    result = compare(from_namespace(CompareArgs, args))
+    print((Path(result["out"]) / "compare.md").read_text())
+    print(f"wrote {result['out']}/compare.json, compare.md and the figures")
+    return 0
+
+
+def _cmd_curves(args: argparse.Namespace) -> int:
     from agents.train.curves import plot_curves, read_run, summary_rows
 
     runs = [read_run(r) for r in args.runs]

@@ -27,6 +27,8 @@ EXTRA_VIEWS = {"tiny": 4, "mini": 400, "paper": 1000}
 
 
 def _help(text: str, default: Any = dataclasses.MISSING) -> Any:
+    if isinstance(default, list):  # a mutable default: each instance gets its own copy
+        return field(default_factory=lambda: list(default), metadata={"help": text})
     return field(default=default, metadata={"help": text})
 
 
@@ -151,6 +153,7 @@ class TrainArgs:
     dagger_rounds: int | None = _scale("DAgger rounds (round 0 follows the expert)")
     dagger_episodes: int | None = _scale("episodes collected per DAgger round")
     dagger_epochs: int = _help("epochs over the aggregated DAgger data per round", 4)
+    dagger_lr: float | None = _help("AdamW learning rate of DAgger (default: imitation_lr)", None)
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
     val_every: int | None = _scale("A3C episodes between validations (keeps best.pt by val success)")
     val_episodes: int | None = _help("val episodes per validation (default: all)", None)
@@ -194,16 +197,40 @@ class EvalArgs:
     threads: int = _help("torch CPU threads", 1)
 
 
+@dataclass
+class CompareArgs:
+    """``acrg-bench compare``: every method's repeats trained (where missing) and evaluated on test; the tables."""
+
+    methods: list[str] = _help("methods to compare", ["random", "bc", "org", "vtnet", "acrg"])
+    variants: list[str] | None = _help("acrg variants, one row each (full = the default ACRG), e.g. full "
+                                       "ohrg-only atdrg-only (Table III)", None)
+    repeats: int | None = _help("training seeds per method (default: tiny 1, mini 3, paper 5)", None)
+    preset: str = _help("preset: tiny, mini or paper", "mini")
+    data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
+    out: str | None = _help("results folder (default: results/<preset>/)", None)
+    checkpoints: str | None = _help("folder of run folders <method>[-<variant>]-s<seed>/ (default: "
+                                    "<data>/<preset>/runs)", None)
+    train: bool = _help("with --no-train a missing run is an error (default: train or resume it)", True)
+    split: str = _help("the split reported (test; val only to inspect selection)", "test")
+    features: str = _help("feature store the agents read", "oracle")
+    envs: int = _help("environments stepped together in evaluation", 8)
+    seed: int = _help("seed of the bootstrap intervals", 0)
+    threads: int = _help("torch CPU threads", 1)
+
+
 def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...] = ()) -> argparse.ArgumentParser:
     """One ``--option`` per field of dataclass ``cls`` (but ``exclude``), its metadata help and default in the help."""
     for f in dataclasses.fields(cls):
         if f.name in exclude:
             continue
         name = "--" + f.name.replace("_", "-")
-        default = f.default
+        default = f.default_factory() if f.default is dataclasses.MISSING and \
+            f.default_factory is not dataclasses.MISSING else f.default
         text = f.metadata.get("help", "")
         kind = str(f.type)
-        if kind == "bool":
+        if kind == "bool" and default is True:
+            p.add_argument("--no-" + f.name.replace("_", "-"), dest=f.name, action="store_false", help=text)
+        elif kind == "bool":
             p.add_argument(name, action="store_true", help=text)
         elif kind.startswith("list"):
             p.add_argument(name, nargs="+", default=default, help=text)

@@ -47,3 +47,31 @@ def test_random_and_bad_input(org_run):
         eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="train", data_dir=str(data)))
     with pytest.raises(ValueError, match="pass --checkpoint"):
         eval_agent(EvalArgs(method="org", data_dir=str(data)))
+
+
+def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_path):
+    from agents.config import CompareArgs
+    from agents.evaluate.compare import compare
+
+    data, run = org_run
+    ckpts = tmp_path / "runs"
+    ckpts.mkdir()
+    (ckpts / "org-s0").symlink_to(run)
+    args = CompareArgs(methods=["random", "org"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
+                       out=str(tmp_path / "res"), train=False, envs=2)
+    first = compare(args, progress=False)
+    assert first["repeats"] == 1 and first["reduced_scale"] and set(first["results"]) == {"random", "org"}
+    md = (tmp_path / "res" / "compare.md").read_text()
+    assert "REDUCED SCALE" in md and "| ORG |" in md and "| Random |" in md
+    assert (tmp_path / "res" / "buckets.png").exists() and (tmp_path / "res" / "learning_curves.png").exists()
+    stamp = (run / "eval-test" / "summary.json").stat().st_mtime_ns
+    again = compare(args, progress=False)  # reused: nothing evaluated anew
+    assert (run / "eval-test" / "summary.json").stat().st_mtime_ns == stamp
+    import shutil
+
+    shutil.rmtree(run / "eval-test")
+    fresh = compare(args, progress=False)  # the same checkpoint and seed give the same numbers
+    assert fresh["results"] == again["results"] == first["results"]
+    with pytest.raises(FileNotFoundError, match="no finished run of vtnet seed 0"):
+        compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
+                            out=str(tmp_path / "res2"), train=False), progress=False)

@@ -25,12 +25,12 @@ from acrg_bullet.data.presets import data_dir
 from acrg_bullet.task.evaluate import evaluate
 from acrg_bullet.task.metrics import Summary
 from agents.config import EvalArgs
+from agents.evaluate.tables import BUCKETS
 from agents.methods.registry import make_agent
 from agents.perception.train import set_threads
 from agents.train.checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
 
-BUCKETS = (1, 5, 10, 15, 20, 25)  # "all", then Table II's L_opt >= 5 .. 25
 SPLITS = ("val", "test")
 
 

@@ -1,0 +1,165 @@
+"""``acrg-bench compare``: train what is missing, evaluate every method's repeats on test, write the tables.
+
+For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (the training seed):
+
+1. the run folder ``<checkpoints>/<method>[-<variant>]-s<r>`` (default ``<data>/<preset>/runs``): a
+   finished run (``result.json``) is reused, an interrupted one (``last.pt``) resumed, a missing one
+   trained with the preset's default budget (:data:`agents.config.TRAIN_SCALE`); ``random`` needs none;
+2. its ``best.pt`` (chosen on val) evaluated on the test episodes (:func:`agents.evaluate.run.eval_agent`)
+   into ``<run>/eval-test/``; an evaluation is reused when its key (checkpoint digest, episode file
+   digest, preset, split, features) matches, so an interrupted compare picks up where it stopped;
+3. the repeats aggregated (:func:`agents.evaluate.tables.aggregate`).
+
+Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
+mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
+the full config), ``compare.md`` (Tables I and II beside the paper's numbers) and the figures
+``learning_curves.png`` (every trained method's first repeat) and ``buckets.png`` (SR and SPL by
+L_opt bucket).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from dataclasses import asdict
+from pathlib import Path
+
+from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.task.metrics import Summary
+from agents.config import CompareArgs, EvalArgs, TrainArgs
+from agents.evaluate.run import eval_agent, git_commit
+from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown
+from agents.train.curves import plot_curves, read_run
+
+log = logging.getLogger(__name__)
+DEFAULT_REPEATS = {"tiny": 1, "mini": 3, "paper": 5}
+
+
+def file_digest(path: Path) -> str:
+    """SHA-256 of a file, 16 hex digits."""
+    with path.open("rb") as f:
+        return hashlib.file_digest(f, "sha256").hexdigest()[:16]
+
+
+def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
+    """(method, variant) pairs: each method once, ``acrg`` once per ``--variants`` name (None: its default)."""
+    out: list[tuple[str, str | None]] = []
+    for m in args.methods:
+        if m == "acrg" and args.variants:
+            out += [("acrg", None if v in ("full", "acrg") else v) for v in args.variants]
+        else:
+            out.append((m, None))
+    return out
+
+
+def entry_name(method: str, variant: str | None) -> str:
+    return method if variant in (None, method) else f"{method}-{variant}"
+
+
+def _run_folder(args: CompareArgs, method: str, variant: str | None, seed: int) -> Path:
+    base = Path(args.checkpoints) if args.checkpoints else data_dir(args.data_dir) / args.preset / "runs"
+    return base / f"{entry_name(method, variant)}-s{seed}"
+
+
+def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: int, progress: bool) -> Path | None:
+    """The run's ``best.pt`` (training or resuming it first if allowed); None for ``random``."""
+    if method == "random":
+        return None
+    from agents.train.run import train
+
+    run = _run_folder(args, method, variant, seed)
+    if not (run / "result.json").exists():
+        if not args.train:
+            raise FileNotFoundError(f"{run}: no finished run of {entry_name(method, variant)} seed {seed}; "
+                                    "drop --no-train to train it, or pass --checkpoints with the runs")
+        log.info("training %s seed %d into %s", entry_name(method, variant), seed, run)
+        train(TrainArgs(method=method, variant=variant, preset=args.preset, data_dir=args.data_dir, out=str(run),
+                        seed=seed, threads=args.threads, resume=(run / "last.pt").exists()), progress=progress)
+    best = run / "best.pt"
+    if not best.exists():
+        raise FileNotFoundError(f"{best}: the run finished without a best checkpoint; look at {run / 'log.csv'}")
+    return best
+
+
+def _eval_key(args: CompareArgs, method: str, checkpoint: Path | None, seed: int) -> dict:
+    root = data_dir(args.data_dir) / args.preset
+    return {"method": method, "preset": args.preset, "split": args.split, "features": args.features,
+            "checkpoint": None if checkpoint is None else file_digest(checkpoint),
+            "episodes": file_digest(root / f"episodes_{args.split}.json"), "seed": seed}
+
+
+def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, checkpoint: Path | None
+                    ) -> Summary:
+    """The test records of one repeat: reused when the stored evaluation's key matches, else evaluated."""
+    out = (checkpoint.parent if checkpoint else _run_folder(args, method, variant, seed)) / f"eval-{args.split}"
+    key = _eval_key(args, method, checkpoint, seed)
+    summary, records = out / "summary.json", out / "records.json"
+    if summary.exists() and records.exists() and json.loads(summary.read_text()).get("key") == key:
+        return Summary.from_json(records.read_text())
+    eval_agent(EvalArgs(method=method, checkpoint=None if checkpoint is None else str(checkpoint), split=args.split,
+                        preset=args.preset, data_dir=args.data_dir, features=args.features, out=str(out),
+                        envs=args.envs, seed=seed, threads=args.threads))
+    saved = json.loads(summary.read_text())
+    summary.write_text(json.dumps({**saved, "key": key}, indent=1) + "\n")
+    return Summary.from_json(records.read_text())
+
+
+def compare(args: CompareArgs, progress: bool = True) -> dict:
+    """Run the comparison (see the module doc); returns what ``compare.json`` holds."""
+    preset = get_preset(args.preset)
+    repeats = args.repeats or DEFAULT_REPEATS[preset.name]
+    out = Path(args.out) if args.out else Path("results") / preset.name
+    results: dict[str, dict] = {}
+    runs: dict[str, list[str]] = {}
+    for method, variant in entries(args):
+        name = entry_name(method, variant)
+        summaries, runs[name] = [], []
+        for seed in range(repeats):
+            best = ensure_trained(args, method, variant, seed, progress)
+            summaries.append(evaluate_repeat(args, method, variant, seed, best))
+            runs[name].append(None if best is None else str(best.parent))
+        results[name] = aggregate(summaries, seed=args.seed)
+    reduced = preset.name != "paper"
+    caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
+               + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else ""))
+    record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
+              "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
+              "commit": git_commit(), "config": asdict(args), "runs": runs, "results": results}
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "compare.json").write_text(json.dumps(record, indent=1) + "\n")
+    (out / "compare.md").write_text(markdown(results, caption))
+    trained = [read_run(r[0]) for r in runs.values() if r and r[0] is not None and (Path(r[0]) / "log.csv").exists()]
+    if trained:
+        plot_curves(trained, out / "learning_curves.png", f"learning curves, {caption}")
+    bucket_figure(results, out / "buckets.png", caption)
+    return {**record, "out": str(out)}
+
+
+def bucket_figure(results: dict[str, dict], path: Path, caption: str) -> Path:
+    """SR and SPL by L_opt bucket, one bar group per bucket and one bar per method (error bars: the 95 % CI)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4))
+    width = 0.8 / max(len(results), 1)
+    for ax, metric in zip(axes, ("SR", "SPL")):
+        for i, (name, agg) in enumerate(results.items()):
+            means = [agg[k][metric]["mean"] if agg[k][metric]["mean"] is not None else np.nan for k in BUCKET_KEYS]
+            lo = [m - agg[k][metric]["ci95"][0] if agg[k][metric]["ci95"] else 0 for k, m in zip(BUCKET_KEYS, means)]
+            hi = [agg[k][metric]["ci95"][1] - m if agg[k][metric]["ci95"] else 0 for k, m in zip(BUCKET_KEYS, means)]
+            ax.bar(np.arange(len(BUCKET_KEYS)) + i * width, means, width, yerr=[lo, hi], capsize=2, label=name)
+        ax.set_xticks(np.arange(len(BUCKET_KEYS)) + width * (len(results) - 1) / 2, BUCKET_KEYS)
+        ax.set_ylabel(metric)
+        ax.set_ylim(0, 1)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"success and SPL by L_opt bucket: {caption}", fontsize=9)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path

@@ -1,0 +1,133 @@
+"""The comparison's numbers: SR / SPL per L_opt bucket over repeats, bootstrap intervals, the paper's tables.
+
+One method's repeats (separate training seeds, the same fixed episodes) are reduced by
+:func:`aggregate`: per bucket the mean and variance over the repeats of SR and SPL, and a
+bootstrap 95 % interval over episodes (``scipy.stats.bootstrap``, percentile method, seeded) of
+each episode's value averaged over the repeats, so that the interval says how much the episode
+sample alone moves the number. :func:`markdown` lays the result out as the paper's Table I (all,
+L_opt >= 5) and Table II (L_opt >= 10 .. 25), in percent for SR as the paper prints it, with the
+paper's published numbers beside ours.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from acrg_bullet.task.metrics import Summary
+
+BUCKETS = (1, 5, 10, 15, 20, 25)  # "all", then L_opt >= 5 .. 25
+BUCKET_KEYS = tuple("all" if b <= 1 else f"L>={b}" for b in BUCKETS)
+TABLE_I, TABLE_II = ("all", "L>=5"), ("L>=10", "L>=15", "L>=20", "L>=25")
+
+# The paper's Table I and II (SR in percent, SPL as a fraction; variance over 5 repeats in brackets there)
+PAPER: dict[str, dict[str, tuple[float, float]]] = {
+    "random": {"all": (8.0, 0.036), "L>=5": (0.3, 0.001)},
+    "org": {"all": (65.3, 0.375), "L>=5": (54.8, 0.361), "L>=10": (34.6, 0.229), "L>=15": (12.37, 0.084),
+            "L>=20": (6.15, 0.040), "L>=25": (0.0, 0.0)},
+    "vtnet": {"all": (72.2, 0.449), "L>=5": (63.4, 0.440), "L>=10": (44.21, 0.277), "L>=15": (17.92, 0.103),
+              "L>=20": (6.18, 0.038), "L>=25": (2.40, 0.014)},
+    "acrg": {"all": (77.6, 0.439), "L>=5": (71.0, 0.423), "L>=10": (55.8, 0.351), "L>=15": (32.3, 0.203),
+             "L>=20": (21.2, 0.141), "L>=25": (9.33, 0.067)},
+}
+LABELS = {"random": "Random", "bc": "bc (reactive, ours)", "org": "ORG", "vtnet": "VTNet", "acrg": "ACRG"}
+
+
+def _values(summary: Summary, bucket: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    rs = [r for r in summary.results if r.l_opt >= bucket]
+    ids = np.array([r.episode_id for r in rs])
+    return {"SR": (ids, np.array([r.success for r in rs], float)), "SPL": (ids, np.array([r.spl for r in rs], float))}
+
+
+def bootstrap_interval(values: np.ndarray, seed: int = 0, resamples: int = 2000) -> tuple[float, float] | None:
+    """95 % percentile-bootstrap interval of the mean of ``values`` (None for fewer than 2 values)."""
+    from scipy.stats import bootstrap
+
+    if len(values) < 2:
+        return None
+    if np.all(values == values[0]):
+        return float(values[0]), float(values[0])
+    res = bootstrap((values,), np.mean, n_resamples=resamples, confidence_level=0.95, method="percentile",
+                    random_state=np.random.default_rng(seed))
+    return float(res.confidence_interval.low), float(res.confidence_interval.high)
+
+
+def aggregate(repeats: Sequence[Summary], seed: int = 0) -> dict[str, dict]:
+    """Per bucket key: ``n`` episodes, and for SR and SPL the ``mean`` and ``var`` over repeats, ``per_repeat``
+    values and the bootstrap ``ci95`` over episodes (None where a bucket is empty).
+
+    Raises:
+        ValueError: no repeats, or repeats evaluated on different episodes.
+    """
+    if not repeats:
+        raise ValueError("no repeats to aggregate")
+    ids = [tuple(r.episode_id for r in s.results) for s in repeats]
+    if any(i != ids[0] for i in ids):
+        raise ValueError("the repeats were evaluated on different episodes; expected one fixed episode set")
+    out: dict[str, dict] = {}
+    for bucket, key in zip(BUCKETS, BUCKET_KEYS):
+        per = [_values(s, bucket) for s in repeats]
+        n = len(per[0]["SR"][1])
+        row: dict = {"n": n}
+        for metric in ("SR", "SPL"):
+            if n == 0:
+                row[metric] = {"mean": None, "var": None, "per_repeat": [], "ci95": None}
+                continue
+            stack = np.stack([p[metric][1] for p in per])  # [repeats, episodes]
+            means = stack.mean(1)
+            row[metric] = {"mean": float(means.mean()), "var": float(means.var(ddof=1)) if len(means) > 1 else 0.0,
+                           "per_repeat": means.tolist(), "ci95": bootstrap_interval(stack.mean(0), seed)}
+        out[key] = row
+    return out
+
+
+def _cell(row: Mapping | None, metric: str) -> str:
+    if row is None or row[metric]["mean"] is None:
+        return "-"
+    m = row[metric]
+    scale, digits = (100, 1) if metric == "SR" else (1, 3)
+    text = f"{scale * m['mean']:.{digits}f}"
+    if m.get("per_repeat") and len(m["per_repeat"]) > 1:
+        text += f" ({scale * scale * m['var'] if metric == 'SR' else m['var']:.{digits}f})"
+    if m.get("ci95"):
+        lo, hi = m["ci95"]
+        text += f" [{scale * lo:.{digits}f}, {scale * hi:.{digits}f}]"
+    return text
+
+
+def _paper(method: str, key: str, metric: str) -> str:
+    v = PAPER.get(method, {}).get(key)
+    if v is None:
+        return "-"
+    return f"{v[0]:.1f}" if metric == "SR" else f"{v[1]:.3f}"
+
+
+def markdown(results: Mapping[str, Mapping[str, dict]], caption: str) -> str:
+    """Table I and Table II of ``results`` (method -> :func:`aggregate` output) with the paper's numbers.
+
+    Cells: mean over repeats (variance over repeats, SR in percent squared) [bootstrap 95 % interval].
+    """
+    lines = [f"**Table I.** {caption}", "",
+             "| Method | SR all | SR all (paper) | SPL all | SPL all (paper) | SR L>=5 | SR L>=5 (paper) "
+             "| SPL L>=5 | SPL L>=5 (paper) | episodes |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for method, agg in results.items():
+        cells = []
+        for key in TABLE_I:
+            for metric in ("SR", "SPL"):
+                cells += [_cell(agg.get(key), metric), _paper(method, key, metric)]
+        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + f" | {agg['all']['n']} |")
+    lines += ["", f"**Table II.** {caption}", "",
+              "| Method | " + " | ".join(f"{m} {k} | {m} {k} (paper)" for k in TABLE_II for m in ("SR", "SPL"))
+              + " |", "|---|" + "---|" * (4 * len(TABLE_II))]
+    for method, agg in results.items():
+        cells = []
+        for key in TABLE_II:
+            for metric in ("SR", "SPL"):
+                cells += [_cell(agg.get(key), metric), _paper(method, key, metric)]
+        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + " |")
+    counts = ", ".join(f"{k}: {next(iter(results.values()))[k]['n']}" for k in BUCKET_KEYS) if results else ""
+    lines += ["", f"Episodes per bucket: {counts}. SR in percent, SPL as a fraction; the paper's columns are its "
+              "AI2-THOR numbers (Tables I and II), printed for reference, not a like-for-like comparison."]
+    return "\n".join(lines) + "\n"
