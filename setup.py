@@ -1,4 +1,4 @@
-"""Ship the committed ``assets/`` and ``scenes/`` in the wheel, as ``acrg_bullet/_data/{assets,scenes}``.
+"""Ship the committed ``assets/``, ``scenes/`` and ``episodes/`` in the wheel, as ``acrg_bullet/_data/<name>``.
 
 Everything else is in pyproject.toml. The folders stay at the top of the repository (where the
 builders write them and a source checkout reads them, see ``acrg_bullet/roomspec/folders.py``);
@@ -12,7 +12,9 @@ from setuptools import setup
 from setuptools.command.build_py import build_py
 
 HERE = Path(__file__).resolve().parent
-DATA_FOLDERS = ("assets", "scenes")
+DATA_FOLDERS = ("assets", "scenes", "episodes")
+# a file each folder must hold for the wheel to be built: the catalog, the manifest, a frozen episode set
+REQUIRED = {"assets": "catalog.json", "scenes": "manifest.json", "episodes": "mini/episodes_test.json"}
 
 
 class BuildPyWithData(build_py):
@@ -24,7 +26,7 @@ class BuildPyWithData(build_py):
             return
         for name in DATA_FOLDERS:
             src, dst = HERE / name, Path(self.build_lib) / "acrg_bullet" / "_data" / name
-            if not (src / ("catalog.json" if name == "assets" else "manifest.json")).is_file():
+            if not (src / REQUIRED[name]).is_file():
                 raise FileNotFoundError(f"{src}: missing or incomplete; the wheel must ship the committed {name}/")
             shutil.rmtree(dst, ignore_errors=True)  # a stale build/ must not keep removed files
             shutil.copytree(src, dst, ignore=shutil.ignore_patterns(".*", "__pycache__"))

@@ -32,6 +32,15 @@ def add_folder_options(p: argparse.ArgumentParser, scenes: bool = True) -> argpa
     return p
 
 
+def add_episodes_option(p: argparse.ArgumentParser) -> None:
+    """``--episodes-dir``: the frozen episode files (``<dir>/<preset>/episodes_{val,test}.json``)."""
+    from acrg_bullet.data.episodes import EPISODES_ENV, episodes_dir
+
+    p.add_argument("--episodes-dir", default=None,
+                   help=f"folder of the frozen val/test episodes, one subfolder per preset (default: ${EPISODES_ENV} "
+                        f"or {episodes_dir()})")
+
+
 def add_preset_option(p: argparse.ArgumentParser, text: str = "preset (default: %(default)s)") -> None:
     """``--preset``, one of the registry's, defaulting to :data:`~acrg_bullet.data.presets.DEFAULT_PRESET`."""
     from acrg_bullet.data.presets import DEFAULT_PRESET, PRESETS
@@ -76,7 +85,8 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
     from acrg_bullet.data.dataset import build_dataset, preset_root
 
     results, episodes = build_dataset(preset, rooms, args.workers, args.data_dir, args.renderer,
-                                      scenes_dir=scenes, assets_dir=args.assets_dir, force=args.force)
+                                      scenes_dir=scenes, assets_dir=args.assets_dir, force=args.force,
+                                      episodes_dir=args.episodes_dir, freeze_episodes=args.freeze_episodes)
     root = preset_root(preset, args.data_dir)
     for r in results:
         how = "built by another build-scenes (waited for it)" if r.get("reused") else f"{r['seconds']:.1f}s"
@@ -85,7 +95,16 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
             print(f"  WARNING {w}")
     print(f"caches: {len(results)} built, the rest up to date, in {root}")
     if episodes:
-        print(f"episodes: {episodes} written to {root}")
+        from acrg_bullet.data.episodes import freeze_folder, read_check_report, report_lines
+
+        if args.freeze_episodes:
+            print(f"episodes: froze {episodes} into {freeze_folder(preset.name, args.episodes_dir)} "
+                  "(commit them: they are the benchmark's episodes)")
+        report = read_check_report(root)
+        for line in report_lines(report, root) if report else ():
+            print(line)
+        how = "the frozen set, checked" if report else "generated from the caches: the preset has no frozen set"
+        print(f"episodes: {episodes} written to {root} ({how})")
     else:
         print("episodes: not written (some of the preset's rooms have no cache yet)")
     return 0
@@ -124,7 +143,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from acrg_bullet.data.verify import repair, verify_preset
 
     preset = get_preset(args.preset)
-    kw = dict(override=args.data_dir, scenes_dir=args.scenes_dir, assets_dir=args.assets_dir)
+    kw = dict(override=args.data_dir, scenes_dir=args.scenes_dir, assets_dir=args.assets_dir,
+              episodes_dir=args.episodes_dir)
     findings = verify_preset(preset, **kw, on_finding=lambda f: tqdm.write(f.line()))
     bad = [f for f in findings if not f.ok]
     if bad and args.repair:
@@ -167,6 +187,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench); one subfolder per preset")
     p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
                    help="rendering backend (default: $ACRG_RENDERER or auto; see `acrg-bench doctor`)")
+    add_episodes_option(p)
+    p.add_argument("--freeze-episodes", action="store_true",
+                   help="maintainers: generate the val/test episodes from these caches and write them as the "
+                        "preset's frozen set, EPISODES_DIR/<preset>/ (then commit them)")
     p.set_defaults(fn=_cmd_build_scenes)
 
     p = sub.add_parser("verify", help="read a preset's caches and episode files end to end; say what is damaged")
@@ -177,6 +201,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
                    help="rendering backend of --repair (default: $ACRG_RENDERER or auto)")
     add_folder_options(p)
+    add_episodes_option(p)
     p.set_defaults(fn=_cmd_verify)
 
     p = sub.add_parser("show-episode", help="draw an episode's shortest path on the map beside first-person frames")

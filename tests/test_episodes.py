@@ -1,5 +1,6 @@
 import json
 from collections import Counter
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -9,6 +10,8 @@ from acrg_bullet.data.episodes import (
     EpisodeFileError,
     RoomTable,
     TrainingSampler,
+    check_episodes,
+    load_episode_file,
     load_episodes,
     make_episodes,
     save_episodes,
@@ -97,6 +100,44 @@ def test_save_load_round_trip(tmp_path, rooms):
     assert load_episodes(path, split="val") == eps
     assert [f.name for f in tmp_path.iterdir()] == ["val.json"]  # no temp file left behind
     assert json.loads(path.read_text())["version"] == EPISODES_VERSION
+
+
+def test_the_provenance_header_is_optional(tmp_path, rooms):
+    eps = make_episodes(rooms, 3, seed=1, split="test")
+    plain, frozen = tmp_path / "plain.json", tmp_path / "frozen.json"
+    save_episodes(plain, eps, "test", seed=1)
+    assert "made_from" not in json.loads(plain.read_text())  # a generated file is as before
+    f = load_episode_file(plain, "test")
+    assert f.episodes == eps and f.made_from is None and f.seed == 1 and f.text == plain.read_text()
+    header = {"preset": "tiny", "rooms": {"Bathroom_21": {"spec_hash": "ab" * 32}}}
+    save_episodes(frozen, eps, "test", seed=1, made_from=header)
+    data = json.loads(frozen.read_text())
+    assert data["version"] == EPISODES_VERSION == 1 and data["made_from"] == header
+    assert load_episode_file(frozen).made_from == header and load_episodes(frozen) == eps
+    # a version-1 file written before the header existed (no made_from, seed null) still loads
+    old = {"format": "acrg-episodes", "version": 1, "split": "test", "seed": None, "count": len(eps),
+           "episodes": data["episodes"]}
+    (tmp_path / "old.json").write_text(json.dumps(old))
+    assert load_episodes(tmp_path / "old.json", "test") == eps
+    _write(frozen, made_from=[1])
+    with pytest.raises(EpisodeFileError, match="field 'made_from'"):
+        load_episodes(frozen)
+
+
+def test_check_episodes_names_each_mismatch(rooms):
+    eps = make_episodes(rooms, 4, seed=3, split="val")
+    tables = {t.room: t for t in rooms}
+    assert check_episodes(eps, tables) == ([], set())
+    bad = [replace(eps[0], l_opt=eps[0].l_opt + 2), replace(eps[1], start="9.00|9.00|0|0"),
+           replace(eps[2], target="Toaster" if eps[2].room == "Bathroom_21" else "Pan"), eps[3],
+           replace(eps[4], room="Bathroom_25")]
+    found, unchecked = check_episodes(bad, tables)
+    assert [(m.episode_id, m.problem) for m in found] == [(eps[0].episode_id, "l_opt"), (eps[1].episode_id, "start"),
+                                                          (eps[2].episode_id, "target")]
+    assert (found[0].stored_l_opt, found[0].recomputed_l_opt) == (eps[0].l_opt + 2, eps[0].l_opt)
+    assert found[0].message() == f"{eps[0].episode_id}: stored L_opt {eps[0].l_opt + 2}, the cache's path tables " \
+                                 f"give {eps[0].l_opt}"
+    assert "is not a state of" in found[1].message() and unchecked == {"Bathroom_25"}
 
 
 def _write(path, **change):

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+from acrg_bullet.data.episodes import EPISODES_ENV, episodes_dir
 from acrg_bullet.roomspec import folders
 from acrg_bullet.roomspec.catalog import ASSETS_ENV, assets_dir
 from acrg_bullet.roomspec.store import SCENES_ENV, scenes_dir
@@ -14,7 +15,8 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.mark.parametrize(("find", "env", "name"),
-                         [(assets_dir, ASSETS_ENV, "assets"), (scenes_dir, SCENES_ENV, "scenes")])
+                         [(assets_dir, ASSETS_ENV, "assets"), (scenes_dir, SCENES_ENV, "scenes"),
+                          (episodes_dir, EPISODES_ENV, "episodes")])
 def test_resolution_order(find, env, name, tmp_path, monkeypatch):
     monkeypatch.delenv(env, raising=False)
     assert find() == REPO / name  # a source checkout (or editable install) uses its own folder

@@ -1,7 +1,8 @@
 """Scale presets sharing one code path: ``tiny`` (tests), ``mini`` (``make demo``), ``paper`` (all 120 rooms).
 
 A preset fixes the rooms, the frame size of the offline caches and the number of fixed
-evaluation episodes; everything else (actions, grid, camera, rewards) is the task's.
+evaluation episodes (frozen per preset in ``episodes/<preset>/``, see :mod:`acrg_bullet.data.episodes`);
+everything else (actions, grid, camera, rewards) is the task's.
 """
 
 from __future__ import annotations
@@ -43,8 +44,8 @@ def _per_type(indices: tuple[int, ...], types: tuple[str, ...] = ROOM_TYPES) -> 
 PRESETS: dict[str, Preset] = {
     # two small room types, one room per split each: the whole build takes seconds
     "tiny": Preset("tiny", _per_type((1, 21, 22), ("Bathroom",)) + _per_type((2,), ("Bedroom",)), 48, 6),
-    # about five rooms per type: 3 train, 1 val, 1 test
-    "mini": Preset("mini", _per_type((1, 2, 3, 21, 22)), 128, 20),
+    # about five rooms per type: 3 train, 1 val, 1 test; 100 episodes per room (400 per split), frozen in episodes/mini/
+    "mini": Preset("mini", _per_type((1, 2, 3, 21, 22)), 128, 100),
     "paper": Preset("paper", tuple(all_room_names()), 300, 50),
 }
 DEFAULT_PRESET = "mini"  # the env's and every command's default

@@ -5,7 +5,10 @@ Every room cache of the preset is opened with the preset's settings and the room
 settings, spec hash), the tables against their digests, and every frame chunk is read, so HDF5
 checks each Fletcher-32 checksum. The val/test episode files are loaded and checked against the
 caches: each episode's room is one of the preset's rooms of that split, its start state is in the
-room's graph and its stored ``L_opt`` equals the one the cache's path tables give. Every feature
+room's graph and its stored ``L_opt`` equals the one the cache's path tables give
+(:func:`~acrg_bullet.data.episodes.check_episodes`, the check ``build-scenes`` runs on frozen files).
+For a preset with frozen episode files (``episodes/<preset>/``) each file must also be the frozen
+one, and the frozen one made from the room specs of the scenes in use. Every feature
 store under ``<root>/features/`` (:mod:`~acrg_bullet.data.features`) is checked per room: complete,
 of this format, every file's SHA-256, and made from the room's cache as it is now (its ``cache``
 stamp and state count).
@@ -23,9 +26,20 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from acrg_bullet.data.cache import CacheError, CacheSettings, RoomCache, cache_path, rebuild_hint
+from acrg_bullet.data.cache import CacheError, CacheSettings, RoomCache, cache_path, rebuild_hint, spec_hash
 from acrg_bullet.data.dataset import build_dataset, preset_root
-from acrg_bullet.data.episodes import EpisodeFileError, load_episodes, rewrite_hint
+from acrg_bullet.data.episodes import (
+    ALLOW_FLAG,
+    EpisodeFile,
+    EpisodeFileError,
+    RoomTable,
+    check_episodes,
+    check_report_path,
+    frozen_paths,
+    load_episode_file,
+    other_specs_problem,
+    rewrite_hint,
+)
 from acrg_bullet.data.features import FeatureStore, FeatureStoreError, list_stores, store_folder
 from acrg_bullet.data.presets import Preset
 from acrg_bullet.roomspec.catalog import library_hash, load_catalog
@@ -61,15 +75,20 @@ def _listed(problems: list[str]) -> str:
 
 def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir: str | Path | None = None,
                   assets_dir: str | Path | None = None, progress: bool = True,
-                  on_finding: Callable[[Finding], None] | None = None) -> list[Finding]:
-    """Check every cache, episode file and feature store room of ``preset``; one :class:`Finding` each, in order."""
+                  on_finding: Callable[[Finding], None] | None = None,
+                  episodes_dir: str | Path | None = None) -> list[Finding]:
+    """Check every cache, episode file and feature store room of ``preset``; one :class:`Finding` each, in order.
+
+    ``episodes_dir``: the frozen episode files' folder (default :func:`~acrg_bullet.data.episodes.episodes_dir`).
+    """
     root = preset_root(preset, override)
     stores = list_stores(root)
     settings = CacheSettings.for_size(preset.size)
     catalog = load_catalog(assets_dir)
     library = library_hash(assets_dir)
     findings: list[Finding] = []
-    tables: dict[str, tuple] = {}  # room -> (graph, categories, dist) of the caches that are ok
+    tables: dict[str, RoomTable] = {}  # of the caches that are ok
+    hashes: dict[str, str] = {}  # room -> the content hash of its spec in the scenes in use
     stamps: dict[str, tuple[str, int]] = {}  # room -> (content stamp, states) of the caches that are ok
 
     def found(f: Finding) -> None:
@@ -89,6 +108,7 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
                 found(Finding(path, False, f"its room spec cannot be loaded, so its spec hash is unchecked ({err})",
                               f"regenerate the spec with `acrg-bench build-scenes --specs-only --rooms {room}`"))
                 continue
+            hashes[room] = spec_hash(spec)
             try:
                 with RoomCache(path, settings, spec, library) as cache:
                     bad = cache.check_frames()
@@ -96,13 +116,15 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
                         found(Finding(path, False, f"{len(bad)} damaged frame chunks: {_listed(bad)}",
                                       rebuild_hint(path, room), room))
                         continue
-                    tables[room] = (cache.graph, cache.categories, cache.dist)
+                    tables[room] = RoomTable.from_cache(cache)
                     stamps[room] = (cache.content_stamp, cache.graph.n_states)
                     found(Finding(path, True, room=room))
             except CacheError as err:
                 found(Finding(path, False, err.problem, err.remedy, room))
+        frozen = frozen_paths(preset.name, episodes_dir)
         for split in SPLIT_FILES:
-            found(_verify_episodes(root / f"episodes_{split}.json", preset, split, tables))
+            found(_verify_episodes(root / f"episodes_{split}.json", preset, split, tables,
+                                   frozen and frozen[split], hashes))
         for store in stores:
             for room in preset.rooms:
                 found(_verify_store(store_folder(root, store, room), store, room, stamps.get(room)))
@@ -111,42 +133,58 @@ def verify_preset(preset: Preset, override: str | Path | None = None, scenes_dir
     return findings
 
 
-def _verify_episodes(path: Path, preset: Preset, split: str, tables: dict[str, tuple]) -> Finding:
+def _verify_episodes(path: Path, preset: Preset, split: str, tables: dict[str, RoomTable],
+                     frozen: Path | None = None, hashes: dict[str, str] | None = None) -> Finding:
+    """An episode file: readable, the preset's count and rooms, each episode against its cache, and (``frozen``)
+    the same as the preset's frozen file, which was made from the room specs whose hashes are ``hashes``."""
     try:
-        episodes = load_episodes(path, split)
+        file = load_episode_file(path, split)
     except EpisodeFileError as err:
         return Finding(path, False, err.problem, err.remedy)
+    episodes = file.episodes
     rooms = preset.split_rooms(split)
-    problems, unchecked = [], set()
+    problems = []
+    remedy = rewrite_hint(path)
     want = preset.episodes_per_room * len(rooms)
     if len(episodes) != want:
         problems.append(f"{len(episodes)} episodes; preset {preset.name} has {want} ({preset.episodes_per_room} "
                         f"per {split} room)")
-    for e in episodes:
-        if e.room not in rooms:
-            problems.append(f"{e.episode_id}: room {e.room} is not a {split} room of preset {preset.name}")
-            continue
-        if e.room not in tables:
-            unchecked.add(e.room)
-            continue
-        graph, categories, dist = tables[e.room]
-        try:
-            index = graph.index(e.start)
-        except (KeyError, ValueError):
-            problems.append(f"{e.episode_id}: start {e.start} is not a state of {e.room}'s graph")
-            continue
-        if e.target not in categories:
-            problems.append(f"{e.episode_id}: target {e.target} has no path table in {e.room}")
-            continue
-        d = int(dist[index, categories.index(e.target)])
-        if d < 0:
-            problems.append(f"{e.episode_id}: target {e.target} is unreachable from start {e.start}")
-        elif d + 1 != e.l_opt:
-            problems.append(f"{e.episode_id}: stored L_opt {e.l_opt}, the cache's path tables give {d + 1}")
+    outside = [e for e in episodes if e.room not in rooms]
+    problems += [f"{e.episode_id}: room {e.room} is not a {split} room of preset {preset.name}" for e in outside]
+    mismatches, unchecked = check_episodes([e for e in episodes if e.room in rooms], tables)
+    if frozen is not None:
+        frozen_problems = _against_frozen(file, frozen, rooms, hashes or {})
+        problems += frozen_problems
+        if mismatches and not frozen_problems:  # the frozen set, as committed: a rebuild cannot fix the caches
+            remedy = (f"these caches give other shortest paths than the frozen episodes of {frozen} were made "
+                      f"from (see {check_report_path(path.parent)}); evaluation refuses them unless "
+                      f"{ALLOW_FLAG}=True")
+    problems += [m.message() for m in mismatches]
     if problems:
-        return Finding(path, False, f"{len(problems)} problems: {_listed(problems)}", rewrite_hint(path))
+        return Finding(path, False, f"{len(problems)} problems: {_listed(problems)}", remedy)
     note = f"not checked against the damaged caches of {', '.join(sorted(unchecked))}" if unchecked else ""
-    return Finding(path, True, note=f"{len(episodes)} episodes" + (f"; {note}" if note else ""))
+    what = f"{len(episodes)} episodes" + (f", the frozen set {frozen}" if frozen is not None else "")
+    return Finding(path, True, note=what + (f"; {note}" if note else ""))
+
+
+def _against_frozen(file: EpisodeFile, frozen: Path, rooms: list[str], hashes: dict[str, str]) -> list[str]:
+    """How an episode file differs from the frozen one, and whether the frozen one was made from other specs."""
+    try:
+        ref = load_episode_file(frozen, file.split)
+    except EpisodeFileError as err:
+        return [f"the frozen file: {err}"]
+    problems = []
+    if ref.episodes != file.episodes:
+        mine = set(file.episodes)
+        differ = sum(e not in mine for e in ref.episodes)
+        problems.append(f"not the frozen set {frozen} ({differ} of its {len(ref.episodes)} episodes missing or "
+                        f"different here)")
+    made = (ref.made_from or {}).get("rooms", {})
+    other = [{"room": r, "frozen_spec_hash": (made.get(r) or {}).get("spec_hash"), "spec_hash": hashes[r]}
+             for r in rooms if ref.made_from and r in hashes and (made.get(r) or {}).get("spec_hash") != hashes[r]]
+    if other:
+        problems.append(f"the frozen set {frozen} was {other_specs_problem(other)}")
+    return problems
 
 
 def _verify_store(folder: Path, store: str, room: str, cache: tuple[str, int] | None) -> Finding:
@@ -169,7 +207,7 @@ def _verify_store(folder: Path, store: str, room: str, cache: tuple[str, int] | 
 
 def repair(preset: Preset, findings: list[Finding], override: str | Path | None = None,
            scenes_dir: str | Path | None = None, assets_dir: str | Path | None = None, renderer: str | None = None,
-           progress: bool = True, workers: int = 1) -> list[str]:
+           progress: bool = True, workers: int = 1, episodes_dir: str | Path | None = None) -> list[str]:
     """Delete the caches ``findings`` call bad (and their partial builds), rebuild them, rewrite the
     episode files; returns the rooms rebuilt. A bad spec is not repaired here (``build-scenes --specs-only``)."""
     findings = [f for f in findings if f.store is None]  # feature stores: `acrg-bench features` rebuilds them
@@ -179,6 +217,7 @@ def repair(preset: Preset, findings: list[Finding], override: str | Path | None 
         cache_path(root, r).unlink(missing_ok=True)
         cache_path(root, r).with_suffix(".h5.part").unlink(missing_ok=True)
     if rooms or any(not f.ok for f in findings):
-        build_dataset(preset, rooms or None, workers, override, renderer, progress, scenes_dir, assets_dir)
+        build_dataset(preset, rooms or None, workers, override, renderer, progress, scenes_dir, assets_dir,
+                      episodes_dir=episodes_dir)
     return rooms
 

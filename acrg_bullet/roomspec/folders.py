@@ -1,7 +1,7 @@
-"""Where the committed data folders (``assets/``, ``scenes/``) are found, in one order for both.
+"""Where the committed data folders (``assets/``, ``scenes/``, ``episodes/``) are found, in one order for all.
 
 1. a folder passed explicitly (an argument, a command-line option);
-2. the environment variable (``ACRG_ASSETS_DIR``, ``ACRG_SCENES_DIR``);
+2. the environment variable (``ACRG_ASSETS_DIR``, ``ACRG_SCENES_DIR``, ``ACRG_EPISODES_DIR``);
 3. the repository's own folder, when this code runs from a source checkout or an editable install;
 4. the copy shipped in the wheel, ``acrg_bullet/_data/<name>`` (see ``setup.py``).
 """
@@ -16,7 +16,7 @@ PACKAGED = Path(__file__).resolve().parents[1] / "_data"  # inside the installed
 
 
 def data_folder(name: str, env: str, override: str | os.PathLike | None = None) -> Path:
-    """The folder ``name`` (``assets`` or ``scenes``), resolved in the order of the module docstring."""
+    """The folder ``name`` (``assets``, ``scenes`` or ``episodes``), resolved in the order of the module docstring."""
     if override:
         return Path(override)
     if os.environ.get(env):

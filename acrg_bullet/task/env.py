@@ -25,7 +25,14 @@ from acrg_bullet.config import (
     TARGET_CATEGORIES,
 )
 from acrg_bullet.data.cache import CacheSettings, RoomCache, cache_path, dequantise_depth, quantise_depth
-from acrg_bullet.data.episodes import Episode, RoomTable, TrainingSampler, load_episodes
+from acrg_bullet.data.episodes import (
+    Episode,
+    EpisodeMismatchError,
+    RoomTable,
+    TrainingSampler,
+    evaluation_check,
+    load_episode_file,
+)
 from acrg_bullet.data.features import FeatureStore, FeatureStoreError, list_stores, store_folder
 from acrg_bullet.data.presets import DEFAULT_PRESET, get_preset
 from acrg_bullet.data.presets import data_dir as default_data_dir
@@ -137,6 +144,12 @@ class ObjectNavEnv(gym.Env):
         scenes_dir: room specs for the live backend (default: ``$ACRG_SCENES_DIR`` or the committed
             ``scenes/``); a spec other than the one a cache was built from is refused.
         assets_dir: asset library for the live backend (default: ``$ACRG_ASSETS_DIR`` or ``assets/``).
+        allow_episode_mismatch: val/test only: evaluate even when the episode check report
+            (``<data>/<preset>/episodes_check.json``, written by ``build-scenes``) says the preset's frozen
+            episodes mismatch these caches, or is out of date; without it such an env is refused
+            (:class:`~acrg_bullet.data.episodes.EpisodeMismatchError`). Either way ``episode_check``
+            records the check (status, report, mismatching episodes, this flag, whether it overrode a
+            refusal), for result writers to store beside the results; None in training.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
@@ -145,7 +158,8 @@ class ObjectNavEnv(gym.Env):
                  observations: Sequence[str] = OBSERVATIONS, data_dir: str | Path | None = None,
                  rooms: Sequence[str] | None = None, max_steps: int | None = None, renderer: str | None = None,
                  render_mode: str | None = None, scenes_dir: str | Path | None = None,
-                 assets_dir: str | Path | None = None, features: str | None = None):
+                 assets_dir: str | Path | None = None, features: str | None = None,
+                 allow_episode_mismatch: bool = False):
         if split not in SPLITS:
             raise ValueError(f"split {split!r}; expected one of {SPLITS}")
         if backend not in BACKENDS:
@@ -194,11 +208,19 @@ class ObjectNavEnv(gym.Env):
             obs["detections"] = spaces.Box(0.0, DETECTION_HIGH, (MAX_DETECTIONS, len(DETECTION_COLUMNS)), np.float32)
         obs.update(self._feature_spaces(stored))
         self.observation_space = spaces.Dict(obs)
+        self.episode_check: dict | None = None  # the val/test episodes' check (evaluation_check)
         if split == "train":
             self.episodes: list[Episode] = []
         else:
-            episodes = load_episodes(self.root / f"episodes_{split}.json", split)
-            self.episodes = [e for e in episodes if e.room in self.rooms]
+            file = load_episode_file(self.root / f"episodes_{split}.json", split)
+            self.episodes = [e for e in file.episodes if e.room in self.rooms]
+            try:
+                self.episode_check = evaluation_check(self.root, self.preset.name, file,
+                                                      {n: r.cache.content_stamp for n, r in self.rooms.items()},
+                                                      allow_episode_mismatch)
+            except EpisodeMismatchError:
+                self.close()
+                raise
         self._sampler: TrainingSampler | None = None
         self._next_episode = 0
         self._episode: Episode | None = None
