@@ -156,7 +156,8 @@ class TrainArgs:
     dagger_lr: float | None = _help("AdamW learning rate of DAgger (default: imitation_lr)", None)
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
     val_every: int | None = _scale("A3C episodes between validations (keeps best.pt by val success)")
-    val_episodes: int | None = _help("val episodes per validation (default: all)", None)
+    val_episodes: int | None = _help("val episodes per validation (default: all; fewer are taken evenly "
+                                     "spaced over the file, so over every val room)", None)
     val_max_steps: int | None = _help("step limit of validation episodes (default: the task's 100 / 200; "
                                       "smaller only for smoke tests)", None)
     val_envs: int = _help("environments stepped together in validation", 8)

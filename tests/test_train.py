@@ -297,3 +297,17 @@ def test_resume_across_the_imitation_stages_is_exact(tiny_store, tmp_path):
     b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)
     assert a["pretrained"] == b["pretrained"]
     assert all(torch.equal(a["state"][k], b["state"][k]) for k in a["state"])
+
+
+def test_a_val_subset_is_spread_over_the_episode_file(tiny_store, tmp_path):
+    from agents.train.run import Validator
+
+    full = Validator(tiny_args(tiny_store, tmp_path, method="org", val_episodes=None), "org", ("resnet",))
+    every = [e.episode_id for e in full.envs.base.episodes]
+    full.close()
+    part = Validator(tiny_args(tiny_store, tmp_path, method="org", val_episodes=2), "org", ("resnet",))
+    try:
+        assert [e.episode_id for e in part.envs.envs[0].episodes] == [every[0], every[-1]]
+        assert all(env.episodes is part.envs.envs[0].episodes for env in part.envs.envs)
+    finally:
+        part.close()

@@ -86,6 +86,7 @@ def eval_agent(args: EvalArgs, progress: bool = False) -> dict:
     out = _out_folder(args, preset)
     envs = LockstepEnvs(args.envs, observations, preset=preset, split=args.split, data_dir=args.data_dir,
                         features=features)
+    episode_check = envs.base.episode_check  # the frozen episodes' check against these caches (issue 12)
     n = len(envs.base.episodes) if args.episodes is None else min(args.episodes, len(envs.base.episodes))
     envs.keep(n)
     vec = envs.vector_env()
@@ -101,7 +102,7 @@ def eval_agent(args: EvalArgs, progress: bool = False) -> dict:
     result = {"method": args.method, "variant": variant, "split": args.split, "preset": preset,
               "features": features, "checkpoint": args.checkpoint, "episodes": len(summary.results),
               "table": summary_table(summary), "seconds": seconds, "frames_per_s": frames / max(seconds, 1e-9),
-              "commit": git_commit(), "args": asdict(args),
+              "episode_check": episode_check, "commit": git_commit(), "args": asdict(args),
               "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")}}
     out.mkdir(parents=True, exist_ok=True)
     _write(out / "records.json", summary.to_json())

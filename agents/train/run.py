@@ -150,6 +150,11 @@ class Validator:
                                  features=args.features, max_steps=args.val_max_steps)
         episodes = len(self.envs.base.episodes)
         self.episodes = episodes if args.val_episodes is None else min(args.val_episodes, episodes)
+        if self.episodes < episodes:  # spread evenly: the episode files are grouped by room
+            pick = np.linspace(0, episodes - 1, self.episodes).round().astype(int)
+            subset = [self.envs.base.episodes[i] for i in pick]
+            for env in self.envs.envs:
+                env.episodes = subset
         self.envs.keep(self.episodes)  # an env beyond the episodes would only step fillers
         self.vec = self.envs.vector_env()
         self.model = build(args.method, variant)
