@@ -311,3 +311,12 @@ def test_a_val_subset_is_spread_over_the_episode_file(tiny_store, tmp_path):
         assert all(env.episodes is part.envs.envs[0].episodes for env in part.envs.envs)
     finally:
         part.close()
+
+
+def test_dagger_trained_parameters_take_the_pretrained_rate_in_a3c(tiny_store, tmp_path):
+    train(tiny_args(tiny_store, tmp_path / "d", method="org", imitation="dagger", episodes=2), progress=False)
+    ck = load_checkpoint(tmp_path / "d" / "last.pt")
+    assert any(n.startswith("policy.lstm") for n in ck["pretrained"]) and any(n.startswith("visual.")
+                                                                               for n in ck["pretrained"])
+    assert not any(n.startswith("policy.critic") for n in ck["pretrained"])  # DAgger trains no value
+    assert {g["lr"] for g in ck["optimizer"]["param_groups"]} == {1e-4, 1e-5}

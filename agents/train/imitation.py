@@ -228,8 +228,12 @@ def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[di
 
 
 def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device, *,
-           state: dict | None = None, on_round: OnEpoch | None = None) -> None:
+           state: dict | None = None, on_round: OnEpoch | None = None) -> set[str]:
     """Behaviour cloning with DAgger relabelling from the path tables (see the module doc).
+
+    Returns the names of the parameters it trained (all but the critic's): as after attention
+    pretraining, A3C then gives them the smaller ``lr_pretrained`` (measured on mini: at 1e-4
+    throughout, A3C took ORG's greedy val success from 0.11 to 0.04-0.08 within 2,400 episodes).
 
     Args:
         model: any network with ``forward`` and ``forward_sequence`` (trained whole).
@@ -243,11 +247,11 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
     opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=args.imitation_weight_decay)
     sched = torch.optim.lr_scheduler.StepLR(opt, step_size=args.imitation_lr_step, gamma=0.1)
     data: list[dict] = []
-    start = 0
+    start, touched = 0, {}
     if state:
         opt.load_state_dict(state["optimizer"])
         sched.load_state_dict(state["scheduler"])
-        data, start = list(state["data"]), state["round"]
+        data, start, touched = list(state["data"]), state["round"], dict(state.get("touched", {}))
     k = len(envs)
     for r in range(start, args.dagger_rounds):
         beta = args.dagger_beta ** r
@@ -271,6 +275,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                 _check(loss, f"DAgger round {r}")
                 opt.zero_grad(set_to_none=True)
                 loss.backward()
+                _mark(model, touched)
                 nn.utils.clip_grad_norm_(model.parameters(), args.imitation_clip)
                 opt.step()
                 losses.append(loss.item())
@@ -284,7 +289,8 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                    "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k}
         if on_round is not None:
             on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
-                                      "data": data})
+                                      "data": data, "touched": touched})
+    return {n for n, hit in touched.items() if hit}
 
 
 def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,

@@ -311,6 +311,8 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
         st.imitation = state
         if mode == "attention":
             st.pretrained = sorted(_pretrained_so_far(state))
+        else:  # the whole agent: names are full ones; keep the attention stage's
+            st.pretrained = sorted(set(st.pretrained) | {n for n, hit in state["touched"].items() if hit})
         save()
         calls += 1
         if stop_after is not None and calls >= stop_after:
@@ -322,7 +324,8 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
                                    val=val, state=st.imitation, on_epoch=on_epoch)
         st.pretrained = sorted(names)
     else:
-        dagger(model, envs, args, device, state=st.imitation, on_round=on_epoch)
+        st.pretrained = sorted(set(st.pretrained) | dagger(model, envs, args, device, state=st.imitation,
+                                                           on_round=on_epoch))
 
 
 def _pretrained_so_far(state: dict) -> set[str]:
