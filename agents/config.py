@@ -92,16 +92,21 @@ class FeaturesArgs:
 
 
 # `train` per preset: the fields of TrainArgs whose default is None. tiny is the test suite's few
-# seconds; mini is sized to about an hour per method on this 2-core machine (bench/bench_train.py
-# gives the frames per second); paper is the paper's schedule (2M episodes, 16 workers).
-TRAIN_SCALE: dict[str, dict[str, int]] = {
+# seconds. mini is the budget of docs/training.md: 50 minutes of one core per method (two runs side
+# by side on this 2-core machine), one deterministic worker, the paper's attention pretraining cut to
+# 4 epochs, then DAgger of the whole agent as a warm start (warm_start), then A3C until the time
+# limit, validating on 100 of the 400 val episodes. paper is the paper's schedule (2M episodes, 16
+# workers, no warm start).
+TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
-             "dagger_rounds": 2, "dagger_episodes": 4, "val_every": 4, "checkpoint_every": 4, "log_every": 2},
-    "mini": {"workers": 2, "envs": 8, "episodes": 10_000, "imitation_epochs": 20, "imitation_samples": 2048,
-             "dagger_rounds": 6, "dagger_episodes": 256, "val_every": 1000, "checkpoint_every": 500, "log_every": 64},
+             "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "val_every": 4,
+             "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
+    "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
+             "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "val_every": 400,
+             "val_episodes": 100, "checkpoint_every": 200, "log_every": 64, "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
-              "dagger_rounds": 10, "dagger_episodes": 2000, "val_every": 20_000, "checkpoint_every": 5000,
-              "log_every": 1000},
+              "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "val_every": 20_000,
+              "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
@@ -141,8 +146,10 @@ class TrainArgs:
                              "recomputed in the backward: bounds a worker's memory, about 8 MB per ACRG frame and "
                              "15 per VTNet frame (0: no bound)", 32)
     imitation: str = _help("auto (attention pretraining for vtnet and acrg unless the variant skips it, DAgger "
-                           "for bc, none for org), attention, dagger, attention+dagger (the paper's pretraining, "
-                           "then DAgger of the whole agent as a warm start for A3C) or none", "auto")
+                           "for bc, none for org; then DAgger as well where warm_start is 1), attention, dagger, "
+                           "attention+dagger (the paper's pretraining, then DAgger of the whole agent as a warm "
+                           "start for A3C) or none", "auto")
+    warm_start: int | None = _scale("1: auto imitation ends with DAgger of the whole agent, a warm start for A3C")
     imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
     imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
     imitation_batch: int = _help("imitation batch size (states; DAgger: episodes x steps)", 128)
@@ -152,19 +159,19 @@ class TrainArgs:
     imitation_clip: float = _help("gradient norm clip of imitation", 0.1)
     dagger_rounds: int | None = _scale("DAgger rounds (round 0 follows the expert)")
     dagger_episodes: int | None = _scale("episodes collected per DAgger round")
-    dagger_epochs: int = _help("epochs over the aggregated DAgger data per round", 4)
-    dagger_lr: float | None = _help("AdamW learning rate of DAgger (default: imitation_lr)", None)
+    dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
+    dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
     val_every: int | None = _scale("A3C episodes between validations (keeps best.pt by val success)")
-    val_episodes: int | None = _help("val episodes per validation (default: all; fewer are taken evenly "
-                                     "spaced over the file, so over every val room)", None)
+    val_episodes: int | None = _scale("val episodes per validation (0: all; fewer are taken evenly spaced over "
+                                      "the file, so over every val room)")
     val_max_steps: int | None = _help("step limit of validation episodes (default: the task's 100 / 200; "
                                       "smaller only for smoke tests)", None)
     val_envs: int = _help("environments stepped together in validation", 8)
     checkpoint_every: int | None = _scale("A3C episodes between checkpoints (last.pt)")
     log_every: int | None = _scale("A3C episodes between TensorBoard/CSV rows")
-    time_limit: float = _help("wall-clock budget of the whole run in minutes, imitation included (0: none): A3C "
-                              "stops after the rollout that crosses it, then validates and checkpoints", 0.0)
+    time_limit: float | None = _scale("wall-clock budget of the whole run in minutes, imitation included (0: "
+                                      "none): A3C stops after the rollout that crosses it, then validates")
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
     def resolved(self) -> TrainArgs:

@@ -320,3 +320,20 @@ def test_dagger_trained_parameters_take_the_pretrained_rate_in_a3c(tiny_store, t
                                                                                for n in ck["pretrained"])
     assert not any(n.startswith("policy.critic") for n in ck["pretrained"])  # DAgger trains no value
     assert {g["lr"] for g in ck["optimizer"]["param_groups"]} == {1e-4, 1e-5}
+
+
+def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
+    from agents.config import TRAIN_SCALE
+    from agents.train.run import imitation_mode
+
+    assert imitation_mode("acrg", "acrg", "auto") == "attention" and imitation_mode("org", "org", "auto") == "none"
+    assert imitation_mode("acrg", "acrg", "auto", True) == "attention+dagger"
+    assert imitation_mode("acrg", "no-pretrain", "auto", True) == "dagger"
+    assert imitation_mode("org", "org", "auto", True) == "dagger" and imitation_mode("bc", "bc", "auto") == "dagger"
+    with pytest.raises(ValueError, match="no attention block"):
+        imitation_mode("org", "org", "attention+dagger")
+    scaled = {f.name for f in dataclasses.fields(TrainArgs) if f.default is None and f.name not in
+              ("variant", "data_dir", "out", "rooms", "val_max_steps")}
+    for preset, scale in TRAIN_SCALE.items():
+        assert set(scale) == scaled, preset  # every preset sets every scale field
+        assert all(getattr(TrainArgs(preset=preset).resolved(), k) is not None for k in scaled)

@@ -243,8 +243,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         state: a previous call's per-round state (resume): optimiser, scheduler, aggregated data.
         on_round: ``(round, metrics, state)`` after each round.
     """
-    lr = args.imitation_lr if args.dagger_lr is None else args.dagger_lr
-    opt = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=args.imitation_weight_decay)
+    opt = torch.optim.AdamW(model.parameters(), lr=args.dagger_lr, weight_decay=args.imitation_weight_decay)
     sched = torch.optim.lr_scheduler.StepLR(opt, step_size=args.imitation_lr_step, gamma=0.1)
     data: list[dict] = []
     start, touched = 0, {}

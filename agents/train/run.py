@@ -82,18 +82,24 @@ def run_folder(args: TrainArgs) -> Path:
     return data_dir(args.data_dir) / args.preset / "runs" / f"{name}-s{args.seed}"
 
 
-def imitation_mode(method: str, variant: str, asked: str) -> str:
-    """``attention``, ``dagger``, ``attention+dagger`` or ``none``: ``auto`` picks the paper's (and bc's) recipe."""
+def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
+    """``attention``, ``dagger``, ``attention+dagger`` or ``none``.
+
+    ``auto`` picks the paper's recipe (bc: DAgger), and with ``warm_start`` ends it with DAgger.
+    """
     if asked == "auto":
         if method == "bc":
             return "dagger"
+        paper = "none"
         if method == "vtnet":
-            return "attention"
-        if method == "acrg":
+            paper = "attention"
+        elif method == "acrg":
             from agents.methods.acrg import pretrains_attention
 
-            return "attention" if pretrains_attention(variant) else "none"
-        return "none"
+            paper = "attention" if pretrains_attention(variant) else "none"
+        if not warm_start:
+            return paper
+        return "dagger" if paper == "none" else paper + "+dagger"
     if asked.startswith("attention") and method in ("bc", "org"):
         raise ValueError(f"imitation {asked!r}: {method} has no attention block to pretrain; use --imitation dagger")
     return asked
@@ -149,7 +155,7 @@ class Validator:
         self.envs = LockstepEnvs(args.val_envs, names, preset=args.preset, split="val", data_dir=args.data_dir,
                                  features=args.features, max_steps=args.val_max_steps)
         episodes = len(self.envs.base.episodes)
-        self.episodes = episodes if args.val_episodes is None else min(args.val_episodes, episodes)
+        self.episodes = min(args.val_episodes, episodes) if args.val_episodes else episodes  # None, 0: all
         if self.episodes < episodes:  # spread evenly: the episode files are grouped by room
             pick = np.linspace(0, episodes - 1, self.episodes).round().astype(int)
             subset = [self.envs.base.episodes[i] for i in pick]
@@ -235,7 +241,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     set_threads(args.threads * max(args.workers, 1))  # imitation and validation use every worker's share
     torch.manual_seed(args.seed)
     model = build(args.method, variant)
-    mode = imitation_mode(args.method, variant, args.imitation)
+    mode = imitation_mode(args.method, variant, args.imitation, bool(args.warm_start))
     envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
                         features=args.features, rooms=args.rooms, max_steps=args.max_steps)
     validate = Validator(args, variant, model.observations)
