@@ -47,8 +47,9 @@ from common import machine  # noqa: E402
 
 from acrg_bullet.task.metrics import spl  # noqa: E402
 from agents.config import TrainArgs  # noqa: E402
+from agents.evaluate.complexity import lstm_macs, synthetic_observations  # noqa: E402
 from agents.methods.agent import obs_to_tensors  # noqa: E402
-from agents.methods.base import NavigationModel, one_hot_actions  # noqa: E402
+from agents.methods.base import one_hot_actions  # noqa: E402
 from agents.methods.registry import build  # noqa: E402
 from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c  # noqa: E402
 from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack  # noqa: E402
@@ -76,25 +77,7 @@ def matmul_gflops(dtype: torch.dtype, threads: int, n: int = 1024, seconds: floa
 # --- FLOPs per frame -------------------------------------------------------------------------------------
 def synthetic_rollout(t: int, k: int, seed: int = 0) -> dict[str, torch.Tensor]:
     """Random store-shaped observations of ``t x k`` frames, a few real DETR and ORG rows each."""
-    g = torch.Generator().manual_seed(seed)
-    n = t * k
-    detr = torch.zeros(n, 100, 264)
-    detr[..., 257] = 23
-    detr[:, :5] = torch.rand(n, 5, 264, generator=g)
-    detr[:, :5, 257] = torch.randint(1, 23, (n, 5), generator=g).float()
-    detr[:, :5, 260:264] = torch.rand(n, 5, 4, generator=g).sort(-1).values * 300
-    return {"target": torch.randint(0, 22, (n,), generator=g), "resnet": torch.randn(n, 512, 7, 7, generator=g),
-            "detr": detr, "detr_depth": torch.rand(n, 100, 2, generator=g), "org": torch.rand(n, 22, 517, generator=g),
-            "org_depth": torch.rand(n, 22, 2, generator=g)}
-
-
-def lstm_macs(model: torch.nn.Module) -> int:
-    """Forward MACs of one step of the model's LSTM (0 without one): ``4 H (I + H)`` per layer."""
-    if not isinstance(model, NavigationModel):
-        return 0
-    lstm = model.policy.lstm
-    return sum(4 * lstm.hidden_size * ((lstm.input_size if i == 0 else lstm.hidden_size) + lstm.hidden_size)
-               for i in range(lstm.num_layers))
+    return synthetic_observations(t * k, seed)
 
 
 def frame_macs(method: str, t: int = 8, k: int = 4) -> int:

@@ -12,7 +12,8 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
 
 Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
 mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
-the full config), ``compare.md`` (Tables I and II beside the paper's numbers) and the figures
+the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
+:mod:`agents.evaluate.complexity`) and the figures
 ``learning_curves.png`` (every trained method's first repeat) and ``buckets.png`` (SR and SPL by
 L_opt bucket).
 """
@@ -28,6 +29,7 @@ from pathlib import Path
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.task.metrics import Summary
 from agents.config import CompareArgs, EvalArgs, TrainArgs
+from agents.evaluate.complexity import complexity_markdown, complexity_rows
 from agents.evaluate.run import eval_agent, git_commit
 from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown
 from agents.train.curves import plot_curves, read_run
@@ -128,7 +130,10 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
               "commit": git_commit(), "config": asdict(args), "runs": runs, "results": results}
     out.mkdir(parents=True, exist_ok=True)
     (out / "compare.json").write_text(json.dumps(record, indent=1) + "\n")
-    (out / "compare.md").write_text(markdown(results, caption))
+    complexity = complexity_rows([m for m, _ in entries(args)])
+    record["complexity"] = complexity
+    (out / "compare.json").write_text(json.dumps(record, indent=1) + "\n")
+    (out / "compare.md").write_text(markdown(results, caption) + "\n" + complexity_markdown(complexity))
     trained = [read_run(r[0]) for r in runs.values() if r and r[0] is not None and (Path(r[0]) / "log.csv").exists()]
     if trained:
         plot_curves(trained, out / "learning_curves.png", f"learning curves, {caption}")
