@@ -63,7 +63,8 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     assert first["repeats"] == 1 and first["reduced_scale"] and set(first["results"]) == {"random", "org"}
     md = (tmp_path / "res" / "compare.md").read_text()
     assert "REDUCED SCALE" in md and "| ORG |" in md and "| Random |" in md
-    assert (tmp_path / "res" / "buckets.png").exists() and (tmp_path / "res" / "learning_curves.png").exists()
+    for png in ("buckets", "learning_curves", "trajectories"):
+        assert (tmp_path / "res" / f"{png}.png").stat().st_size > 10_000
     stamp = (run / "eval-test" / "summary.json").stat().st_mtime_ns
     again = compare(args, progress=False)  # reused: nothing evaluated anew
     assert (run / "eval-test" / "summary.json").stat().st_mtime_ns == stamp

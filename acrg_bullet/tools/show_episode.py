@@ -11,7 +11,8 @@ from acrg_bullet.roomspec.catalog import load_catalog
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy
 from acrg_bullet.task.env import ObjectNavEnv
-from acrg_bullet.tools.show_scene import draw_map, new_figure, save_figure
+from acrg_bullet.task.maps import draw_map
+from acrg_bullet.tools.show_scene import new_figure, save_figure
 
 N_FRAMES = 6
 

@@ -14,8 +14,8 @@ Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per me
 mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
 the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
 :mod:`agents.evaluate.complexity`) and the figures
-``learning_curves.png`` (every trained method's first repeat) and ``buckets.png`` (SR and SPL by
-L_opt bucket).
+``learning_curves.png`` (every trained method's first repeat), ``buckets.png`` (SR and SPL by
+L_opt bucket) and ``trajectories.png`` (every method's path in a few test episodes per room type).
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.task.metrics import Summary
 from agents.config import CompareArgs, EvalArgs, TrainArgs
 from agents.evaluate.complexity import complexity_markdown, complexity_rows
+from agents.evaluate.figures import trajectory_figure
 from agents.evaluate.run import eval_agent, git_commit
 from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown
 from agents.train.curves import plot_curves, read_run
@@ -114,6 +115,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     out = Path(args.out) if args.out else Path("results") / preset.name
     results: dict[str, dict] = {}
     runs: dict[str, list[str]] = {}
+    first_repeat: dict[str, Summary] = {}
     for method, variant in entries(args):
         name = entry_name(method, variant)
         summaries, runs[name] = [], []
@@ -122,6 +124,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
             summaries.append(evaluate_repeat(args, method, variant, seed, best))
             runs[name].append(None if best is None else str(best.parent))
         results[name] = aggregate(summaries, seed=args.seed)
+        first_repeat[name] = summaries[0]
     reduced = preset.name != "paper"
     caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else ""))
@@ -138,6 +141,9 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     if trained:
         plot_curves(trained, out / "learning_curves.png", f"learning curves, {caption}")
     bucket_figure(results, out / "buckets.png", caption)
+    if first_repeat:
+        trajectory_figure(first_repeat, preset.name, out / "trajectories.png", data=args.data_dir,
+                          title=f"trajectories (first repeat), {caption}")
     return {**record, "out": str(out)}
 
 
