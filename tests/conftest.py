@@ -85,3 +85,15 @@ def catalog_roots(monkeypatch) -> list[str]:
     real = catalog._load
     monkeypatch.setattr(catalog, "_load", lambda root: roots.append(root) or real(root))
     return roots
+
+
+@pytest.fixture(scope="session")
+def tiny_store(tiny_data):
+    """``tiny_data`` with a synthetic ``oracle`` feature store (the training and evaluation tests share it)."""
+    import torch
+
+    from agents.perception.synthetic import write_synthetic_store
+
+    torch.set_num_threads(1)
+    write_synthetic_store(tiny_data)
+    return tiny_data

@@ -10,11 +10,11 @@ from acrg_bullet.task.metrics import Summary
 from agents.config import EvalArgs
 from agents.evaluate.run import BUCKETS, eval_agent
 from agents.train.run import train
-from tests.test_train import tiny_args, tiny_store  # noqa: F401 (the fixture)
+from tests.test_train import tiny_args
 
 
 @pytest.fixture(scope="module")
-def org_run(tiny_store, tmp_path_factory):  # noqa: F811
+def org_run(tiny_store, tmp_path_factory):
     out = tmp_path_factory.mktemp("runs") / "org"
     train(tiny_args(tiny_store, out, method="org", episodes=2), progress=False)
     return tiny_store, out

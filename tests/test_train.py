@@ -29,16 +29,6 @@ from agents.train.run import train
 TINY = get_preset("tiny")
 
 
-@pytest.fixture(scope="session")
-def tiny_store(tiny_data):
-    """``tiny_data`` with a synthetic ``oracle`` feature store."""
-    from agents.perception.synthetic import write_synthetic_store
-
-    torch.set_num_threads(1)
-    write_synthetic_store(tiny_data)
-    return tiny_data
-
-
 def tiny_args(data, out, **kw) -> TrainArgs:
     """A few seconds of training: 2 envs, 6-step episodes, short validations."""
     base = dict(method="acrg", preset="tiny", data_dir=str(data), out=str(out), device="cpu", threads=1, workers=1,
