@@ -19,44 +19,42 @@ from agents.config import CompareArgs, EvalArgs, FeaturesArgs, PretrainArgs, Tra
 PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}
 
 
+def _command(sub: argparse._SubParsersAction, name: str, text: str, args_cls: type | None, fn,
+             exclude: tuple[str, ...] = ()) -> argparse.ArgumentParser:
+    """A sub-command whose options are the fields of ``args_cls`` (but ``exclude``), run by ``fn``."""
+    p = sub.add_parser(name, help=text)
+    if args_cls is not None:
+        add_arguments(p, args_cls, exclude=exclude)
+    p.set_defaults(fn=fn)
+    return p
+
+
 def add_commands(sub: argparse._SubParsersAction) -> None:
-    """Add ``pretrain`` and ``features`` to the ``acrg-bench`` sub-parsers (the entry point)."""
-    p = sub.add_parser("pretrain", help="pretrain perception on the train rooms: SARPN depth (with the backbone's "
-                                        "presence head), the backbone alone, or the small depth baseline")
+    """Add the agents' commands to the ``acrg-bench`` sub-parsers (the entry point)."""
+    p = _command(sub, "pretrain", "pretrain perception on the train rooms: SARPN depth (with the backbone's "
+                                  "presence head), the backbone alone, or the small depth baseline", PretrainArgs,
+                 _cmd_pretrain, exclude=("model",))
     p.add_argument("target", choices=sorted(PRETRAIN_TARGETS),
                    help="depth: SARPN + presence head (its encoder is the backbone); backbone: encoder + presence "
                         "head; depth-baseline: the FastDepth-class baseline")
-    add_arguments(p, PretrainArgs, exclude=("model",))
-    p.set_defaults(fn=_cmd_pretrain)
 
-    p = sub.add_parser("features", help="write every state's backbone map, detections and depths into a "
-                                        "feature store, for training without a CNN")
-    add_arguments(p, FeaturesArgs)
-    p.set_defaults(fn=_cmd_features)
+    _command(sub, "features", "write every state's backbone map, detections and depths into a feature store, "
+                              "for training without a CNN", FeaturesArgs, _cmd_features)
 
-    p = sub.add_parser("train", help="train a navigation method on the feature store: imitation, then A3C; "
-                                     "the best val checkpoint is kept")
+    p = _command(sub, "train", "train a navigation method on the feature store: imitation, then A3C; the best val "
+                               "checkpoint is kept", TrainArgs, _cmd_train, exclude=("method", "variant"))
     p.add_argument("--method", required=True, help="random, bc, org, vtnet or acrg")
     p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
-    add_arguments(p, TrainArgs, exclude=("method", "variant"))
-    p.set_defaults(fn=_cmd_train)
 
-    p = sub.add_parser("eval", help="evaluate a trained agent on a split's fixed episodes (argmax actions): "
-                                    "per-episode records and SR / SPL per L_opt bucket")
-    add_arguments(p, EvalArgs)
-    p.set_defaults(fn=_cmd_eval)
-
-    p = sub.add_parser("compare", help="train what is missing, evaluate every method's repeats on the test "
-                                       "episodes, and write compare.json, compare.md (Tables I, II) and figures")
-    add_arguments(p, CompareArgs)
-    p.set_defaults(fn=_cmd_compare)
-
-    p = sub.add_parser("curves", help="learning curves of training runs (val and training success and episode "
-                                      "length against episodes and wall time), all runs on one PNG")
+    _command(sub, "eval", "evaluate a trained agent on a split's fixed episodes (argmax actions): per-episode "
+                          "records and SR / SPL per L_opt bucket", EvalArgs, _cmd_eval)
+    _command(sub, "compare", "train what is missing, evaluate every method's repeats on the test episodes, and "
+                             "write compare.json, compare.md (Tables I, II) and figures", CompareArgs, _cmd_compare)
+    p = _command(sub, "curves", "learning curves of training runs (val and training success and episode length "
+                                "against episodes and wall time), all runs on one PNG", None, _cmd_curves)
     p.add_argument("runs", nargs="+", help="run folders of `acrg-bench train` (each with its log.csv)")
     p.add_argument("--out", required=True, help="PNG to write; a JSON summary of each run is written beside it")
     p.add_argument("--title", default="", help="the figure's title (say the preset and the budget)")
-    p.set_defaults(fn=_cmd_curves)
 
 
 class _LazyHelp:

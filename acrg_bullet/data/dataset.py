@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import logging
 import os
-import subprocess
 from dataclasses import asdict
 from pathlib import Path
 
@@ -30,7 +29,7 @@ from acrg_bullet.data.episodes import (
 )
 from acrg_bullet.data.presets import Preset, data_dir
 from acrg_bullet.roomspec.catalog import load_catalog
-from acrg_bullet.roomspec.folders import CHECKOUT
+from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.roomspec.spec import RoomSpec
 from acrg_bullet.roomspec.store import load_spec
@@ -42,19 +41,6 @@ log = logging.getLogger(__name__)
 
 def preset_root(preset: Preset, override: str | Path | None = None) -> Path:
     return data_dir(override) / preset.name
-
-
-def _commit() -> str | None:
-    """The checkout's git commit (``+dirty`` with uncommitted changes), or None outside a git checkout."""
-    if not (CHECKOUT / ".git").exists():
-        return None
-    try:
-        run = dict(cwd=CHECKOUT, capture_output=True, text=True, timeout=10, check=True)
-        head = subprocess.run(["git", "rev-parse", "HEAD"], **run).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], **run).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return head + ("+dirty" if dirty else "")
 
 
 def provenance(preset: Preset, caches: list[RoomCache], specs: dict[str, RoomSpec] | None = None,
@@ -83,7 +69,7 @@ def provenance(preset: Preset, caches: list[RoomCache], specs: dict[str, RoomSpe
            "library_hash": libraries[0] if len(libraries) == 1 else libraries,
            "acrg_bench_version": __version__}
     if commit:
-        out["commit"] = _commit()
+        out["commit"] = checkout_commit()
     out["rooms"] = {c.room: {"spec_hash": str(c.file.attrs["spec_hash"]), "renderer": c.renderer,
                              "cache_stamp": c.content_stamp} for c in caches}
     return out

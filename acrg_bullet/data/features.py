@@ -195,7 +195,8 @@ def _read_json(path: Path) -> dict | None:
     return out if isinstance(out, dict) else None
 
 
-def _file_digest(path: Path) -> str:
+def file_digest(path: Path) -> str:
+    """SHA-256 of a file's bytes (hex)."""
     with open(path, "rb") as f:
         return hashlib.file_digest(f, "sha256").hexdigest()
 
@@ -485,7 +486,7 @@ class FeatureWriter:
             self._release_maps()
             for s in self._rows_specs():
                 self._assemble_rows(s)
-            digests = {f: _file_digest(self.part / f) for s in self.specs.values() for f in s.files}
+            digests = {f: file_digest(self.part / f) for s in self.specs.values() for f in s.files}
             meta = {**self._header, "complete": True, "sha256": dict(sorted(digests.items()))}
             atomic_write(self.part / META, json.dumps(meta, sort_keys=True, indent=1))  # the part is complete
             self._swap()
@@ -637,7 +638,7 @@ class FeatureStore:
                 path = self.folder / f
                 if not path.exists():
                     problems.append(f"{f} is missing")
-                elif _file_digest(path) != self.sha256.get(f):
+                elif file_digest(path) != self.sha256.get(f):
                     problems.append(f"checksum mismatch in {f} (the stored data is damaged)")
         return problems
 

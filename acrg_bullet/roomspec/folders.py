@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import os
+import subprocess
 from pathlib import Path
 
 CHECKOUT = Path(__file__).resolve().parents[2]  # the repository root when not installed from a wheel
@@ -25,3 +26,16 @@ def data_folder(name: str, env: str, override: str | os.PathLike | None = None) 
     if (CHECKOUT / "pyproject.toml").is_file():
         return CHECKOUT / name
     return PACKAGED / name
+
+
+def checkout_commit() -> str | None:
+    """The checkout's git commit (``+dirty`` with uncommitted changes), or None outside a git checkout."""
+    if not (CHECKOUT / ".git").exists():
+        return None
+    try:
+        run = dict(cwd=CHECKOUT, capture_output=True, text=True, timeout=10, check=True)
+        head = subprocess.run(["git", "rev-parse", "HEAD"], **run).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], **run).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return head + ("+dirty" if dirty else "")

@@ -20,29 +20,26 @@ L_opt bucket) and ``trajectories.png`` (every method's path in a few test episod
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 from dataclasses import asdict
 from pathlib import Path
 
+from acrg_bullet.data.features import file_digest
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.roomspec.folders import checkout_commit
+from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
 from agents.config import CompareArgs, EvalArgs, TrainArgs
 from agents.evaluate.complexity import complexity_markdown, complexity_rows
 from agents.evaluate.figures import trajectory_figure
-from agents.evaluate.run import eval_agent, git_commit
+from agents.evaluate.run import eval_agent
 from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown
+from agents.methods.registry import run_name
 from agents.train.curves import plot_curves, read_run
 
 log = logging.getLogger(__name__)
 DEFAULT_REPEATS = {"tiny": 1, "mini": 3, "paper": 5}
-
-
-def file_digest(path: Path) -> str:
-    """SHA-256 of a file, 16 hex digits."""
-    with path.open("rb") as f:
-        return hashlib.file_digest(f, "sha256").hexdigest()[:16]
 
 
 def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
@@ -56,13 +53,9 @@ def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
     return out
 
 
-def entry_name(method: str, variant: str | None) -> str:
-    return method if variant in (None, method) else f"{method}-{variant}"
-
-
 def _run_folder(args: CompareArgs, method: str, variant: str | None, seed: int) -> Path:
     base = Path(args.checkpoints) if args.checkpoints else data_dir(args.data_dir) / args.preset / "runs"
-    return base / f"{entry_name(method, variant)}-s{seed}"
+    return base / f"{run_name(method, variant)}-s{seed}"
 
 
 def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: int, progress: bool) -> Path | None:
@@ -74,9 +67,9 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
     run = _run_folder(args, method, variant, seed)
     if not (run / "result.json").exists():
         if not args.train:
-            raise FileNotFoundError(f"{run}: no finished run of {entry_name(method, variant)} seed {seed}; "
+            raise FileNotFoundError(f"{run}: no finished run of {run_name(method, variant)} seed {seed}; "
                                     "drop --no-train to train it, or pass --checkpoints with the runs")
-        log.info("training %s seed %d into %s", entry_name(method, variant), seed, run)
+        log.info("training %s seed %d into %s", run_name(method, variant), seed, run)
         train(TrainArgs(method=method, variant=variant, preset=args.preset, data_dir=args.data_dir, out=str(run),
                         seed=seed, threads=args.threads, resume=(run / "last.pt").exists()), progress=progress)
     best = run / "best.pt"
@@ -88,8 +81,8 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
 def _eval_key(args: CompareArgs, method: str, checkpoint: Path | None, seed: int) -> dict:
     root = data_dir(args.data_dir) / args.preset
     return {"method": method, "preset": args.preset, "split": args.split, "features": args.features,
-            "checkpoint": None if checkpoint is None else file_digest(checkpoint),
-            "episodes": file_digest(root / f"episodes_{args.split}.json"), "seed": seed}
+            "checkpoint": None if checkpoint is None else file_digest(checkpoint)[:16],
+            "episodes": file_digest(root / f"episodes_{args.split}.json")[:16], "seed": seed}
 
 
 def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, checkpoint: Path | None
@@ -102,9 +95,7 @@ def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: i
         return Summary.from_json(records.read_text())
     eval_agent(EvalArgs(method=method, checkpoint=None if checkpoint is None else str(checkpoint), split=args.split,
                         preset=args.preset, data_dir=args.data_dir, features=args.features, out=str(out),
-                        envs=args.envs, seed=seed, threads=args.threads))
-    saved = json.loads(summary.read_text())
-    summary.write_text(json.dumps({**saved, "key": key}, indent=1) + "\n")
+                        envs=args.envs, seed=seed, threads=args.threads), extra={"key": key})
     return Summary.from_json(records.read_text())
 
 
@@ -117,7 +108,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     runs: dict[str, list[str]] = {}
     first_repeat: dict[str, Summary] = {}
     for method, variant in entries(args):
-        name = entry_name(method, variant)
+        name = run_name(method, variant)
         summaries, runs[name] = [], []
         for seed in range(repeats):
             best = ensure_trained(args, method, variant, seed, progress)
@@ -130,13 +121,10 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else ""))
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
-              "commit": git_commit(), "config": asdict(args), "runs": runs, "results": results}
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "compare.json").write_text(json.dumps(record, indent=1) + "\n")
-    complexity = complexity_rows([m for m, _ in entries(args)])
-    record["complexity"] = complexity
-    (out / "compare.json").write_text(json.dumps(record, indent=1) + "\n")
-    (out / "compare.md").write_text(markdown(results, caption) + "\n" + complexity_markdown(complexity))
+              "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "results": results,
+              "complexity": complexity_rows([m for m, _ in entries(args)])}
+    atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
+    atomic_write(out / "compare.md", markdown(results, caption) + "\n" + complexity_markdown(record["complexity"]))
     trained = [read_run(r[0]) for r in runs.values() if r and r[0] is not None and (Path(r[0]) / "log.csv").exists()]
     if trained:
         plot_curves(trained, out / "learning_curves.png", f"learning curves, {caption}")

@@ -16,12 +16,13 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
 import time
 from dataclasses import asdict
 from pathlib import Path
 
 from acrg_bullet.data.presets import data_dir
+from acrg_bullet.roomspec.folders import checkout_commit
+from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from acrg_bullet.task.metrics import Summary
 from agents.config import EvalArgs
@@ -34,26 +35,16 @@ from agents.train.rollout import LockstepEnvs
 SPLITS = ("val", "test")
 
 
-def git_commit() -> str:
-    """The repository's HEAD commit (with ``+dirty`` if the tree has changes), or ``unknown`` outside git."""
-    here = Path(__file__).resolve().parent
-    try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, check=True)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, check=True)
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
-
-
 def summary_table(summary: Summary) -> dict[str, dict[str, float | None]]:
     """``{"all" | "L>=5" ..: {"n", "SR", "SPL"}}`` over :data:`BUCKETS`: fractions, None for an empty bucket."""
     return {key: {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in row.items()}
             for key, row in summary.table(BUCKETS).items()}
 
 
-def eval_agent(args: EvalArgs, progress: bool = False) -> dict:
+def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     """Evaluate ``args.method`` (its checkpoint) on ``args.split``; write and return the summary.
+
+    ``extra`` entries are stored in ``summary.json`` too (``compare`` keeps its reuse key there).
 
     Raises:
         ValueError: an unknown method or split, a checkpoint missing or of another method, random
@@ -102,11 +93,11 @@ def eval_agent(args: EvalArgs, progress: bool = False) -> dict:
     result = {"method": args.method, "variant": variant, "split": args.split, "preset": preset,
               "features": features, "checkpoint": args.checkpoint, "episodes": len(summary.results),
               "table": summary_table(summary), "seconds": seconds, "frames_per_s": frames / max(seconds, 1e-9),
-              "episode_check": episode_check, "commit": git_commit(), "args": asdict(args),
-              "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")}}
+              "episode_check": episode_check, "commit": checkout_commit() or "unknown", "args": asdict(args),
+              "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")}, **(extra or {})}
     out.mkdir(parents=True, exist_ok=True)
-    _write(out / "records.json", summary.to_json())
-    _write(out / "summary.json", json.dumps(result, indent=1) + "\n")
+    atomic_write(out / "records.json", summary.to_json())
+    atomic_write(out / "summary.json", json.dumps(result, indent=1) + "\n")
     return {**result, "out": str(out)}
 
 
@@ -116,13 +107,6 @@ def _out_folder(args: EvalArgs, preset: str) -> Path:
     if args.checkpoint:
         return Path(args.checkpoint).parent / f"eval-{args.split}"
     return data_dir(args.data_dir) / preset / "runs" / f"random-s{args.seed}" / f"eval-{args.split}"
-
-
-def _write(path: Path, text: str) -> None:
-    """Atomically: a temp file beside ``path``, then a rename."""
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
 
 
 def format_summary(result: dict) -> str:

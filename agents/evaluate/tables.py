@@ -18,7 +18,7 @@ import numpy as np
 from acrg_bullet.task.metrics import Summary
 
 BUCKETS = (1, 5, 10, 15, 20, 25)  # "all", then L_opt >= 5 .. 25
-BUCKET_KEYS = tuple("all" if b <= 1 else f"L>={b}" for b in BUCKETS)
+BUCKET_KEYS = tuple(Summary().table(BUCKETS))  # the keys Summary.table names them by
 TABLE_I, TABLE_II = ("all", "L>=5"), ("L>=10", "L>=15", "L>=20", "L>=25")
 
 # The paper's Table I and II (SR in percent, SPL as a fraction; variance over 5 repeats in brackets there)

@@ -36,6 +36,11 @@ def variants(method: str) -> list[str]:
     return list(_FIXED_VARIANTS[method])
 
 
+def run_name(method: str, variant: str | None = None) -> str:
+    """A run's name: ``method``, or ``method-variant`` for a variant other than the method's own (the default)."""
+    return method if variant in (None, method) else f"{method}-{variant}"
+
+
 def _check_variant(method: str, variant: str | None) -> str:
     names = variants(method)
     variant = names[0] if variant is None else variant

@@ -47,8 +47,10 @@ def run_name(folder: Path) -> str:
     cfg = folder / "config.json"
     if not cfg.exists():
         return folder.name
+    from agents.methods.registry import run_name
+
     c = json.loads(cfg.read_text())
-    name = c["method"] if c.get("variant") in (None, c["method"]) else f"{c['method']}-{c['variant']}"
+    name = run_name(c["method"], c.get("variant"))
     return name if not c.get("seed") else f"{name}-s{c['seed']}"
 
 

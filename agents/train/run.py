@@ -44,7 +44,7 @@ from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
-from agents.methods.registry import build, variants
+from agents.methods.registry import build, run_name, variants
 from agents.perception.train import NonFiniteLoss, pick_device, set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
@@ -77,8 +77,7 @@ def run_folder(args: TrainArgs) -> Path:
     """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>]-s<seed>`` (the default variant is not named)."""
     if args.out:
         return Path(args.out)
-    variant = resolve_variant(args.method, args.variant)
-    name = args.method if variant == args.method else f"{args.method}-{variant}"
+    name = run_name(args.method, resolve_variant(args.method, args.variant))
     return data_dir(args.data_dir) / args.preset / "runs" / f"{name}-s{args.seed}"
 
 
