@@ -221,7 +221,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_folder_options(p)
     p.set_defaults(fn=_cmd_show_scene)
 
-    p = sub.add_parser("demo", help="what `make demo` runs: room set, caches, reference policies, pictures")
+    p = sub.add_parser("demo-sim", help="the simulator's part of `acrg-bench demo`: room set, caches, reference "
+                                        "policies, pictures")
     p.add_argument("--out", default="out/demo", help="folder for the pictures (default: %(default)s)")
     add_preset_option(p)
     p.add_argument("--workers", type=int, default=2, help="parallel cache builders (default: %(default)s)")

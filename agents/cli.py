@@ -13,7 +13,7 @@ import argparse
 import json
 from pathlib import Path
 
-from agents.config import CompareArgs, EvalArgs, FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
+from agents.config import CompareArgs, DemoArgs, EvalArgs, FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
 
 # `pretrain` targets -> PerceptionNet models
 PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}
@@ -50,6 +50,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                           "records and SR / SPL per L_opt bucket", EvalArgs, _cmd_eval)
     _command(sub, "compare", "train what is missing, evaluate every method's repeats on the test episodes, and "
                              "write compare.json, compare.md (Tables I, II) and figures", CompareArgs, _cmd_compare)
+    _command(sub, "demo", "what `make demo` runs: build the mini preset, pretrain perception, write the features, "
+                          "train every method and compare them, all on a demo budget (about an hour on 2 cores)",
+             DemoArgs, _cmd_demo)
     p = _command(sub, "curves", "learning curves of training runs (val and training success and episode length "
                                 "against episodes and wall time), all runs on one PNG", None, _cmd_curves)
     p.add_argument("runs", nargs="+", help="run folders of `acrg-bench train` (each with its log.csv)")
@@ -91,6 +94,12 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
     if "backbone" in result:
         print("backbone probes (test rooms):", json.dumps(result["backbone"]))
     return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from agents.demo import demo
+
+    return demo(from_namespace(DemoArgs, args))
 
 
 def _cmd_features(args: argparse.Namespace) -> int:

@@ -80,6 +80,8 @@ class FeaturesArgs:
     backbone_weights: str | None = _help("torchvision ResNet18 state dict used as the backbone instead of "
                                          "the checkpoint's encoder", None)
     detector: str = _help("oracle or oracle-noisy", "oracle")
+    store: str | None = _help("feature store name, what `train --features` reads (default: the detector's name)",
+                              None)
     noise_seed: int = _help("seed of the oracle-noisy detector", 0)
     rooms: list[str] | None = _help("only these rooms", None)
     batch_size: int = _help("states per forward pass", 64)
@@ -99,13 +101,16 @@ class FeaturesArgs:
 # workers, no warm start).
 TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
-             "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "val_every": 4,
+             "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "dagger_val": 0,
+             "critic_warmup": 0, "val_every": 4,
              "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
     "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
-             "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "val_every": 400,
+             "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 1,
+             "critic_warmup": 400, "val_every": 400,
              "val_episodes": 100, "checkpoint_every": 200, "log_every": 64, "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
-              "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "val_every": 20_000,
+              "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "dagger_val": 0,
+              "critic_warmup": 0, "val_every": 20_000,
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
@@ -162,6 +167,11 @@ class TrainArgs:
     dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
+    dagger_val: int | None = _scale("1: validate after every DAgger round, and keep the best round as best.pt "
+                                    "(selection on val, as in A3C)")
+    critic_warmup: int | None = _scale("first A3C episodes in which only the critic learns (the value loss on the "
+                                       "critic's own parameters; the policy and its features stay as imitation "
+                                       "left them), so that A3C's first advantages are not an untrained critic's")
     val_every: int | None = _scale("A3C episodes between validations (keeps best.pt by val success)")
     val_episodes: int | None = _scale("val episodes per validation (0: all; fewer are taken evenly spaced over "
                                       "the file, so over every val room)")
@@ -199,7 +209,8 @@ class EvalArgs:
     features: str | None = _help("feature store (default: the one the run trained on)", None)
     out: str | None = _help("folder for records.json and summary.json (default: eval-<split> beside the "
                             "checkpoint; random: <data>/<preset>/runs/random-s<seed>/eval-<split>)", None)
-    episodes: int | None = _help("only the first this many episodes (default: all)", None)
+    episodes: int | None = _help("only this many episodes, evenly spaced over the file so over every room "
+                                 "(default: all)", None)
     envs: int = _help("environments stepped together (the records do not depend on it)", 8)
     seed: int = _help("random's action stream", 0)
     threads: int = _help("torch CPU threads", 1)
@@ -222,8 +233,26 @@ class CompareArgs:
     split: str = _help("the split reported (test; val only to inspect selection)", "test")
     features: str = _help("feature store the agents read", "oracle")
     envs: int = _help("environments stepped together in evaluation", 8)
+    episodes: int | None = _help("evaluate only this many of the split's episodes, evenly spaced over every room "
+                                 "(a quick look, e.g. the demo; the tables say so; default: all)", None)
     seed: int = _help("seed of the bootstrap intervals", 0)
     threads: int = _help("torch CPU threads", 1)
+    note: str = _help("words added to the tables' and figures' caption (e.g. the demo's budget)", "")
+
+
+@dataclass
+class DemoArgs:
+    """``acrg-bench demo``: the pipeline end to end (build, pretrain, features, train, compare) on a demo budget."""
+
+    preset: str = _help("preset (the demo's budget is sized for mini)", "mini")
+    data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
+    out: str = _help("folder for the pictures, the results and stages.json", "out/demo")
+    methods: list[str] = _help("methods trained and compared", ["random", "bc", "org", "vtnet", "acrg"])
+    pretrain_steps: int = _help("SARPN pretraining steps (batch 16)", 120)
+    train_minutes: float = _help("wall-clock budget of each method's training, imitation included", 3.0)
+    episodes: int = _help("test episodes evaluated per method, spread over the test rooms", 80)
+    workers: int = _help("parallel cache builders", 2)
+    threads: int = _help("torch CPU threads (0: one per core)", 0)
 
 
 def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...] = ()) -> argparse.ArgumentParser:

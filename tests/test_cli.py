@@ -5,7 +5,7 @@ import pytest
 
 from acrg_bullet.cli import build_parser, main
 
-COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "show-episode", "doctor", "demo", "verify"]
+COMMANDS = ["build-assets", "show-assets", "build-scenes", "show-scene", "show-episode", "doctor", "demo-sim", "verify"]
 
 
 def test_help_lists_every_command(capsys):
@@ -82,7 +82,7 @@ def test_preset_default_and_choices_are_the_registry(capsys):
     from acrg_bullet.task.env import ObjectNavEnv
 
     assert inspect.signature(ObjectNavEnv).parameters["preset"].default == DEFAULT_PRESET == "mini"
-    for command in ("build-scenes", "show-episode", "demo"):
+    for command in ("build-scenes", "show-episode", "demo-sim"):
         assert build_parser().parse_args([command, "--out", "x"] if command != "build-scenes" else [command]).preset \
             == DEFAULT_PRESET
         with pytest.raises(SystemExit):

@@ -327,3 +327,33 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     for preset, scale in TRAIN_SCALE.items():
         assert set(scale) == scaled, preset  # every preset sets every scale field
         assert all(getattr(TrainArgs(preset=preset).resolved(), k) is not None for k in scaled)
+
+
+def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path):
+    out = tmp_path / "dv"
+    result = train(tiny_args(tiny_store, out, method="org", imitation="dagger", episodes=2, dagger_val=1),
+                   progress=False)
+    rows = [r.split(",") for r in (out / "log.csv").read_text().splitlines()[1:]]
+    per_round = [int(r[1]) for r in rows if r[0] == "imitation-dagger" and r[2] == "val_success"]
+    assert per_round == [1, 2]
+    val_steps = [int(r[1]) for r in rows if r[0] == "val" and r[2] == "success"]
+    assert val_steps == [0, 2]  # the last round stands for episode 0: A3C does not validate it again
+    best = torch.load(out / "best.pt", weights_only=False)
+    assert best["best"] == result["best"] and math.isfinite(result["best"]["success"])
+    if "dagger_round" in result["best"]:  # a DAgger round won: best.pt holds that round's weights
+        assert best["stage"] == "dagger"
+
+
+def test_the_critic_warmup_moves_the_critic_alone(tiny_store, tmp_path):
+    from agents.train.a3c import A3CWorker, critic_names
+
+    args = tiny_args(tiny_store, tmp_path, method="org", critic_warmup=2).resolved()
+    worker = A3CWorker(args)
+    try:
+        warm = worker.run_rollout(None, 0).gradients  # episodes 0-1: within the warm-up
+        after = worker.run_rollout(None, 1).gradients  # episodes 2-3: past it
+    finally:
+        worker.close()
+    critic = critic_names(worker.model)
+    assert set(warm) == critic and critic < set(after)
+    assert all(n.startswith("policy.critic.") for n in critic)

@@ -15,7 +15,9 @@ mean and variance over repeats and the bootstrap interval, the episodes, repeats
 the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
 :mod:`agents.evaluate.complexity`) and the figures
 ``learning_curves.png`` (every trained method's first repeat), ``buckets.png`` (SR and SPL by
-L_opt bucket) and ``trajectories.png`` (every method's path in a few test episodes per room type).
+L_opt bucket), ``trajectories.png`` (every method's path in a few test episodes per room type) and
+``attention_<method>.png`` for the transformer methods (ACRG, VTNet: the region attention to the
+target on the frames of a test episode per room type, the paper's figures 10 and 11).
 """
 
 from __future__ import annotations
@@ -82,7 +84,7 @@ def _eval_key(args: CompareArgs, method: str, checkpoint: Path | None, seed: int
     root = data_dir(args.data_dir) / args.preset
     return {"method": method, "preset": args.preset, "split": args.split, "features": args.features,
             "checkpoint": None if checkpoint is None else file_digest(checkpoint)[:16],
-            "episodes": file_digest(root / f"episodes_{args.split}.json")[:16], "seed": seed}
+            "episodes": file_digest(root / f"episodes_{args.split}.json")[:16], "subset": args.episodes, "seed": seed}
 
 
 def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, checkpoint: Path | None
@@ -95,7 +97,7 @@ def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: i
         return Summary.from_json(records.read_text())
     eval_agent(EvalArgs(method=method, checkpoint=None if checkpoint is None else str(checkpoint), split=args.split,
                         preset=args.preset, data_dir=args.data_dir, features=args.features, out=str(out),
-                        envs=args.envs, seed=seed, threads=args.threads), extra={"key": key})
+                        envs=args.envs, episodes=args.episodes, seed=seed, threads=args.threads), extra={"key": key})
     return Summary.from_json(records.read_text())
 
 
@@ -118,7 +120,9 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
         first_repeat[name] = summaries[0]
     reduced = preset.name != "paper"
     caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
-               + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else ""))
+               + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
+               + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else "")
+               + (f"; {args.note}" if args.note else ""))
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
               "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "results": results,
@@ -132,6 +136,10 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     if first_repeat:
         trajectory_figure(first_repeat, preset.name, out / "trajectories.png", data=args.data_dir,
                           title=f"trajectories (first repeat), {caption}")
+    for name, run in runs.items():
+        if run and run[0] is not None:
+            attention_maps(args, Path(run[0]) / "best.pt", first_repeat[name], out / f"attention_{name}.png",
+                           f"{name}: region attention to the target (first repeat), {caption}")
     return {**record, "out": str(out)}
 
 
@@ -162,3 +170,25 @@ def bucket_figure(results: dict[str, dict], path: Path, caption: str) -> Path:
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
+
+
+def attention_maps(args: CompareArgs, checkpoint: Path, records: Summary, path: Path, title: str) -> Path | None:
+    """The paper's figures 10-11 for one run: region attention on the frames of a test episode per room type.
+
+    None (nothing drawn) for a network without a transformer decoder (ORG, bc, ACRG's attention variants).
+    """
+    from agents.evaluate.attention import attention_figure, cross_attention_module, pick_attention_episodes
+    from agents.train.checkpoint import load_model
+    from agents.train.rollout import LockstepEnvs
+
+    model, _ = load_model(checkpoint)
+    try:
+        cross_attention_module(model)
+    except ValueError:
+        return None
+    envs = LockstepEnvs(1, model.observations, preset=args.preset, split=args.split, data_dir=args.data_dir,
+                        features=args.features)
+    try:
+        return attention_figure(model, pick_attention_episodes(records.results), envs, path, title=title)
+    finally:
+        envs.close()

@@ -78,8 +78,7 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     envs = LockstepEnvs(args.envs, observations, preset=preset, split=args.split, data_dir=args.data_dir,
                         features=features)
     episode_check = envs.base.episode_check  # the frozen episodes' check against these caches (issue 12)
-    n = len(envs.base.episodes) if args.episodes is None else min(args.episodes, len(envs.base.episodes))
-    envs.keep(n)
+    n = envs.spread(args.episodes)
     vec = envs.vector_env()
     agent = make_agent(args.method, variant, model=model, seed=args.seed, greedy=True, device="cpu")
     t0 = time.perf_counter()

@@ -13,10 +13,11 @@ from acrg_bullet.task.agent import Agent
 from agents.methods.base import NavigationModel
 
 METHODS = ("random", "bc", "org", "vtnet", "acrg")
+ORG_DROPOUT = 0.5  # the rate of org's dropout variant (the public code's dropout_rate is 0)
 _FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
     "random": ("random",),
     "bc": ("bc",),
-    "org": ("org",),
+    "org": ("org", "dropout"),
     "vtnet": ("vtnet", "vtnet-release"),
 }
 
@@ -71,7 +72,8 @@ def build(method: str, variant: str | None = None) -> nn.Module:
     if method == "org":
         from agents.methods.org import ORGVisual
 
-        return NavigationModel(ORGVisual())
+        # variant dropout: 0.5 on the image and fused maps, against the memorising of 12 train rooms
+        return NavigationModel(ORGVisual(dropout=ORG_DROPOUT if variant == "dropout" else 0.0))
     if method == "vtnet":
         from agents.methods.vtnet import VARIANTS, VTNetVisual
 

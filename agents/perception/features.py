@@ -133,7 +133,7 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Pat
 
 
 def extract(args: FeaturesArgs, progress: bool = True) -> dict:
-    """Write the store ``args.detector`` for every room of the preset; returns timings and sizes."""
+    """Write the store ``args.store`` (default: ``args.detector``) for every room of the preset; timings and sizes."""
     preset = get_preset(args.preset)
     root = data_dir(args.data_dir) / preset.name
     set_threads(args.threads)
@@ -147,7 +147,7 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
     if unknown:
         raise ValueError(f"rooms {unknown} are not in preset {preset.name!r}")
     caches = [RoomCache(cache_path(root, r)) for r in rooms]
-    store = features_root(root, detector.name)
+    store = features_root(root, args.store or detector.name)
     total = sum(c.graph.n_states for c in caches)
     bar = tqdm(total=total, desc=f"features {detector.name}", unit="state", disable=not progress)
     t0, done = time.perf_counter(), 0

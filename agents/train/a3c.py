@@ -90,7 +90,8 @@ def gae(rewards: Tensor, values: Tensor, bootstrap: Tensor, valid: Tensor, gamma
 
 
 def a3c_loss(logits: Tensor, values: Tensor, actions: Tensor, rewards: Tensor, bootstrap: Tensor, valid: Tensor,
-             gamma: float, tau: float, entropy: float, value_weight: float) -> tuple[Tensor, dict[str, Tensor]]:
+             gamma: float, tau: float, entropy: float, value_weight: float, critic_only: bool = False
+             ) -> tuple[Tensor, dict[str, Tensor]]:
     """The public code's actor-critic loss, summed over each episode's steps, averaged over episodes.
 
     Args:
@@ -103,6 +104,7 @@ def a3c_loss(logits: Tensor, values: Tensor, actions: Tensor, rewards: Tensor, b
 
     Returns:
         ``(loss, terms)`` with terms ``policy``, ``value``, ``entropy`` (per-step mean), detached.
+        With ``critic_only`` the loss is the value term alone (the critic warm-up).
     """
     logp = F.log_softmax(logits.float(), -1)
     h = -(logp.exp() * logp).sum(-1)
@@ -112,10 +114,18 @@ def a3c_loss(logits: Tensor, values: Tensor, actions: Tensor, rewards: Tensor, b
     m = valid.float()
     value_loss = (0.5 * (R - v).pow(2) * m).sum(0)
     policy_loss = ((-logp_a * A - entropy * h) * m).sum(0)
-    loss = (policy_loss + value_weight * value_loss).mean()
+    loss = (value_weight * value_loss if critic_only else policy_loss + value_weight * value_loss).mean()
     terms = {"policy": policy_loss.mean().detach(), "value": value_loss.mean().detach(),
              "entropy": ((h * m).sum() / m.sum()).detach()}
     return loss, terms
+
+
+def critic_names(model: nn.Module) -> set[str]:
+    """The critic head's parameter names (``...critic...``): what the critic warm-up trains."""
+    names = {n for n, _ in model.named_parameters() if ".critic." in f".{n}"}
+    if not names:
+        raise ValueError(f"{type(model).__name__} has no parameter named *critic*; the critic warm-up needs one")
+    return names
 
 
 # --- the shared optimiser ----------------------------------------------------------------------------
@@ -205,18 +215,22 @@ class A3CWorker:
             logits, values = sequence_forward(self.model, valid_observations(ro.obs, ro.valid, self.model.observations,
                                                                              self.device),
                                               previous_actions(ro.actions).to(self.device), valid, a.learn_chunk)
+        warmup = index * a.envs < (a.critic_warmup or 0)  # the critic alone learns, on its own parameters
         loss, terms = a3c_loss(logits, values, torch.as_tensor(ro.actions, device=self.device),
                                torch.as_tensor(ro.rewards, device=self.device),
                                torch.as_tensor(ro.bootstrap, device=self.device), valid,
-                               a.gamma, a.tau, a.entropy, a.value_weight)
+                               a.gamma, a.tau, a.entropy, a.value_weight, critic_only=warmup)
         stats.loss = {"loss": loss.item(), **{k: v.item() for k, v in terms.items()}}
         if not torch.isfinite(loss):
             stats.nonfinite, stats.learn_seconds = True, time.perf_counter() - t1
             return RolloutResult(None, stats)
         self.model.zero_grad(set_to_none=True)
         loss.backward()
-        nn.utils.clip_grad_norm_(self.model.parameters(), a.grad_clip)
-        grads = {n: p.grad.detach().cpu() for n, p in self.model.named_parameters() if p.grad is not None}
+        keep = critic_names(self.model) if warmup else None
+        params = [p for n, p in self.model.named_parameters() if keep is None or n in keep]
+        nn.utils.clip_grad_norm_(params, a.grad_clip)
+        grads = {n: p.grad.detach().cpu() for n, p in self.model.named_parameters()
+                 if p.grad is not None and (keep is None or n in keep)}
         del logits, values, loss
         _release_heap()
         stats.learn_seconds = time.perf_counter() - t1

@@ -156,6 +156,21 @@ class LockstepEnvs:
         """Use only the first ``n`` envs (e.g. no more than there are evaluation episodes)."""
         self.envs = self.envs[:max(1, n)]
 
+    def spread(self, n: int | None) -> int:
+        """Run only ``n`` of the split's fixed episodes (None, 0: all), evenly spaced over the file.
+
+        The episode files are grouped by room, so the first ``n`` would be one room's; spaced, they
+        cover every room. Keeps no more envs than episodes. Returns the number of episodes.
+        """
+        episodes = self.base.episodes
+        if n and n < len(episodes):
+            pick = np.linspace(0, len(episodes) - 1, n).round().astype(int)
+            episodes = [episodes[i] for i in pick]
+            for env in self.envs:
+                env.episodes = episodes
+        self.keep(len(episodes))
+        return len(episodes)
+
     def sample_episodes(self, seed: int, count: int | None = None) -> list[Episode]:
         """``count`` (default ``n``) training episodes drawn from a generator seeded ``seed`` (stateless)."""
         if self._sampler is None:

@@ -153,14 +153,7 @@ class Validator:
     def __init__(self, args: TrainArgs, variant: str, names: tuple[str, ...]):
         self.envs = LockstepEnvs(args.val_envs, names, preset=args.preset, split="val", data_dir=args.data_dir,
                                  features=args.features, max_steps=args.val_max_steps)
-        episodes = len(self.envs.base.episodes)
-        self.episodes = min(args.val_episodes, episodes) if args.val_episodes else episodes  # None, 0: all
-        if self.episodes < episodes:  # spread evenly: the episode files are grouped by room
-            pick = np.linspace(0, episodes - 1, self.episodes).round().astype(int)
-            subset = [self.envs.base.episodes[i] for i in pick]
-            for env in self.envs.envs:
-                env.episodes = subset
-        self.envs.keep(self.episodes)  # an env beyond the episodes would only step fillers
+        self.episodes = self.envs.spread(args.val_episodes)  # over every val room
         self.vec = self.envs.vector_env()
         self.model = build(args.method, variant)
 
@@ -275,7 +268,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
         for i, part in enumerate(parts):
             if st.stage != part:
                 continue
-            _imitation(args, part, model, envs, validate, device, st, logs, save, stop_after)
+            _imitation(args, part, model, envs, validate, device, st, logs, save, out, stop_after)
             model.cpu()
             st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) else "a3c"), None
             save()
@@ -305,19 +298,29 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
 
 
 def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
-               device: torch.device, st: RunState, logs: Logs, save, stop_after: int | None) -> None:
-    """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round."""
+               device: torch.device, st: RunState, logs: Logs, save, out: Path, stop_after: int | None) -> None:
+    """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round.
+
+    With ``dagger_val`` each DAgger round is validated like an A3C checkpoint and may become ``best.pt``.
+    """
     model.to(device)
     calls = 0
 
     def on_epoch(epoch: int, metrics: dict[str, float], state: dict) -> None:
         nonlocal calls
-        logs.row(f"imitation-{mode}", epoch, metrics)
         st.imitation = state
         if mode == "attention":
             st.pretrained = sorted(_pretrained_so_far(state))
         else:  # the whole agent: names are full ones; keep the attention stage's
             st.pretrained = sorted(set(st.pretrained) | {n for n, hit in state["touched"].items() if hit})
+            if args.dagger_val:  # every round is a candidate for best.pt, as the A3C validations are
+                val = {"episode": st.counters.episodes, "dagger_round": epoch, **validate(model.state_dict())}
+                metrics = {**metrics, **{f"val_{k}": v for k, v in val.items() if k in ("success", "spl", "length")}}
+                st.last_val = val  # the A3C stage then starts without validating these weights again
+                keep_best(st, val, lambda: save(None, out / "best.pt"))
+                if epoch == args.dagger_rounds:  # the last round's weights start A3C: the curves' episode 0
+                    logs.row("val", st.counters.episodes, val)
+        logs.row(f"imitation-{mode}", epoch, metrics)
         save()
         calls += 1
         if stop_after is not None and calls >= stop_after:
@@ -331,6 +334,13 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
     else:
         st.pretrained = sorted(set(st.pretrained) | dagger(model, envs, args, device, state=st.imitation,
                                                            on_round=on_epoch))
+
+
+def keep_best(st: RunState, val: dict, save_best) -> None:
+    """Make ``val``'s weights ``best.pt`` (``save_best()``) when they beat the best so far: success, then SPL."""
+    if (val["success"], val["spl"]) > (st.best["success"], st.best["spl"]):
+        st.best = dict(val)
+        save_best()
 
 
 def _pretrained_so_far(state: dict) -> set[str]:
@@ -364,9 +374,7 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
     def validation() -> None:
         st.last_val = {"episode": c.episodes, **validate(model.state_dict())}
         logs.row("val", c.episodes, st.last_val)
-        if (st.last_val["success"], st.last_val["spl"]) > (st.best["success"], st.best["spl"]):
-            st.best = dict(st.last_val)
-            save(optimizer, out / "best.pt")
+        keep_best(st, st.last_val, lambda: save(optimizer, out / "best.pt"))
 
     def on_result(s: RolloutStats) -> None:
         nonlocal calls

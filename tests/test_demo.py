@@ -1,0 +1,31 @@
+"""``acrg-bench demo``: every stage of the pipeline runs on the tiny preset and resumes."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import pytest
+
+import agents.demo as demo_mod
+from agents.config import DemoArgs
+
+
+@pytest.mark.slow
+def test_the_demo_runs_every_stage_and_reuses_them(tiny_data, tmp_path, monkeypatch):
+    data = tmp_path / "data"
+    shutil.copytree(tiny_data, data)
+    monkeypatch.setattr(demo_mod, "DEMO_IMITATION", {**demo_mod.DEMO_IMITATION, "dagger_rounds": 1,
+                                                     "dagger_episodes": 2, "dagger_epochs": 1, "episodes": 4,
+                                                     "envs": 2, "max_steps": 6, "val_episodes": 2,
+                                                     "val_max_steps": 6})
+    args = DemoArgs(preset="tiny", data_dir=str(data), out=str(tmp_path / "demo"), methods=["random", "org"],
+                    pretrain_steps=2, train_minutes=0.01, episodes=3, workers=1, threads=1)
+    assert demo_mod.demo(args) == 0
+    stages = json.loads((tmp_path / "demo" / "stages.json").read_text())["stages_s"]
+    assert list(stages) == ["sim", "pretrain", "features", "train org", "compare"]
+    result = json.loads((tmp_path / "demo" / "results" / "compare.json").read_text())
+    assert result["episodes"] == 3 and set(result["results"]) == {"random", "org"}
+    assert "DEMO BUDGET" in (tmp_path / "demo" / "results" / "compare.md").read_text()
+    assert (data / "tiny" / "features" / "demo").is_dir()  # its own store: a full run's oracle store is untouched
+    assert demo_mod.demo(args) == 0  # a second run reuses every stage
