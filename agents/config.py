@@ -167,6 +167,9 @@ class TrainArgs:
     dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
+    dagger_action_dropout: float = _help("DAgger: probability that a step's previous action is hidden (zeros) in "
+                                         "training, so that the policy cannot just repeat the expert's last "
+                                         "action (the copycat problem of imitation with history)", 0.0)
     dagger_val: int | None = _scale("1: validate after every DAgger round, and keep the best round as best.pt "
                                     "(selection on val, as in A3C)")
     critic_warmup: int | None = _scale("first A3C episodes in which only the critic learns (the value loss on the "

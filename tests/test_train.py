@@ -19,6 +19,7 @@ import torch
 from acrg_bullet.data.features import store_folder
 from acrg_bullet.data.presets import get_preset
 from agents.config import TrainArgs
+from agents.methods.registry import build
 from agents.perception.checkpoint import CheckpointError
 from agents.perception.train import NonFiniteLoss
 from agents.train import a3c as a3c_mod
@@ -357,3 +358,16 @@ def test_the_critic_warmup_moves_the_critic_alone(tiny_store, tmp_path):
     critic = critic_names(worker.model)
     assert set(warm) == critic and critic < set(after)
     assert all(n.startswith("policy.critic.") for n in critic)
+
+
+def test_dagger_action_dropout_hides_the_previous_action(tiny_store, tmp_path):
+    torch.manual_seed(0)
+    init = build("org").visual.embed_action.weight.detach().clone()  # what train() builds under seed 0
+    train(tiny_args(tiny_store, tmp_path / "a", method="org", imitation="dagger", episodes=0,
+                    dagger_action_dropout=1.0), progress=False)
+    state = torch.load(tmp_path / "a" / "last.pt", weights_only=False)["state"]
+    # every previous action hidden: the action embedding's weight never gets a gradient (weight decay aside)
+    torch.testing.assert_close(state["visual.embed_action.weight"], init, rtol=1e-4, atol=1e-6)
+    train(tiny_args(tiny_store, tmp_path / "b", method="org", imitation="dagger", episodes=0), progress=False)
+    shown = torch.load(tmp_path / "b" / "last.pt", weights_only=False)["state"]["visual.embed_action.weight"]
+    assert (shown - init).abs().max() > 1e-4  # shown, the previous action is learned from

@@ -94,7 +94,8 @@ def target_nodes(model: nn.Module, detr: Tensor, target: Tensor) -> Tensor:
 
 
 def region_maps(weights: Tensor, nodes: Tensor, detr: Tensor) -> Tensor:
-    """``[B, 7, 7]`` maps in [0, 1]: the target node's column of ``weights``, else the detected nodes' mean."""
+    """``[B, 7, 7]`` maps scaled to [0, 1] per step: the target node's column of ``weights``, else the detected
+    nodes' mean."""
     b, hw, n = weights.shape
     label = detr[..., DETR_LABEL].round().long()
     real = ((label >= 1) & (label <= N_CATEGORIES)).float()
@@ -102,7 +103,8 @@ def region_maps(weights: Tensor, nodes: Tensor, detr: Tensor) -> Tensor:
     col = weights.gather(2, nodes.clamp(min=0)[:, None, None].expand(b, hw, 1))[..., 0]
     out = torch.where((nodes >= 0)[:, None], col, mean)
     side = int(round(hw ** 0.5))
-    out = out / out.amax(1, keepdim=True).clamp(min=1e-12)
+    lo, hi = out.amin(1, keepdim=True), out.amax(1, keepdim=True)
+    out = (out - lo) / (hi - lo).clamp(min=1e-12)  # per-step contrast: the weights of 49 regions are close
     return out.reshape(b, side, side)
 
 
@@ -157,7 +159,7 @@ def attention_figure(model: nn.Module, records: Sequence[EpisodeResult], envs, p
             h, w = frame.shape[:2]
             heat = cv2.resize(maps[i].astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC).clip(0, 1)
             ax.imshow(frame)
-            ax.imshow(heat, cmap="jet", alpha=0.45, vmin=0, vmax=1)
+            ax.imshow(heat, cmap="jet", alpha=0.4, vmin=0, vmax=1)
             _box(ax, obs["detr"][i].float(), target, w / BOX_FRAME)
             ax.set_title(f"step {t}" + ("" if nodes[i] >= 0 else " (target not detected)"), fontsize=7)
             ax.axis("off")

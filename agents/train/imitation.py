@@ -267,8 +267,12 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
             for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
                 obs, actions, labels, valid = _padded(envs, data, batch)
                 v = torch.as_tensor(valid, device=device)
+                prev = previous_actions(actions)
+                if args.dagger_action_dropout > 0:  # against copying the previous action (the copycat shortcut)
+                    keep = torch.rand(prev.shape[:2]) >= args.dagger_action_dropout
+                    prev = prev * keep[..., None]
                 logits, _ = sequence_forward(model, valid_observations(obs, valid, model.observations, device),
-                                             previous_actions(actions).to(device), v)
+                                             prev.to(device), v)
                 y = torch.as_tensor(labels, device=device)[v]
                 loss = F.cross_entropy(logits[v].float(), y, ignore_index=-1)
                 _check(loss, f"DAgger round {r}")
