@@ -96,8 +96,9 @@ class FeaturesArgs:
 # `train` per preset: the fields of TrainArgs whose default is None. tiny is the test suite's few
 # seconds. mini is the budget of docs/training.md: 50 minutes of one core per method (two runs side
 # by side on this 2-core machine), one deterministic worker, the paper's attention pretraining cut to
-# 4 epochs, then DAgger of the whole agent as a warm start (warm_start), then A3C until the time
-# limit, validating on 100 of the 400 val episodes. paper is the paper's schedule (2M episodes, 16
+# 4 epochs, then DAgger of the whole agent as a warm start (warm_start), then 400 episodes in which
+# only the critic learns (critic_warmup), then A3C until the time limit, validating on 100 of the 400
+# val episodes (DAgger rounds are validated only with --dagger-val 1: about 150 s a round for ACRG). paper is the paper's schedule (2M episodes, 16
 # workers, no warm start).
 TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
@@ -105,7 +106,7 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
              "critic_warmup": 0, "val_every": 4,
              "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
     "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
-             "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 1,
+             "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 0,
              "critic_warmup": 400, "val_every": 400,
              "val_episodes": 100, "checkpoint_every": 200, "log_every": 64, "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,

@@ -17,6 +17,7 @@ existed take it from their TensorBoard events (seconds since the event file was 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -40,6 +41,7 @@ class RunCurves:
     train: Curve
     val: Curve
     imitation_seconds: float
+    folder: str = ""  # the run folder's name: the label where two runs share a method and seed
 
 
 def run_name(folder: Path) -> str:
@@ -104,7 +106,7 @@ def read_run(folder: Path | str) -> RunCurves:
         c.wall.append(wall)
         for k, v in values.items():
             c.values[k].append(v)
-    return RunCurves(run_name(folder), curves["train"], curves["val"], imitation)
+    return RunCurves(run_name(folder), curves["train"], curves["val"], imitation, folder.name)
 
 
 def plot_curves(runs: list[RunCurves], path: Path | str, title: str = "") -> Path:
@@ -117,6 +119,8 @@ def plot_curves(runs: list[RunCurves], path: Path | str, title: str = "") -> Pat
     path = Path(path)
     fig, axes = plt.subplots(2, 2, figsize=(12, 7.5), sharex="col")
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    if len({r.name for r in runs}) < len(runs):  # e.g. two recipes of one method: name them by folder
+        runs = [dataclasses.replace(r, name=r.folder or r.name) for r in runs]
     for i, run in enumerate(runs):
         col = colours[i % len(colours)]
         trained = bool(run.train.episode) or any(e > 0 for e in run.val.episode)
