@@ -149,7 +149,7 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
     caches = [RoomCache(cache_path(root, r)) for r in rooms]
     store = features_root(root, args.store or detector.name)
     total = sum(c.graph.n_states for c in caches)
-    bar = tqdm(total=total, desc=f"features {detector.name}", unit="state", disable=not progress)
+    bar = tqdm(total=total, desc=f"features {store.name}", unit="state", disable=not progress)
     t0, done = time.perf_counter(), 0
     for c in caches:
         done += extract_room(net, weights, c, store / c.room, detector, args.batch_size, device, args.bf16,
