@@ -29,8 +29,11 @@ REBUILD = "acrg-bench build-scenes --preset tiny --rooms Bathroom_01 --force"
 
 @pytest.fixture()
 def data(tiny_data, tmp_path):
-    """A private copy of the tiny dataset (``<tmp>/data/tiny/...``), to damage."""
-    shutil.copytree(tiny_data / "tiny", tmp_path / "data" / "tiny")
+    """A private copy of the tiny dataset's caches and episodes (``<tmp>/data/tiny/...``), to damage.
+
+    Feature stores are left out: other tests may have written one into the shared ``tiny_data``.
+    """
+    shutil.copytree(tiny_data / "tiny", tmp_path / "data" / "tiny", ignore=shutil.ignore_patterns("features"))
     return tmp_path / "data"
 
 
