@@ -13,7 +13,16 @@ import argparse
 import json
 from pathlib import Path
 
-from agents.config import CompareArgs, DemoArgs, EvalArgs, FeaturesArgs, PretrainArgs, TrainArgs, add_arguments, from_namespace
+from agents.config import (
+    CompareArgs,
+    DemoArgs,
+    EvalArgs,
+    FeaturesArgs,
+    PretrainArgs,
+    TrainArgs,
+    add_arguments,
+    from_namespace,
+)
 
 # `pretrain` targets -> PerceptionNet models
 PRETRAIN_TARGETS = {"depth": "sarpn", "backbone": "backbone", "depth-baseline": "small"}

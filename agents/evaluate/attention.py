@@ -21,6 +21,7 @@ from torch import nn
 
 from acrg_bullet.config import ROOM_TYPES, TARGET_CATEGORIES, parse_room_name
 from acrg_bullet.task.metrics import EpisodeResult
+from agents.evaluate.figures import save_figure
 from agents.methods.acrg import top_per_label
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import one_hot_actions
@@ -167,14 +168,7 @@ def attention_figure(model: nn.Module, records: Sequence[EpisodeResult], envs, p
             ax.axis("off")
         row[0].text(-0.05, 0.5, f"{rec.room}\nfind {rec.target}\n{'success' if rec.success else 'failure'}",
                     transform=row[0].transAxes, ha="right", va="center", fontsize=7)
-    if title:
-        fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, title, fontsize=9)
 
 
 def _box(ax, rows: Tensor, target: int, scale: float) -> None:

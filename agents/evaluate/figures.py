@@ -80,8 +80,15 @@ def trajectory_figure(results: Mapping[str, Summary], preset: str, path: Path | 
         ax.legend(fontsize=6, loc="lower right")
     for ax in list(axes.flat)[len(chosen):]:
         ax.axis("off")
+    return save_figure(fig, path, title, fontsize=10)
+
+
+def save_figure(fig, path: Path | str, title: str = "", fontsize: int = 10) -> Path:
+    """Title ``fig`` (if ``title``), lay it out, write it as a PNG to ``path`` (folders made) and close it."""
+    import matplotlib.pyplot as plt
+
     if title:
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(title, fontsize=fontsize)
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

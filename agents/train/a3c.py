@@ -34,7 +34,7 @@ import queue
 import time
 import traceback
 from collections.abc import Callable, Iterable, Mapping
-from contextlib import nullcontext
+from contextlib import contextmanager, nullcontext
 
 import numpy as np
 import torch
@@ -211,11 +211,11 @@ class A3CWorker:
         stats = ro.stats(index)
         stats.act_seconds = t1 - t0
         valid = torch.as_tensor(ro.valid, device=self.device)
-        with _autocast(self.device, a.bf16):
+        warmup = index * a.envs < (a.critic_warmup or 0)
+        with _autocast(self.device, a.bf16), _only_critic_learns(self.model, warmup):
             logits, values = sequence_forward(self.model, valid_observations(ro.obs, ro.valid, self.model.observations,
                                                                              self.device),
                                               previous_actions(ro.actions).to(self.device), valid, a.learn_chunk)
-        warmup = index * a.envs < (a.critic_warmup or 0)  # the critic alone learns, on its own parameters
         loss, terms = a3c_loss(logits, values, torch.as_tensor(ro.actions, device=self.device),
                                torch.as_tensor(ro.rewards, device=self.device),
                                torch.as_tensor(ro.bootstrap, device=self.device), valid,
@@ -226,11 +226,8 @@ class A3CWorker:
             return RolloutResult(None, stats)
         self.model.zero_grad(set_to_none=True)
         loss.backward()
-        keep = critic_names(self.model) if warmup else None
-        params = [p for n, p in self.model.named_parameters() if keep is None or n in keep]
-        nn.utils.clip_grad_norm_(params, a.grad_clip)
-        grads = {n: p.grad.detach().cpu() for n, p in self.model.named_parameters()
-                 if p.grad is not None and (keep is None or n in keep)}
+        nn.utils.clip_grad_norm_(self.model.parameters(), a.grad_clip)
+        grads = {n: p.grad.detach().cpu() for n, p in self.model.named_parameters() if p.grad is not None}
         del logits, values, loss
         _release_heap()
         stats.learn_seconds = time.perf_counter() - t1
@@ -238,6 +235,23 @@ class A3CWorker:
 
     def close(self) -> None:
         self.envs.close()
+
+
+@contextmanager
+def _only_critic_learns(model: nn.Module, on: bool):
+    """With ``on``, every parameter but the critic's stops requiring gradients for the learning pass.
+
+    The critic warm-up's value loss then reaches only the critic head: its backward never enters the
+    LSTM or the visual part (no wasted pass), and only the critic's gradients are returned.
+    """
+    frozen = [p for n, p in model.named_parameters() if n not in critic_names(model)] if on else []
+    for p in frozen:
+        p.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for p in frozen:
+            p.requires_grad_(True)
 
 
 def _release_heap() -> None:
