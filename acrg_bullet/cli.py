@@ -41,6 +41,13 @@ def add_episodes_option(p: argparse.ArgumentParser) -> None:
                         f"or {episodes_dir()})")
 
 
+def add_backend_options(p: argparse.ArgumentParser) -> None:
+    from acrg_bullet.data.parallel import BACKEND_HELP, BACKENDS, RAY_ADDRESS_HELP
+
+    p.add_argument("--backend", default="local", choices=BACKENDS, help=BACKEND_HELP + " (default: %(default)s)")
+    p.add_argument("--ray-address", default=None, help=RAY_ADDRESS_HELP)
+
+
 def add_preset_option(p: argparse.ArgumentParser, text: str = "preset (default: %(default)s)") -> None:
     """``--preset``, one of the registry's, defaulting to :data:`~acrg_bullet.data.presets.DEFAULT_PRESET`."""
     from acrg_bullet.data.presets import DEFAULT_PRESET, PRESETS
@@ -83,10 +90,13 @@ def _cmd_build_scenes(args: argparse.Namespace) -> int:
     if args.specs_only:
         return 0
     from acrg_bullet.data.dataset import build_dataset, preset_root
+    from acrg_bullet.data.parallel import Backend
 
+    backend = Backend(args.backend, args.workers, args.ray_address)
     results, episodes = build_dataset(preset, rooms, args.workers, args.data_dir, args.renderer,
                                       scenes_dir=scenes, assets_dir=args.assets_dir, force=args.force,
-                                      episodes_dir=args.episodes_dir, freeze_episodes=args.freeze_episodes)
+                                      episodes_dir=args.episodes_dir, freeze_episodes=args.freeze_episodes,
+                                      backend=backend)
     root = preset_root(preset, args.data_dir)
     for r in results:
         how = "built by another build-scenes (waited for it)" if r.get("reused") else f"{r['seconds']:.1f}s"
@@ -180,7 +190,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--specs-only", action="store_true", help="write only the JSON room specs and manifest")
     p.add_argument("--rooms", nargs="*", help="room names (Kitchen_07) or room types (Kitchen); default: the "
                                               "preset's rooms (all 120 with --specs-only)")
-    p.add_argument("--workers", type=int, default=1, help="parallel processes, one room each (default: %(default)s)")
+    p.add_argument("--workers", type=int, default=1, help="parallel processes, one room each; with --backend ray "
+                                                          "and no address, the local Ray instance's CPUs "
+                                                          "(default: %(default)s)")
+    add_backend_options(p)
     p.add_argument("--force", action="store_true", help="rebuild specs and caches even when up to date")
     add_folder_options(p)
     p.add_argument("--data-dir", default=None,
@@ -241,12 +254,13 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s")
+    from acrg_bullet.data.parallel import MissingExtra
     from acrg_bullet.roomspec.spec import SpecError
     from acrg_bullet.sim.render import BadFrameError, RendererError
 
     try:
         return int(args.fn(args) or 0)
-    except (ValueError, KeyError, FileNotFoundError, SpecError, RendererError, BadFrameError) as e:
+    except (ValueError, KeyError, FileNotFoundError, SpecError, RendererError, BadFrameError, MissingExtra) as e:
         print(f"acrg-bench {args.command}: error: {e}", file=sys.stderr)
         return 2
 

@@ -14,6 +14,8 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
+from acrg_bullet.data.parallel import BACKEND_HELP, RAY_ADDRESS_HELP, Backend
+
 T = TypeVar("T")
 
 # Optimiser steps of `pretrain` per preset (batch 16). mini: about 30 minutes on this 2-core machine
@@ -90,7 +92,11 @@ class FeaturesArgs:
     depth_map: bool = _help("also store the predicted depth map at 28 x 28 (for figures)", False)
     device: str = _help("auto, cpu or cuda", "auto")
     bf16: str = _help("bf16 autocast: auto, on or off", "auto")
-    threads: int = _help("torch CPU threads (0: one per core)", 0)
+    threads: int = _help("torch CPU threads (0: one per core; with several workers or Ray: per room, 0 is 1)", 0)
+    workers: int = _help("rooms written at once: local processes, or the local Ray instance's CPUs (1: this "
+                         "process, one batched pass over the rooms in turn)", 1)
+    backend: str = _help(BACKEND_HELP, "local")
+    ray_address: str | None = _help(RAY_ADDRESS_HELP, None)
 
 
 # `train` per preset: the fields of TrainArgs whose default is None. tiny is the test suite's few
@@ -135,7 +141,13 @@ class TrainArgs:
     device: str = _help("auto, cpu or cuda (the workers' forward and backward passes)", "auto")
     threads: int = _help("torch CPU threads per A3C worker (1 with workers = cores; imitation uses threads x "
                          "workers)", 1)
-    workers: int | None = _scale("A3C worker processes (Hogwild); 1 runs in this process, deterministically")
+    workers: int | None = _scale("A3C workers: Hogwild processes (1 runs in this process, deterministically), or "
+                                 "Ray actors with --backend ray")
+    backend: str = _help("local (this process or Hogwild processes) or ray (rollout actors on a Ray cluster; the "
+                         "driver applies their gradients; a local instance unless --ray-address)", "local")
+    ray_address: str | None = _help(RAY_ADDRESS_HELP, None)
+    ray_max_staleness: int = _help("Ray: a gradient computed on weights more than this many updates old is "
+                                   "dropped and its rollout rerun on fresh weights (0: 2 x workers)", 0)
     envs: int | None = _scale("environments per worker, stepped in lockstep with batched forward passes")
     episodes: int | None = _scale("A3C training episodes (bc: 0, behaviour cloning only)")
     max_steps: int = _help("training step limit per episode (one update per episode)", 50)
@@ -194,6 +206,7 @@ class TrainArgs:
             raise ValueError(f"unknown preset {self.preset!r}; expected one of {sorted(TRAIN_SCALE)}")
         if self.imitation not in IMITATION_MODES:
             raise ValueError(f"imitation {self.imitation!r}; expected one of {', '.join(IMITATION_MODES)}")
+        Backend(self.backend, address=self.ray_address)  # a bad name, or an address without ray: a clear error
         scale = dict(TRAIN_SCALE[self.preset])
         if self.method == "bc":
             scale["episodes"] = 0  # the reactive baseline is behaviour cloning only

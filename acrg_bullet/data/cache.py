@@ -30,7 +30,6 @@ import fcntl
 import hashlib
 import json
 import logging
-import multiprocessing as mp
 import os
 import time
 from dataclasses import asdict, dataclass
@@ -43,6 +42,7 @@ import pybullet as p
 from tqdm import tqdm
 
 from acrg_bullet.config import FOV_DEG, GRID_SIZE, HORIZONS_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
+from acrg_bullet.data.parallel import Backend, map_rooms
 from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.io import DataFileError, disk_full, is_disk_full
 from acrg_bullet.roomspec.spec import RoomSpec, content_hash, dumps
@@ -368,23 +368,28 @@ def _build_one(args):
 
 def build_caches(specs: list[RoomSpec], out_dir: Path, settings: CacheSettings, workers: int = 1,
                  renderer: str | None = None, progress: bool = True,
-                 assets_dir: str | os.PathLike | None = None, force: bool = False) -> list[dict]:
+                 assets_dir: str | os.PathLike | None = None, force: bool = False,
+                 backend: Backend | None = None) -> list[dict]:
     """Build (or resume) the caches of ``specs`` from the library ``assets_dir``; up-to-date ones are
-    skipped unless ``force`` (a forced rebuild replaces the old cache only once the new one is complete)."""
+    skipped unless ``force`` (a forced rebuild replaces the old cache only once the new one is complete).
+
+    ``backend`` runs one room per job (:func:`~acrg_bullet.data.parallel.map_rooms`: local processes
+    or Ray tasks); the default is ``workers`` local processes.
+    """
+    backend = backend or Backend("local", workers)
     library = library_hash(assets_dir)
     todo = [s for s in specs if force or not cache_is_current(cache_path(out_dir, s.name), s, settings, library)]
     results: list[dict] = []
     bar = tqdm(total=len(todo), unit="room", desc="caches", disable=not progress)
     t0, frames = time.perf_counter(), 0
     try:
-        if workers > 1 and len(todo) > 1:
-            with mp.get_context("spawn").Pool(workers) as pool:
-                jobs = [(s, out_dir, settings, renderer, assets_dir, force) for s in todo]
-                for r in pool.imap_unordered(_build_one, jobs):
-                    results.append(r)
-                    frames += r["states"]
-                    bar.set_postfix_str(f"{frames / (time.perf_counter() - t0):.0f} states/s")
-                    bar.update()
+        if backend.name == "ray" or (backend.workers > 1 and len(todo) > 1):
+            jobs = [(s, out_dir, settings, renderer, assets_dir, force) for s in todo]
+            for r in map_rooms(_build_one, jobs, backend):
+                results.append(r)
+                frames += r["states"]
+                bar.set_postfix_str(f"{frames / (time.perf_counter() - t0):.0f} states/s")
+                bar.update()
         else:
             for s in todo:
                 def tick(n: int) -> None:

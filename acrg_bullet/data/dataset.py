@@ -27,6 +27,7 @@ from acrg_bullet.data.episodes import (
     save_episodes,
     write_check_report,
 )
+from acrg_bullet.data.parallel import Backend
 from acrg_bullet.data.presets import Preset, data_dir
 from acrg_bullet.roomspec.catalog import load_catalog
 from acrg_bullet.roomspec.folders import checkout_commit
@@ -132,7 +133,8 @@ def build_episode_files(preset: Preset, root: Path, specs: dict[str, RoomSpec] |
 def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int = 1, override: str | Path | None = None,
                   renderer: str | None = None, progress: bool = True, scenes_dir: str | Path | None = None,
                   assets_dir: str | Path | None = None, force: bool = False, episodes_dir: str | Path | None = None,
-                  freeze_episodes: bool = False) -> tuple[list[dict], dict[str, int]]:
+                  freeze_episodes: bool = False, backend: Backend | None = None
+                  ) -> tuple[list[dict], dict[str, int]]:
     """Build the caches of ``rooms`` (default: the preset's) and, when all are there, the episode files.
 
     The episode files are the preset's frozen ones when it has them (in ``episodes_dir``), checked and
@@ -142,6 +144,7 @@ def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int =
     Specs are read from ``scenes_dir`` and rooms loaded from the library ``assets_dir`` (defaults:
     :func:`~acrg_bullet.roomspec.store.scenes_dir`, :func:`~acrg_bullet.roomspec.catalog.assets_dir`).
     ``force`` rebuilds the caches of ``rooms`` even when up to date (each old one is kept until its new one is done).
+    ``backend`` runs the rooms as Ray tasks or local processes (default: ``workers`` local processes).
     """
     root = preset_root(preset, override)
     wanted = rooms or list(preset.rooms)
@@ -151,7 +154,7 @@ def build_dataset(preset: Preset, rooms: list[str] | None = None, workers: int =
     catalog = load_catalog(assets_dir)
     specs = [load_spec(r, scenes_dir, catalog) for r in wanted]
     results = build_caches(specs, root, CacheSettings.for_size(preset.size), workers, renderer, progress,
-                           assets_dir=catalog.root, force=force)
+                           assets_dir=catalog.root, force=force, backend=backend)
     episodes: dict[str, int] = {}
     if all(cache_path(root, r).exists() for r in preset.rooms):
         # every room's spec, so that a cache left from an older spec is refused, not sampled from

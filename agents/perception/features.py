@@ -31,6 +31,7 @@ from tqdm import tqdm
 from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.features import FeatureSpec, FeatureWriter, features_root
+from acrg_bullet.data.parallel import Backend, map_rooms
 from acrg_bullet.data.presets import data_dir, get_preset
 from agents.config import FeaturesArgs
 from agents.perception.backbone import load_backbone_weights, normalise01
@@ -133,32 +134,73 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Pat
 
 
 def extract(args: FeaturesArgs, progress: bool = True) -> dict:
-    """Write the store ``args.store`` (default: ``args.detector``) for every room of the preset; timings and sizes."""
+    """Write the store ``args.store`` (default: ``args.detector``) for every room of the preset; timings and sizes.
+
+    One worker on the local backend runs the rooms in turn in this process; otherwise each room is
+    a job of :func:`~acrg_bullet.data.parallel.map_rooms` (local processes or Ray tasks) that writes
+    the same store folder, so both give the same arrays and a partial store resumes either way.
+    """
     preset = get_preset(args.preset)
     root = data_dir(args.data_dir) / preset.name
-    set_threads(args.threads)
-    device = pick_device(args.device)
+    backend = Backend(args.backend, args.workers, args.ray_address)
     ck = Path(args.checkpoint) if args.checkpoint else root / "perception" / "sarpn" / "best.pt"
-    net, weights = load_perception(ck, args.backbone_weights)
-    net.to(device, memory_format=torch.channels_last)
-    detector = make_detector(args.detector, args.noise_seed)
     rooms = args.rooms or list(preset.rooms)
     unknown = [r for r in rooms if r not in preset.rooms]
     if unknown:
         raise ValueError(f"rooms {unknown} are not in preset {preset.name!r}")
-    caches = [RoomCache(cache_path(root, r)) for r in rooms]
+    detector = make_detector(args.detector, args.noise_seed)
     store = features_root(root, args.store or detector.name)
+    t0 = time.perf_counter()
+    if backend.name == "local" and backend.workers == 1:
+        done, total, weights = _extract_here(args, root, ck, rooms, detector, store, progress)
+    else:
+        done, total, weights = 0, 0, None
+        bar = tqdm(total=len(rooms), desc=f"features {store.name}", unit="room", disable=not progress)
+        jobs = [(args, str(root), str(ck), room, str(store)) for room in rooms]
+        for r in map_rooms(_extract_job, jobs, backend, cpus_per_job=max(args.threads, 1)):
+            done, total, weights = done + r["computed"], total + r["states"], r["weights"]
+            bar.set_postfix_str(f"{r['room']}: {r['computed']} states")
+            bar.update()
+        bar.close()
+    seconds = time.perf_counter() - t0
+    size = sum(f.stat().st_size for f in store.rglob("*") if f.is_file())
+    return {"store": str(store), "rooms": len(rooms), "states": total, "computed": done,
+            "seconds": round(seconds, 1), "states_per_s": round(done / seconds, 1) if done else None,
+            "bytes": size, "bytes_per_state": round(size / max(total, 1)), "checkpoint": str(ck), "weights": weights,
+            "backend": backend.name, "workers": backend.workers}
+
+
+def _extract_here(args: FeaturesArgs, root: Path, ck: Path, rooms: list[str], detector: Detector, store: Path,
+                  progress: bool) -> tuple[int, int, str]:
+    """Every room in turn in this process, one progress bar over all their states."""
+    set_threads(args.threads)
+    device = pick_device(args.device)
+    net, weights = load_perception(ck, args.backbone_weights)
+    net.to(device, memory_format=torch.channels_last)
+    caches = [RoomCache(cache_path(root, r)) for r in rooms]
     total = sum(c.graph.n_states for c in caches)
     bar = tqdm(total=total, desc=f"features {store.name}", unit="state", disable=not progress)
-    t0, done = time.perf_counter(), 0
+    done = 0
     for c in caches:
         done += extract_room(net, weights, c, store / c.room, detector, args.batch_size, device, args.bf16,
                              args.depth_map, args.depth_scales, bar)
         bar.refresh()
         c.close()
     bar.close()
-    seconds = time.perf_counter() - t0
-    size = sum(f.stat().st_size for f in store.rglob("*") if f.is_file())
-    return {"store": str(store), "rooms": len(rooms), "states": total, "computed": done,
-            "seconds": round(seconds, 1), "states_per_s": round(done / seconds, 1) if done else None,
-            "bytes": size, "bytes_per_state": round(size / max(total, 1)), "checkpoint": str(ck), "weights": weights}
+    return done, total, weights
+
+
+def _extract_job(job: tuple[FeaturesArgs, str, str, str, str]) -> dict:
+    """One room's store, in a worker process or Ray task (loads the network itself; ``threads`` 0 is 1 here)."""
+    args, root, ck, room, store = job
+    set_threads(max(args.threads, 1))  # a job's share of the cores, not all of them
+    device = pick_device(args.device)
+    net, weights = load_perception(Path(ck), args.backbone_weights)
+    net.to(device, memory_format=torch.channels_last)
+    cache = RoomCache(cache_path(Path(root), room))
+    try:
+        computed = extract_room(net, weights, cache, Path(store) / room, make_detector(args.detector, args.noise_seed),
+                                args.batch_size, device, args.bf16, args.depth_map, args.depth_scales)
+        return {"room": room, "computed": computed, "states": cache.graph.n_states, "weights": weights}
+    finally:
+        cache.close()

@@ -7,8 +7,8 @@ learner then recomputes the whole rollout with gradients in ONE batched pass
 (:func:`sequence_forward`: the visual part over all valid frames at once, the LSTM over time), which
 is what makes A3C fast on a CPU: large matrix products instead of one small one per step.
 
-The interface a backend drives (the local Hogwild processes of :mod:`agents.train.a3c` today, Ray
-actors later, issue 14)::
+The interface a backend drives (the local Hogwild processes of :mod:`agents.train.a3c`, the Ray
+actors of :mod:`agents.train.ray_a3c`)::
 
     class Worker(Protocol):
         def run_rollout(self, weights: Mapping[str, Tensor] | None, index: int) -> RolloutResult: ...
@@ -61,6 +61,8 @@ class RolloutStats:
         loss: the loss terms (``loss``, ``policy``, ``value``, ``entropy``), means over the episodes.
         act_seconds, learn_seconds: time in acting (env steps and no-grad forwards) and in the learning pass.
         nonfinite: the loss was NaN or infinite; no gradients were returned.
+        staleness: Ray backend: updates applied to the shared weights between the weights this
+            rollout acted on and its own update (None where not measured: in-process, Hogwild).
     """
 
     index: int
@@ -73,6 +75,7 @@ class RolloutStats:
     act_seconds: float = 0.0
     learn_seconds: float = 0.0
     nonfinite: bool = False
+    staleness: int | None = None
 
     @property
     def episodes(self) -> int:
@@ -88,7 +91,7 @@ class RolloutResult:
 
 
 class Worker(Protocol):
-    """What a training backend drives (local Hogwild process or, later, a Ray actor); see the module doc."""
+    """What a training backend drives (a local Hogwild process or a Ray actor); see the module doc."""
 
     def run_rollout(self, weights: Mapping[str, Tensor] | None, index: int) -> RolloutResult:
         """Act ``K`` episodes with ``weights`` (None: the current ones) and return their gradients."""

@@ -9,8 +9,9 @@ Reads top to bottom (:func:`train`):
 3. imitation (:mod:`agents.train.imitation`): attention pretraining for VTNet and ACRG, DAgger for
    ``bc``, none for ORG (``--imitation`` overrides; ``attention+dagger`` runs both, DAgger of the
    whole agent as a warm start for A3C), checkpointed every epoch or round;
-4. A3C (:mod:`agents.train.a3c`), after a validation of the starting weights: the pretrained
-   parameters at ``lr_pretrained``, the new ones at ``lr``; every ``log_every`` episodes a
+4. A3C (:mod:`agents.train.a3c`, or :mod:`agents.train.ray_a3c` with ``--backend ray``), after a
+   validation of the starting weights: the pretrained parameters at ``lr_pretrained``, the new ones
+   at ``lr``; every ``log_every`` episodes a
    TensorBoard / CSV row, every ``val_every`` a validation on the val episodes (argmax actions)
    that keeps ``best.pt`` by val success, every ``checkpoint_every`` an atomic ``last.pt`` (model,
    optimiser, counters, RNG states); ``--time-limit`` ends it after the rollout that crosses the
@@ -408,7 +409,12 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
         validation()
         save(optimizer)
     try:
-        run_a3c(args, model, optimizer, c.rollouts, rollouts, on_result)
+        if args.backend == "ray":
+            from agents.train.ray_a3c import run_a3c_ray
+
+            run_a3c_ray(args, model, optimizer, c.rollouts, rollouts, on_result)
+        else:
+            run_a3c(args, model, optimizer, c.rollouts, rollouts, on_result)
     except OverBudget:
         log.info("time limit of %.1f min reached after %d episodes", args.time_limit, c.episodes)
     finally:
@@ -424,5 +430,9 @@ def _summary(window: list[RolloutStats], fps: float) -> dict[str, float]:
     loss = {k: float(np.mean([s.loss[k] for s in window])) for k in window[0].loss}
     act = sum(s.act_seconds for s in window)
     learn = sum(s.learn_seconds for s in window)
-    return {"reward": ep("reward"), "success": ep("success"), "spl": ep("spl"), "length": ep("length"), **loss,
-            "fps": fps, "learn_share": learn / max(act + learn, 1e-9)}
+    row = {"reward": ep("reward"), "success": ep("success"), "spl": ep("spl"), "length": ep("length"), **loss,
+           "fps": fps, "learn_share": learn / max(act + learn, 1e-9)}
+    stale = [s.staleness for s in window if s.staleness is not None]
+    if stale:  # the Ray backend measures it
+        row["staleness"], row["staleness_max"] = float(np.mean(stale)), float(max(stale))
+    return row
