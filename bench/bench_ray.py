@@ -10,8 +10,8 @@ Prints, in one run:
   (1 worker) and as 2 Hogwild processes, and the Ray backend with 1 and 2 rollout actors on a
   local Ray instance. Each rate counts the frames of ``--rollouts`` rollouts after every worker's
   first one, over their wall time; Ray's time to start its instance and actors is printed apart;
-* the Ray driver's serial work per update, measured on its own: unpickling one rollout's
-  gradients (what ``ray.get`` does), one SharedAdam step (:func:`apply_gradients`) and putting the
+* the Ray driver's serial work per update, measured on its own: reading one rollout's
+  gradients from the object store (``ray.get``), one SharedAdam step (:func:`apply_gradients`) and putting the
   new weights into the object store (``ray.put``), and the staleness the 2-actor run saw;
 * a projection: with ``r`` frames/s per actor (the 2-actor Ray rate / 2) and ``f`` frames per
   rollout, N machines of ``--cores`` actors give ``min(N cores r, f / d)`` frames/s, where ``d``
@@ -73,22 +73,17 @@ def fps(args: TrainArgs, rollouts: int, backend: str) -> dict:
 
 
 def driver_seconds(args: TrainArgs, repeats: int = 20) -> dict[str, float]:
-    """The driver's serial work per update: unpickle one gradient set, one optimiser step, ``ray.put`` the weights."""
-    import pickle
-
+    """The driver's serial work per update: ``ray.get`` one gradient set, an optimiser step, ``ray.put`` weights."""
     import ray
+
+    from agents.train.ray_a3c import to_numpy, to_torch
 
     worker = A3CWorker(args)
     grads = worker.run_rollout(None, 0).gradients
     worker.close()
     model = build(args.method, args.variant)
     optimizer = make_optimizer(model, set(), args)
-    blob = pickle.dumps(grads)
-    out = {"gradient_mb": len(blob) / 1e6}
-    t = time.perf_counter()
-    for _ in range(repeats):
-        pickle.loads(blob)
-    out["unpickle"] = (time.perf_counter() - t) / repeats
+    out = {"gradient_mb": sum(v.numel() * v.element_size() for v in grads.values()) / 1e6}
     t = time.perf_counter()
     for _ in range(repeats):
         apply_gradients(optimizer, grads)
@@ -99,9 +94,14 @@ def driver_seconds(args: TrainArgs, repeats: int = 20) -> dict[str, float]:
     ray.init(num_cpus=1, include_dashboard=False, configure_logging=False)
     try:
         t = time.perf_counter()
-        refs = [ray.put(model.state_dict()) for _ in range(repeats)]
+        refs = [ray.put(to_numpy(model.state_dict())) for _ in range(repeats)]
         out["put"] = (time.perf_counter() - t) / repeats
-        del refs
+        grad_refs = [ray.put(to_numpy(grads)) for _ in range(repeats)]
+        t = time.perf_counter()
+        for r in grad_refs:
+            to_torch(ray.get(r))
+        out["get"] = (time.perf_counter() - t) / repeats  # the gradients, as the driver reads them
+        del refs, grad_refs
     finally:
         ray.shutdown()
     return out
@@ -132,7 +132,7 @@ def main() -> None:
     print(machine())
     data = Path(opts.data_dir) if opts.data_dir else tiny_store()
     base = TrainArgs(method=opts.method, preset=opts.preset, data_dir=str(data), features=opts.features,
-                     device="cpu", threads=1, workers=1, envs=opts.envs, max_steps=50).resolved()
+                     device="cpu", threads=1, workers=1, envs=opts.envs, max_steps=50, critic_warmup=0).resolved()
     print(f"{opts.method} on {opts.preset}/{opts.features}, {opts.envs} lockstep envs per worker, 1 thread each, "
           f"{opts.rollouts} timed rollouts per layout")
     rows = {}
@@ -152,10 +152,10 @@ def main() -> None:
     hog2, ray2 = rows["local, 2 Hogwild"]["fps"], rows["ray, 2 actors"]["fps"]
     print(f"ratios: ray/local at 1 worker {ray1 / loc1:.2f}, at 2 workers {ray2 / hog2:.2f}")
     d = driver_seconds(dataclasses.replace(base, workers=1))
-    per_update = d["unpickle"] + d["apply"] + d["put"]
+    per_update = d["get"] + d["apply"] + d["put"]
     f = rows["ray, 2 actors"]["frames_per_rollout"]
     ceiling = f / per_update
-    print(f"driver per update: unpickle gradients {1e3 * d['unpickle']:.1f} ms ({d['gradient_mb']:.1f} MB), apply "
+    print(f"driver per update: get gradients {1e3 * d['get']:.1f} ms ({d['gradient_mb']:.1f} MB), apply "
           f"{1e3 * d['apply']:.1f} ms, put weights {1e3 * d['put']:.1f} ms ({d['weights_mb']:.1f} MB): "
           f"{1e3 * per_update:.1f} ms, so at most {1 / per_update:.1f} updates/s = {ceiling:.0f} frames/s")
     r = ray2 / 2
@@ -166,7 +166,8 @@ def main() -> None:
         actors = n * opts.cores
         print(f"  {n:3d} machines: {min(actors * r, ceiling):8.0f} frames/s"
               + ("  (driver-bound)" if actors * r > ceiling else ""))
-    print(f"  the driver saturates at about {ceiling / r:.0f} actors")
+    print(f"  the driver saturates at about {ceiling / r:.0f} actors; with full-length rollouts ({opts.envs} envs x 50 "
+          f"steps = {50 * opts.envs} frames per update) at about {50 * opts.envs / per_update / r:.0f}")
 
 
 if __name__ == "__main__":

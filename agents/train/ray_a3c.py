@@ -26,10 +26,12 @@ from __future__ import annotations
 
 import logging
 import time
+import warnings
 from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -37,22 +39,40 @@ from acrg_bullet.data.parallel import ray_session
 from agents.config import TrainArgs
 from agents.perception.train import set_threads
 from agents.train.a3c import A3CWorker, OnResult, SharedAdam, WorkerFactory, apply_gradients
-from agents.train.rollout import RolloutResult
+from agents.train.rollout import RolloutResult, RolloutStats
 
 log = logging.getLogger(__name__)
 Tensor = torch.Tensor
 RESTARTS_PER_WORKER = 3
 
 
+def to_numpy(tensors: Mapping[str, Tensor]) -> dict[str, np.ndarray]:
+    """Tensors as numpy arrays, which Ray stores once and reads without a copy (pickled tensors: both ways)."""
+    return {k: v.detach().cpu().numpy() for k, v in tensors.items()}
+
+
+def to_torch(arrays: Mapping[str, np.ndarray]) -> dict[str, Tensor]:
+    """The inverse of :func:`to_numpy`; the arrays may be the object store's read-only ones (not written to)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="The given NumPy array is not writable")
+        return {k: torch.from_numpy(v) for k, v in arrays.items()}
+
+
 class RolloutActor:
-    """The body of a Ray actor (``ray.remote`` is applied when the backend starts): one worker, its rollouts."""
+    """The body of a Ray actor (``ray.remote`` is applied when the backend starts): one worker, its rollouts.
+
+    Weights come and gradients go as numpy arrays (:func:`to_numpy`): measured on ORG's 38.9 MB of
+    weights, ``ray.put`` takes 40 ms and ``ray.get`` 0.8 ms, against 95 and 39 ms as tensors.
+    """
 
     def __init__(self, args: TrainArgs, make_worker: WorkerFactory):
         set_threads(args.threads)
         self.worker = make_worker(args)
 
-    def run_rollout(self, weights: Mapping[str, Tensor], index: int) -> RolloutResult:
-        return self.worker.run_rollout(weights, index)
+    def run_rollout(self, weights: Mapping[str, np.ndarray], index: int
+                    ) -> tuple[dict[str, np.ndarray] | None, RolloutStats]:
+        result = self.worker.run_rollout(to_torch(weights), index)  # load_state_dict copies them
+        return (None if result.gradients is None else to_numpy(result.gradients)), result.stats
 
 
 @dataclass
@@ -82,7 +102,7 @@ def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first
         restarts = [0] * args.workers
         rerun: deque[int] = deque()  # rollouts to run again (lost actor, too stale), before new ones
         following = first_rollout
-        version, weights = 0, ray.put(shared.state_dict())
+        version, weights = 0, ray.put(to_numpy(shared.state_dict()))
         inflight: dict = {}  # object ref -> (worker slot, rollout number, weights version)
 
         def submit(slot: int) -> None:
@@ -102,7 +122,8 @@ def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first
                 (ref,), _ = ray.wait(list(inflight), num_returns=1)
                 slot, index, seen = inflight.pop(ref)
                 try:
-                    result: RolloutResult = ray.get(ref)
+                    grads, stats = ray.get(ref)
+                    result = RolloutResult(None if grads is None else to_torch(grads), stats)
                 except ray.exceptions.RayActorError as e:
                     restarts[slot] += 1
                     if restarts[slot] > RESTARTS_PER_WORKER:
@@ -126,7 +147,7 @@ def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first
                     t0 = time.perf_counter()
                     apply_gradients(optimizer, result.gradients)
                     t1 = time.perf_counter()
-                    version, weights = version + 1, ray.put(shared.state_dict())
+                    version, weights = version + 1, ray.put(to_numpy(shared.state_dict()))
                     report.apply_seconds += t1 - t0
                     report.put_seconds += time.perf_counter() - t1
                     report.updates += 1
