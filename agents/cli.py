@@ -16,6 +16,7 @@ from pathlib import Path
 from agents.config import (
     CompareArgs,
     DemoArgs,
+    DetectorArgs,
     EvalArgs,
     FeaturesArgs,
     PretrainArgs,
@@ -40,12 +41,17 @@ def _command(sub: argparse._SubParsersAction, name: str, text: str, args_cls: ty
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Add the agents' commands to the ``acrg-bench`` sub-parsers (the entry point)."""
-    p = _command(sub, "pretrain", "pretrain perception on the train rooms: SARPN depth (with the backbone's "
-                                  "presence head), the backbone alone, or the small depth baseline", PretrainArgs,
-                 _cmd_pretrain, exclude=("model",))
-    p.add_argument("target", choices=sorted(PRETRAIN_TARGETS),
-                   help="depth: SARPN + presence head (its encoder is the backbone); backbone: encoder + presence "
-                        "head; depth-baseline: the FastDepth-class baseline")
+    p = sub.add_parser("pretrain", help="pretrain perception on the train rooms: SARPN depth (with the backbone's "
+                                        "presence head), the backbone alone, the small depth baseline, or the "
+                                        "DETR-style detector")
+    targets = p.add_subparsers(dest="target", required=True, metavar="TARGET")
+    for name, text in (("depth", "SARPN + presence head (its encoder is the backbone)"),
+                       ("backbone", "the encoder + presence head"),
+                       ("depth-baseline", "the FastDepth-class depth baseline")):
+        _command(targets, name, text, PretrainArgs, _cmd_pretrain, exclude=("model",))
+    _command(targets, "detector", "the DETR-style detector (Conditional DETR's decoder, Hungarian matching) on the "
+                                  "frozen layer4 maps of a feature store; mAP on the test rooms", DetectorArgs,
+             _cmd_pretrain_detector)
 
     _command(sub, "features", "write every state's backbone map, detections and depths into a feature store, "
                               "for training without a CNN", FeaturesArgs, _cmd_features)
@@ -102,6 +108,17 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
         print(format_table({model: result}))
     if "backbone" in result:
         print("backbone probes (test rooms):", json.dumps(result["backbone"]))
+    return 0
+
+
+def _cmd_pretrain_detector(args: argparse.Namespace) -> int:
+    from agents.perception.detr_train import train_detector
+
+    result = train_detector(from_namespace(DetectorArgs, args))
+    test = result["test"]
+    print(json.dumps({k: v for k, v in result.items() if not isinstance(v, dict)}, indent=1))
+    print(f"test rooms: mAP@0.5:0.95 {test['mAP']:.3f}, mAP@0.5 {test['AP50']:.3f} over {test['states']} states, "
+          f"{test['objects']} objects")
     return 0
 
 

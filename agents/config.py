@@ -72,6 +72,46 @@ class PretrainArgs:
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
 
+# Optimiser steps of `pretrain detector` per preset (batch 64, frozen layer4 maps from a feature store).
+# mini: sized to the issue's budget of at most about 90 minutes here; paper: for a GPU box.
+DETECTOR_BUDGET = {"tiny": 4, "mini": 6000, "paper": 150_000}
+
+
+@dataclass
+class DetectorArgs:
+    """``acrg-bench pretrain detector``: the DETR-style detector on frozen backbone maps of the train rooms."""
+
+    preset: str = _help("preset whose train rooms are trained on (val selects, test reports)", "mini")
+    data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
+    out: str | None = _help("run folder (default: <data>/<preset>/perception/detr)", None)
+    features: str = _help("feature store whose `resnet` maps (the backbone's layer4, 512 x 7 x 7) it reads: "
+                          "frozen, so that a step runs no CNN", "oracle")
+    steps: int | None = _help("optimiser steps (default: the preset's budget, DETECTOR_BUDGET)", None)
+    batch_size: int = _help("states per step", 64)
+    lr: float = _help("AdamW learning rate (DETR's transformer rate)", 1e-4)
+    weight_decay: float = _help("AdamW weight decay (DETR's)", 1e-4)
+    grad_clip: float = _help("gradient norm clip (DETR's 0.1)", 0.1)
+    lr_drop: float = _help("fraction of the steps after which the learning rate is cut by 10 (DETR: 200 of 300 "
+                           "epochs)", 0.67)
+    queries: int = _help("object queries: the rows of the DETR format", 100)
+    d_model: int = _help("transformer width: the row feature the agents read", 256)
+    heads: int = _help("attention heads", 8)
+    enc_layers: int = _help("encoder layers (DETR's COCO model: 6; the 49 cells of a 7 x 7 map need fewer)", 2)
+    dec_layers: int = _help("decoder layers (DETR's COCO model: 6), each with its auxiliary loss", 3)
+    ffn: int = _help("feed-forward width (DETR's: 2048)", 1024)
+    dropout: float = _help("dropout in the transformer", 0.1)
+    eos_coef: float = _help("weight of the no-object class in the classification loss (DETR's)", 0.1)
+    val_every: int = _help("steps between validations (best.pt by val mAP@0.5:0.95)", 500)
+    val_states: int = _help("val states per validation (a fixed, seeded sample)", 512)
+    test_states: int = _help("test states for the final mAP (a fixed, seeded sample; 0: all)", 0)
+    log_every: int = _help("steps between TensorBoard/CSV rows", 50)
+    seed: int = _help("seed of sampling and initialisation", 0)
+    device: str = _help("auto, cpu or cuda", "auto")
+    bf16: str = _help("bf16 autocast: auto (on CPU and CUDA), on or off", "auto")
+    threads: int = _help("torch CPU threads (0: one per core)", 0)
+    resume: bool = _help("continue from the run folder's last checkpoint", False)
+
+
 @dataclass
 class FeaturesArgs:
     """``acrg-bench features``: per-state perception outputs written into a feature store."""
@@ -81,7 +121,11 @@ class FeaturesArgs:
     checkpoint: str | None = _help("SARPN checkpoint (default: <data>/<preset>/perception/sarpn/best.pt)", None)
     backbone_weights: str | None = _help("torchvision ResNet18 state dict used as the backbone instead of "
                                          "the checkpoint's encoder", None)
-    detector: str = _help("oracle or oracle-noisy", "oracle")
+    detector: str = _help("oracle, oracle-noisy or detr (the learned detector of `pretrain detector`)", "oracle")
+    detector_checkpoint: str | None = _help("detr: the detector checkpoint (default: "
+                                            "<data>/<preset>/perception/detr/best.pt)", None)
+    org_threshold: float = _help("detr: confidence an ORG row needs (ORG keeps the top-scoring detection per "
+                                 "category above a threshold)", 0.3)
     store: str | None = _help("feature store name, what `train --features` reads (default: the detector's name)",
                               None)
     noise_seed: int = _help("seed of the oracle-noisy detector", 0)

@@ -174,7 +174,7 @@ def test_config_is_the_help(capsys):
     from acrg_bullet.cli import main
 
     with pytest.raises(SystemExit):
-        main(["pretrain", "--help"])
+        main(["pretrain", "depth", "--help"])
     text = capsys.readouterr().out
     for f in dataclasses.fields(PretrainArgs):
         if f.name != "model":

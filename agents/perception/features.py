@@ -45,6 +45,8 @@ from agents.perception.detect import (
     OracleDetector,
     target_labels,
 )
+from agents.perception.detr_train import load_detector
+from agents.perception.learned import DETRDetector
 from agents.perception.train import PerceptionNet, autocast, pick_device, set_threads, to_input
 
 log = logging.getLogger(__name__)
@@ -67,12 +69,26 @@ def store_specs(depth_map: bool = False) -> list[FeatureSpec]:
     return specs
 
 
-def make_detector(name: str, noise_seed: int = 0) -> Detector:
+def make_detector(name: str, noise_seed: int = 0, checkpoint: str | Path | None = None,
+                  org_threshold: float = 0.3) -> Detector:
+    """``oracle``, ``oracle-noisy`` (seeded by ``noise_seed``) or ``detr`` (the ``pretrain detector`` checkpoint)."""
     if name == "oracle":
         return OracleDetector()
     if name == "oracle-noisy":
         return OracleDetector(noise=NoiseModel(seed=noise_seed))
-    raise ValueError(f"detector {name!r}; expected oracle or oracle-noisy (a learned DETR is a later issue)")
+    if name == "detr":
+        if checkpoint is None or not Path(checkpoint).exists():
+            raise ValueError(f"detector detr needs a checkpoint; {checkpoint} does not exist (train one with "
+                             "`acrg-bench pretrain detector`, or pass --detector-checkpoint)")
+        net, weights = load_detector(Path(checkpoint))
+        return DETRDetector(net, weights, org_threshold)
+    raise ValueError(f"detector {name!r}; expected oracle, oracle-noisy or detr")
+
+
+def detector_for(args: FeaturesArgs, root: Path) -> Detector:
+    """The detector ``args`` ask for (a detr checkpoint defaults to ``<root>/perception/detr/best.pt``)."""
+    ck = args.detector_checkpoint or root / "perception" / "detr" / "best.pt"
+    return make_detector(args.detector, args.noise_seed, ck, args.org_threshold)
 
 
 def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
@@ -148,7 +164,7 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
     unknown = [r for r in rooms if r not in preset.rooms]
     if unknown:
         raise ValueError(f"rooms {unknown} are not in preset {preset.name!r}")
-    detector = make_detector(args.detector, args.noise_seed)
+    detector = detector_for(args, root)
     store = features_root(root, args.store or detector.name)
     t0 = time.perf_counter()
     if backend.name == "local" and backend.workers == 1:
@@ -199,7 +215,7 @@ def _extract_job(job: tuple[FeaturesArgs, str, str, str, str]) -> dict:
     net.to(device, memory_format=torch.channels_last)
     cache = RoomCache(cache_path(Path(root), room))
     try:
-        computed = extract_room(net, weights, cache, Path(store) / room, make_detector(args.detector, args.noise_seed),
+        computed = extract_room(net, weights, cache, Path(store) / room, detector_for(args, Path(root)),
                                 args.batch_size, device, args.bf16, args.depth_map, args.depth_scales)
         return {"room": room, "computed": computed, "states": cache.graph.n_states, "weights": weights}
     finally:

@@ -1,0 +1,299 @@
+"""``acrg-bench pretrain detector``: the DETR-style detector on frozen layer4 maps, selected on val, mAP on test.
+
+Reads top to bottom (:func:`train_detector`): the train rooms' states give (map, objects) pairs,
+the maps from a feature store's ``resnet`` array (the backbone's layer4 of every state, written
+once by ``acrg-bench features``, so a step runs no CNN) and the objects from the caches' ground
+truth (target instances with at least the task's visible pixels, as the oracle detects them);
+AdamW with DETR's settings, the set loss with auxiliary losses per decoder layer; every
+``val_every`` steps mAP@0.5:0.95 on a fixed sample of val-room states keeps ``best.pt``; atomic
+``last.pt`` with the RNG states for an exact resume; a NaN guard; TensorBoard and CSV. At the end
+``metrics.json``: mAP@0.5 and mAP@0.5:0.95 overall and per category on the test rooms, counted by
+``pycocotools`` (COCO's reference evaluation: 101-point interpolated precision, up to 100
+detections per image), and training and inference images per second.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import logging
+import math
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from acrg_bullet.config import TARGET_CATEGORIES
+from acrg_bullet.data.cache import RoomCache, cache_path
+from acrg_bullet.data.features import FeatureStore, store_folder
+from acrg_bullet.data.presets import Preset, data_dir, get_preset
+from acrg_bullet.sim.visibility import min_pixels
+from agents.config import DETECTOR_BUDGET, DetectorArgs
+from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
+from agents.perception.data import fixed_sample
+from agents.perception.detect import BOX_FRAME, target_labels
+from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
+from agents.perception.detr.criterion import SetCriterion
+from agents.perception.detr.model import DETRHead
+from agents.perception.learned import postprocess
+from agents.perception.train import NonFiniteLoss, _log_row, _tensorboard, autocast, pick_device, set_threads
+
+log = logging.getLogger(__name__)
+
+
+# --- data -------------------------------------------------------------------------------------------
+class DetectionSamples:
+    """The states of a split's rooms: layer4 maps from a feature store, objects from the caches.
+
+    Sample ``k`` is state ``k - offset[room]`` of its room, rooms in preset order.
+    """
+
+    def __init__(self, preset: Preset, root: Path, split: str, store: str):
+        self.rooms = preset.split_rooms(split)
+        self.stores, self.objects = [], []
+        for room in self.rooms:
+            fs = FeatureStore(store_folder(root, store, room))
+            if "resnet" not in fs.names:
+                raise ValueError(f"feature store {fs.folder} has no `resnet` maps; write it with `acrg-bench features`")
+            self.stores.append(fs)
+            cache = RoomCache(cache_path(root, room))
+            if cache.graph.n_states != fs.n_states:
+                raise ValueError(f"{fs.folder}: {fs.n_states} states, its cache {cache.path} {cache.graph.n_states}; "
+                                 "rebuild the store with `acrg-bench features`")
+            self.objects.append(_room_objects(cache))
+            cache.close()
+        self.offsets = np.cumsum([0] + [fs.n_states for fs in self.stores])
+
+    def __len__(self) -> int:
+        return int(self.offsets[-1])
+
+    def _where(self, ks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        room = np.searchsorted(self.offsets, ks, side="right") - 1
+        return room, ks - self.offsets[room]
+
+    def maps(self, ks: np.ndarray) -> torch.Tensor:
+        """float32 ``[B, 512, 7, 7]``."""
+        room, state = self._where(np.asarray(ks))
+        out = np.empty((len(ks), *self.stores[0].space_shape("resnet")), np.float32)
+        for r in np.unique(room):
+            m = room == r
+            out[m] = self.stores[r].get_batch("resnet", state[m])
+        return torch.from_numpy(out)
+
+    def targets(self, ks: np.ndarray) -> list[dict[str, torch.Tensor]]:
+        """Per state ``labels`` (0-based: category ``c`` is ``c - 1``) and ``boxes`` (cxcywh in [0, 1])."""
+        out = []
+        for r, s in zip(*self._where(np.asarray(ks))):
+            labels, boxes = self.objects[r][s]
+            out.append({"labels": torch.from_numpy(labels - 1), "boxes": box_xyxy_to_cxcywh(torch.from_numpy(boxes))})
+        return out
+
+    def close(self) -> None:
+        for fs in self.stores:
+            fs.close()
+
+
+def _room_objects(cache: RoomCache) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per state, (labels 1..22, boxes xyxy in [0, 1]) of the targets the oracle would detect."""
+    size = cache.settings.size
+    labels = target_labels(cache.kinds)
+    pixels, boxes = np.asarray(cache.pixels), np.asarray(cache.boxes, np.float32) / size
+    ok = (labels[None] > 0) & (pixels >= min_pixels(size))
+    return [(labels[ok[s]], boxes[s, ok[s]]) for s in range(len(pixels))]
+
+
+# --- evaluation ----------------------------------------------------------------------------------------
+@torch.no_grad()
+def predict(net: DETRHead, samples: DetectionSamples, ks: np.ndarray, device: torch.device, bf16: str,
+            batch: int = 128) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``scores [n, Q]``, ``labels [n, Q]`` (1..22), ``boxes [n, Q, 4]`` xyxy in [0, 1] of samples ``ks``."""
+    was = net.training
+    net.eval()
+    parts = []
+    for a in range(0, len(ks), batch):
+        with autocast(device, bf16):
+            out = net(samples.maps(ks[a:a + batch]).to(device))
+        scores, labels, _, boxes, _ = postprocess(out)
+        parts.append((scores.cpu().numpy(), labels.cpu().numpy(), boxes.cpu().numpy()))
+    net.train(was)
+    return tuple(np.concatenate(p) for p in zip(*parts))
+
+
+def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labels: np.ndarray, boxes: np.ndarray
+             ) -> dict:
+    """mAP@0.5:0.95 and mAP@0.5, overall and per category, by ``pycocotools`` (boxes in the 300 px frame).
+
+    Every query is a detection of its best real class (``labels`` 1..22) with that class's
+    probability (DETR's post-processing); COCO keeps the 100 best per image.
+    """
+    from pycocotools.coco import COCO
+    from pycocotools.cocoeval import COCOeval
+
+    images, annotations, dets = [], [], []
+    for i, k in enumerate(ks):
+        images.append({"id": i, "width": BOX_FRAME, "height": BOX_FRAME})
+        t = samples.targets(np.array([k]))[0]
+        truth, cx = t["labels"].numpy() + 1, t["boxes"].numpy() * BOX_FRAME
+        for lab, (x, y, w, h) in zip(truth, cx):
+            annotations.append({"id": len(annotations) + 1, "image_id": i, "category_id": int(lab), "iscrowd": 0,
+                                "bbox": [float(x - w / 2), float(y - h / 2), float(w), float(h)],
+                                "area": float(w * h)})
+        b = boxes[i] * BOX_FRAME
+        for q in range(len(b)):
+            x1, y1, x2, y2 = b[q]
+            dets.append({"image_id": i, "category_id": int(labels[i, q]), "score": float(scores[i, q]),
+                         "bbox": [float(x1), float(y1), float(x2 - x1), float(y2 - y1)]})
+    categories = [{"id": c + 1, "name": n} for c, n in enumerate(TARGET_CATEGORIES)]
+    with contextlib.redirect_stdout(io.StringIO()):  # pycocotools prints its progress
+        gt = COCO()
+        gt.dataset = {"images": images, "annotations": annotations, "categories": categories}
+        gt.createIndex()
+        dt = gt.loadRes(dets) if dets else COCO()
+        ev = COCOeval(gt, dt, "bbox")
+        ev.evaluate()
+        ev.accumulate()
+        ev.summarize()
+    precision = ev.eval["precision"]  # [iou thresholds, recall points, categories, areas, max dets]
+    per_cat = {}
+    for c, name in enumerate(TARGET_CATEGORIES):
+        p = precision[:, :, c, 0, -1]
+        if (p > -1).any():  # categories with objects in these states
+            per_cat[name] = {"mAP": float(np.mean(p[p > -1])), "AP50": float(np.mean(p[0][p[0] > -1])),
+                             "objects": sum(a["category_id"] == c + 1 for a in annotations)}
+    return {"mAP": float(ev.stats[0]), "AP50": float(ev.stats[1]), "objects": len(annotations), "states": len(ks),
+            "per_category": per_cat}
+
+
+def evaluate_map(net: DETRHead, samples: DetectionSamples, ks: np.ndarray, device: torch.device, bf16: str) -> dict:
+    return coco_map(samples, ks, *predict(net, samples, ks, device, bf16))
+
+
+# --- the loop ------------------------------------------------------------------------------------------
+def run_folder(args: DetectorArgs) -> Path:
+    return Path(args.out) if args.out else data_dir(args.data_dir) / args.preset / "perception" / "detr"
+
+
+def build_net(args: DetectorArgs) -> DETRHead:
+    return DETRHead(512, len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads, args.enc_layers,
+                    args.dec_layers, args.ffn, args.dropout)
+
+
+def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | None = None) -> dict | None:
+    """Train, select on val, report on test; returns the metrics (also ``metrics.json``).
+
+    ``stop_after`` ends this call after that many steps, as a kill would (returns None).
+    """
+    preset = get_preset(args.preset)
+    root = data_dir(args.data_dir) / preset.name
+    out = run_folder(args)
+    out.mkdir(parents=True, exist_ok=True)
+    set_threads(args.threads)
+    device = pick_device(args.device)
+    steps = args.steps if args.steps is not None else DETECTOR_BUDGET[preset.name]
+    torch.manual_seed(args.seed)
+    net = build_net(args).to(device)
+    opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
+    criterion = SetCriterion(len(TARGET_CATEGORIES), eos_coef=args.eos_coef)
+    rng = np.random.default_rng(args.seed)
+    step, best = 0, {"step": -1, "mAP": -math.inf}
+    last = out / "last.pt"
+    if args.resume and last.exists():
+        ck = load_checkpoint(last, {"model": "detr", **net.arch}, preset.name)
+        net.load_state_dict(ck["state"])
+        opt.load_state_dict(ck["optimizer"])
+        rng.bit_generator.state = ck["rng"]["numpy"]
+        torch.set_rng_state(ck["rng"]["torch"])
+        step, best = ck["step"], ck["best"]
+        log.info("resumed %s at step %d", last, step)
+    (out / "config.json").write_text(json.dumps({**asdict(args), "steps": steps}, indent=1) + "\n")
+    train = DetectionSamples(preset, root, "train", args.features)
+    val = DetectionSamples(preset, root, "val", args.features)
+    ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
+    tb = _tensorboard(out / "tb")
+    csv_path = out / "log.csv"
+
+    def checkpoint(path: Path) -> None:
+        save_checkpoint(path, {"arch": {"model": "detr", **net.arch}, "preset": preset.name, "step": step,
+                               "state": net.state_dict(), "optimizer": opt.state_dict(), "best": best,
+                               "args": asdict(args), "features": args.features,
+                               "rng": {"torch": torch.get_rng_state(), "numpy": rng.bit_generator.state}})
+
+    bar = tqdm(total=steps, initial=step, desc="pretrain detector", unit="step", disable=not progress)
+    t0, seen, calls = time.perf_counter(), 0, 0
+    net.train()
+    while step < steps:
+        for g in opt.param_groups:
+            g["lr"] = args.lr * (0.1 if step >= args.lr_drop * steps else 1.0)
+        ks = rng.integers(len(train), size=args.batch_size)
+        maps, targets = train.maps(ks).to(device), train.targets(ks)
+        targets = [{k: v.to(device) for k, v in t.items()} for t in targets]
+        with autocast(device, args.bf16):
+            outputs = net(maps)
+        loss, terms = criterion(outputs, targets)
+        if not torch.isfinite(loss):
+            raise NonFiniteLoss(f"step {step}: detector loss is {loss.item()}; the last good checkpoint is {last} "
+                                "(lower --lr or try --bf16 off)")
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(net.parameters(), args.grad_clip)
+        opt.step()
+        step, seen, calls = step + 1, seen + len(ks), calls + 1
+        if stop_after is not None and calls >= stop_after:
+            bar.close()
+            return None
+        bar.update(1)
+        if step % args.log_every == 0 or step == steps:
+            row = {"step": step, "loss": loss.item(), "lr": opt.param_groups[0]["lr"],
+                   "images_per_s": seen / (time.perf_counter() - t0), **terms}
+            _log_row(tb, csv_path, row, "train")
+            bar.set_postfix(loss=f"{row['loss']:.3f}")
+        if step % args.val_every == 0 or step == steps:
+            metrics = evaluate_map(net, val, ks_val, device, args.bf16)
+            _log_row(tb, csv_path, {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}, "val")
+            if metrics["mAP"] > best["mAP"]:
+                best = {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}
+                checkpoint(out / "best.pt")
+            checkpoint(last)
+    bar.close()
+    train_seconds = time.perf_counter() - t0
+    train.close()
+    val.close()
+    result = _final_report(args, preset, root, out, device, steps, seen / max(train_seconds, 1e-9))
+    if tb is not None:
+        tb.close()
+    return result
+
+
+def _final_report(args: DetectorArgs, preset: Preset, root: Path, out: Path, device: torch.device, steps: int,
+                  train_rate: float) -> dict:
+    ck = load_checkpoint(out / "best.pt")
+    net = build_net(args).to(device)
+    net.load_state_dict(ck["state"])
+    test = DetectionSamples(preset, root, "test", args.features)
+    ks = np.arange(len(test)) if args.test_states <= 0 else fixed_sample(len(test), args.test_states, args.seed + 2)
+    t = time.perf_counter()
+    predict(net, test, ks[: min(len(ks), 512)], device, args.bf16)
+    infer_rate = min(len(ks), 512) / (time.perf_counter() - t)
+    result = {"preset": preset.name, "steps": steps, "best_step": ck["step"], "val": ck["best"],
+              "test": evaluate_map(net, test, ks, device, args.bf16), "train_images_per_s": round(train_rate, 1),
+              "inference_images_per_s": round(infer_rate, 1), "weights_hash": weights_hash(ck["state"]),
+              "threads": torch.get_num_threads(), "device": str(device), "bf16": args.bf16,
+              "parameters": sum(p.numel() for p in net.parameters())}
+    test.close()
+    (out / "metrics.json").write_text(json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def load_detector(path: Path) -> tuple[DETRHead, str]:
+    """The network of a ``pretrain detector`` checkpoint and the hash naming its weights."""
+    ck = load_checkpoint(path)
+    arch = dict(ck["arch"])
+    if arch.pop("model", None) != "detr":
+        raise ValueError(f"{path}: not a detector checkpoint (acrg-bench pretrain detector)")
+    net = DETRHead(**arch)
+    net.load_state_dict(ck["state"])
+    return net.eval(), weights_hash(ck["state"])

@@ -1,0 +1,125 @@
+"""The learned detector behind the :class:`~agents.perception.detect.Detector` interface (``--detector detr``).
+
+Per state, the :class:`~agents.perception.detr.model.DETRHead` reads the backbone's layer4 map and
+gives ``Q`` = 100 queries, each a 256-d decoder embedding, a box and class probabilities. DETR's
+post-processing: a query's confidence is its best real class's probability, its label that class
+(the DETR row's label is 23, no object, where the no-object probability is higher). Rows:
+
+* DETR rows: all ``Q`` queries, by confidence, descending, in the oracle's format (feature 256,
+  confidence, label, box in pixels of the 300 px frame) with the mean depths inside their boxes;
+* ORG rows: per category, its most confident query labelled so with confidence at least
+  ``org_threshold``; the appearance is that box pooled on layer4 (512-d), as the oracle pools it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from .detect import (
+    BOX_FRAME,
+    DETR_BOX,
+    DETR_FEATURE,
+    DETR_LABEL,
+    DETR_SCORE,
+    DETR_WIDTH,
+    N_CATEGORIES,
+    NO_OBJECT,
+    ORG_BOX,
+    ORG_FEATURE,
+    ORG_SCORE,
+    ORG_WIDTH,
+    Detections,
+    Detector,
+    DetectorInputs,
+    box_depths,
+    pool_boxes,
+)
+from .detr.box_ops import box_cxcywh_to_xyxy
+from .detr.model import DETRHead
+
+LEARNED_VERSION = 1  # in the settings: bump when the rows change for the same weights
+
+
+@torch.no_grad()
+def postprocess(outputs: dict[str, Tensor]) -> tuple[Tensor, Tensor, Tensor, Tensor, Tensor]:
+    """DETR's post-processing of a batch: ``scores [B, Q]`` and ``labels [B, Q]`` (1..22) of each query's
+    best real class, ``no_object [B, Q]`` (its no-object probability is higher), ``boxes [B, Q, 4]``
+    xyxy in [0, 1], ``features [B, Q, d]``."""
+    prob = outputs["logits"].float().softmax(-1)
+    scores, best = prob[..., :-1].max(-1)
+    boxes = box_cxcywh_to_xyxy(outputs["boxes"].float()).clamp(0, 1)
+    return scores, best + 1, prob[..., -1] > scores, boxes, outputs["features"].float()
+
+
+class DETRDetector(Detector):
+    """Detections of a trained :class:`DETRHead` (weights named by ``weights``, a content hash)."""
+
+    name = "detr"
+
+    def __init__(self, net: DETRHead, weights: str, org_threshold: float = 0.3, roi_size: int = 7,
+                 sampling_ratio: int = 2):
+        width = DETR_FEATURE.stop - DETR_FEATURE.start
+        if net.arch["d"] != width:
+            raise ValueError(f"a detector of width {net.arch['d']}; DETR rows hold {width}-d features (--d-model)")
+        if not 0.0 <= org_threshold <= 1.0:
+            raise ValueError(f"org_threshold {org_threshold}; expected a confidence in [0, 1]")
+        self.net, self.weights = net.eval(), weights
+        self.org_threshold = float(org_threshold)
+        self.roi_size, self.sampling_ratio = int(roi_size), int(sampling_ratio)
+
+    def settings(self) -> dict:
+        return {"detector": self.name, "version": LEARNED_VERSION, "weights": self.weights, "arch": self.net.arch,
+                "org_threshold": self.org_threshold, "roi_size": self.roi_size, "sampling_ratio": self.sampling_ratio,
+                "box_frame": BOX_FRAME, "input": "layer4", "org_layer": "layer4"}
+
+    @torch.no_grad()
+    def detect(self, batch: DetectorInputs) -> list[Detections]:
+        n, s = batch.batch_size, batch.frame_size
+        device = next(self.net.parameters()).device
+        # float16 first: the detector was trained on the feature stores' float16 maps
+        outputs = self.net(batch.layer4.half().float().to(device))
+        scores, labels, no_object, boxes, feats = (t.cpu() for t in postprocess(outputs))
+        labels = torch.where(no_object, NO_OBJECT, labels)
+        order = torch.argsort(scores, dim=1, descending=True, stable=True)
+        scores, labels = scores.gather(1, order), labels.gather(1, order)
+        boxes = boxes.gather(1, order[..., None].expand(-1, -1, 4)) * s  # cache pixels
+        feats = feats.gather(1, order[..., None].expand(-1, -1, feats.shape[-1]))
+        q = scores.shape[1]
+        d_b = np.repeat(np.arange(n), q)
+        d_boxes = boxes.reshape(-1, 4).double().numpy()
+        org_pick = []  # (state, query) of each ORG row: first (most confident) query of each label
+        for b in range(n):
+            lab = labels[b].numpy()
+            ok = (lab != NO_OBJECT) & (scores[b].numpy() >= self.org_threshold)
+            _, first = np.unique(lab[ok], return_index=True)
+            org_pick.append(np.flatnonzero(ok)[first])
+        o_b = np.repeat(np.arange(n), [len(p) for p in org_pick])
+        o_q = np.concatenate(org_pick + [np.zeros(0, np.int64)])
+        o_boxes = boxes[o_b, o_q].double().numpy().reshape(-1, 4)
+        o_feat = pool_boxes(batch.layer4, o_b, o_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
+        depth = box_depths(batch.depth_pred, batch.depth_gt, np.concatenate([d_b, o_b]),
+                           np.concatenate([d_boxes, o_boxes]), s)
+        d_depth, o_depth = depth[: len(d_b)].reshape(n, q, 2), depth[len(d_b):]
+        out, start = [], 0
+        for b in range(n):
+            detr = np.zeros((q, DETR_WIDTH), np.float32)
+            detr[:, DETR_FEATURE] = feats[b].numpy()
+            detr[:, DETR_SCORE] = scores[b].numpy()
+            detr[:, DETR_LABEL] = labels[b].numpy()
+            detr[:, DETR_BOX] = boxes[b].numpy() * (BOX_FRAME / s)
+            k = len(org_pick[b])
+            rows = labels[b, org_pick[b]].numpy().astype(np.int64) - 1
+            org = np.zeros((N_CATEGORIES, ORG_WIDTH), np.float32)
+            org[rows, ORG_FEATURE] = o_feat[start:start + k]
+            org[rows, ORG_BOX] = o_boxes[start:start + k] * (BOX_FRAME / s)
+            org[rows, ORG_SCORE] = scores[b, org_pick[b]].numpy()
+            org_depth = np.zeros((N_CATEGORIES, 2), np.float32)
+            org_depth[rows] = o_depth[start:start + k]
+            present = np.zeros(N_CATEGORIES, bool)
+            present[rows] = True
+            start += k
+            out.append(Detections(detr=detr, detr_depth=d_depth[b], org=org, org_present=present,
+                                  org_depth=org_depth, detr_instance=np.full(q, -1, np.int32)))
+        return out
