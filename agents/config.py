@@ -73,7 +73,10 @@ class PretrainArgs:
 
 
 # Optimiser steps of `pretrain detector` per preset (batch 64, frozen layer4 maps from a feature store).
-# mini: sized to the budget of at most about 90 minutes here; paper: for a GPU box.
+# mini: about 11 epochs of its 33,440 train states, for the budget of at most about 90 minutes
+# here; a first measurement beside a 2-worker build gave 2.3 s per step at one thread with bf16 (1.0
+# s forward + backward each), so at 2 threads on a quiet machine it should fit: re-measure before
+# relying on it. paper: for a GPU box.
 DETECTOR_BUDGET = {"tiny": 4, "mini": 6000, "paper": 150_000}
 
 
@@ -178,7 +181,7 @@ class TrainArgs:
     variant: str | None = _help("the method's variant (default: the method's own)", None)
     preset: str = _help("preset whose train rooms are trained on (val selects the checkpoint)", "mini")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
-    out: str | None = _help("run folder (default: <data>/<preset>/runs/<method>[-<variant>]-s<seed>)", None)
+    out: str | None = _help("run folder (default: <data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>)", None)
     features: str = _help("feature store the env serves observations from", "oracle")
     rooms: list[str] | None = _help("only these train rooms", None)
     seed: int = _help("seed of episodes, sampling, dropout and initialisation", 0)
@@ -288,7 +291,7 @@ class CompareArgs:
     preset: str = _help("preset: tiny, mini or paper", "mini")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str | None = _help("results folder (default: results/<preset>/)", None)
-    checkpoints: str | None = _help("folder of run folders <method>[-<variant>]-s<seed>/ (default: "
+    checkpoints: str | None = _help("folder of run folders <method>[-<variant>][-<store>]-s<seed>/ (default: "
                                     "<data>/<preset>/runs)", None)
     train: bool = _help("with --no-train a missing run is an error (default: train or resume it)", True)
     split: str = _help("the split reported (test; val only to inspect selection)", "test")

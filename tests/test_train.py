@@ -371,3 +371,13 @@ def test_dagger_action_dropout_hides_the_previous_action(tiny_store, tmp_path):
     train(tiny_args(tiny_store, tmp_path / "b", method="org", imitation="dagger", episodes=0), progress=False)
     shown = torch.load(tmp_path / "b" / "last.pt", weights_only=False)["state"]["visual.embed_action.weight"]
     assert (shown - init).abs().max() > 1e-4  # shown, the previous action is learned from
+
+
+def test_a_run_on_another_feature_store_gets_its_own_folder(tmp_path):
+    from agents.train.run import run_folder
+
+    base = dict(method="acrg", preset="tiny", data_dir=str(tmp_path))
+    assert run_folder(TrainArgs(**base)).name == "acrg-s0"
+    assert run_folder(TrainArgs(**base, features="detr", seed=2)).name == "acrg-detr-s2"
+    noisy = TrainArgs(**base, variant="ohrg-only", features="oracle-noisy")
+    assert run_folder(noisy).name == "acrg-ohrg-only-oracle-noisy-s0"

@@ -2,7 +2,7 @@
 
 For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (the training seed):
 
-1. the run folder ``<checkpoints>/<method>[-<variant>]-s<r>`` (default ``<data>/<preset>/runs``): a
+1. the run folder ``<checkpoints>/<method>[-<variant>][-<store>]-s<r>`` (default ``<data>/<preset>/runs``): a
    finished run (``result.json``) is reused, an interrupted one (``last.pt``) resumed, a missing one
    trained with the preset's default budget (:data:`agents.config.TRAIN_SCALE`); ``random`` needs none;
 2. its ``best.pt`` (chosen on val) evaluated on the test episodes (:func:`agents.evaluate.run.eval_agent`)
@@ -37,7 +37,7 @@ from agents.evaluate.complexity import complexity_markdown, complexity_rows
 from agents.evaluate.figures import trajectory_figure
 from agents.evaluate.run import eval_agent
 from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown
-from agents.methods.registry import run_name
+from agents.methods.registry import run_dirname, run_name
 from agents.train.curves import plot_curves, read_run
 
 log = logging.getLogger(__name__)
@@ -57,7 +57,7 @@ def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
 
 def _run_folder(args: CompareArgs, method: str, variant: str | None, seed: int) -> Path:
     base = Path(args.checkpoints) if args.checkpoints else data_dir(args.data_dir) / args.preset / "runs"
-    return base / f"{run_name(method, variant)}-s{seed}"
+    return base / run_dirname(method, variant, seed, args.features)
 
 
 def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: int, progress: bool) -> Path | None:
@@ -73,7 +73,8 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
                                     "drop --no-train to train it, or pass --checkpoints with the runs")
         log.info("training %s seed %d into %s", run_name(method, variant), seed, run)
         train(TrainArgs(method=method, variant=variant, preset=args.preset, data_dir=args.data_dir, out=str(run),
-                        seed=seed, threads=args.threads, resume=(run / "last.pt").exists()), progress=progress)
+                        features=args.features, seed=seed, threads=args.threads, resume=(run / "last.pt").exists()),
+              progress=progress)
     best = run / "best.pt"
     if not best.exists():
         raise FileNotFoundError(f"{best}: the run finished without a best checkpoint; look at {run / 'log.csv'}")

@@ -42,6 +42,13 @@ def run_name(method: str, variant: str | None = None) -> str:
     return method if variant in (None, method) else f"{method}-{variant}"
 
 
+def run_dirname(method: str, variant: str | None, seed: int, features: str = "oracle") -> str:
+    """A run folder's name: ``<run_name>-s<seed>``, with ``-<store>`` before the seed for a feature store
+    other than ``oracle`` (so that runs of one method on other detections do not share a folder)."""
+    store = "" if features == "oracle" else f"-{features}"
+    return f"{run_name(method, variant)}{store}-s{seed}"
+
+
 def _check_variant(method: str, variant: str | None) -> str:
     names = variants(method)
     variant = names[0] if variant is None else variant

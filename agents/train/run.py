@@ -21,7 +21,7 @@ Reads top to bottom (:func:`train`):
 Determinism: with one worker, a seed gives the same run on CPU and a resume continues it exactly
 (every rollout is seeded by its number, see :mod:`agents.train.rollout`). With several Hogwild
 workers the order of updates varies, so runs differ: compare them over repeated seeds.
-The run folder is ``<data>/<preset>/runs/<method>[-<variant>]-s<seed>/`` (``config.json`` holds
+The run folder is ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>/`` (``config.json`` holds
 the full resolved config). ``random`` needs no training: a run record is written, no checkpoint.
 """
 
@@ -45,7 +45,7 @@ from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
-from agents.methods.registry import build, run_name, variants
+from agents.methods.registry import build, run_dirname, variants
 from agents.perception.train import NonFiniteLoss, pick_device, set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
@@ -75,11 +75,12 @@ def resolve_variant(method: str, variant: str | None) -> str:
 
 
 def run_folder(args: TrainArgs) -> Path:
-    """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>]-s<seed>`` (the default variant is not named)."""
+    """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>`` (the default variant and
+    the ``oracle`` store are not named)."""
     if args.out:
         return Path(args.out)
-    name = run_name(args.method, resolve_variant(args.method, args.variant))
-    return data_dir(args.data_dir) / args.preset / "runs" / f"{name}-s{args.seed}"
+    name = run_dirname(args.method, resolve_variant(args.method, args.variant), args.seed, args.features)
+    return data_dir(args.data_dir) / args.preset / "runs" / name
 
 
 def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
