@@ -57,6 +57,10 @@ def test_without_ray_the_error_says_how_to_install_it(no_ray, tmp_path, capsys):
         import_ray()
     assert main(["build-scenes", "--preset", "tiny", "--backend", "ray", "--data-dir", str(tmp_path)]) == 2
     assert "acrg-bench[ray]" in capsys.readouterr().err
+    from agents.train.run import train
+
+    with pytest.raises(MissingExtra):  # at once, not after imitation
+        train(TrainArgs(method="bc", preset="tiny", data_dir=str(tmp_path), backend="ray"), progress=False)
 
 
 def _square(x: int) -> int:

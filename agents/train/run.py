@@ -41,6 +41,7 @@ import torch
 from torch import nn
 from tqdm import tqdm
 
+from acrg_bullet.data.parallel import import_ray
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
@@ -227,6 +228,8 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     """
     args = args.resolved()
     get_preset(args.preset)
+    if args.backend == "ray":
+        import_ray()  # before imitation, not after it: say now that Ray is missing
     variant = resolve_variant(args.method, args.variant)
     out = run_folder(args)
     if args.method == "random":
