@@ -26,14 +26,13 @@ import argparse
 import dataclasses
 import io
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 import torch
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import machine  # noqa: E402
+from common import machine, tiny_store  # noqa: E402
 
 from agents.config import TrainArgs  # noqa: E402
 from agents.methods.registry import build  # noqa: E402
@@ -107,17 +106,6 @@ def driver_seconds(args: TrainArgs, repeats: int = 20) -> dict[str, float]:
     return out
 
 
-def tiny_store() -> Path:
-    from acrg_bullet.data.dataset import build_dataset
-    from acrg_bullet.data.presets import get_preset
-    from agents.perception.synthetic import write_synthetic_store
-
-    root = Path(tempfile.mkdtemp(prefix="acrg-bench-ray-"))
-    build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)
-    write_synthetic_store(root)
-    return root
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data-dir", default=None, help="cache folder with a feature store (default: build tiny)")
@@ -130,7 +118,7 @@ def main() -> None:
     opts = ap.parse_args()
     torch.set_num_threads(1)
     print(machine())
-    data = Path(opts.data_dir) if opts.data_dir else tiny_store()
+    data = Path(opts.data_dir) if opts.data_dir else tiny_store("acrg-bench-ray-")
     base = TrainArgs(method=opts.method, preset=opts.preset, data_dir=str(data), features=opts.features,
                      device="cpu", threads=1, workers=1, envs=opts.envs, max_steps=50, critic_warmup=0).resolved()
     print(f"{opts.method} on {opts.preset}/{opts.features}, {opts.envs} lockstep envs per worker, 1 thread each, "

@@ -34,7 +34,6 @@ import multiprocessing
 import os
 import shutil
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -43,7 +42,7 @@ import torch
 from torch.utils.flop_counter import FlopCounterMode
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import machine  # noqa: E402
+from common import machine, tiny_store  # noqa: E402
 
 from acrg_bullet.task.metrics import spl  # noqa: E402
 from agents.config import TrainArgs  # noqa: E402
@@ -198,18 +197,6 @@ def training_fps(args: TrainArgs, seconds: float, naive: bool = False) -> dict:
             "pss": max(m[1] for m in state["mem"]), "peak_rss": max(m[2] for m in state["mem"])}
 
 
-def tiny_store() -> Path:
-    """The tiny caches and the test suite's synthetic feature store, in a temporary folder."""
-    from acrg_bullet.data.dataset import build_dataset
-    from acrg_bullet.data.presets import get_preset
-    from agents.perception.synthetic import write_synthetic_store
-
-    root = Path(tempfile.mkdtemp(prefix="acrg-bench-train-"))
-    build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)
-    write_synthetic_store(root)
-    return root
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data-dir", default=None, help="cache folder with a feature store (default: build tiny)")
@@ -228,7 +215,7 @@ def main() -> None:
         print(f"matmul 1024x1024 {str(d).removeprefix('torch.'):8s} {th} thread(s): {r:7.1f} GFLOP/s")
     peak = total * rates[(torch.float32, 1)]  # the trainer's threads, each at the one-thread rate
     t0 = time.perf_counter()
-    data = Path(opts.data_dir) if opts.data_dir else tiny_store()
+    data = Path(opts.data_dir) if opts.data_dir else tiny_store("acrg-bench-train-")
     print(f"data: {data} ({opts.preset}){'' if opts.data_dir else f', built in {time.perf_counter() - t0:.0f} s'}")
     base = TrainArgs(preset=opts.preset, data_dir=str(data), device="cpu", threads=1, workers=opts.workers,
                      envs=opts.envs, episodes=10**9, imitation="none")

@@ -36,3 +36,19 @@ def env_steps_per_second(env, steps: int, seed: int = 0) -> float:
         if term or trunc:
             env.reset()
     return steps / (time.perf_counter() - t0)
+
+
+def tiny_store(prefix: str = "acrg-bench-"):
+    """The tiny caches and the test suite's synthetic feature store, built in a temporary folder (about 30 s)."""
+    import tempfile
+    from pathlib import Path
+
+    from acrg_bullet.data.dataset import build_dataset
+    from acrg_bullet.data.presets import get_preset
+    from agents.perception.synthetic import write_synthetic_store
+
+    root = Path(tempfile.mkdtemp(prefix=prefix))
+    build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)
+    write_synthetic_store(root)
+    return root
+
