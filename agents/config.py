@@ -22,10 +22,10 @@ T = TypeVar("T")
 # (1,000 steps took 33 min at 2 threads, docs/perception.md). paper: about 14 epochs over the paper
 # preset's ~284,000 train samples (204,000 cached states + 80,000 extra views), for a GPU box (SARPN's
 # release: 20 epochs from an ImageNet encoder).
-PRETRAIN_BUDGET = {"tiny": 4, "mini": 1000, "paper": 250_000}
+PRETRAIN_BUDGET = {"tiny": 4, "mini": 1000, "mini-wide": 1000, "paper": 250_000}
 # Off-grid views rendered live per train room, added to the cached states (see perception/views.py): in
 # mini, 400 per room add 14 % to the 33,440 train states. Their gain on depth is not measured yet.
-EXTRA_VIEWS = {"tiny": 4, "mini": 400, "paper": 1000}
+EXTRA_VIEWS = {"tiny": 4, "mini": 400, "mini-wide": 400, "paper": 1000}
 
 
 def _help(text: str, default: Any = dataclasses.MISSING) -> Any:
@@ -77,7 +77,7 @@ class PretrainArgs:
 # here; a first measurement beside a 2-worker build gave 2.3 s per step at one thread with bf16 (1.0
 # s forward + backward each), so at 2 threads on a quiet machine it should fit: re-measure before
 # relying on it. paper: for a GPU box.
-DETECTOR_BUDGET = {"tiny": 4, "mini": 6000, "paper": 150_000}
+DETECTOR_BUDGET = {"tiny": 4, "mini": 6000, "mini-wide": 6000, "paper": 150_000}
 
 
 @dataclass
@@ -167,6 +167,7 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
               "critic_warmup": 0, "val_every": 20_000,
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
+TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
 

@@ -176,3 +176,14 @@ def test_bad_files(tmp_path, rooms):
         _write(path, **change)
         with pytest.raises(EpisodeFileError, match=msg):
             load_episodes(path)
+
+
+def test_mini_wide_is_mini_with_more_train_rooms():
+    """Same val/test rooms, frame size and episodes per room, so its val/test episodes are mini's (per-room seeds)."""
+    from acrg_bullet.data.presets import get_preset
+
+    mini, wide = get_preset("mini"), get_preset("mini-wide")
+    for split in ("val", "test"):
+        assert wide.split_rooms(split) == mini.split_rooms(split)
+    assert set(mini.split_rooms("train")) < set(wide.split_rooms("train")) and len(wide.split_rooms("train")) == 40
+    assert (wide.size, wide.episodes_per_room) == (mini.size, mini.episodes_per_room)

@@ -1,4 +1,5 @@
-"""Scale presets sharing one code path: ``tiny`` (tests), ``mini`` (``make demo``), ``paper`` (all 120 rooms).
+"""Scale presets sharing one code path: ``tiny`` (tests), ``mini`` (``make demo``), ``mini-wide`` (mini with
+40 train rooms), ``paper`` (all 120 rooms).
 
 A preset fixes the rooms, the frame size of the offline caches and the number of fixed
 evaluation episodes (frozen per preset in ``episodes/<preset>/``, see :mod:`acrg_bullet.data.episodes`);
@@ -21,7 +22,7 @@ class Preset:
     """One scale of the benchmark.
 
     Attributes:
-        name: ``tiny`` | ``mini`` | ``paper``.
+        name: ``tiny`` | ``mini`` | ``mini-wide`` | ``paper``.
         rooms: the rooms it covers (all splits).
         size: square frame size of the cached observations, pixels.
         episodes_per_room: fixed val / test episodes per room (paper: 50, i.e. 250 per room type).
@@ -46,6 +47,9 @@ PRESETS: dict[str, Preset] = {
     "tiny": Preset("tiny", _per_type((1, 21, 22), ("Bathroom",)) + _per_type((2,), ("Bedroom",)), 48, 6),
     # about five rooms per type: 3 train, 1 val, 1 test; 100 episodes per room (400 per split), frozen in episodes/mini/
     "mini": Preset("mini", _per_type((1, 2, 3, 21, 22)), 128, 100),
+    # mini's val and test rooms, frame size and episodes (so its val/test episodes are mini's: the sampler
+    # seeds each room on its own), with 10 train rooms per type instead of 3: what more train rooms buy
+    "mini-wide": Preset("mini-wide", _per_type(tuple(range(1, 11)) + (21, 22)), 128, 100),
     "paper": Preset("paper", tuple(all_room_names()), 300, 50),
 }
 DEFAULT_PRESET = "mini"  # the env's and every command's default
