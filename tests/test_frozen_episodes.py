@@ -195,17 +195,19 @@ def test_without_a_frozen_set_episodes_are_generated(data, tmp_path, monkeypatch
         freeze_folder("tiny", PACKAGED / "episodes")
 
 
-def test_the_committed_mini_set_matches_the_room_set():
-    """The frozen mini episodes: 100 per room, made from the committed specs (re-freeze after a spec change)."""
-    mini = get_preset("mini")
+@pytest.mark.parametrize("name,per_room", [("mini", 100), ("paper", 50)])
+def test_the_committed_sets_match_the_room_set(name, per_room):
+    """The frozen episodes: mini 100 per room, paper 50 (250 per room type and split), made from the committed
+    specs (re-freeze after a spec change)."""
+    preset = get_preset(name)
     manifest = read_manifest(scenes_dir())
-    paths = frozen_paths("mini")
+    paths = frozen_paths(name)
     assert paths is not None
     for split, path in paths.items():
         f = load_episode_file(path, split)
-        rooms = mini.split_rooms(split)
-        assert Counter(e.room for e in f.episodes) == {r: mini.episodes_per_room for r in rooms}
-        assert mini.episodes_per_room == f.made_from["episodes_per_room"] == 100
+        rooms = preset.split_rooms(split)
+        assert Counter(e.room for e in f.episodes) == {r: preset.episodes_per_room for r in rooms}
+        assert preset.episodes_per_room == f.made_from["episodes_per_room"] == per_room
         assert {r: f.made_from["rooms"][r]["spec_hash"] for r in rooms} == \
             {r: manifest["rooms"][r]["hash"] for r in rooms}
-        assert f.made_from["cache_settings"]["size"] == mini.size and f.made_from["seed"] == EPISODE_SEED
+        assert f.made_from["cache_settings"]["size"] == preset.size and f.made_from["seed"] == EPISODE_SEED
