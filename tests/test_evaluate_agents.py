@@ -7,6 +7,7 @@ import json
 import pytest
 
 from acrg_bullet.task.metrics import Summary
+from acrg_bullet.task.outcomes import OUTCOMES
 from agents.config import EvalArgs
 from agents.evaluate.run import BUCKETS, eval_agent
 from agents.train.run import train
@@ -31,6 +32,7 @@ def test_eval_writes_records_and_the_summary(org_run):
     assert all(len(r.trajectory) == r.length + 1 for r in records.results)
     saved = json.loads((run / "eval-val" / "summary.json").read_text())
     assert saved["table"] == result["table"] and saved["commit"]
+    assert saved["outcomes"]["n"] == 3 and sum(saved["outcomes"][k] for k in OUTCOMES) == pytest.approx(1.0)
     again = eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="val", data_dir=str(data),
                                 episodes=3, envs=1, out=str(run / "again")))
     assert again["table"] == result["table"]  # argmax: the records do not depend on the envs
@@ -63,7 +65,8 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     assert first["repeats"] == 1 and first["reduced_scale"] and set(first["results"]) == {"random", "org"}
     md = (tmp_path / "res" / "compare.md").read_text()
     assert "REDUCED SCALE" in md and "| ORG |" in md and "| Random |" in md
-    for png in ("buckets", "learning_curves", "trajectories"):
+    assert "How the episodes end" in md and first["outcomes"]["org"]["n"] == first["results"]["org"]["all"]["n"]
+    for png in ("buckets", "learning_curves", "trajectories", "outcomes"):
         assert (tmp_path / "res" / f"{png}.png").stat().st_size > 10_000
     stamp = (run / "eval-test" / "summary.json").stat().st_mtime_ns
     again = compare(args, progress=False)  # reused: nothing evaluated anew

@@ -15,7 +15,9 @@ mean and variance over repeats and the bootstrap interval, the episodes, repeats
 the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
 :mod:`agents.evaluate.complexity`) and the figures
 ``learning_curves.png`` (every trained method's first repeat), ``buckets.png`` (SR and SPL by
-L_opt bucket), ``trajectories.png`` (every method's path in a few test episodes per room type) and
+L_opt bucket), ``outcomes.png`` (how the episodes ended: success, near miss, a wrong Done with or
+without the target in view, the step limit; :mod:`acrg_bullet.task.outcomes`), ``trajectories.png``
+(every method's path in a few test episodes per room type) and
 ``attention_<method>.png`` for the transformer methods (ACRG, VTNet: the region attention to the
 target on the frames of a test episode per room type, the paper's figures 10 and 11).
 """
@@ -27,16 +29,18 @@ import logging
 from dataclasses import asdict
 from pathlib import Path
 
+from acrg_bullet.data.cache import CacheSettings
 from acrg_bullet.data.features import file_digest
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
+from acrg_bullet.task.outcomes import RoomCaches, outcome_fractions
 from agents.config import CompareArgs, EvalArgs, TrainArgs
 from agents.evaluate.complexity import complexity_markdown, complexity_rows
-from agents.evaluate.figures import trajectory_figure
+from agents.evaluate.figures import outcome_figure, trajectory_figure
 from agents.evaluate.run import eval_agent
-from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown
+from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown, mean_outcomes, outcome_markdown
 from agents.methods.registry import run_dirname, run_name
 from agents.train.curves import plot_curves, read_run
 
@@ -110,15 +114,19 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     results: dict[str, dict] = {}
     runs: dict[str, list[str]] = {}
     first_repeat: dict[str, Summary] = {}
-    for method, variant in entries(args):
-        name = run_name(method, variant)
-        summaries, runs[name] = [], []
-        for seed in range(repeats):
-            best = ensure_trained(args, method, variant, seed, progress)
-            summaries.append(evaluate_repeat(args, method, variant, seed, best))
-            runs[name].append(None if best is None else str(best.parent))
-        results[name] = aggregate(summaries, seed=args.seed)
-        first_repeat[name] = summaries[0]
+    outcomes: dict[str, dict[str, float]] = {}
+    caches = RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size))
+    with caches:
+        for method, variant in entries(args):
+            name = run_name(method, variant)
+            summaries, runs[name] = [], []
+            for seed in range(repeats):
+                best = ensure_trained(args, method, variant, seed, progress)
+                summaries.append(evaluate_repeat(args, method, variant, seed, best))
+                runs[name].append(None if best is None else str(best.parent))
+            results[name] = aggregate(summaries, seed=args.seed)
+            first_repeat[name] = summaries[0]
+            outcomes[name] = mean_outcomes([outcome_fractions(s.results, caches) for s in summaries])
     reduced = preset.name != "paper"
     caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
                + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
@@ -127,13 +135,16 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
               "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "results": results,
+              "outcomes": outcomes,
               "complexity": complexity_rows([m for m, _ in entries(args)])}
     atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
-    atomic_write(out / "compare.md", markdown(results, caption) + "\n" + complexity_markdown(record["complexity"]))
+    atomic_write(out / "compare.md", markdown(results, caption) + "\n" + outcome_markdown(outcomes, caption)
+                 + "\n" + complexity_markdown(record["complexity"]))
     trained = [read_run(r[0]) for r in runs.values() if r and r[0] is not None and (Path(r[0]) / "log.csv").exists()]
     if trained:
         plot_curves(trained, out / "learning_curves.png", f"learning curves, {caption}")
     bucket_figure(results, out / "buckets.png", caption)
+    outcome_figure(outcomes, out / "outcomes.png", caption)
     if first_repeat:
         trajectory_figure(first_repeat, preset.name, out / "trajectories.png", data=args.data_dir,
                           title=f"trajectories (first repeat), {caption}")

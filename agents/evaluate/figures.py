@@ -14,6 +14,7 @@ from acrg_bullet.roomspec.catalog import load_catalog
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.task.maps import draw_map, key_xy
 from acrg_bullet.task.metrics import EpisodeResult, Summary
+from agents.evaluate.tables import OUTCOME_LABELS
 
 
 def pick_episodes(records: list[EpisodeResult], per_type: int = 2, min_l_opt: int = 5) -> list[EpisodeResult]:
@@ -95,3 +96,25 @@ def save_figure(fig, path: Path | str, title: str = "", fontsize: int = 10) -> P
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return path
+
+
+def outcome_figure(outcomes: Mapping[str, Mapping[str, float]], path: Path | str, title: str = "") -> Path:
+    """A stacked horizontal bar per method: the fraction of episodes in each outcome (PNG ``path``)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(outcomes)
+    fig, ax = plt.subplots(figsize=(8, 0.5 * len(names) + 1.6))
+    colours = ["#2ca02c", "#98df8a", "#ff7f0e", "#d62728", "#7f7f7f"]
+    left = np.zeros(len(names))
+    for (key, label), col in zip(OUTCOME_LABELS.items(), colours):
+        width = np.array([outcomes[n][key] for n in names])
+        ax.barh(names, width, left=left, color=col, label=label)
+        left += width
+    ax.set_xlim(0, 1)
+    ax.invert_yaxis()
+    ax.set_xlabel("fraction of episodes")
+    ax.legend(fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.25))
+    return save_figure(fig, path, title, fontsize=8)

@@ -8,8 +8,9 @@ in ``--out`` (default ``eval-<split>/`` beside the checkpoint):
   episode id, room, target, L_opt, steps, success, the states visited (start first) and the
   actions; SPL follows from them (:attr:`EpisodeResult.spl`);
 * ``summary.json``: SR and SPL over all episodes and those with L_opt >= 5, 10, 15, 20, 25 (the
-  paper's Table II buckets), with the method, variant, checkpoint, split, preset, feature store,
-  git commit and the arguments.
+  paper's Table II buckets), how the episodes ended (:mod:`acrg_bullet.task.outcomes`: success,
+  wrong Done near / far with the target in view / far without it, step limit), with the method,
+  variant, checkpoint, split, preset, feature store, git commit and the arguments.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from acrg_bullet.task.metrics import Summary
+from acrg_bullet.task.outcomes import OUTCOMES, outcome_fractions
 from agents.config import EvalArgs
 from agents.evaluate.tables import BUCKETS
 from agents.methods.registry import make_agent
@@ -84,6 +86,7 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     t0 = time.perf_counter()
     try:
         summary = evaluate(vec, agent, n)
+        outcomes = outcome_fractions(summary.results, lambda room: envs.base.rooms[room].cache)
     finally:
         vec.close()
         envs.close()
@@ -91,7 +94,8 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     frames = sum(r.length for r in summary.results)
     result = {"method": args.method, "variant": variant, "split": args.split, "preset": preset,
               "features": features, "checkpoint": args.checkpoint, "episodes": len(summary.results),
-              "table": summary_table(summary), "seconds": seconds, "frames_per_s": frames / max(seconds, 1e-9),
+              "table": summary_table(summary), "outcomes": outcomes, "seconds": seconds,
+              "frames_per_s": frames / max(seconds, 1e-9),
               "episode_check": episode_check, "commit": checkout_commit() or "unknown", "args": asdict(args),
               "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")}, **(extra or {})}
     out.mkdir(parents=True, exist_ok=True)
@@ -115,4 +119,6 @@ def format_summary(result: dict) -> str:
     for key, row in result["table"].items():
         if row["n"]:
             lines.append(f"  {key:>6}  n={row['n']:4d}  SR {100 * row['SR']:5.1f}  SPL {100 * row['SPL']:5.1f}")
+    if result.get("outcomes"):
+        lines.append("  ended: " + ", ".join(f"{k} {100 * result['outcomes'][k]:.1f} %" for k in OUTCOMES))
     return "\n".join(lines)

@@ -131,3 +131,29 @@ def markdown(results: Mapping[str, Mapping[str, dict]], caption: str) -> str:
     lines += ["", f"Episodes per bucket: {counts}. SR in percent, SPL as a fraction; the paper's columns are its "
               "AI2-THOR numbers (Tables I and II), printed for reference, not a like-for-like comparison."]
     return "\n".join(lines) + "\n"
+
+
+OUTCOME_LABELS = {"success": "success", "stop_near": "Done near (<= 2 moves)", "stop_seen": "Done far, target in view",
+                  "stop_unseen": "Done far, target not in view", "step_limit": "step limit"}
+"""Column titles of :func:`outcome_markdown`, in :data:`acrg_bullet.task.outcomes.OUTCOMES` order."""
+
+
+def mean_outcomes(repeats: Sequence[Mapping[str, float]]) -> dict[str, float]:
+    """The repeats' outcome fractions (:func:`~acrg_bullet.task.outcomes.outcome_fractions`), averaged."""
+    if not repeats:
+        raise ValueError("no repeats to average")
+    out = {k: float(np.mean([r[k] for r in repeats])) for k in OUTCOME_LABELS}
+    return {**out, "n": int(repeats[0]["n"]), "repeats": len(repeats)}
+
+
+def outcome_markdown(outcomes: Mapping[str, Mapping[str, float]], caption: str) -> str:
+    """How the episodes ended, per method: percent of episodes in each outcome (mean over repeats)."""
+    lines = [f"**How the episodes end.** {caption}", "",
+             "| Method | " + " | ".join(OUTCOME_LABELS.values()) + " | episodes |",
+             "|---|" + "---|" * (len(OUTCOME_LABELS) + 1)]
+    for method, row in outcomes.items():
+        lines.append(f"| {LABELS.get(method, method)} | "
+                     + " | ".join(f"{100 * row[k]:.1f}" for k in OUTCOME_LABELS) + f" | {row['n']} |")
+    lines += ["", "Percent of episodes. A wrong Done is near when a success state is at most 2 moves away; "
+              "otherwise the target is in view or not in its last frame (`acrg_bullet/task/outcomes.py`)."]
+    return "\n".join(lines) + "\n"
