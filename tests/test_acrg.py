@@ -61,6 +61,21 @@ def test_output_shapes():
     assert model.visual(obs, a, skip_graph=True).shape == (3, 3200)
 
 
+def test_pretraining_pass_skips_the_relations_but_sees_the_target():
+    """The transformer pretraining's labels depend on the target, so its input must too (not the graphs)."""
+    model = build_acrg().train()
+    torch.manual_seed(0)
+    obs, a = fake_obs(3), prev_actions(3)
+    model.visual(obs, a, skip_graph=True).square().sum().backward()
+    graphs = [p.grad for p in model.visual.graph.graphs.parameters()]
+    assert all(g is None for g in graphs)  # Z_h, Z_d and the fusion are not run
+    assert model.visual.graph.projection.weight.grad.abs().sum() > 0  # box, label, indicator enter here
+    visual = model.visual.eval()
+    other = dict(obs, target=(obs["target"] + 1) % 22)
+    with torch.no_grad():
+        assert not torch.allclose(visual(obs, a, skip_graph=True), visual(other, a, skip_graph=True))
+
+
 @pytest.mark.parametrize("variant", ["acrg", "release"])
 def test_batched_equals_one_at_a_time(variant):
     visual = build_acrg(variant).visual.eval()

@@ -220,14 +220,22 @@ class AgentCentricRelationGraph(nn.Module):
         """Each graph's ``Z`` [B, N, N] (``Z_h``, ``Z_d``, ...) from :func:`node_inputs`."""
         return {name: graph(graph_input(nodes, self.inputs[name])) for name, graph in self.graphs.items()}
 
-    def forward(self, nodes: Mapping[str, torch.Tensor], f: torch.Tensor) -> torch.Tensor:
-        """:func:`node_inputs` and detection features ``f`` [B, N, 256] -> ACRG representation ``F`` [B, N, 256]."""
-        Z = list(self.relations(nodes).values())
-        if self.fusion is None:
-            Z_t = Z[0]
+    def forward(self, nodes: Mapping[str, torch.Tensor], f: torch.Tensor, *, skip_relations: bool = False
+                ) -> torch.Tensor:
+        """:func:`node_inputs` and detection features ``f`` [B, N, 256] -> ACRG representation ``F`` [B, N, 256].
+
+        ``skip_relations`` leaves Eqs. (1)-(4) out (``F = f``) and keeps the node projection: the
+        transformer pretraining's input (see :meth:`ACRGVisual.forward`).
+        """
+        if skip_relations:
+            F = f
         else:
-            Z_t = relu(self.fusion(torch.stack(Z, dim=-1)).squeeze(-1))
-        F = Z_t @ f  # Eq. 4: Z_t [N, N] as an attention map over the nodes' features
+            Z = list(self.relations(nodes).values())
+            if self.fusion is None:
+                Z_t = Z[0]
+            else:
+                Z_t = relu(self.fusion(torch.stack(Z, dim=-1)).squeeze(-1))
+            F = Z_t @ f  # Eq. 4: Z_t [N, N] as an attention map over the nodes' features
         if self.projection is None:
             return F
         extra = graph_input(nodes, ("h1", "v1", "h2", "v2", "s", "i") + self.vector_inputs)
@@ -331,8 +339,13 @@ class ACRGVisual(Visual):
         Args:
             obs: ``detr`` [B, 100, 264], ``target`` long [B], ``resnet`` [B, 512, 7, 7], ``detr_depth`` [B, 100, 2].
             prev_action: one-hot [B, 6] (zeros at an episode's first step).
-            skip_graph: feed the detection features ``f`` to the transformer as ``F`` (the paper's
-                transformer pretraining "skips the graph module").
+            skip_graph: the paper's transformer pretraining, which "skips the graph module": Eqs. (1)-(4)
+                are left out (``F = f``), but the release's node projection still adds each node's box,
+                label and target indicator. Without it the transformer would not know the target, and
+                its pretraining labels (the expert's first action towards the target) could not be
+                learned much beyond the action prior (measured on mini: val accuracy 0.43; the most frequent
+                action alone scores 0.40).
+                ``node_projection=False`` (Eqs. 1-4 literally) has no projection, so there ``F = f``.
 
         Returns:
             [B, 3200]: 49 visual tokens and the action token, 64 each.
@@ -341,12 +354,9 @@ class ACRGVisual(Visual):
         if self.top_per_label:
             detr, depth = top_per_label(detr, depth)
         f = detr[..., DETR_FEATURE]
-        if skip_graph:
-            F = f
-        else:
-            nodes = node_inputs(detr, obs["target"], depth, depth_all_nodes=self.depth_all_nodes,
-                                ground_truth_depth=self.ground_truth_depth)
-            F = self.graph(nodes, f)
+        nodes = node_inputs(detr, obs["target"], depth, depth_all_nodes=self.depth_all_nodes,
+                            ground_truth_depth=self.ground_truth_depth)
+        F = self.graph(nodes, f, skip_relations=skip_graph)
         G_p = self.global_feature(obs["resnet"].float())
         tokens = self.visual_rep_embedding(self.transformer(F, G_p))  # [B, 49, 64]
         action = relu(self.embed_action(prev_action)).unsqueeze(1)  # [B, 1, 64]

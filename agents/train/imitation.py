@@ -7,7 +7,8 @@
   preprocessing: the public code's pretraining differs there) with no previous action, and a linear
   head (the release's ``pretrain_fc``, here over the whole visual output) predicts the action.
   ACRG "skips the graph module" (the paper): its transformer gets the detection features ``f`` as
-  ``F`` (``skip_graph``). Cross-entropy on the logits (the public code applies a second softmax
+  ``F``, through the node projection that adds box, label and target indicator (``skip_graph``).
+  Cross-entropy on the logits (the public code applies a second softmax
   first), AdamW (lr 1e-4, weight decay 1e-4), StepLR x0.1 every 10 epochs, batch 128, gradient norm
   clip 0.1. The head is dropped afterwards; the parameters it trained (:func:`trained_names`) take
   the smaller RL learning rate.
