@@ -168,6 +168,17 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
+
+# Per preset and method, what replaces TRAIN_SCALE's values: the recipes measured in docs/training.md.
+# On mini, ORG memorised the 6 x 128-episode DAgger set (0.96 of the expert's actions, 0.13 val success);
+# 8 rounds of 1,024 episodes, 2 epochs each, took it to 0.28, bc's level, in 49 minutes. bc gets the same
+# DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
+# Every DAgger round is validated on all 400 val episodes, as are the A3C validations (val_episodes 0).
+BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "dagger_val": 1, "val_episodes": 0}
+METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
+    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}},
+}
+METHOD_SCALE["mini-wide"] = METHOD_SCALE["mini"]
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
 
@@ -249,13 +260,14 @@ class TrainArgs:
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
     def resolved(self) -> TrainArgs:
-        """A copy with every None scale field filled from :data:`TRAIN_SCALE` of the preset (bc: 0 episodes)."""
+        """A copy with every None scale field filled from the preset's :data:`TRAIN_SCALE`, overridden by the
+        method's :data:`METHOD_SCALE` (bc: 0 episodes)."""
         if self.preset not in TRAIN_SCALE:
             raise ValueError(f"unknown preset {self.preset!r}; expected one of {sorted(TRAIN_SCALE)}")
         if self.imitation not in IMITATION_MODES:
             raise ValueError(f"imitation {self.imitation!r}; expected one of {', '.join(IMITATION_MODES)}")
         Backend(self.backend, address=self.ray_address)  # a bad name, or an address without ray: a clear error
-        scale = dict(TRAIN_SCALE[self.preset])
+        scale = {**TRAIN_SCALE[self.preset], **METHOD_SCALE.get(self.preset, {}).get(self.method, {})}
         if self.method == "bc":
             scale["episodes"] = 0  # the reactive baseline is behaviour cloning only
         fill = {k: v for k, v in scale.items() if getattr(self, k) is None}

@@ -328,6 +328,15 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     for preset, scale in TRAIN_SCALE.items():
         assert set(scale) == scaled, preset  # every preset sets every scale field
         assert all(getattr(TrainArgs(preset=preset).resolved(), k) is not None for k in scaled)
+    from agents.config import METHOD_SCALE
+
+    for preset, methods in METHOD_SCALE.items():
+        for method, over in methods.items():
+            assert set(over) <= scaled, (preset, method)  # only scale fields
+            got = TrainArgs(method=method, preset=preset).resolved()
+            assert all(getattr(got, k) == v for k, v in over.items() if not (method == "bc" and k == "episodes"))
+    assert TrainArgs(method="org", preset="mini", dagger_rounds=2).resolved().dagger_rounds == 2  # flags win
+    assert TrainArgs(method="acrg", preset="mini").resolved().dagger_episodes == TRAIN_SCALE["mini"]["dagger_episodes"]
 
 
 def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path):
