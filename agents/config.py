@@ -175,8 +175,13 @@ TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train ro
 # DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
 # Every DAgger round is validated on all 400 val episodes, as are the A3C validations (val_episodes 0).
 BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "dagger_val": 1, "val_episodes": 0}
+# ACRG costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, and a longer attention
+# pretraining, which is where it learns to read the target (val accuracy 0.43 -> 0.54 over 6 x 16,384 samples):
+# 0.00 val success for 3 DAgger rounds, then 0.28 and 0.315 (200 val episodes each). About 80 minutes here.
+ACRG_MINI = {"imitation_epochs": 6, "imitation_samples": 16384, "dagger_rounds": 6, "dagger_episodes": 512,
+             "dagger_epochs": 1, "dagger_val": 1, "val_episodes": 200, "time_limit": 90}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
-    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}},
+    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "acrg": ACRG_MINI},
 }
 METHOD_SCALE["mini-wide"] = METHOD_SCALE["mini"]
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
