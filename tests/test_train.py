@@ -168,7 +168,9 @@ def test_each_method_trains_a_few_seconds(tiny_store, tmp_path, method):
         assert result["episodes"] == 4 and result["frames"] > 0
     if method in ("vtnet", "acrg"):  # attention pretraining ran; its parameters get the smaller rate
         assert ck["pretrained"] and all(n.startswith("visual.") for n in ck["pretrained"])
-        assert not any(n.startswith("visual.graph.") for n in ck["pretrained"])  # ACRG skips its graphs
+        # ACRG skips its relation graphs (Eqs. 1-4); only the node projection after them is pretrained
+        assert not any(n.startswith(("visual.graph.graphs.", "visual.graph.fusion")) for n in ck["pretrained"])
+        assert (method == "acrg") == any(n.startswith("visual.graph.projection") for n in ck["pretrained"])
         groups = {g["lr"] for g in ck["optimizer"]["param_groups"]}
         assert groups == {1e-4, 1e-5}
     model, _ = load_model(tmp_path / method / "best.pt")
