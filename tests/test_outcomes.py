@@ -45,7 +45,7 @@ def test_each_outcome_from_the_last_state(cache_and_target):
         assert episode_outcome(_ending(cache, int(seen[0]), target), cache) == "stop_seen"
     records = [_ending(cache, goal, target, success=True), _ending(cache, near, target),
                _ending(cache, int(unseen[0]), target), _ending(cache, goal, target, done=False)]
-    fr = outcome_fractions(records, {cache.room: cache})
+    fr = outcome_fractions(records, {cache.room: cache}.__getitem__)
     assert fr["n"] == 4 and sum(fr[k] for k in OUTCOMES) == pytest.approx(1.0)
     assert fr["success"] == fr["stop_near"] == fr["stop_unseen"] == fr["step_limit"] == 0.25
 

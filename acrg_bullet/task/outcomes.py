@@ -19,7 +19,7 @@ from a recurrent one that stops by habit (``docs/training.md``).
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 import numpy as np
@@ -56,19 +56,18 @@ def episode_outcome(record: EpisodeResult, cache: RoomCache, near: int = NEAR_MO
     return "stop_seen" if in_view else "stop_unseen"
 
 
-def outcome_fractions(records: Iterable[EpisodeResult], cache_of: Callable[[str], RoomCache] | Mapping[str, RoomCache],
+def outcome_fractions(records: Iterable[EpisodeResult], cache_of: Callable[[str], RoomCache],
                       near: int = NEAR_MOVES) -> dict[str, float]:
     """The fraction of ``records`` in each outcome (all of :data:`OUTCOMES`, summing to 1), and ``n``.
 
     Args:
         records: evaluated episodes (with trajectories and actions).
-        cache_of: room name -> its cache (a mapping, or a function that opens it).
+        cache_of: room name -> its cache (e.g. a :class:`RoomCaches`, or a dict's ``__getitem__``).
         near: see :func:`episode_outcome`.
     """
-    get = cache_of.__getitem__ if isinstance(cache_of, Mapping) else cache_of
     counts, n = Counter(), 0
     for r in records:
-        counts[episode_outcome(r, get(r.room), near)] += 1
+        counts[episode_outcome(r, cache_of(r.room), near)] += 1
         n += 1
     return {**{k: counts[k] / n if n else float("nan") for k in OUTCOMES}, "n": n}
 
@@ -82,13 +81,13 @@ class RoomCaches:
     """
 
     def __init__(self, root: Path | str, settings: CacheSettings | None = None):
-        self._path = lambda room: cache_path(Path(root), room)
+        self._root = Path(root)
         self._settings = settings
         self._open: dict[str, RoomCache] = {}
 
     def __call__(self, room: str) -> RoomCache:
         if room not in self._open:
-            self._open[room] = RoomCache(self._path(room), self._settings)
+            self._open[room] = RoomCache(cache_path(self._root, room), self._settings)
         return self._open[room]
 
     def __enter__(self) -> RoomCaches:

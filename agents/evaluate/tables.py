@@ -16,6 +16,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from acrg_bullet.task.metrics import Summary
+from acrg_bullet.task.outcomes import NEAR_MOVES, OUTCOMES
 
 BUCKETS = (1, 5, 10, 15, 20, 25)  # "all", then L_opt >= 5 .. 25
 BUCKET_KEYS = tuple(Summary().table(BUCKETS))  # the keys Summary.table names them by
@@ -133,16 +134,16 @@ def markdown(results: Mapping[str, Mapping[str, dict]], caption: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-OUTCOME_LABELS = {"success": "success", "stop_near": "Done near (<= 2 moves)", "stop_seen": "Done far, target in view",
-                  "stop_unseen": "Done far, target not in view", "step_limit": "step limit"}
-"""Column titles of :func:`outcome_markdown`, in :data:`acrg_bullet.task.outcomes.OUTCOMES` order."""
+OUTCOME_LABELS = dict(zip(OUTCOMES, ("success", f"Done near (<= {NEAR_MOVES} moves)", "Done far, target in view",
+                                     "Done far, target not in view", "step limit")))
+"""Column titles of :func:`outcome_markdown`, keyed by :data:`acrg_bullet.task.outcomes.OUTCOMES`."""
 
 
 def mean_outcomes(repeats: Sequence[Mapping[str, float]]) -> dict[str, float]:
     """The repeats' outcome fractions (:func:`~acrg_bullet.task.outcomes.outcome_fractions`), averaged."""
     if not repeats:
         raise ValueError("no repeats to average")
-    out = {k: float(np.mean([r[k] for r in repeats])) for k in OUTCOME_LABELS}
+    out = {k: float(np.mean([r[k] for r in repeats])) for k in OUTCOMES}
     return {**out, "n": int(repeats[0]["n"]), "repeats": len(repeats)}
 
 
@@ -154,6 +155,6 @@ def outcome_markdown(outcomes: Mapping[str, Mapping[str, float]], caption: str) 
     for method, row in outcomes.items():
         lines.append(f"| {LABELS.get(method, method)} | "
                      + " | ".join(f"{100 * row[k]:.1f}" for k in OUTCOME_LABELS) + f" | {row['n']} |")
-    lines += ["", "Percent of episodes. A wrong Done is near when a success state is at most 2 moves away; "
+    lines += ["", f"Percent of episodes. A wrong Done is near when a success state is at most {NEAR_MOVES} moves away; "
               "otherwise the target is in view or not in its last frame (`acrg_bullet/task/outcomes.py`)."]
     return "\n".join(lines) + "\n"
