@@ -29,12 +29,14 @@ from torch.nn.functional import one_hot, relu
 from agents.methods.attention import MultiHeadAttention, SiameseAttention, Transformer, sine_position_embedding
 from agents.methods.base import NavigationModel, Observations, Visual
 from agents.methods.complexity import component_parameters as _component_parameters
+from agents.methods.detections import top_per_label as _top_per_label
 from agents.methods.policy import N_ACTIONS, weights_init
 from agents.perception.detect import (
     BOX_FRAME,
     DETR_BOX,
     DETR_FEATURE,
     DETR_LABEL,
+    DETR_PAD_ROW,
     DETR_SCORE,
     MAX_DETR_ROWS,
     N_CATEGORIES,
@@ -109,10 +111,9 @@ def graph_input(nodes: Mapping[str, torch.Tensor], names: Sequence[str]) -> torc
 
 
 def top_per_label(detr: torch.Tensor, detr_depth: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """The public code's preprocessing: the most confident row per label, moved to the front in label order.
+    """The released agents' preprocessing (:func:`agents.methods.detections.top_per_label`), store padding.
 
-    VTNet's and ACRG's released agents keep one row per category (``process_detr_input``); the paper
-    does not mention it, so ACRG uses it only in its ``release`` variant.
+    The paper does not mention it, so ACRG uses it only in its ``release`` variant.
 
     Args:
         detr: [B, N, 264] DETR rows.
@@ -121,24 +122,7 @@ def top_per_label(detr: torch.Tensor, detr_depth: torch.Tensor) -> tuple[torch.T
     Returns:
         ``(detr, detr_depth)`` of the same shapes; the rest padded as the store pads (label 23, zeros).
     """
-    b, n, width = detr.shape
-    label = detr[..., DETR_LABEL].round().long()
-    cats = torch.arange(1, N_CATEGORIES + 1, device=detr.device)
-    member = label[..., None] == cats  # [B, N, 22]
-    score = detr[..., DETR_SCORE, None].expand_as(member).masked_fill(~member, -1.0)
-    best = score.argmax(1)  # [B, 22]
-    present = member.any(1)
-    slot = torch.where(present, present.long().cumsum(1) - 1, n)  # absent categories go to a dropped row n
-
-    def move(rows: torch.Tensor, pad: torch.Tensor) -> torch.Tensor:
-        w = rows.shape[-1]
-        out = pad.to(rows).expand(b, n + 1, w).clone()
-        picked = rows.gather(1, best[..., None].expand(-1, -1, w))
-        return out.scatter(1, slot[..., None].expand(-1, -1, w), picked)[:, :n]
-
-    pad_row = torch.zeros(width)
-    pad_row[DETR_LABEL] = N_CATEGORIES + 1
-    return move(detr, pad_row), move(detr_depth, torch.zeros(detr_depth.shape[-1]))
+    return _top_per_label(detr, detr_depth, pad_row=torch.tensor(DETR_PAD_ROW))
 
 
 # --- graphs ----------------------------------------------------------------------------------------

@@ -18,8 +18,9 @@ from torch import nn
 
 from agents.methods.attention import Transformer, sine_position_embedding
 from agents.methods.base import Observations, Visual
+from agents.methods.detections import top_per_label as _top_per_label
 from agents.methods.policy import N_ACTIONS, weights_init
-from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_FEATURE, DETR_LABEL, DETR_SCORE, NO_OBJECT
+from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_FEATURE, DETR_LABEL, DETR_SCORE
 
 RELU_GAIN = nn.init.calculate_gain("relu")
 VARIANTS: dict[str, dict[str, int]] = {
@@ -28,33 +29,19 @@ VARIANTS: dict[str, dict[str, int]] = {
 }
 
 
-def top_per_label(rows: torch.Tensor, n_labels: int = NO_OBJECT + 1) -> torch.Tensor:
-    """The public code's DETR preprocessing: the top-scoring row of each label, in label order, then zeros.
+def top_per_label(rows: torch.Tensor) -> torch.Tensor:
+    """The public code's DETR preprocessing (:func:`agents.methods.detections.top_per_label`), zero padding.
 
-    The "no object" row (label 23) is zeroed too (``--detr-padding``, on by default), so a state
-    without detections gives all-zero rows.
+    The "no object" rows are zeroed too (``--detr-padding``, on by default), so a state without
+    detections gives all-zero rows.
 
     Args:
         rows: [N, R, 264] DETR rows (label 1..22, 23 = no object).
-        n_labels: labels 0 .. n_labels - 1 that are looked for (the public code: 0..23).
 
     Returns:
         [N, R, 264]: the kept rows first (ascending label; ties go to the first row), zeros after.
     """
-    n, r, _ = rows.shape
-    labels = rows[..., DETR_LABEL].round().long()  # [N, R]
-    match = labels.unsqueeze(1) == torch.arange(n_labels, device=rows.device)[None, :, None]  # [N, L, R]
-    scores = rows[..., DETR_SCORE].unsqueeze(1).masked_fill(~match, float("-inf"))
-    best = scores.argmax(-1)  # [N, L]: first maximum
-    keep = match.any(-1)
-    keep[:, NO_OBJECT:] = False
-    picked = rows.gather(1, best.unsqueeze(-1).expand(-1, -1, rows.shape[-1])) * keep.unsqueeze(-1)
-    order = torch.argsort((~keep).to(torch.uint8), dim=1, stable=True)  # kept labels first, in label order
-    picked = picked.gather(1, order.unsqueeze(-1).expand_as(picked))
-    out = rows.new_zeros(rows.shape)
-    m = min(r, n_labels)
-    out[:, :m] = picked[:, :m]
-    return out
+    return _top_per_label(rows)[0]
 
 
 class LocalDescriptor(nn.Module):
