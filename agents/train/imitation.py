@@ -31,6 +31,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
+from tqdm import tqdm
 
 from acrg_bullet.config import TARGET_CATEGORIES
 from agents.config import TrainArgs
@@ -123,7 +124,7 @@ def _check(loss: Tensor, where: str) -> None:
 
 def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainArgs, device: torch.device, *,
                        skip_graph: bool, val: ImitationSamples | None = None, state: dict | None = None,
-                       on_epoch: OnEpoch | None = None) -> set[str]:
+                       on_epoch: OnEpoch | None = None, progress: bool = False) -> set[str]:
     """Supervised pretraining of ``model.visual`` on the expert first actions; returns the trained names.
 
     Args:
@@ -135,6 +136,7 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
         val: val rooms' samples: accuracy on a fixed subset (up to 512) after each epoch.
         state: a previous call's per-epoch state (resume).
         on_epoch: ``(epoch, metrics, state)`` after each epoch, to log and checkpoint.
+        progress: a progress bar per epoch (samples, running loss and accuracy).
     """
     head = nn.Linear(model.visual.output_dim, N_ACTIONS).to(device)
     params = list(model.visual.parameters()) + list(head.parameters())
@@ -156,6 +158,8 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
         order = rng.choice(len(samples), size=per_epoch, replace=per_epoch > len(samples))
         torch.manual_seed(rollout_seed(args.seed, epoch, IMITATION_STREAM + 1))
         t0, total, correct, losses = time.perf_counter(), 0, 0, []
+        bar = tqdm(total=per_epoch, desc=f"attention {epoch + 1}/{args.imitation_epochs}", unit="sample",
+                   disable=not progress)
         for a in range(0, len(order), args.imitation_batch):
             obs, y = samples.batch(order[a:a + args.imitation_batch])
             labels = torch.as_tensor(y, device=device)
@@ -170,6 +174,9 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
             losses.append(loss.item())
             correct += int((logits.argmax(-1) == labels).sum())
             total += len(y)
+            bar.update(len(y))
+            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
+        bar.close()
         sched.step()
         metrics = {"loss": float(np.mean(losses)), "accuracy": correct / max(total, 1),
                    "samples_per_s": total / (time.perf_counter() - t0), "lr": opt.param_groups[0]["lr"]}
@@ -229,7 +236,7 @@ def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[di
 
 
 def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device, *,
-           state: dict | None = None, on_round: OnEpoch | None = None) -> set[str]:
+           state: dict | None = None, on_round: OnEpoch | None = None, progress: bool = False) -> set[str]:
     """Behaviour cloning with DAgger relabelling from the path tables (see the module doc).
 
     Returns the names of the parameters it trained (all but the critic's): as after attention
@@ -243,6 +250,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         device: where it runs.
         state: a previous call's per-round state (resume): optimiser, scheduler, aggregated data.
         on_round: ``(round, metrics, state)`` after each round.
+        progress: progress bars per round (episodes collected, then the aggregate's steps trained on).
     """
     opt = torch.optim.AdamW(model.parameters(), lr=args.dagger_lr, weight_decay=args.imitation_weight_decay)
     sched = torch.optim.lr_scheduler.StepLR(opt, step_size=args.imitation_lr_step, gamma=0.1)
@@ -255,13 +263,16 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
     k = len(envs)
     for r in range(start, args.dagger_rounds):
         beta = args.dagger_beta ** r
-        t0, new = time.perf_counter(), _dagger_collect(model, envs, args, r, beta, device)
+        t0 = time.perf_counter()
+        new = _dagger_collect(model, envs, args, r, beta, device, progress)
         data.extend(new)
         success = float(np.mean([e["success"] for e in new])) if new else float("nan")
         collect_s = time.perf_counter() - t0
         losses, correct, total = [], 0, 0
         model.train()
         lengths = np.array([len(e["states"]) for e in data])
+        bar = tqdm(total=int(lengths.sum()) * args.dagger_epochs, desc=f"dagger {r + 1}/{args.dagger_rounds} train",
+                   unit="step", disable=not progress)
         for epoch in range(args.dagger_epochs):
             rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
             torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
@@ -285,6 +296,9 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                 losses.append(loss.item())
                 correct += int((logits[v].argmax(-1) == y).sum())
                 total += int(v.sum())
+                bar.update(int(v.sum()))
+                bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
+        bar.close()
         # the step decay counts DAgger rounds, not epochs: per epoch, 6 rounds of 4 epochs took the rate
         # to 1e-6 by round 5 and the mini bc run never learned to stop (val success 0)
         sched.step()
@@ -298,12 +312,14 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
 
 
 def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,
-                    device: torch.device) -> list[dict]:
+                    device: torch.device, progress: bool = False) -> list[dict]:
     """One round's episodes: the learner acts (sampling, eval mode), the expert takes over with probability ``beta``."""
     out: list[dict] = []
     was = model.training
     model.eval()
     k, j = len(envs), 0
+    bar = tqdm(total=args.dagger_episodes, desc=f"dagger {r + 1}/{args.dagger_rounds} collect", unit="ep",
+               disable=not progress)
     while len(out) < args.dagger_episodes:
         seed = rollout_seed(args.seed, r * 1_000_000 + j, DAGGER_STREAM + 2)
         gen = torch.Generator().manual_seed(seed)
@@ -314,6 +330,8 @@ def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: in
             out.append({"room": ep.room, "target": TARGET_CATEGORIES.index(ep.target),
                         "states": ro.states[:n, c].copy(), "actions": ro.actions[:n, c].copy(),
                         "labels": ro.expert[:n, c].copy(), "success": bool(ro.success[c])})
+        bar.update(len(ro.episodes))
         j += 1
+    bar.close()
     model.train(was)
     return out

@@ -273,7 +273,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
         for i, part in enumerate(parts):
             if st.stage != part:
                 continue
-            _imitation(args, part, model, envs, validate, device, st, logs, save, out, stop_after)
+            _imitation(args, part, model, envs, validate, device, st, logs, save, out, stop_after, progress)
             model.cpu()
             st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) else "a3c"), None
             save()
@@ -303,7 +303,8 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
 
 
 def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
-               device: torch.device, st: RunState, logs: Logs, save, out: Path, stop_after: int | None) -> None:
+               device: torch.device, st: RunState, logs: Logs, save, out: Path, stop_after: int | None,
+               progress: bool) -> None:
     """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round.
 
     With ``dagger_val`` each DAgger round is validated like an A3C checkpoint and may become ``best.pt``.
@@ -334,11 +335,11 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
     if mode == "attention":
         val = ImitationSamples(validate.envs)
         names = pretrain_attention(model, ImitationSamples(envs), args, device, skip_graph=args.method == "acrg",
-                                   val=val, state=st.imitation, on_epoch=on_epoch)
+                                   val=val, state=st.imitation, on_epoch=on_epoch, progress=progress)
         st.pretrained = sorted(names)
     else:
         st.pretrained = sorted(set(st.pretrained) | dagger(model, envs, args, device, state=st.imitation,
-                                                           on_round=on_epoch))
+                                                           on_round=on_epoch, progress=progress))
 
 
 def keep_best(st: RunState, val: dict, save_best) -> None:
