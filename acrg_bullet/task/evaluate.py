@@ -12,12 +12,14 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 from gymnasium.vector import AutoresetMode, VectorEnv
+from tqdm import tqdm
 
 from acrg_bullet.task.agent import Agent, as_action, check_actions
 from acrg_bullet.task.metrics import EpisodeResult, PathLength, Success, Summary
 
 
-def evaluate(env: gym.Env | VectorEnv, agent: Agent, episodes: int | None = None) -> Summary:
+def evaluate(env: gym.Env | VectorEnv, agent: Agent, episodes: int | None = None, *,
+             progress: str | None = None) -> Summary:
     """Run ``agent`` on the env's fixed val/test episodes (all, or the first ``episodes``).
 
     Args:
@@ -26,15 +28,21 @@ def evaluate(env: gym.Env | VectorEnv, agent: Agent, episodes: int | None = None
             default, or ``DISABLED``; evaluation resets each sub-environment itself).
         agent: the agent; :meth:`~Agent.act` serves a single env, :meth:`~Agent.act_batch` a vector env.
         episodes: evaluate only the first this many episodes.
+        progress: a progress bar over the episodes with this label (none by default).
 
     Returns:
         One :class:`EpisodeResult` per episode, in episode order.
     """
-    if isinstance(env, VectorEnv):
-        n = _count(_vector_episodes(env), episodes)
-        return Summary(_run_vector(env, agent, n))
-    n = _count(env.get_wrapper_attr("episodes"), episodes)
-    return Summary([_run_single(env, agent, k) for k in range(n)])
+    vector = isinstance(env, VectorEnv)
+    n = _count(_vector_episodes(env) if vector else env.get_wrapper_attr("episodes"), episodes)
+    with tqdm(total=n, desc=progress, unit="ep", leave=False, disable=progress is None) as bar:
+        if vector:
+            return Summary(_run_vector(env, agent, n, bar.update))
+        results = []
+        for k in range(n):
+            results.append(_run_single(env, agent, k))
+            bar.update()
+        return Summary(results)
 
 
 def assign_episodes(n_episodes: int, num_envs: int) -> list[list[int]]:
@@ -82,10 +90,11 @@ def _run_single(env: gym.Env, agent: Agent, k: int) -> EpisodeResult:
     return rec.result()
 
 
-def _run_vector(envs: VectorEnv, agent: Agent, n: int) -> list[EpisodeResult]:
+def _run_vector(envs: VectorEnv, agent: Agent, n: int, done=lambda: None) -> list[EpisodeResult]:
     """All sub-environments step together; each one, when its episode ends, is reset at once (a masked
     reset) with its next assigned episode. One that has finished its share idles: it is reset with a
     filler episode whose steps are not recorded, because a vector env steps every sub-environment.
+    ``done()`` is called as each recorded episode ends.
     """
     mode = AutoresetMode(envs.metadata.get("autoreset_mode", AutoresetMode.NEXT_STEP))
     if mode not in (AutoresetMode.NEXT_STEP, AutoresetMode.DISABLED):
@@ -111,6 +120,7 @@ def _run_vector(envs: VectorEnv, agent: Agent, n: int) -> list[EpisodeResult]:
                 rec.step(int(actions[i]), _info_of(infos, i), bool(terminated[i]))
                 if terminated[i] or truncated[i]:
                     results[k] = rec.result()
+                    done()
             if terminated[i] or truncated[i]:  # also a filler's end: DISABLED mode cannot step it further
                 obs = _start_next(envs, i, queues[i], recorders)
                 episode_start[i] = True

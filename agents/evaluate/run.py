@@ -85,7 +85,7 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     agent = make_agent(args.method, variant, model=model, seed=args.seed, greedy=True, device="cpu")
     t0 = time.perf_counter()
     try:
-        summary = evaluate(vec, agent, n)
+        summary = evaluate(vec, agent, n, progress=f"eval {args.method} {args.split}")
         outcomes = outcome_fractions(summary.results, lambda room: envs.base.rooms[room].cache)
     finally:
         vec.close()

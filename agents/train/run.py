@@ -153,7 +153,8 @@ class Logs:
 class Validator:
     """Argmax episodes of the val split with a copy of the network (:func:`acrg_bullet.task.evaluate.evaluate`)."""
 
-    def __init__(self, args: TrainArgs, variant: str, names: tuple[str, ...]):
+    def __init__(self, args: TrainArgs, variant: str, names: tuple[str, ...], progress: bool = False):
+        self.progress = progress
         self.envs = LockstepEnvs(args.val_envs, names, preset=args.preset, split="val", data_dir=args.data_dir,
                                  features=args.features, max_steps=args.val_max_steps)
         self.episodes = self.envs.spread(args.val_episodes)  # over every val room
@@ -162,7 +163,8 @@ class Validator:
 
     def __call__(self, state: dict[str, torch.Tensor]) -> dict[str, float]:
         self.model.load_state_dict(state)
-        summary = evaluate(self.vec, ModelAgent(self.model, greedy=True, device="cpu"), self.episodes)
+        summary = evaluate(self.vec, ModelAgent(self.model, greedy=True, device="cpu"), self.episodes,
+                           progress="val" if self.progress else None)
         table = summary.table()["all"]
         return {"success": table["SR"], "spl": table["SPL"], "episodes": len(summary.results),
                 "length": float(np.mean([r.length for r in summary.results]))}
@@ -241,7 +243,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     mode = imitation_mode(args.method, variant, args.imitation, bool(args.warm_start))
     envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
                         features=args.features, rooms=args.rooms, max_steps=args.max_steps)
-    validate = Validator(args, variant, model.observations)
+    validate = Validator(args, variant, model.observations, progress)
     root = data_dir(args.data_dir) / args.preset
     digest = features_digest(root, args.features, list(envs.base.rooms) + list(validate.envs.base.rooms))
     last = out / "last.pt"
