@@ -156,15 +156,15 @@ class FeaturesArgs:
 TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
              "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "dagger_val": 0,
-             "critic_warmup": 0, "val_every": 4,
+             "critic_warmup": 0, "val_every": 4, "dagger_done_weight": 1.0,
              "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
     "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
              "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 0,
-             "critic_warmup": 400, "val_every": 400,
+             "critic_warmup": 400, "val_every": 400, "dagger_done_weight": 1.0,
              "val_episodes": 100, "checkpoint_every": 200, "log_every": 64, "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
               "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "dagger_val": 0,
-              "critic_warmup": 0, "val_every": 20_000,
+              "critic_warmup": 0, "val_every": 20_000, "dagger_done_weight": 1.0,
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
@@ -180,8 +180,12 @@ BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "
 # 0.00 val success for 3 DAgger rounds, then 0.28 and 0.315 (200 val episodes each). About 80 minutes here.
 ACRG_MINI = {"imitation_epochs": 6, "imitation_samples": 16384, "dagger_rounds": 6, "dagger_episodes": 512,
              "dagger_epochs": 1, "dagger_val": 1, "val_episodes": 200, "time_limit": 90}
+# VTNet: ACRG's recipe cut to 4 attention epochs (val accuracy 0.44 -> 0.535, 8 minutes an epoch) and 5
+# rounds, with Done weighted 3x in DAgger: at weight 1 its first DAgger round never stopped (val success 0).
+VTNET_MINI = {**ACRG_MINI, "imitation_epochs": 4, "dagger_rounds": 5, "dagger_done_weight": 3.0, "time_limit": 75}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
-    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "acrg": ACRG_MINI},
+    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
+             "acrg": ACRG_MINI},
 }
 METHOD_SCALE["mini-wide"] = METHOD_SCALE["mini"]
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
@@ -247,6 +251,9 @@ class TrainArgs:
     dagger_action_dropout: float = _help("DAgger: probability that a step's previous action is hidden (zeros) in "
                                          "training, so that the policy cannot just repeat the expert's last "
                                          "action (the copycat problem of imitation with history)", 0.0)
+    dagger_done_weight: float | None = _scale("DAgger: cross-entropy weight of the Done label (the other actions "
+                                              "weigh 1): Done is one label in eight of the expert's rollouts (mini), "
+                                              "rarer once the learner wanders, and early greedy policies never stop")
     dagger_val: int | None = _scale("1: validate after every DAgger round, and keep the best round as best.pt "
                                     "(selection on val, as in A3C)")
     critic_warmup: int | None = _scale("first A3C episodes in which only the critic learns (the value loss on the "
@@ -312,6 +319,9 @@ class CompareArgs:
     checkpoints: str | None = _help("folder of run folders <method>[-<variant>][-<store>]-s<seed>/ (default: "
                                     "<data>/<preset>/runs)", None)
     train: bool = _help("with --no-train a missing run is an error (default: train or resume it)", True)
+    archive: str | None = _help("folder of archived runs (e.g. docs/results/mini/runs): each evaluated repeat's "
+                                "small outputs (config, result, log.csv, test records) are copied there, and a "
+                                "repeat whose run is not on this machine is taken from its archived records", None)
     split: str = _help("the split reported (test; val only to inspect selection)", "test")
     features: str = _help("feature store the agents read", "oracle")
     envs: int = _help("environments stepped together in evaluation", 8)

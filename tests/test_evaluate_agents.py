@@ -79,3 +79,28 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     with pytest.raises(FileNotFoundError, match="no finished run of vtnet seed 0"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
                             out=str(tmp_path / "res2"), train=False), progress=False)
+
+
+def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, tmp_path):
+    from agents.config import CompareArgs
+    from agents.evaluate.compare import compare
+
+    data, run = org_run
+    ckpts = tmp_path / "runs"
+    ckpts.mkdir()
+    (ckpts / "org-s0").symlink_to(run)
+    archive = tmp_path / "archive"
+    base = dict(methods=["org"], preset="tiny", data_dir=str(data), train=False, envs=2, archive=str(archive))
+    live = compare(CompareArgs(**base, checkpoints=str(ckpts), out=str(tmp_path / "a")), progress=False)
+    kept = sorted(p.relative_to(archive).as_posix() for p in archive.rglob("*") if p.is_file())
+    assert kept == ["org-s0/config.json", "org-s0/eval-test/records.json", "org-s0/eval-test/summary.json",
+                    "org-s0/log.csv", "org-s0/result.json"]
+    assert live["archived"] == {}
+    # another machine: no run folders, only the archive; the same numbers, said to be archived
+    gone = tmp_path / "empty"
+    gone.mkdir()
+    old = compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "b")), progress=False)
+    assert old["results"] == live["results"] and old["archived"] == {"org": [0]}
+    assert "from archived test records" in (tmp_path / "b" / "compare.md").read_text()
+    with pytest.raises(ValueError, match="archived with another subset"):
+        compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "c"), episodes=2), progress=False)

@@ -392,3 +392,19 @@ def test_a_run_on_another_feature_store_gets_its_own_folder(tmp_path):
     assert run_folder(TrainArgs(**base, features="detr", seed=2)).name == "acrg-detr-s2"
     noisy = TrainArgs(**base, variant="ohrg-only", features="oracle-noisy")
     assert run_folder(noisy).name == "acrg-ohrg-only-oracle-noisy-s0"
+
+
+def test_dagger_done_weight_scales_the_done_labels_only():
+    import torch.nn.functional as F
+
+    from agents.train.imitation import done_weighted
+
+    assert done_weighted(1.0, torch.device("cpu")) is None  # the plain cross-entropy, as before the option
+    w = done_weighted(4.0, torch.device("cpu"))
+    assert w.tolist() == [1.0, 1.0, 1.0, 1.0, 1.0, 4.0]
+    logits, y = torch.randn(7, 6), torch.tensor([0, 5, 5, 1, 2, 3, 4])
+    per = F.cross_entropy(logits, y, reduction="none")
+    expect = (per * torch.where(y == 5, 4.0, 1.0)).sum() / (5 + 2 * 4.0)
+    torch.testing.assert_close(F.cross_entropy(logits, y, weight=w), expect)
+    with pytest.raises(ValueError, match="dagger_done_weight"):
+        done_weighted(0.0, torch.device("cpu"))

@@ -10,6 +10,13 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
    digest, preset, split, features) matches, so an interrupted compare picks up where it stopped;
 3. the repeats aggregated (:func:`agents.evaluate.tables.aggregate`).
 
+With ``--archive DIR`` every evaluated repeat's small outputs (:data:`ARCHIVED` and the test records)
+are copied into ``DIR/<run folder name>/``, a folder meant for git: checkpoints live in the data
+directory, which a later machine may not have, so a repeat whose run is absent here (no ``best.pt``)
+is taken from its archived records instead of being trained again, provided their key matches in
+everything but the checkpoint digest (kept as the record of which checkpoint it was). Repeats thus
+accumulate over machines; ``compare.json`` lists which came from the archive.
+
 Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
 mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
 the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
@@ -106,6 +113,47 @@ def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: i
     return Summary.from_json(records.read_text())
 
 
+ARCHIVED = ("config.json", "result.json", "log.csv")  # a run's small outputs, besides eval-<split>/
+
+
+def archive_repeat(archive: Path, run: Path, split: str) -> Path:
+    """Copy run folder ``run``'s small outputs and its ``eval-<split>`` records into ``archive/<run name>/``."""
+    dest = archive / run.name
+    for rel in (*ARCHIVED, f"eval-{split}/summary.json", f"eval-{split}/records.json"):
+        if (run / rel).exists():
+            atomic_write(dest / rel, (run / rel).read_text())
+    return dest
+
+
+def archived_repeat(args: CompareArgs, method: str, variant: str | None, seed: int) -> tuple[Summary, Path] | None:
+    """An archived repeat's records and folder, or None if the archive has none.
+
+    Raises:
+        ValueError: the archived evaluation was made on other episodes, split, store or preset (its key
+            differs in more than the checkpoint); the message names the keys.
+    """
+    folder = Path(args.archive) / run_dirname(method, variant, seed, args.features)
+    summary, records = folder / f"eval-{args.split}" / "summary.json", folder / f"eval-{args.split}" / "records.json"
+    if not (summary.exists() and records.exists()):
+        return None
+    stored = json.loads(summary.read_text()).get("key") or {}
+    want = _eval_key(args, method, None, seed)
+    differ = sorted(k for k in want if k != "checkpoint" and stored.get(k) != want[k])
+    if differ:
+        raise ValueError(f"{summary}: archived with another {', '.join(differ)} "
+                         f"({', '.join(f'{k}={stored.get(k)!r}, now {want[k]!r}' for k in differ)}); "
+                         "retrain that repeat or remove the archived folder")
+    return Summary.from_json(records.read_text()), folder
+
+
+def _archived_note(from_archive: dict[str, list[int]]) -> str:
+    """The caption's words for the repeats taken from the archive, e.g. ``; ... bc s1/s2``."""
+    if not from_archive:
+        return ""
+    return "; from archived test records (runs of an earlier machine): " + ", ".join(
+        f"{name} s{'/s'.join(map(str, seeds))}" for name, seeds in from_archive.items())
+
+
 def compare(args: CompareArgs, progress: bool = True) -> dict:
     """Run the comparison (see the module doc); returns what ``compare.json`` holds."""
     preset = get_preset(args.preset)
@@ -115,15 +163,26 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     runs: dict[str, list[str]] = {}
     first_repeat: dict[str, Summary] = {}
     outcomes: dict[str, dict[str, float]] = {}
+    from_archive: dict[str, list[int]] = {}
     caches = RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size))
     with caches:
         for method, variant in entries(args):
             name = run_name(method, variant)
             summaries, runs[name] = [], []
             for seed in range(repeats):
+                here = (_run_folder(args, method, variant, seed) / "best.pt").exists()
+                old = archived_repeat(args, method, variant, seed) \
+                    if args.archive and method != "random" and not here else None
+                if old is not None:
+                    summaries.append(old[0])
+                    runs[name].append(str(old[1]))
+                    from_archive.setdefault(name, []).append(seed)
+                    continue
                 best = ensure_trained(args, method, variant, seed, progress)
                 summaries.append(evaluate_repeat(args, method, variant, seed, best))
                 runs[name].append(None if best is None else str(best.parent))
+                if args.archive and best is not None:
+                    archive_repeat(Path(args.archive), best.parent, args.split)
             results[name] = aggregate(summaries, seed=args.seed)
             first_repeat[name] = summaries[0]
             outcomes[name] = mean_outcomes([outcome_fractions(s.results, caches) for s in summaries])
@@ -131,11 +190,12 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
                + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else "")
-               + (f"; {args.note}" if args.note else ""))
+               + (f"; {args.note}" if args.note else "")
+               + _archived_note(from_archive))
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
-              "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "results": results,
-              "outcomes": outcomes,
+              "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "archived": from_archive,
+              "results": results, "outcomes": outcomes,
               "complexity": complexity_rows([m for m, _ in entries(args)])}
     atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
     atomic_write(out / "compare.md", markdown(results, caption) + "\n" + outcome_markdown(outcomes, caption)
@@ -149,7 +209,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
         trajectory_figure(first_repeat, preset.name, out / "trajectories.png", data=args.data_dir,
                           title=f"trajectories (first repeat), {caption}")
     for name, run in runs.items():
-        if run and run[0] is not None:
+        if run and run[0] is not None and (Path(run[0]) / "best.pt").exists():  # not for an archived repeat
             attention_maps(args, Path(run[0]) / "best.pt", first_repeat[name], out / f"attention_{name}.png",
                            f"{name}: region attention to the target (first repeat), {caption}")
     return {**record, "out": str(out)}

@@ -33,7 +33,7 @@ import torch.nn.functional as F
 from torch import nn
 from tqdm import tqdm
 
-from acrg_bullet.config import TARGET_CATEGORIES
+from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.agent import obs_to_tensors
 from agents.methods.policy import N_ACTIONS
@@ -235,6 +235,17 @@ def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[di
     return obs, actions, labels, valid
 
 
+def done_weighted(done_weight: float, device: torch.device) -> Tensor | None:
+    """Class weights of the cross-entropy: 1 for every action, ``done_weight`` for Done (None when 1)."""
+    if done_weight <= 0:
+        raise ValueError(f"dagger_done_weight must be > 0, got {done_weight}")
+    if done_weight == 1.0:
+        return None
+    w = torch.ones(N_ACTIONS, device=device)
+    w[ACTIONS.index("Done")] = done_weight
+    return w
+
+
 def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device, *,
            state: dict | None = None, on_round: OnEpoch | None = None, progress: bool = False) -> set[str]:
     """Behaviour cloning with DAgger relabelling from the path tables (see the module doc).
@@ -261,6 +272,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         sched.load_state_dict(state["scheduler"])
         data, start, touched = list(state["data"]), state["round"], dict(state.get("touched", {}))
     k = len(envs)
+    weight = done_weighted(args.dagger_done_weight, device)
     for r in range(start, args.dagger_rounds):
         beta = args.dagger_beta ** r
         t0 = time.perf_counter()
@@ -286,7 +298,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                 logits, _ = sequence_forward(model, valid_observations(obs, valid, model.observations, device),
                                              prev.to(device), v)
                 y = torch.as_tensor(labels, device=device)[v]
-                loss = F.cross_entropy(logits[v].float(), y, ignore_index=-1)
+                loss = F.cross_entropy(logits[v].float(), y, weight=weight, ignore_index=-1)
                 _check(loss, f"DAgger round {r}")
                 opt.zero_grad(set_to_none=True)
                 loss.backward()
