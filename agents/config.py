@@ -57,6 +57,8 @@ class PretrainArgs:
     lr: float = _help("Adam learning rate (3e-4 from scratch; SARPN's release used 1e-4 on an ImageNet encoder)", 3e-4)
     weight_decay: float = _help("Adam weight decay (SARPN's release: 1e-5)", 1e-5)
     lr_drops: int = _help("times the learning rate is cut by 10, evenly over the steps", 2)
+    lr_cut_at: float = _help("instead of lr_drops' even cuts, one cut by 10 after this fraction of the steps "
+                             "(e.g. 0.8; 0: the even cuts)", 0.0)
     presence_weight: float = _help("weight of the 22-way presence loss beside the depth loss (0: depth only)", 1.0)
     extra_views: int | None = _help("off-grid live views per train room (default: EXTRA_VIEWS of the preset)", None)
     views_renderer: str = _help("renderer of the extra views: auto (EGL, else TinyRenderer), egl or tiny", "auto")
@@ -67,7 +69,7 @@ class PretrainArgs:
     log_every: int = _help("steps between TensorBoard/CSV rows", 20)
     seed: int = _help("seed of sampling, augmentation and initialisation", 0)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help("bf16 autocast: auto (on CPU and CUDA), on or off", "auto")
+    bf16: str = _help("bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off", "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
@@ -110,7 +112,7 @@ class DetectorArgs:
     log_every: int = _help("steps between TensorBoard/CSV rows", 50)
     seed: int = _help("seed of sampling and initialisation", 0)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help("bf16 autocast: auto (on CPU and CUDA), on or off", "auto")
+    bf16: str = _help("bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off", "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
@@ -138,7 +140,7 @@ class FeaturesArgs:
                               "MACs than all 5 (the effect on the row means is in docs/perception.md)", 4)
     depth_map: bool = _help("also store the predicted depth map at 28 x 28 (for figures)", False)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help("bf16 autocast: auto, on or off", "auto")
+    bf16: str = _help("bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off", "auto")
     threads: int = _help("torch CPU threads (0: one per core; with several workers or Ray: per room, 0 is 1)", 0)
     workers: int = _help("rooms written at once: local processes, or the local Ray instance's CPUs (1: this "
                          "process, one batched pass over the rooms in turn)", 1)

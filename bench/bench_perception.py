@@ -28,6 +28,7 @@ from torch import nn
 from agents.perception.backbone import PresenceHead, count_macs, resnet18
 from agents.perception.depth_baselines import SmallDepthNet
 from agents.perception.sarpn import SARPN, sarpn_loss
+from agents.perception.train import native_bf16
 
 SIDE = 224
 
@@ -109,7 +110,8 @@ def main() -> None:
     print(f"CPU: {cpu_model()}, {os.cpu_count()} cores ({len(os.sched_getaffinity(0))} usable); "
           f"torch {torch.__version__}, {torch.get_num_threads()} thread(s)")
     fp32, bf16 = matmul_gflops(torch.float32), matmul_gflops(torch.bfloat16)
-    print(f"matmul 2048^2: fp32 {fp32:.0f} GFLOP/s, bf16 {bf16:.0f} GFLOP/s (x{bf16 / fp32:.1f})")
+    print(f"matmul 2048^2: fp32 {fp32:.0f} GFLOP/s, bf16 {bf16:.0f} GFLOP/s (x{bf16 / fp32:.1f}); "
+          f"--bf16 auto picks {'bf16' if native_bf16(torch.device('cpu')) else 'fp32'} here")
     builders = {"sarpn": lambda: SARPN(resnet18()), "small": SmallDepthNet, "backbone": Backbone}
     print(f"{'model':9s} {'GMAC':>5s} {'params':>7s} {'format':6s} {'dtype':5s} {'infer/s':>8s} {'train/s':>8s} "
           f"{'infer GFLOP/s':>13s}")

@@ -104,3 +104,11 @@ def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, t
     assert "from archived test records" in (tmp_path / "b" / "compare.md").read_text()
     with pytest.raises(ValueError, match="archived with another subset"):
         compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "c"), episodes=2), progress=False)
+    # records of a store made from other perception weights are not mixed in
+    summary = archive / "org-s0" / "eval-test" / "summary.json"
+    stored = json.loads(summary.read_text())
+    assert len(stored["key"]["store"]) == 16
+    stored["key"]["store"] = "0" * 16
+    summary.write_text(json.dumps(stored))
+    with pytest.raises(ValueError, match="archived with another store"):
+        compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "d")), progress=False)

@@ -29,6 +29,7 @@ from acrg_bullet.data.features import (
     list_stores,
     store_folder,
     store_is_current,
+    store_stamp,
 )
 from acrg_bullet.data.presets import get_preset
 from acrg_bullet.roomspec.io import DataFileError, DiskFullError
@@ -391,3 +392,16 @@ def test_get_is_microseconds(base):
         for s in range(2000):
             get(s % n)
         assert (time.perf_counter() - t0) / 2000 < 100e-6, name
+
+
+def test_store_stamp_names_what_the_rooms_were_made_from(tmp_path):
+    root = tmp_path / "tiny"
+    assert store_stamp(root, STORE) == ""  # no room yet
+    content = _content(ROOM, 20)
+    _write(store_folder(root, STORE, ROOM), content, {"cache": "c1", "checkpoint": "w1"})
+    first = store_stamp(root, STORE)
+    _write(store_folder(root, STORE, "Kitchen_01"), _content("Kitchen_01", 20), {"cache": "k1", "checkpoint": "w1"},
+           finish=False).close()  # an unfinished room (.part) does not count
+    assert store_stamp(root, STORE) == first and len(first) == 64
+    _write(store_folder(root, STORE, ROOM), content, {"cache": "c1", "checkpoint": "w2"})  # other weights
+    assert store_stamp(root, STORE) != first

@@ -179,3 +179,31 @@ def test_config_is_the_help(capsys):
     for f in dataclasses.fields(PretrainArgs):
         if f.name != "model":
             assert "--" + f.name.replace("_", "-") in text
+
+
+def test_lr_schedule_even_cuts_or_one_cut_at_a_fraction():
+    from agents.perception.train import lr_at
+
+    even = PretrainArgs(preset="tiny", lr=1e-3, lr_drops=2)
+    assert [lr_at(s, even, 300) for s in (0, 99, 100, 199, 200, 299)] == pytest.approx(
+        [1e-3, 1e-3, 1e-4, 1e-4, 1e-5, 1e-5])
+    late = PretrainArgs(preset="tiny", lr=1e-3, lr_drops=2, lr_cut_at=0.8)
+    assert [lr_at(s, late, 1000) for s in (0, 799, 800, 999)] == pytest.approx([1e-3, 1e-3, 1e-4, 1e-4])
+    with pytest.raises(ValueError, match="lr_cut_at 1.5"):
+        lr_at(0, PretrainArgs(preset="tiny", lr_cut_at=1.5), 10)
+
+
+def test_bf16_auto_follows_the_hardware(monkeypatch):
+    from agents.perception import train as pt
+
+    cpu = torch.device("cpu")
+    for native in (False, True):
+        monkeypatch.setattr(pt, "native_bf16", lambda device, n=native: n)
+        with pt.autocast(cpu, "auto"):
+            assert torch.is_autocast_enabled("cpu") is native  # AVX2-only CPUs emulate bf16: off
+        with pt.autocast(cpu, "on"):
+            assert torch.is_autocast_enabled("cpu")
+        with pt.autocast(cpu, "off"):
+            assert not torch.is_autocast_enabled("cpu")
+    with pytest.raises(ValueError, match="bf16 'yes'"):
+        pt.autocast(cpu, "yes")

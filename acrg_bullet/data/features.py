@@ -195,6 +195,20 @@ def _read_json(path: Path) -> dict | None:
     return out if isinstance(out, dict) else None
 
 
+def store_stamp(preset_root: str | os.PathLike, store: str) -> str:
+    """One digest of what a store's rooms were made from (their ``stamps``: checkpoint, detector, caches).
+
+    Two stores with the same stamp hold features of the same weights, detector and caches; ``""`` when
+    the store has no room yet.
+    """
+    root = features_root(preset_root, store)
+    rooms = sorted(d for d in root.iterdir() if d.is_dir() and not d.name.endswith(".part")) if root.is_dir() else []
+    stamps = {d.name: (_read_json(d / META) or {}).get("stamps") for d in rooms}
+    if not stamps:
+        return ""
+    return hashlib.sha256(json.dumps(stamps, sort_keys=True).encode()).hexdigest()
+
+
 def file_digest(path: Path) -> str:
     """SHA-256 of a file's bytes (hex)."""
     with open(path, "rb") as f:

@@ -14,7 +14,9 @@ With ``--archive DIR`` every evaluated repeat's small outputs (:data:`ARCHIVED` 
 are copied into ``DIR/<run folder name>/``, a folder meant for git: checkpoints live in the data
 directory, which a later machine may not have, so a repeat whose run is absent here (no ``best.pt``)
 is taken from its archived records instead of being trained again, provided their key matches in
-everything but the checkpoint digest (kept as the record of which checkpoint it was). Repeats thus
+everything but the checkpoint digest (kept as the record of which checkpoint it was): the same episodes,
+split and feature store (:func:`~acrg_bullet.data.features.store_stamp`: the same perception weights,
+detector and caches). Repeats thus
 accumulate over machines; ``compare.json`` lists which came from the archive.
 
 Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
@@ -37,7 +39,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 from acrg_bullet.data.cache import CacheSettings
-from acrg_bullet.data.features import file_digest
+from acrg_bullet.data.features import file_digest, store_stamp
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
@@ -96,7 +98,8 @@ def _eval_key(args: CompareArgs, method: str, checkpoint: Path | None, seed: int
     root = data_dir(args.data_dir) / args.preset
     return {"method": method, "preset": args.preset, "split": args.split, "features": args.features,
             "checkpoint": None if checkpoint is None else file_digest(checkpoint)[:16],
-            "episodes": file_digest(root / f"episodes_{args.split}.json")[:16], "subset": args.episodes, "seed": seed}
+            "episodes": file_digest(root / f"episodes_{args.split}.json")[:16], "subset": args.episodes, "seed": seed,
+            "store": store_stamp(root, args.features)[:16]}
 
 
 def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, checkpoint: Path | None

@@ -136,11 +136,21 @@ def pick_device(name: str) -> torch.device:
     return torch.device(name)
 
 
+def native_bf16(device: torch.device) -> bool:
+    """Whether bf16 has fast kernels on ``device``: a CUDA GPU that supports it, or a CPU for which oneDNN has
+    bf16 kernels (AVX-512 or AMX). An AVX2-only CPU emulates bf16: on an AVX2 EPYC a SARPN step took 54 s
+    under autocast (``bench/bench_perception.py`` measures both)."""
+    if device.type == "cuda":
+        return torch.cuda.is_bf16_supported()
+    return device.type == "cpu" and bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+
+
 def autocast(device: torch.device, bf16: str):
-    """bf16 autocast on CPU (AMX) and CUDA unless ``bf16 == "off"`` (bench/bench_perception.py measures it)."""
+    """bf16 autocast: ``on``, ``off``, or ``auto``: where the device runs bf16 natively (:func:`native_bf16`)."""
     if bf16 not in ("auto", "on", "off"):
         raise ValueError(f"bf16 {bf16!r}; expected auto, on or off")
-    return torch.autocast(device.type, dtype=torch.bfloat16, enabled=bf16 != "off")
+    enabled = bf16 == "on" or (bf16 == "auto" and native_bf16(device))
+    return torch.autocast(device.type, dtype=torch.bfloat16, enabled=enabled)
 
 
 def set_threads(n: int) -> None:
@@ -153,7 +163,11 @@ def run_folder(args: PretrainArgs) -> Path:
 
 
 def lr_at(step: int, args: PretrainArgs, steps: int) -> float:
-    """Step decay: ``lr / 10**k`` after the k-th of ``lr_drops`` even cuts."""
+    """Step decay: ``lr / 10**k`` after the k-th of ``lr_drops`` even cuts, or one cut at ``lr_cut_at`` x steps."""
+    if not 0.0 <= args.lr_cut_at < 1.0:
+        raise ValueError(f"lr_cut_at {args.lr_cut_at}; expected a fraction of the steps in [0, 1)")
+    if args.lr_cut_at > 0:
+        return args.lr * (0.1 if step >= args.lr_cut_at * steps else 1.0)
     k = min(args.lr_drops, step * (args.lr_drops + 1) // max(steps, 1))
     return args.lr * 0.1**k
 
