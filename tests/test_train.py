@@ -338,7 +338,9 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
             got = TrainArgs(method=method, preset=preset).resolved()
             assert all(getattr(got, k) == v for k, v in over.items() if not (method == "bc" and k == "episodes"))
     assert TrainArgs(method="org", preset="mini", dagger_rounds=2).resolved().dagger_rounds == 2  # flags win
-    assert TrainArgs(method="vtnet", preset="mini").resolved().dagger_episodes == TRAIN_SCALE["mini"]["dagger_episodes"]
+    assert "tiny" not in METHOD_SCALE  # a preset without method entries: TRAIN_SCALE's values for every method
+    assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
+    assert TrainArgs(method="vtnet", preset="mini").resolved().dagger_done_weight == 3.0  # VTNET_MINI
 
 
 def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path):
