@@ -16,8 +16,8 @@ directory, which a later machine may not have, so a repeat whose run is absent h
 is taken from its archived records instead of being trained again, provided their key matches in
 everything but the checkpoint digest (kept as the record of which checkpoint it was): the same episodes,
 split and feature store (:func:`~acrg_bullet.data.features.store_stamp`: the same perception weights,
-detector and caches). Repeats thus
-accumulate over machines; ``compare.json`` lists which came from the archive.
+detector and caches). Repeats thus accumulate over machines; ``compare.json`` lists which came from
+the archive.
 
 Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
 mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
