@@ -44,6 +44,7 @@ def test_pretrain_writes_its_run_folder(perception_run):
     m = json.loads((out / "metrics.json").read_text())
     assert m == json.loads(json.dumps(result))
     assert m["steps"] == STEPS and m["extra_views"] == 2 * 2  # two train rooms in tiny
+    assert m["bf16_used"] is bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())  # auto: what ran, recorded
     for key in ("AbsRel", "RMSE", "delta1"):
         assert np.isfinite(m["depth"][key]) and np.isfinite(m["mean_depth_baseline"][key])
     assert 0 <= m["backbone"]["presence_map"] <= 1

@@ -40,7 +40,15 @@ from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.model import DETRHead
 from agents.perception.learned import postprocess
-from agents.perception.train import NonFiniteLoss, _log_row, _tensorboard, autocast, pick_device, set_threads
+from agents.perception.train import (
+    NonFiniteLoss,
+    _log_row,
+    _tensorboard,
+    autocast,
+    bf16_used,
+    pick_device,
+    set_threads,
+)
 
 log = logging.getLogger(__name__)
 
@@ -282,7 +290,7 @@ def _final_report(args: DetectorArgs, preset: Preset, root: Path, out: Path, dev
               "test": evaluate_map(net, test, ks, device, args.bf16), "train_images_per_s": round(train_rate, 1),
               "inference_images_per_s": round(infer_rate, 1), "weights_hash": weights_hash(ck["state"]),
               "threads": torch.get_num_threads(), "device": str(device), "bf16": args.bf16,
-              "parameters": sum(p.numel() for p in net.parameters())}
+              "bf16_used": bf16_used(device, args.bf16), "parameters": sum(p.numel() for p in net.parameters())}
     test.close()
     (out / "metrics.json").write_text(json.dumps(result, indent=1) + "\n")
     return result

@@ -145,12 +145,16 @@ def native_bf16(device: torch.device) -> bool:
     return device.type == "cpu" and bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
 
 
-def autocast(device: torch.device, bf16: str):
-    """bf16 autocast: ``on``, ``off``, or ``auto``: where the device runs bf16 natively (:func:`native_bf16`)."""
+def bf16_used(device: torch.device, bf16: str) -> bool:
+    """What ``--bf16 auto|on|off`` means on ``device``: ``auto`` is on where bf16 is native (:func:`native_bf16`)."""
     if bf16 not in ("auto", "on", "off"):
         raise ValueError(f"bf16 {bf16!r}; expected auto, on or off")
-    enabled = bf16 == "on" or (bf16 == "auto" and native_bf16(device))
-    return torch.autocast(device.type, dtype=torch.bfloat16, enabled=enabled)
+    return bf16 == "on" or (bf16 == "auto" and native_bf16(device))
+
+
+def autocast(device: torch.device, bf16: str):
+    """bf16 autocast where :func:`bf16_used` says so."""
+    return torch.autocast(device.type, dtype=torch.bfloat16, enabled=bf16_used(device, bf16))
 
 
 def set_threads(n: int) -> None:
@@ -383,7 +387,8 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
                     "train_seconds": round(train_time, 1), "train_samples": len(train),
                     "extra_views": train.n_views, "view_renderers": train.view_renderers,
                     "test_states": len(ks_test), "weights_hash": weights_hash(ck["state"]),
-                    "threads": torch.get_num_threads(), "device": str(device), "bf16": args.bf16}
+                    "threads": torch.get_num_threads(), "device": str(device), "bf16": args.bf16,
+                    "bf16_used": bf16_used(device, args.bf16)}
     if net.depth is not None:
         result["depth"] = evaluate_depth(net, test, ks_test, device, args.bf16)
         shown = ks_test[np.linspace(0, len(ks_test) - 1, min(4, len(ks_test))).astype(int)]
