@@ -28,6 +28,9 @@ PRETRAIN_BUDGET = {"tiny": 4, "mini": 1000, "mini-wide": 1000, "paper": 250_000}
 EXTRA_VIEWS = {"tiny": 4, "mini": 400, "mini-wide": 400, "paper": 1000}
 
 
+BF16_HELP = "bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off"
+
+
 def _help(text: str, default: Any = dataclasses.MISSING) -> Any:
     if isinstance(default, list):  # a mutable default: each instance gets its own copy
         return field(default_factory=lambda: list(default), metadata={"help": text})
@@ -69,7 +72,7 @@ class PretrainArgs:
     log_every: int = _help("steps between TensorBoard/CSV rows", 20)
     seed: int = _help("seed of sampling, augmentation and initialisation", 0)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help("bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off", "auto")
+    bf16: str = _help(BF16_HELP, "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
@@ -112,7 +115,7 @@ class DetectorArgs:
     log_every: int = _help("steps between TensorBoard/CSV rows", 50)
     seed: int = _help("seed of sampling and initialisation", 0)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help("bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off", "auto")
+    bf16: str = _help(BF16_HELP, "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
@@ -140,7 +143,7 @@ class FeaturesArgs:
                               "MACs than all 5 (the effect on the row means is in docs/perception.md)", 4)
     depth_map: bool = _help("also store the predicted depth map at 28 x 28 (for figures)", False)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help("bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off", "auto")
+    bf16: str = _help(BF16_HELP, "auto")
     threads: int = _help("torch CPU threads (0: one per core; with several workers or Ray: per room, 0 is 1)", 0)
     workers: int = _help("rooms written at once: local processes, or the local Ray instance's CPUs (1: this "
                          "process, one batched pass over the rooms in turn)", 1)
