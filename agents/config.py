@@ -22,10 +22,10 @@ T = TypeVar("T")
 # (1,000 steps took 33 min at 2 threads, docs/perception.md). paper: about 14 epochs over the paper
 # preset's ~284,000 train samples (204,000 cached states + 80,000 extra views), for a GPU box (SARPN's
 # release: 20 epochs from an ImageNet encoder).
-PRETRAIN_BUDGET = {"tiny": 4, "mini": 1000, "mini-wide": 1000, "paper": 250_000}
+PRETRAIN_BUDGET = {"tiny": 4, "demo": 1000, "mini": 1000, "mini-wide": 1000, "paper": 250_000}
 # Off-grid views rendered live per train room, added to the cached states (see perception/views.py): in
 # mini, 400 per room add 14 % to the 33,440 train states. Their gain on depth is not measured yet.
-EXTRA_VIEWS = {"tiny": 4, "mini": 400, "mini-wide": 400, "paper": 1000}
+EXTRA_VIEWS = {"tiny": 4, "demo": 400, "mini": 400, "mini-wide": 400, "paper": 1000}
 
 
 BF16_HELP = "bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off"
@@ -82,7 +82,7 @@ class PretrainArgs:
 # here; a first measurement beside a 2-worker build gave 2.3 s per step at one thread with bf16 (1.0
 # s forward + backward each), so at 2 threads on a quiet machine it should fit: re-measure before
 # relying on it. paper: for a GPU box.
-DETECTOR_BUDGET = {"tiny": 4, "mini": 6000, "mini-wide": 6000, "paper": 150_000}
+DETECTOR_BUDGET = {"tiny": 4, "demo": 6000, "mini": 6000, "mini-wide": 6000, "paper": 150_000}
 
 
 @dataclass
@@ -173,6 +173,7 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
+TRAIN_SCALE["demo"] = TRAIN_SCALE["mini"]  # `acrg-bench demo` cuts it further (agents/demo.py)
 
 # Per preset and method, what replaces TRAIN_SCALE's values: the recipes measured in docs/training.md.
 # On mini, ORG memorised the 6 x 128-episode DAgger set (0.96 of the expert's actions, 0.13 val success);
@@ -192,7 +193,7 @@ METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
     "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
              "acrg": ACRG_MINI},
 }
-METHOD_SCALE["mini-wide"] = METHOD_SCALE["mini"]
+METHOD_SCALE["mini-wide"] = METHOD_SCALE["demo"] = METHOD_SCALE["mini"]
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
 
@@ -341,14 +342,14 @@ class CompareArgs:
 class DemoArgs:
     """``acrg-bench demo``: the pipeline end to end (build, pretrain, features, train, compare) on a demo budget."""
 
-    preset: str = _help("preset (the demo's budget is sized for mini)", "mini")
+    preset: str = _help("preset (the demo's budget is sized for demo: 12 of mini's rooms)", "demo")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str = _help("folder for the pictures, the results and stages.json", "out/demo")
     methods: list[str] = _help("methods trained and compared", ["random", "bc", "org", "vtnet", "acrg"])
     pretrain_steps: int = _help("SARPN pretraining steps (batch 16)", 120)
     train_minutes: float = _help("wall-clock budget of each method's training, imitation included", 3.0)
     episodes: int = _help("test episodes evaluated per method, spread over the test rooms", 80)
-    workers: int = _help("parallel cache builders", 2)
+    workers: int = _help("parallel cache builders and feature writers (processes)", 2)
     threads: int = _help("torch CPU threads (0: one per core)", 0)
 
 

@@ -187,3 +187,16 @@ def test_mini_wide_is_mini_with_more_train_rooms():
         assert wide.split_rooms(split) == mini.split_rooms(split)
     assert set(mini.split_rooms("train")) < set(wide.split_rooms("train")) and len(wide.split_rooms("train")) == 40
     assert (wide.size, wide.episodes_per_room) == (mini.size, mini.episodes_per_room)
+
+
+def test_demo_is_a_subset_of_mini_with_its_val_and_test_rooms():
+    """The preset of `make demo`: mini's val/test rooms, one of its train rooms per type, mini's size and episodes."""
+    from acrg_bullet.config import ROOM_TYPES
+    from acrg_bullet.data.presets import get_preset
+
+    mini, demo = get_preset("mini"), get_preset("demo")
+    assert set(demo.rooms) < set(mini.rooms)
+    for split in ("val", "test"):
+        assert demo.split_rooms(split) == mini.split_rooms(split)
+    assert demo.split_rooms("train") == [f"{t}_02" for t in ROOM_TYPES]
+    assert (demo.size, demo.episodes_per_room) == (mini.size, mini.episodes_per_room)

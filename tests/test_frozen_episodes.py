@@ -211,3 +211,14 @@ def test_the_committed_sets_match_the_room_set(name, per_room):
         assert {r: f.made_from["rooms"][r]["spec_hash"] for r in rooms} == \
             {r: manifest["rooms"][r]["hash"] for r in rooms}
         assert f.made_from["cache_settings"]["size"] == preset.size and f.made_from["seed"] == EPISODE_SEED
+
+
+def test_the_demo_preset_takes_minis_frozen_episodes():
+    """The demo preset's val/test rooms are mini's, so its episodes are mini's frozen files, checked like them."""
+    assert frozen_paths("demo") == frozen_paths("mini") is not None
+    demo = get_preset("demo")
+    for split, path in frozen_paths("demo").items():
+        rooms = load_episode_file(path, split).made_from["rooms"]
+        assert set(demo.split_rooms(split)) <= set(rooms)
+    with pytest.raises(ValueError, match="frozen episodes of preset 'mini'"):
+        freeze_folder("demo")

@@ -410,3 +410,13 @@ def test_dagger_done_weight_scales_the_done_labels_only():
     torch.testing.assert_close(F.cross_entropy(logits, y, weight=w), expect)
     with pytest.raises(ValueError, match="dagger_done_weight"):
         done_weighted(0.0, torch.device("cpu"))
+
+
+def test_every_preset_has_its_budgets():
+    """A preset added to acrg_bullet's PRESETS needs its budgets here, or its commands fail with a KeyError."""
+    from acrg_bullet.data.presets import PRESETS
+    from agents.config import DETECTOR_BUDGET, EXTRA_VIEWS, PRETRAIN_BUDGET, TRAIN_SCALE
+    from agents.evaluate.compare import DEFAULT_REPEATS
+
+    for table in (PRETRAIN_BUDGET, EXTRA_VIEWS, DETECTOR_BUDGET, TRAIN_SCALE, DEFAULT_REPEATS):
+        assert set(table) == set(PRESETS)

@@ -338,14 +338,27 @@ def frozen_paths(preset: str, override: str | os.PathLike | None = None) -> dict
     """``{split: path}`` of the preset's frozen val/test files, or None when the preset has none.
 
     A preset with one of the two files is returned too, so that reading the other names it as missing.
+    A preset with ``frozen_from`` (``demo``) takes that preset's files.
     """
-    folder = episodes_dir(override) / preset
+    folder = episodes_dir(override) / _frozen_owner(preset)
     paths = {s: folder / f"episodes_{s}.json" for s in EVAL_SPLITS}
     return paths if any(p.is_file() for p in paths.values()) else None
 
 
+def _frozen_owner(preset: str) -> str:
+    """The preset whose ``episodes/`` subfolder holds ``preset``'s frozen files."""
+    from acrg_bullet.data.presets import PRESETS
+
+    known = PRESETS.get(preset)
+    return (known.frozen_from if known is not None else None) or preset
+
+
 def freeze_folder(preset: str, override: str | os.PathLike | None = None) -> Path:
-    """Where ``--freeze-episodes`` writes the preset's files; refuses the copy inside an installed package."""
+    """Where ``--freeze-episodes`` writes the preset's files; refuses the copy inside an installed package,
+    and a preset that takes another's frozen files."""
+    if _frozen_owner(preset) != preset:
+        raise ValueError(f"preset {preset!r} takes the frozen episodes of preset {_frozen_owner(preset)!r}; "
+                         f"freeze that one (--preset {_frozen_owner(preset)})")
     root = episodes_dir(override)
     if root.resolve() == (PACKAGED / "episodes").resolve():
         raise ValueError(f"{root}: the frozen episodes inside the installed package are not written; freeze into "

@@ -1,8 +1,8 @@
-"""``make demo``: the whole pipeline that exists so far, end to end on the ``mini`` preset.
+"""``acrg-bench demo-sim``: the simulator's part of ``make demo`` (``agents.demo`` runs it as its first stage).
 
 1. verify the committed room set against its manifest; 2. regenerate a sample of rooms and
-compare bytes; 3. build the mini preset's offline caches and episode files (resumable);
-4. evaluate the reference agents (random, shortest path) on the mini test episodes;
+compare bytes; 3. build the preset's offline caches and episode files (resumable);
+4. evaluate the reference agents (random, shortest path) on the preset's test episodes;
 5. draw one room per type and one episode.
 """
 
@@ -78,7 +78,7 @@ def demo(out: Path, rooms: tuple[str, ...] = DEMO_ROOMS, preset: str = "mini", w
     for r in results:
         for w in r["warnings"]:
             print(f"      WARNING {w}")
-    # 4. reference agents on the test episodes (a reduced-scale run: the mini preset)
+    # 4. reference agents on the test episodes (a reduced-scale run below paper)
     env = ObjectNavEnv(preset, "test", observations=("detections",), data_dir=data_dir)
     print(f"[4/{STEPS}] reference policies on {len(env.episodes)} {preset} test episodes (reduced scale):")
     print(f"      {'policy':<14} {'SR':>6} {'SPL':>6} {'SR L>=5':>8} {'SPL L>=5':>9}")

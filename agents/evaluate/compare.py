@@ -54,7 +54,7 @@ from agents.methods.registry import run_dirname, run_name
 from agents.train.curves import plot_curves, read_run
 
 log = logging.getLogger(__name__)
-DEFAULT_REPEATS = {"tiny": 1, "mini": 3, "mini-wide": 3, "paper": 5}
+DEFAULT_REPEATS = {"tiny": 1, "demo": 1, "mini": 3, "mini-wide": 3, "paper": 5}
 
 
 def entries(args: CompareArgs) -> list[tuple[str, str | None]]:

@@ -172,7 +172,11 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
     else:
         done, total, weights = 0, 0, None
         bar = tqdm(total=len(rooms), desc=f"features {store.name}", unit="room", disable=not progress)
-        jobs = [(args, str(root), str(ck), room, str(store)) for room in rooms]
+        # the largest rooms first, so that no worker is left with a big one at the end (LivingRoom_03: 6,544
+        # states, Bathroom_02: 912); the cache file's size stands in for its state count
+        sizes = {r: cache_path(root, r).stat().st_size if cache_path(root, r).exists() else 0 for r in rooms}
+        by_size = sorted(rooms, key=lambda r: -sizes[r])
+        jobs = [(args, str(root), str(ck), room, str(store)) for room in by_size]
         for r in map_rooms(_extract_job, jobs, backend, cpus_per_job=max(args.threads, 1)):
             done, total, weights = done + r["computed"], total + r["states"], r["weights"]
             bar.set_postfix_str(f"{r['room']}: {r['computed']} states")
