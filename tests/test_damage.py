@@ -232,6 +232,20 @@ def test_atomic_write_on_a_full_disk_keeps_the_old_file(tmp_path, monkeypatch):
     assert path.read_text() == "old\n" and [p.name for p in tmp_path.iterdir()] == ["a.json"]
 
 
+def test_atomic_write_gives_the_mode_of_a_plain_open_and_keeps_an_old_files(tmp_path):
+    """Not mkstemp's 0600: results written for a group stay readable by it."""
+    old = os.umask(0o022)
+    try:
+        atomic_write(tmp_path / "new.json", "{}\n")
+        assert (tmp_path / "new.json").stat().st_mode & 0o777 == 0o644
+        (tmp_path / "kept.json").write_text("old\n")
+        (tmp_path / "kept.json").chmod(0o640)
+        atomic_write(tmp_path / "kept.json", "new\n")
+        assert (tmp_path / "kept.json").stat().st_mode & 0o777 == 0o640
+    finally:
+        os.umask(old)
+
+
 def test_a_cache_build_on_a_full_disk_keeps_the_old_cache(tiny_data, tmp_path, monkeypatch):
     out = tmp_path / "tiny"
     out.mkdir()

@@ -51,6 +51,16 @@ def disk_full(path: Path, err: OSError, kept: str) -> DiskFullError:
     return e
 
 
+def file_mode(path: Path) -> int:
+    """The permission bits for a new version of ``path``: the old file's, else 0666 less the umask."""
+    try:
+        return path.stat().st_mode & 0o7777
+    except FileNotFoundError:
+        mask = os.umask(0)
+        os.umask(mask)
+        return 0o666 & ~mask
+
+
 def atomic_write(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` atomically (readers see the old file or the new one, never a mix).
 
@@ -60,6 +70,7 @@ def atomic_write(path: Path, text: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
+        os.fchmod(fd, file_mode(path))  # mkstemp makes 0600: the file gets the mode a plain open() would give
         with os.fdopen(fd, "w") as f:
             f.write(text)
             f.flush()
