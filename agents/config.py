@@ -233,7 +233,8 @@ class TrainArgs:
     entropy: float = _help("entropy bonus weight", 0.01)
     value_weight: float = _help("value loss weight (loss = policy + value_weight x value)", 0.5)
     grad_clip: float = _help("gradient norm clip of each A3C update", 100.0)
-    bf16: str = _help("bf16 autocast of the learning pass: on or off (bench/bench_train.py measures both)", "off")
+    bf16: str = _help(BF16_HELP + "; of the learning pass, off by default: its small matrices gain little "
+                      "(bench/bench_train.py measures both)", "off")
     learn_chunk: int = _help("frames per checkpointed chunk of the learning pass beyond which the visual part is "
                              "recomputed in the backward: bounds a worker's memory, about 8 MB per ACRG frame and "
                              "15 per VTNet frame (0: no bound)", 32)

@@ -42,12 +42,12 @@ from agents.perception.detr.model import DETRHead
 from agents.perception.learned import postprocess
 from agents.perception.train import (
     NonFiniteLoss,
-    _log_row,
-    _tensorboard,
     autocast,
     bf16_used,
+    log_row,
     pick_device,
     set_threads,
+    tensorboard_writer,
 )
 
 log = logging.getLogger(__name__)
@@ -221,7 +221,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     train = DetectionSamples(preset, root, "train", args.features)
     val = DetectionSamples(preset, root, "val", args.features)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
-    tb = _tensorboard(out / "tb")
+    tb = tensorboard_writer(out / "tb")
     csv_path = out / "log.csv"
 
     def checkpoint(path: Path) -> None:
@@ -257,11 +257,11 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
         if step % args.log_every == 0 or step == steps:
             row = {"step": step, "loss": loss.item(), "lr": opt.param_groups[0]["lr"],
                    "images_per_s": seen / (time.perf_counter() - t0), **terms}
-            _log_row(tb, csv_path, row, "train")
+            log_row(tb, csv_path, row, "train")
             bar.set_postfix(loss=f"{row['loss']:.3f}")
         if step % args.val_every == 0 or step == steps:
             metrics = evaluate_map(net, val, ks_val, device, args.bf16)
-            _log_row(tb, csv_path, {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}, "val")
+            log_row(tb, csv_path, {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}, "val")
             if metrics["mAP"] > best["mAP"]:
                 best = {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}
                 checkpoint(out / "best.pt")

@@ -297,7 +297,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer)
     val = PerceptionSamples(preset, root, "val")
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
-    tb = _tensorboard(out / "tb")
+    tb = tensorboard_writer(out / "tb")
     csv_path = out / "log.csv"
 
     def checkpoint(path: Path) -> None:
@@ -341,11 +341,11 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if step % args.log_every == 0 or step == steps:
             row = {"step": step, "loss": loss.item(), "lr": opt.param_groups[0]["lr"],
                    "images_per_s": seen / (time.perf_counter() - t0), **{k: v.item() for k, v in terms.items()}}
-            _log_row(tb, csv_path, row, "train")
+            log_row(tb, csv_path, row, "train")
             bar.set_postfix(loss=f"{row['loss']:.3f}")
         if step % args.val_every == 0 or step == steps:
             metrics = _validate(net, val, ks_val, device, args)
-            _log_row(tb, csv_path, {"step": step, **metrics}, "val")
+            log_row(tb, csv_path, {"step": step, **metrics}, "val")
             # selection on val: depth AbsRel, or (backbone alone) the presence mAP; lower is better
             score = metrics["AbsRel"] if "AbsRel" in metrics else -metrics["presence_map"]
             if score < best["score"]:
@@ -406,7 +406,7 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
     return result
 
 
-def _tensorboard(folder: Path):
+def tensorboard_writer(folder: Path):
     try:
         from torch.utils.tensorboard import SummaryWriter
     except ImportError:  # tensorboard is a dependency; a broken install should not stop a run
@@ -415,7 +415,7 @@ def _tensorboard(folder: Path):
     return SummaryWriter(str(folder))
 
 
-def _log_row(tb, csv_path: Path, row: dict, group: str) -> None:
+def log_row(tb, csv_path: Path, row: dict, group: str) -> None:
     if tb is not None:
         for k, v in row.items():
             if k != "step" and isinstance(v, (int, float)):

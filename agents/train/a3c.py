@@ -34,7 +34,7 @@ import queue
 import time
 import traceback
 from collections.abc import Callable, Iterable, Mapping
-from contextlib import contextmanager, nullcontext
+from contextlib import contextmanager
 
 import numpy as np
 import torch
@@ -44,7 +44,7 @@ from torch import nn
 
 from agents.config import TrainArgs
 from agents.methods.registry import build
-from agents.perception.train import pick_device, set_threads
+from agents.perception.train import autocast, pick_device, set_threads
 from agents.train.rollout import (
     LockstepEnvs,
     RolloutResult,
@@ -212,7 +212,7 @@ class A3CWorker:
         stats.act_seconds = t1 - t0
         valid = torch.as_tensor(ro.valid, device=self.device)
         warmup = index * a.envs < (a.critic_warmup or 0)
-        with _autocast(self.device, a.bf16), _only_critic_learns(self.model, warmup):
+        with autocast(self.device, a.bf16), _only_critic_learns(self.model, warmup):
             logits, values = sequence_forward(self.model, valid_observations(ro.obs, ro.valid, self.model.observations,
                                                                              self.device),
                                               previous_actions(ro.actions).to(self.device), valid, a.learn_chunk)
@@ -271,12 +271,6 @@ def _release_heap() -> None:
 
 
 _MALLOC_TRIM = None  # glibc's malloc_trim, looked up once (False where there is none)
-
-
-def _autocast(device: torch.device, bf16: str):
-    if bf16 not in ("on", "off"):
-        raise ValueError(f"bf16 {bf16!r}; expected on or off")
-    return torch.autocast(device.type, dtype=torch.bfloat16) if bf16 == "on" else nullcontext()
 
 
 # --- the local backend --------------------------------------------------------------------------------
