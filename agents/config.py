@@ -368,13 +368,24 @@ def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...
             p.add_argument("--no-" + f.name.replace("_", "-"), dest=f.name, action="store_false", help=text)
         elif kind == "bool":
             p.add_argument(name, action="store_true", help=text)
-        elif kind.startswith("list"):
-            p.add_argument(name, nargs="+", default=default, help=text)
+        elif kind.startswith("list"):  # space- or comma-separated: --methods org vtnet, --methods org,vtnet
+            p.add_argument(name, nargs="+", type=_comma_list, action=_Flatten, default=default, help=text)
         else:
             typ = int if kind.startswith("int") else float if kind.startswith("float") else str
             shown = "" if default is None else f" (default: {default})"
             p.add_argument(name, type=typ, default=default, help=text + shown)
     return p
+
+
+def _comma_list(text: str) -> list[str]:
+    return [part for part in text.split(",") if part]
+
+
+class _Flatten(argparse.Action):
+    """``nargs="+"`` of comma lists, flattened: ``org,vtnet acrg`` -> ``["org", "vtnet", "acrg"]``."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, [item for group in values for item in group])
 
 
 def from_namespace(cls: type[T], ns: argparse.Namespace, **override: Any) -> T:

@@ -420,3 +420,16 @@ def test_every_preset_has_its_budgets():
 
     for table in (PRETRAIN_BUDGET, EXTRA_VIEWS, DETECTOR_BUDGET, TRAIN_SCALE, DEFAULT_REPEATS):
         assert set(table) == set(PRESETS)
+
+
+def test_list_options_take_spaces_or_commas():
+    """`--methods org,vtnet,acrg` (as the docs write it) and `--methods org vtnet acrg` mean the same."""
+    import argparse
+
+    from agents.config import CompareArgs, add_arguments, from_namespace
+
+    p = add_arguments(argparse.ArgumentParser(), CompareArgs)
+    for argv in (["--methods", "org,vtnet,acrg"], ["--methods", "org", "vtnet", "acrg"],
+                 ["--methods", "org,", "vtnet,acrg"]):
+        assert from_namespace(CompareArgs, p.parse_args(argv)).methods == ["org", "vtnet", "acrg"]
+    assert from_namespace(CompareArgs, p.parse_args([])).methods == CompareArgs().methods
