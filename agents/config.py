@@ -254,6 +254,9 @@ class TrainArgs:
     dagger_episodes: int | None = _scale("episodes collected per DAgger round")
     dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
+    dagger_lr_pretrained: float = _help("AdamW learning rate in DAgger of the parameters that attention pretraining "
+                                        "trained (0: dagger_lr), so that DAgger's fresh policy does not wash out "
+                                        "the pretrained transformer, as A3C's lr_pretrained", 0.0)
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
     dagger_action_dropout: float = _help("DAgger: probability that a step's previous action is hidden (zeros) in "
                                          "training, so that the policy cannot just repeat the expert's last "
@@ -275,7 +278,8 @@ class TrainArgs:
     checkpoint_every: int | None = _scale("A3C episodes between checkpoints (last.pt)")
     log_every: int | None = _scale("A3C episodes between TensorBoard/CSV rows")
     time_limit: float | None = _scale("wall-clock budget of the whole run in minutes, imitation included (0: "
-                                      "none): A3C stops after the rollout that crosses it, then validates")
+                                      "none): A3C stops after the rollout that crosses it, then validates; imitation itself is "
+                                      "never cut, so a run can pass it by its imitation stages' overrun")
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
     def resolved(self) -> TrainArgs:

@@ -113,9 +113,10 @@ def _features(args: DemoArgs, checkpoint: Path, threads: int) -> None:
 
 def _train(args: DemoArgs, method: str, runs: Path, threads: int) -> None:
     from agents.config import TrainArgs
+    from agents.methods.registry import run_dirname
     from agents.train.run import train
 
-    run = runs / f"{method}-s0"
+    run = runs / run_dirname(method, None, 0, STORE)  # the folder compare looks in for a finished run
     if (run / "result.json").exists():
         print(f"reusing {run} (finished)")
         return

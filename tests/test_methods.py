@@ -19,7 +19,7 @@ from agents.methods.vtnet import VTNetVisual, top_per_label
 from agents.perception.detect import DETR_PAD_ROW, NO_OBJECT
 
 torch.set_num_threads(1)
-NETWORKS = [("org", None), ("vtnet", None), ("vtnet", "vtnet-release"), ("bc", None)]
+NETWORKS = [("org", None), ("vtnet", None), ("vtnet", "vtnet-release"), ("vtnet", "vtnet-image"), ("bc", None)]
 
 
 def make_obs(n: int, seed: int = 0, empty: bool = False) -> dict[str, np.ndarray]:
@@ -185,6 +185,20 @@ def test_vtnet_uses_the_shared_transformer(models):
         assert torch.equal(visual.global_descriptor.position, sine_position_embedding(7, 256))
     uneven = Transformer(256, 4, 1, decoder_layers=3)
     assert len(uneven.encoder) == 1 and len(uneven.decoder) == 3
+    assert component_parameters(models[("vtnet", "vtnet-image")]) == component_parameters(models[("vtnet", None)])
+
+
+def test_vtnet_sees_the_frame_without_detections_only_in_vtnet_image(models):
+    """The release's decoder input is zeros: with no detection rows its output ignores the frame; vtnet-image's not."""
+    obs = tensors(make_obs(2, seed=4, empty=True))
+    other = dict(obs, resnet=obs["resnet"].flip(0))  # the two states swap frames, nothing else
+    prev = one_hot_actions(torch.tensor([0, 0]))
+    with torch.no_grad():
+        for variant, blind in ((None, True), ("vtnet-image", False)):
+            visual = models[("vtnet", variant)].visual
+            x, y = visual(obs, prev), visual(other, prev)
+            assert torch.allclose(x[0], x[1], atol=1e-5) is blind  # the same empty rows: the frame alone differs
+            assert torch.allclose(x, y, atol=1e-5) is blind
 
 
 def test_target_inputs():
@@ -237,7 +251,7 @@ def test_obs_to_tensors():
 
 def test_registry_names_and_errors():
     assert METHODS == ("random", "bc", "org", "vtnet", "acrg")
-    assert variants("vtnet") == ["vtnet", "vtnet-release"]
+    assert variants("vtnet") == ["vtnet", "vtnet-release", "vtnet-image"]
     with pytest.raises(ValueError, match="random, bc, org, vtnet, acrg"):
         build("savn")
     with pytest.raises(ValueError, match="vtnet, vtnet-release"):

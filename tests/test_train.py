@@ -279,12 +279,14 @@ def test_attention_then_dagger_then_a3c_within_a_time_limit(tiny_store, tmp_path
     assert plot_curves([run], tmp_path / "curves.png").stat().st_size > 10_000
 
 
-def test_resume_across_the_imitation_stages_is_exact(tiny_store, tmp_path):
-    kw = dict(imitation="attention+dagger", episodes=2)
+@pytest.mark.parametrize("stop_after,stage", [(1, "attention"), (2, "dagger")])
+def test_resume_across_the_imitation_stages_is_exact(tiny_store, tmp_path, stop_after, stage):
+    # the pretrained parameters at their own DAgger rate: a resumed DAgger must rebuild the same two groups
+    kw = dict(imitation="attention+dagger", episodes=2, dagger_lr_pretrained=3e-5 if stage == "dagger" else 0.0)
     train(tiny_args(tiny_store, tmp_path / "full", **kw), progress=False)
     args = tiny_args(tiny_store, tmp_path / "cut", **kw)
-    assert train(args, progress=False, stop_after=1) is None  # killed after the attention epoch
-    assert load_checkpoint(tmp_path / "cut" / "last.pt")["stage"] == "attention"
+    assert train(args, progress=False, stop_after=stop_after) is None  # killed after the attention epoch / round 1
+    assert load_checkpoint(tmp_path / "cut" / "last.pt")["stage"] == stage
     train(dataclasses.replace(args, resume=True), progress=False)
     a = torch.load(tmp_path / "full" / "last.pt", weights_only=False)
     b = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)
@@ -433,3 +435,20 @@ def test_list_options_take_spaces_or_commas():
                  ["--methods", "org,", "vtnet,acrg"]):
         assert from_namespace(CompareArgs, p.parse_args(argv)).methods == ["org", "vtnet", "acrg"]
     assert from_namespace(CompareArgs, p.parse_args([])).methods == CompareArgs().methods
+
+
+def test_dagger_gives_the_pretrained_parameters_their_own_rate():
+    from agents.train.imitation import dagger_optimizer
+
+    model = build("vtnet")
+    pre = {n for n, _ in model.named_parameters() if n.startswith("visual.transformer.")}
+    one = dagger_optimizer(model, TrainArgs(dagger_lr=3e-4), pre)  # no split asked: one group, as before
+    assert len(one.param_groups) == 1 and one.param_groups[0]["lr"] == 3e-4
+    two = dagger_optimizer(model, TrainArgs(dagger_lr=3e-4, dagger_lr_pretrained=3e-5), pre)
+    new, old = two.param_groups
+    assert (new["lr"], old["lr"]) == (3e-4, 3e-5)
+    ids = {id(p): n for n, p in model.named_parameters()}
+    assert {ids[id(p)] for p in old["params"]} == pre
+    assert len(new["params"]) + len(old["params"]) == len(list(model.parameters()))
+    with pytest.raises(ValueError, match="dagger_lr_pretrained"):
+        dagger_optimizer(model, TrainArgs(dagger_lr_pretrained=-1.0), pre)

@@ -149,12 +149,16 @@ class Transformer(nn.Module):
             if p.dim() > 1:
                 nn.init.xavier_uniform_(p)
 
-    def forward(self, F: torch.Tensor, G_p: torch.Tensor) -> torch.Tensor:
-        """Keys/values ``F`` [B, N, d] and queries ``G_p`` [B, hw, d] -> the visual representation [B, hw, d]."""
+    def forward(self, F: torch.Tensor, G_p: torch.Tensor, tgt: torch.Tensor | None = None) -> torch.Tensor:
+        """Keys/values ``F`` [B, N, d] and queries ``G_p`` [B, hw, d] -> the visual representation [B, hw, d].
+
+        ``tgt`` [B, hw, d] is the decoder's input (None: zeros, DETR's; the queries then enter only as
+        positions, so the output is made of ``F``'s values alone).
+        """
         memory = F
         for layer in self.encoder:
             memory = layer(memory)
-        out = torch.zeros_like(G_p)  # DETR: the decoder's input is zeros, the queries enter as positions
+        out = torch.zeros_like(G_p) if tgt is None else tgt
         for layer in self.decoder:
             out = layer(out, memory, G_p)
         return self.decoder_norm(out)

@@ -18,7 +18,7 @@ _FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
     "random": ("random",),
     "bc": ("bc",),
     "org": ("org", "dropout"),
-    "vtnet": ("vtnet", "vtnet-release"),
+    "vtnet": ("vtnet", "vtnet-release", "vtnet-image"),
 }
 
 

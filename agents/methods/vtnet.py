@@ -26,6 +26,9 @@ RELU_GAIN = nn.init.calculate_gain("relu")
 VARIANTS: dict[str, dict[str, int]] = {
     "vtnet": {"nhead": 4, "num_encoder_layers": 2, "num_decoder_layers": 2},  # the paper's complexity table
     "vtnet-release": {"nhead": 8, "num_encoder_layers": 6, "num_decoder_layers": 6},  # the public code's defaults
+    # ours, not the paper's: the global descriptor is also the decoder's input (the release feeds zeros), so
+    # the frame's content reaches the output, not only the attention weights over the detection tokens
+    "vtnet-image": {"nhead": 4, "num_encoder_layers": 2, "num_decoder_layers": 2, "image_input": True},
 }
 
 
@@ -99,6 +102,9 @@ class VTNetVisual(Visual):
         d_model: token width, 256.
         token_dim: width of each of the 50 output tokens, 64.
         rep_dropout: dropout after the token reduction (the public code's ``dropout_rate``, 0).
+        image_input: the global descriptor is the decoder's input as well as its query positions (variant
+            ``vtnet-image``; the public code's input is zeros: a state without detections then gives the
+            same output whatever the frame shows).
     """
 
     observations = ("resnet", "detr")
@@ -106,8 +112,9 @@ class VTNetVisual(Visual):
 
     def __init__(self, nhead: int = 4, num_encoder_layers: int = 2, num_decoder_layers: int = 2,
                  dim_feedforward: int = 512, dropout: float = 0.1, d_model: int = 256, token_dim: int = 64,
-                 rep_dropout: float = 0.0):
+                 rep_dropout: float = 0.0, image_input: bool = False):
         super().__init__()
+        self.image_input = image_input
         self.local_descriptor = LocalDescriptor(256, d_model)
         self.global_descriptor = GlobalDescriptor(512, d_model)
         # DETR's post-norm encoder-decoder: no positions in the encoder; the decoder's input is zeros and
@@ -135,7 +142,7 @@ class VTNetVisual(Visual):
         """``resnet`` [N,512,7,7], ``detr`` [N,100,264], ``target`` [N], ``prev_action`` [N,6] -> [N, 3200]."""
         local = self.local_descriptor(top_per_label(obs["detr"]), obs["target"])  # [N, 100, 256]
         queries = self.global_descriptor(obs["resnet"])  # [N, 49, 256]
-        out = self.transformer(local, queries)  # [N, 49, 256]
+        out = self.transformer(local, queries, queries if self.image_input else None)  # [N, 49, 256]
         tokens = self.visual_rep_embedding(out)  # [N, 49, 64]
         action = F.relu(self.embed_action(prev_action)).unsqueeze(1)  # [N, 1, 64]
         return torch.cat([tokens, action], dim=1).flatten(1)

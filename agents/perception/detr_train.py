@@ -31,6 +31,7 @@ from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.features import FeatureStore, store_folder
 from acrg_bullet.data.presets import Preset, data_dir, get_preset
+from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.sim.visibility import min_pixels
 from agents.config import DETECTOR_BUDGET, DetectorArgs
 from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
@@ -217,7 +218,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
         torch.set_rng_state(ck["rng"]["torch"])
         step, best = ck["step"], ck["best"]
         log.info("resumed %s at step %d", last, step)
-    (out / "config.json").write_text(json.dumps({**asdict(args), "steps": steps}, indent=1) + "\n")
+    atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps}, indent=1) + "\n")
     train = DetectionSamples(preset, root, "train", args.features)
     val = DetectionSamples(preset, root, "val", args.features)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)

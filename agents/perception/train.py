@@ -36,6 +36,7 @@ from torch import nn
 from tqdm import tqdm
 
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.roomspec.io import atomic_write
 from agents.config import EXTRA_VIEWS, PRETRAIN_BUDGET, PretrainArgs
 from agents.perception.backbone import (
     PresenceHead,
@@ -292,7 +293,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
             load_backbone_weights(net.encoder, args.backbone_weights)
         if args.depth_weights:
             net.load_state_dict(load_checkpoint(args.depth_weights, net.arch)["state"])
-    (out / "config.json").write_text(json.dumps({**asdict(args), "steps": steps, "extra_views": n_views}, indent=1))
+    atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views}, indent=1))
 
     train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer)
     val = PerceptionSamples(preset, root, "val")

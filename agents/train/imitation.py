@@ -246,8 +246,25 @@ def done_weighted(done_weight: float, device: torch.device) -> Tensor | None:
     return w
 
 
+def dagger_optimizer(model: nn.Module, args: TrainArgs, pretrained: set[str] = frozenset()) -> torch.optim.AdamW:
+    """AdamW over the whole model: ``pretrained`` parameters at ``dagger_lr_pretrained`` (when set), the rest at
+    ``dagger_lr``; one group when there is no split, so that older optimiser states still load."""
+    lr_pre = args.dagger_lr_pretrained or args.dagger_lr
+    if lr_pre < 0 or args.dagger_lr <= 0:
+        raise ValueError(f"dagger_lr {args.dagger_lr} and dagger_lr_pretrained {args.dagger_lr_pretrained}: "
+                         "expected dagger_lr > 0 and dagger_lr_pretrained >= 0 (0: dagger_lr)")
+    named = list(model.named_parameters())
+    old = [p for n, p in named if n in pretrained]
+    if lr_pre == args.dagger_lr or not old:
+        groups = [{"params": [p for _, p in named]}]
+    else:
+        groups = [{"params": [p for n, p in named if n not in pretrained]}, {"params": old, "lr": lr_pre}]
+    return torch.optim.AdamW(groups, lr=args.dagger_lr, weight_decay=args.imitation_weight_decay)
+
+
 def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device, *,
-           state: dict | None = None, on_round: OnEpoch | None = None, progress: bool = False) -> set[str]:
+           pretrained: set[str] = frozenset(), state: dict | None = None, on_round: OnEpoch | None = None,
+           progress: bool = False) -> set[str]:
     """Behaviour cloning with DAgger relabelling from the path tables (see the module doc).
 
     Returns the names of the parameters it trained (all but the critic's): as after attention
@@ -259,11 +276,14 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         envs: lockstep train envs.
         args: ``dagger_*`` and ``imitation_*`` settings, ``seed``.
         device: where it runs.
+        pretrained: full names of the parameters attention pretraining trained (``dagger_lr_pretrained``).
         state: a previous call's per-round state (resume): optimiser, scheduler, aggregated data.
         on_round: ``(round, metrics, state)`` after each round.
         progress: progress bars per round (episodes collected, then the aggregate's steps trained on).
     """
-    opt = torch.optim.AdamW(model.parameters(), lr=args.dagger_lr, weight_decay=args.imitation_weight_decay)
+    if state and "pretrained" in state:  # a resumed run: the names as DAgger started (the run's grow per round)
+        pretrained = set(state["pretrained"])
+    opt = dagger_optimizer(model, args, pretrained)
     sched = torch.optim.lr_scheduler.StepLR(opt, step_size=args.imitation_lr_step, gamma=0.1)
     data: list[dict] = []
     start, touched = 0, {}
@@ -319,7 +339,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                    "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k}
         if on_round is not None:
             on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
-                                      "data": data, "touched": touched})
+                                      "data": data, "touched": touched, "pretrained": sorted(pretrained)})
     return {n for n, hit in touched.items() if hit}
 
 

@@ -43,6 +43,7 @@ from tqdm import tqdm
 
 from acrg_bullet.data.parallel import import_ray
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
@@ -259,7 +260,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     out.mkdir(parents=True, exist_ok=True)
     config = {**asdict(args), "variant": variant, "imitation": mode, "train_rooms": list(envs.base.rooms),
               "val_episodes": validate.episodes, "features_digest": digest, "device": str(device)}
-    (out / "config.json").write_text(json.dumps(config, indent=1) + "\n")
+    atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
     t_call, wall0 = time.perf_counter(), st.counters.wall
 
     def elapsed() -> float:
@@ -299,7 +300,7 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     record = {"method": "random", "preset": args.preset, "seed": args.seed, "trained": False,
               "note": "random needs no training: uniform actions (Done included); evaluate it directly"}
-    (out / "config.json").write_text(json.dumps(asdict(args), indent=1) + "\n")
+    atomic_write(out / "config.json", json.dumps(asdict(args), indent=1) + "\n")
     (out / "result.json").write_text(json.dumps(record, indent=1) + "\n")
     return {**record, "run": str(out)}
 
@@ -340,8 +341,9 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
                                    val=val, state=st.imitation, on_epoch=on_epoch, progress=progress)
         st.pretrained = sorted(names)
     else:
-        st.pretrained = sorted(set(st.pretrained) | dagger(model, envs, args, device, state=st.imitation,
-                                                           on_round=on_epoch, progress=progress))
+        st.pretrained = sorted(set(st.pretrained) | dagger(model, envs, args, device, pretrained=set(st.pretrained),
+                                                           state=st.imitation, on_round=on_epoch,
+                                                           progress=progress))
 
 
 def keep_best(st: RunState, val: dict, save_best) -> None:
