@@ -114,8 +114,8 @@ def probe(x_fit: np.ndarray, y_fit: np.ndarray, x_val: np.ndarray, y_val: np.nda
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("checkpoints", nargs="*", help="run folders (their best.pt), checkpoint files, or init:METHOD[:VARIANT] "
-                   "for an untrained network (seed 0)")
+    p.add_argument("checkpoints", nargs="*", help="run folders (their best.pt), checkpoint files, or "
+                   "init:METHOD[:VARIANT] for an untrained network (seed 0)")
     p.add_argument("--preset", default="mini")
     p.add_argument("--data-dir", default=None)
     p.add_argument("--features", default="oracle")
@@ -150,7 +150,7 @@ def main() -> None:
     n_fit, n_val = len(labels["blocked"][0]), len(labels["blocked"][1])
     print(f"\nval accuracy of linear probes ({a.preset}: fitted on {n_fit} train-room pairs, "
           f"measured on {n_val} val-room pairs; previous action MoveAhead)")
-    print(f"| input | blocked (MoveAhead fails) | expert action |\n|---|---|---|")
+    print("| input | blocked (MoveAhead fails) | expert action |\n|---|---|---|")
     for name, acc in rows:
         print(f"| {name} | {acc['blocked']:.3f} | {acc['expert']:.3f} |")
 
