@@ -1,6 +1,6 @@
 """What a trained agent's visual representation knows: linear probes on its per-step output.
 
-Usage: ``python bench/probe_representation.py --preset mini RUN_OR_CHECKPOINT... [--states 3000]``.
+Usage: ``python bench/probe_representation.py --preset mini [--features STORE] RUN_OR_CHECKPOINT... [--states 3000]``.
 
 For each checkpoint (a run folder means its ``best.pt``), the visual part runs on states of the
 preset's train rooms (fit) and val rooms (measured), with the previous action MoveAhead and a
