@@ -111,12 +111,18 @@ def _features(args: DemoArgs, checkpoint: Path, threads: int) -> None:
     print(f"store {r['store']}: {r['states']} states, {r['computed']} computed in {r['seconds']} s")
 
 
+def run_folder(runs: Path, method: str) -> Path:
+    """Where the demo trains ``method``: the folder compare (``--checkpoints runs``) looks in for a finished run."""
+    from agents.methods.registry import run_dirname
+
+    return runs / run_dirname(method, None, 0, STORE)
+
+
 def _train(args: DemoArgs, method: str, runs: Path, threads: int) -> None:
     from agents.config import TrainArgs
-    from agents.methods.registry import run_dirname
     from agents.train.run import train
 
-    run = runs / run_dirname(method, None, 0, STORE)  # the folder compare looks in for a finished run
+    run = run_folder(runs, method)
     if (run / "result.json").exists():
         print(f"reusing {run} (finished)")
         return

@@ -8,7 +8,8 @@ import shutil
 import pytest
 
 import agents.demo as demo_mod
-from agents.config import DemoArgs
+from agents.config import CompareArgs, DemoArgs
+from agents.evaluate.compare import _run_folder
 
 
 @pytest.mark.slow
@@ -29,3 +30,10 @@ def test_the_demo_runs_every_stage_and_reuses_them(tiny_data, tmp_path, monkeypa
     assert "DEMO BUDGET" in (tmp_path / "demo" / "results" / "compare.md").read_text()
     assert (data / "tiny" / "features" / "demo").is_dir()  # its own store: a full run's oracle store is untouched
     assert demo_mod.demo(args) == 0  # a second run reuses every stage
+
+
+def test_the_demo_trains_where_compare_looks(tmp_path):
+    """The demo's last stage reads its runs with ``--checkpoints``: one folder name for both (it once differed)."""
+    args = CompareArgs(preset="demo", checkpoints=str(tmp_path), features=demo_mod.STORE)
+    for method in ("bc", "org", "vtnet", "acrg"):
+        assert demo_mod.run_folder(tmp_path, method) == _run_folder(args, method, None, 0)
