@@ -23,7 +23,7 @@ from agents.methods.policy import N_ACTIONS, weights_init
 from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_FEATURE, DETR_LABEL, DETR_SCORE
 
 RELU_GAIN = nn.init.calculate_gain("relu")
-VARIANTS: dict[str, dict[str, int]] = {
+VARIANTS: dict[str, dict[str, int | bool]] = {
     "vtnet": {"nhead": 4, "num_encoder_layers": 2, "num_decoder_layers": 2},  # the paper's complexity table
     "vtnet-release": {"nhead": 8, "num_encoder_layers": 6, "num_decoder_layers": 6},  # the public code's defaults
     # ours, not the paper's: the global descriptor is also the decoder's input (the release feeds zeros), so
