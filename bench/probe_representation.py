@@ -13,8 +13,9 @@ fitted per question:
 
 Two inputs without a trained network are probed the same way, as references: the ResNet map
 (mean over the 7 x 7 positions, 512-d: what the frame gives a linear reader) and the detection
-rows alone (count of rows, and the target's row: score, box; 6-d). Prints the machine and a table
-of val accuracy per checkpoint and question. About 1-2 minutes per checkpoint at 3,000 states.
+rows alone (the target's top row as bc reads it, ``target_summary``: present, score, box; 6-d).
+Prints the machine and a table of val accuracy per checkpoint and question. About 1-2 minutes per
+checkpoint at 3,000 states.
 """
 
 from __future__ import annotations
@@ -32,8 +33,8 @@ from common import machine  # noqa: E402
 from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES  # noqa: E402
 from acrg_bullet.data.presets import data_dir as default_data_dir  # noqa: E402
 from agents.methods.agent import obs_to_tensors  # noqa: E402
+from agents.methods.reactive import target_summary  # noqa: E402
 from agents.methods.registry import build  # noqa: E402
-from agents.perception.detect import DETR_BOX, DETR_LABEL, DETR_SCORE, NO_OBJECT  # noqa: E402
 from agents.train.checkpoint import load_model  # noqa: E402
 from agents.train.rollout import LockstepEnvs  # noqa: E402
 
@@ -58,21 +59,6 @@ def sample(envs: LockstepEnvs, n: int, seed: int) -> list[tuple[str, int, np.nda
     return out
 
 
-def detection_summary(obs: dict[str, np.ndarray]) -> np.ndarray:
-    """[n, 6]: rows detected, and the target's row (present, score, box centre x, y, height) from the DETR rows."""
-    detr, target = obs["detr"].astype(np.float32), obs["target"]
-    label = detr[..., DETR_LABEL].round()
-    real = label != NO_OBJECT
-    is_target = label == (target + 1)[:, None]
-    score = np.where(is_target, detr[..., DETR_SCORE], -1.0)
-    best = score.argmax(1)
-    row = detr[np.arange(len(detr)), best]
-    box = row[:, DETR_BOX]
-    has = is_target.any(1).astype(np.float32)
-    return np.stack([real.sum(1), has, has * row[:, DETR_SCORE], has * (box[:, 0] + box[:, 2]) / 2,
-                     has * (box[:, 1] + box[:, 3]) / 2, has * (box[:, 3] - box[:, 1])], 1)
-
-
 @torch.no_grad()
 def features(model: torch.nn.Module | None, envs: LockstepEnvs, pairs: list, kind: str) -> np.ndarray:
     """Per sampled pair, the probed vector: the model's visual output, or a reference input (``kind``)."""
@@ -83,8 +69,8 @@ def features(model: torch.nn.Module | None, envs: LockstepEnvs, pairs: list, kin
         obs = envs.observe(room, target, states)
         if kind == "resnet":
             chunks.append(obs["resnet"].astype(np.float32).mean((2, 3)))
-        elif kind == "detections":
-            chunks.append(detection_summary(obs))
+        elif kind == "detections":  # bc's reading of the rows (agents.methods.reactive)
+            chunks.append(target_summary(torch.as_tensor(obs["detr"]).float(), torch.as_tensor(obs["target"])).numpy())
         else:
             t = obs_to_tensors(obs, model.observations, "cpu")
             chunks.append(model.visual(t, prev.expand(len(states), -1)).float().numpy())
