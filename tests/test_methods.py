@@ -15,7 +15,7 @@ from agents.methods.org import ORGVisual, org_nodes
 from agents.methods.policy import ActorCritic
 from agents.methods.reactive import ReactiveModel, target_summary
 from agents.methods.registry import METHODS, build, make_agent, variants
-from agents.methods.vtnet import VTNetVisual, top_per_label
+from agents.methods.vtnet import VTNetVisual, merge_padding, top_per_label
 from agents.perception.detect import DETR_PAD_ROW, NO_OBJECT
 
 torch.set_num_threads(1)
@@ -270,3 +270,42 @@ def test_registry_acrg():
     assert component_parameters(model)["policy"] == 9_743_495
     with pytest.raises(ValueError, match="acrg"):
         build("acrg", "no-such-variant")
+
+
+@pytest.mark.parametrize("variant", [None, "vtnet-image"])
+def test_vtnet_merged_padding_gives_the_same_output(models, variant):
+    """The zero rows run as one token with a log-count bias: in eval mode the output is the 100-row one."""
+    visual = models[("vtnet", variant)].visual.eval()
+    obs = tensors(make_obs(4, seed=7))
+    obs["detr"][3] = tensors(make_obs(1, seed=8, empty=True))["detr"][0]  # a state without detections
+    prev = one_hot_actions(torch.tensor([0, 2, 4, 1]))
+    kept = (top_per_label(obs["detr"])[..., 257] > 0).sum(1)
+    rows, bias = merge_padding(top_per_label(obs["detr"]))
+    assert rows.shape[1] == int(kept.max()) + 1 < 100 and kept[3] == 0
+    assert torch.isclose(bias[3, 0].exp(), torch.tensor(100.0)) and torch.isinf(bias[3, 1:]).all()
+    assert (bias[0, :kept[0]] == 0).all() and torch.isclose(bias[0, kept[0]].exp(), 100.0 - kept[0])
+    with torch.no_grad():
+        merged = visual(obs, prev)
+        visual.merge_padding = False
+        try:
+            full = visual(obs, prev)
+        finally:
+            visual.merge_padding = True
+    assert torch.allclose(merged, full, atol=1e-5, rtol=1e-4)
+
+
+def test_vtnet_merged_padding_trains_as_all_rows_without_dropout():
+    """Train mode merges too: without dropout, the output and the gradients are the 100-row ones."""
+    torch.manual_seed(0)
+    visual = VTNetVisual(dropout=0.0).train()
+    obs = tensors(make_obs(3, seed=9))
+    prev = one_hot_actions(torch.tensor([0, 1, 2]))
+    grads = []
+    for merge in (True, False):
+        visual.merge_padding = merge
+        visual.zero_grad()
+        out = visual(obs, prev)
+        out.pow(2).mean().backward()
+        grads.append((out.detach(), visual.transformer.encoder[0].linear1.weight.grad.clone()))
+    assert torch.allclose(grads[0][0], grads[1][0], atol=1e-5, rtol=1e-4)
+    assert torch.allclose(grads[0][1], grads[1][1], atol=1e-6, rtol=1e-3)

@@ -25,7 +25,7 @@ from agents.evaluate.figures import save_figure
 from agents.methods.acrg import top_per_label
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import one_hot_actions
-from agents.methods.vtnet import VTNetVisual
+from agents.methods.vtnet import VTNetVisual, all_rows
 from agents.methods.vtnet import top_per_label as vtnet_top_per_label
 from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_LABEL, DETR_SCORE, N_CATEGORIES
 
@@ -71,7 +71,8 @@ def region_attention(model: nn.Module, obs: Mapping[str, Tensor], prev_action: T
     was = model.training
     model.eval()
     try:
-        model.visual(obs, prev_action)
+        with all_rows(model.visual):  # one column per row, as target_nodes indexes them
+            model.visual(obs, prev_action)
     finally:
         handle.remove()
         model.train(was)

@@ -22,6 +22,7 @@ from torch.utils.flop_counter import FlopCounterMode
 from agents.methods.base import NavigationModel, one_hot_actions
 from agents.methods.complexity import COMPONENTS, DEFAULT_PARTS, PAPER_PARAMETERS, component_parameters
 from agents.methods.registry import build
+from agents.methods.vtnet import all_rows
 
 PAPER_MACS: dict[str, dict[str, int]] = {
     "org": {"transformer": 0, "graph": 1_642_168, "policy": 9_620_544, "other": 1_906_748, "all": 13_169_460},
@@ -65,7 +66,7 @@ def step_macs(model: nn.Module) -> dict[str, dict[str, int]]:
         ``{"all": {component: MACs}, "thop": {component: MACs}}`` (see the module doc).
     """
     model = model.train()
-    with FlopCounterMode(display=False, depth=None) as fc:
+    with FlopCounterMode(display=False, depth=None) as fc, all_rows(model.visual):  # VTNet: its 100 tokens
         model(synthetic_observations(), one_hot_actions(torch.tensor([-1])), model.initial_state(1))
     root = type(model).__name__
     counts = {k: sum(v.values()) // 2 for k, v in fc.get_flop_counts().items()}

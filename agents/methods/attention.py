@@ -69,9 +69,11 @@ class EncoderLayer(nn.Module):
         self.dropout1 = nn.Dropout(dropout)
         self.dropout2 = nn.Dropout(dropout)
 
-    def forward(self, src: torch.Tensor) -> torch.Tensor:
-        """[B, S, d] -> [B, S, d]."""
-        src = self.norm1(src + self.dropout1(self.self_attn(src, src, src, need_weights=False)[0]))
+    def forward(self, src: torch.Tensor, key_bias: torch.Tensor | None = None) -> torch.Tensor:
+        """[B, S, d] -> [B, S, d]; ``key_bias`` [B, S] is added to every attention logit of its key (see
+        :meth:`Transformer.forward`)."""
+        attn = self.self_attn(src, src, src, key_padding_mask=key_bias, need_weights=False)[0]
+        src = self.norm1(src + self.dropout1(attn))
         ffn = self.linear2(self.dropout(relu(self.linear1(src))))
         return self.norm2(src + self.dropout2(ffn))
 
@@ -100,14 +102,17 @@ class DecoderLayer(nn.Module):
         self.dropout2 = nn.Dropout(dropout)
         self.dropout3 = nn.Dropout(dropout)
 
-    def forward(self, tgt: torch.Tensor, memory: torch.Tensor, query_pos: torch.Tensor) -> torch.Tensor:
+    def forward(self, tgt: torch.Tensor, memory: torch.Tensor, query_pos: torch.Tensor,
+                memory_bias: torch.Tensor | None = None) -> torch.Tensor:
         """``tgt`` [B, Q, d], ``memory`` [B, S, d], ``query_pos`` [B, Q, d] -> [B, Q, d].
 
-        ``query_pos`` is added to the queries (and self-attention keys) of every layer, as in DETR.
+        ``query_pos`` is added to the queries (and self-attention keys) of every layer, as in DETR;
+        ``memory_bias`` [B, S] to the cross-attention logits of each memory token.
         """
         q = tgt + query_pos
         tgt = self.norm1(tgt + self.dropout1(self.self_attn(q, q, tgt, need_weights=False)[0]))
-        cross = self.multihead_attn(tgt + query_pos, memory, memory, need_weights=False)[0]
+        cross = self.multihead_attn(tgt + query_pos, memory, memory, key_padding_mask=memory_bias,
+                                    need_weights=False)[0]
         tgt = self.norm2(tgt + self.dropout2(cross))
         ffn = self.linear2(self.dropout(relu(self.linear1(tgt))))
         return self.norm3(tgt + self.dropout3(ffn))
@@ -149,18 +154,21 @@ class Transformer(nn.Module):
             if p.dim() > 1:
                 nn.init.xavier_uniform_(p)
 
-    def forward(self, F: torch.Tensor, G_p: torch.Tensor, tgt: torch.Tensor | None = None) -> torch.Tensor:
+    def forward(self, F: torch.Tensor, G_p: torch.Tensor, tgt: torch.Tensor | None = None,
+                key_bias: torch.Tensor | None = None) -> torch.Tensor:
         """Keys/values ``F`` [B, N, d] and queries ``G_p`` [B, hw, d] -> the visual representation [B, hw, d].
 
         ``tgt`` [B, hw, d] is the decoder's input (None: zeros, DETR's; the queries then enter only as
-        positions, so the output is made of ``F``'s values alone).
+        positions, so the output is made of ``F``'s values alone). ``key_bias`` [B, N] (float) is added to
+        the logits of every attention over ``F``'s tokens: ``log m`` makes a token count as ``m`` identical
+        copies of itself, ``-inf`` leaves it out (:func:`agents.methods.vtnet.merge_padding`).
         """
         memory = F
         for layer in self.encoder:
-            memory = layer(memory)
+            memory = layer(memory, key_bias)
         out = torch.zeros_like(G_p) if tgt is None else tgt
         for layer in self.decoder:
-            out = layer(out, memory, G_p)
+            out = layer(out, memory, G_p, key_bias)
         return self.decoder_norm(out)
 
 

@@ -12,6 +12,9 @@ DETR blocks, so each is defined once. See ``docs/methods/vtnet.md``.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -45,6 +48,46 @@ def top_per_label(rows: torch.Tensor) -> torch.Tensor:
         [N, R, 264]: the kept rows first (ascending label; ties go to the first row), zeros after.
     """
     return _top_per_label(rows)[0]
+
+
+def merge_padding(rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """The zero rows after :func:`top_per_label`'s kept ones as a single token that counts for all of them.
+
+    Exact without dropout (eval mode): the encoder has no positions, so identical input tokens stay
+    identical through every layer, and a softmax over ``m`` copies of a key is the softmax over one
+    with ``log m`` added to its logit. At most 22 of the 100 rows are kept (about 2 per state on
+    the demo store), so the encoder and the cross-attention run on a few tokens instead of 100.
+    In train mode the merged token takes one dropout mask where the public code's copies each take
+    their own: the same expectation, a little more variance on the "nothing here" token.
+
+    Args:
+        rows: [N, R, 264] after :func:`top_per_label` (kept rows first, zeros after).
+
+    Returns:
+        ``rows`` [N, K, 264] (K: the most kept rows in the batch + 1, at most R) and ``key_bias`` [N, K]
+        for :meth:`~agents.methods.attention.Transformer.forward`: 0 on a kept row, ``log(R - kept)`` on
+        the first zero row, ``-inf`` on the rest.
+    """
+    n, r, _ = rows.shape
+    kept = (rows[..., DETR_LABEL] > 0).sum(1)  # [N]
+    k = min(int(kept.max()) + 1 if n else 1, r)
+    slot = torch.arange(k, device=rows.device)[None]
+    pad = torch.where(slot == kept[:, None], (r - kept[:, None]).to(rows.dtype).log(), float("-inf"))
+    return rows[:, :k], torch.where(slot < kept[:, None], torch.zeros((), dtype=rows.dtype), pad)
+
+
+@contextmanager
+def all_rows(visual: nn.Module) -> Iterator[None]:
+    """Within it, a VTNet visual part runs all 100 rows, unmerged (one attention column per row, the
+    paper's MAC count); any other module is left as it is."""
+    merge = getattr(visual, "merge_padding", None)
+    if merge is not None:
+        visual.merge_padding = False
+    try:
+        yield
+    finally:
+        if merge is not None:
+            visual.merge_padding = merge
 
 
 class LocalDescriptor(nn.Module):
@@ -105,6 +148,11 @@ class VTNetVisual(Visual):
         image_input: the global descriptor is the decoder's input as well as its query positions (variant
             ``vtnet-image``; the public code's input is zeros: a state without detections then gives the
             same output whatever the frame shows).
+
+    ``merge_padding`` (attribute, on by default; ours, not the release's): the zero rows run as one
+    token (:func:`merge_padding`): in eval mode the same output up to rounding, 2.3-2.7x faster
+    (``bench/bench_vtnet_padding.py``); in train mode the same up to how dropout falls on them.
+    Off, all 100 rows run as in the public code.
     """
 
     observations = ("resnet", "detr")
@@ -115,6 +163,7 @@ class VTNetVisual(Visual):
                  rep_dropout: float = 0.0, image_input: bool = False):
         super().__init__()
         self.image_input = image_input
+        self.merge_padding = True
         self.local_descriptor = LocalDescriptor(256, d_model)
         self.global_descriptor = GlobalDescriptor(512, d_model)
         # DETR's post-norm encoder-decoder: no positions in the encoder; the decoder's input is zeros and
@@ -140,9 +189,12 @@ class VTNetVisual(Visual):
 
     def forward(self, obs: Observations, prev_action: torch.Tensor) -> torch.Tensor:
         """``resnet`` [N,512,7,7], ``detr`` [N,100,264], ``target`` [N], ``prev_action`` [N,6] -> [N, 3200]."""
-        local = self.local_descriptor(top_per_label(obs["detr"]), obs["target"])  # [N, 100, 256]
+        rows, key_bias = top_per_label(obs["detr"]), None
+        if self.merge_padding:
+            rows, key_bias = merge_padding(rows)  # [N, K, 264]: the same output, on fewer tokens
+        local = self.local_descriptor(rows, obs["target"])  # [N, 100 or K, 256]
         queries = self.global_descriptor(obs["resnet"])  # [N, 49, 256]
-        out = self.transformer(local, queries, queries if self.image_input else None)  # [N, 49, 256]
+        out = self.transformer(local, queries, queries if self.image_input else None, key_bias)  # [N, 49, 256]
         tokens = self.visual_rep_embedding(out)  # [N, 49, 64]
         action = F.relu(self.embed_action(prev_action)).unsqueeze(1)  # [N, 1, 64]
         return torch.cat([tokens, action], dim=1).flatten(1)
