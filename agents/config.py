@@ -161,15 +161,16 @@ class FeaturesArgs:
 TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
              "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "dagger_val": 0,
-             "critic_warmup": 0, "val_every": 4, "dagger_done_weight": 1.0,
+             "critic_warmup": 0, "val_every": 4, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
              "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
     "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
              "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 0,
-             "critic_warmup": 400, "val_every": 400, "dagger_done_weight": 1.0,
+             "critic_warmup": 400, "val_every": 400, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
              "val_episodes": 100, "checkpoint_every": 200, "log_every": 64, "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
               "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "dagger_val": 0,
               "critic_warmup": 0, "val_every": 20_000, "dagger_done_weight": 1.0,
+              "dagger_lr_pretrained": 0.0,
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
@@ -186,9 +187,12 @@ BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "
 # 0.00 val success for 3 DAgger rounds, then 0.28 and 0.315 (200 val episodes each). About 80 minutes here.
 ACRG_MINI = {"imitation_epochs": 6, "imitation_samples": 16384, "dagger_rounds": 6, "dagger_episodes": 512,
              "dagger_epochs": 1, "dagger_val": 1, "val_episodes": 200, "time_limit": 90}
-# VTNet: ACRG's recipe cut to 4 attention epochs (val accuracy 0.44 -> 0.535, 8 minutes an epoch) and 5
-# rounds, with Done weighted 3x in DAgger: at weight 1 its first DAgger round never stopped (val success 0).
-VTNET_MINI = {**ACRG_MINI, "imitation_epochs": 4, "dagger_rounds": 5, "dagger_done_weight": 3.0, "time_limit": 75}
+# VTNet: ACRG's recipe cut to 4 attention epochs (val accuracy 0.44 -> 0.52) and 5 rounds, with Done weighted
+# 3x in DAgger (at weight 1 its first DAgger round never stopped), and its pretrained transformer at 3e-5 in
+# DAgger: at DAgger's 3e-4 its DAgger accuracy fell 0.57 -> 0.40 and val success stayed 0 for 3 rounds; at 3e-5,
+# 0.185 by round 3, then A3C 0.285 (200 val episodes; 0.26 on all 400) at 54 minutes (docs/training.md).
+VTNET_MINI = {**ACRG_MINI, "imitation_epochs": 4, "dagger_rounds": 5, "dagger_done_weight": 3.0,
+              "dagger_lr_pretrained": 3e-5, "time_limit": 60}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
     "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
              "acrg": ACRG_MINI},
@@ -254,9 +258,10 @@ class TrainArgs:
     dagger_episodes: int | None = _scale("episodes collected per DAgger round")
     dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
-    dagger_lr_pretrained: float = _help("AdamW learning rate in DAgger of the parameters that attention pretraining "
-                                        "trained (0: dagger_lr), so that DAgger's fresh policy does not wash out "
-                                        "the pretrained transformer, as A3C's lr_pretrained", 0.0)
+    dagger_lr_pretrained: float | None = _scale("AdamW learning rate in DAgger of the parameters that attention "
+                                                "pretraining trained (0: dagger_lr), so that DAgger's fresh policy "
+                                                "does not wash out the pretrained transformer, as A3C's "
+                                                "lr_pretrained")
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
     dagger_action_dropout: float = _help("DAgger: probability that a step's previous action is hidden (zeros) in "
                                          "training, so that the policy cannot just repeat the expert's last "

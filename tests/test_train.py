@@ -342,7 +342,9 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     assert TrainArgs(method="org", preset="mini", dagger_rounds=2).resolved().dagger_rounds == 2  # flags win
     assert "tiny" not in METHOD_SCALE  # a preset without method entries: TRAIN_SCALE's values for every method
     assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
-    assert TrainArgs(method="vtnet", preset="mini").resolved().dagger_done_weight == 3.0  # VTNET_MINI
+    vtnet = TrainArgs(method="vtnet", preset="mini").resolved()
+    assert (vtnet.dagger_done_weight, vtnet.dagger_lr_pretrained, vtnet.time_limit) == (3.0, 3e-5, 60)  # VTNET_MINI
+    assert TrainArgs(method="acrg", preset="mini").resolved().dagger_lr_pretrained == 0.0  # not measured for ACRG
 
 
 def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path):

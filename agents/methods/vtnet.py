@@ -58,7 +58,7 @@ def merge_padding(rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     with ``log m`` added to its logit. At most 22 of the 100 rows are kept (about 2 per state on
     the demo store), so the encoder and the cross-attention run on a few tokens instead of 100.
     In train mode the merged token takes one dropout mask where the public code's copies each take
-    their own: the same expectation, a little more variance on the "nothing here" token.
+    their own: only the dropout noise on the "nothing here" token differs.
 
     Args:
         rows: [N, R, 264] after :func:`top_per_label` (kept rows first, zeros after).
