@@ -189,8 +189,8 @@ ACRG_MINI = {"imitation_epochs": 6, "imitation_samples": 16384, "dagger_rounds":
              "dagger_epochs": 1, "dagger_val": 1, "val_episodes": 200, "time_limit": 90}
 # VTNet: ACRG's recipe cut to 4 attention epochs (val accuracy 0.44 -> 0.52) and 5 rounds, with Done weighted
 # 3x in DAgger (at weight 1 its first DAgger round never stopped), and its pretrained transformer at 3e-5 in
-# DAgger: at DAgger's 3e-4 its DAgger accuracy fell 0.57 -> 0.40 and val success stayed 0 for 3 rounds; at 3e-5,
-# 0.185 by round 3, then A3C 0.285 (200 val episodes; 0.26 on all 400) at 54 minutes (docs/training.md).
+# DAgger: at DAgger's 3e-4 its DAgger accuracy fell 0.57 -> 0.37 and val success stayed 0 for all 5 rounds; at
+# 3e-5, 0.185 by round 3, then A3C 0.285 (200 val episodes; 0.26 on all 400) at 54 minutes (docs/training.md).
 VTNET_MINI = {**ACRG_MINI, "imitation_epochs": 4, "dagger_rounds": 5, "dagger_done_weight": 3.0,
               "dagger_lr_pretrained": 3e-5, "time_limit": 60}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
@@ -259,9 +259,9 @@ class TrainArgs:
     dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_lr_pretrained: float | None = _scale("AdamW learning rate in DAgger of the parameters that attention "
-                                                "pretraining trained (0: dagger_lr), so that DAgger's fresh policy "
-                                                "does not wash out the pretrained transformer, as A3C's "
-                                                "lr_pretrained")
+                                                "pretraining trained (0: dagger_lr), so that the pretrained "
+                                                "transformer moves slower than the fresh policy, as A3C's "
+                                                "lr_pretrained (VTNet on mini: 3e-5; at 3e-4 it never learned)")
     dagger_beta: float = _help("round r follows the expert with probability beta^r, else the learner", 0.5)
     dagger_action_dropout: float = _help("DAgger: probability that a step's previous action is hidden (zeros) in "
                                          "training, so that the policy cannot just repeat the expert's last "
