@@ -1,10 +1,10 @@
-"""VTNet's acting pass with the zero detection rows merged into one token, against all 100 rows.
+"""VTNet's visual part with the zero detection rows merged into one token, against all 100 rows.
 
 Usage: ``python bench/bench_vtnet_padding.py [--preset demo --features demo --data-dir D] [--states 512]``.
 
-Eval mode (acting, DAgger collection, validation) runs the zero rows that follow the kept ones as a
-single token with a ``log m`` logit bias (``agents.methods.vtnet.merge_padding``): the same output
-on about a quarter of the encoder's tokens. For states of a feature store's val rooms (or the test
+VTNet runs the zero rows that follow the kept ones as a single token with a ``log m`` logit bias
+(``agents.methods.vtnet.merge_padding``): in eval mode (acting, DAgger collection, validation) the
+same output on the kept rows plus one token instead of 100. For states of a feature store's val rooms (or the test
 suite's random rows without ``--data-dir``), this prints the machine, how many rows are kept per
 state, the largest difference between the two outputs, and the forward time of VTNet's visual part
 per batch at 1 thread, merged and not (eval forward at the lockstep batch 8 and at 128; train
@@ -27,7 +27,7 @@ from common import machine  # noqa: E402
 from acrg_bullet.config import ACTIONS  # noqa: E402
 from agents.methods.agent import obs_to_tensors  # noqa: E402
 from agents.methods.registry import build  # noqa: E402
-from agents.methods.vtnet import top_per_label  # noqa: E402
+from agents.methods.vtnet import all_rows, top_per_label  # noqa: E402
 from agents.perception.detect import DETR_LABEL  # noqa: E402
 
 
@@ -91,8 +91,8 @@ def main() -> None:
     prev = torch.zeros(len(kept), len(ACTIONS))
     with torch.no_grad():
         merged = visual(obs, prev)
-        visual.merge_padding = False
-        full = visual(obs, prev)
+        with all_rows(visual):
+            full = visual(obs, prev)
     print(f"largest |merged - all rows| over the outputs: {(merged - full).abs().max():.2e} "
           f"(outputs up to {full.abs().max():.2f})")
     print("| pass | batch | all 100 rows (ms) | merged (ms) | ratio |\n|---|---|---|---|---|")
@@ -107,7 +107,6 @@ def main() -> None:
                         times[merge].append(timed(visual, part, prev[s:s + b], merge))
             full_ms, merged_ms = np.median(times[False]) * 1e3, np.median(times[True]) * 1e3
             print(f"| {mode} | {b} | {full_ms:.1f} | {merged_ms:.1f} | {full_ms / merged_ms:.2f}x |")
-    visual.merge_padding = True
 
 
 if __name__ == "__main__":

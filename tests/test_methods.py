@@ -15,7 +15,7 @@ from agents.methods.org import ORGVisual, org_nodes
 from agents.methods.policy import ActorCritic
 from agents.methods.reactive import ReactiveModel, target_summary
 from agents.methods.registry import METHODS, build, make_agent, variants
-from agents.methods.vtnet import VTNetVisual, merge_padding, top_per_label
+from agents.methods.vtnet import VTNetVisual, all_rows, merge_padding, top_per_label
 from agents.perception.detect import DETR_PAD_ROW, NO_OBJECT
 
 torch.set_num_threads(1)
@@ -286,11 +286,9 @@ def test_vtnet_merged_padding_gives_the_same_output(models, variant):
     assert (bias[0, :kept[0]] == 0).all() and torch.isclose(bias[0, kept[0]].exp(), 100.0 - kept[0])
     with torch.no_grad():
         merged = visual(obs, prev)
-        visual.merge_padding = False
-        try:
+        with all_rows(visual):
             full = visual(obs, prev)
-        finally:
-            visual.merge_padding = True
+    assert visual.merge_padding  # all_rows restores it
     assert torch.allclose(merged, full, atol=1e-5, rtol=1e-4)
 
 

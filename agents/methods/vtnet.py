@@ -73,7 +73,7 @@ def merge_padding(rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     k = min(int(kept.max()) + 1 if n else 1, r)
     slot = torch.arange(k, device=rows.device)[None]
     pad = torch.where(slot == kept[:, None], (r - kept[:, None]).to(rows.dtype).log(), float("-inf"))
-    return rows[:, :k], torch.where(slot < kept[:, None], torch.zeros((), dtype=rows.dtype), pad)
+    return rows[:, :k], torch.where(slot < kept[:, None], 0.0, pad)
 
 
 @contextmanager
@@ -150,8 +150,9 @@ class VTNetVisual(Visual):
             same output whatever the frame shows).
 
     ``merge_padding`` (attribute, on by default; ours, not the release's): the zero rows run as one
-    token (:func:`merge_padding`): in eval mode the same output up to rounding, 2.3-2.7x faster
-    (``bench/bench_vtnet_padding.py``); in train mode the same up to how dropout falls on them.
+    token (:func:`merge_padding`): in eval mode the same output up to rounding, 2.3x (batch 8) to 2.9x
+    (batch 128) faster, and 2.75x faster imitation steps (``bench/bench_vtnet_padding.py``); in train
+    mode the same up to how dropout falls on them.
     Off, all 100 rows run as in the public code.
     """
 
