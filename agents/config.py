@@ -182,17 +182,18 @@ TRAIN_SCALE["demo"] = TRAIN_SCALE["mini"]  # `acrg-bench demo` cuts it further (
 # DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
 # Every DAgger round is validated on all 400 val episodes, as are the A3C validations (val_episodes 0).
 BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "dagger_val": 1, "val_episodes": 0}
-# ACRG costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, and a longer attention
-# pretraining, which is where it learns to read the target (val accuracy 0.43 -> 0.54 over 6 x 16,384 samples):
-# 0.00 val success for 3 DAgger rounds, then 0.28 and 0.315 (200 val episodes each). About 80 minutes here.
-ACRG_MINI = {"imitation_epochs": 6, "imitation_samples": 16384, "dagger_rounds": 6, "dagger_episodes": 512,
-             "dagger_epochs": 1, "dagger_val": 1, "val_episodes": 200, "time_limit": 90}
-# VTNet: ACRG's recipe cut to 4 attention epochs (val accuracy 0.44 -> 0.52) and 5 rounds, with Done weighted
-# 3x in DAgger (at weight 1 its first DAgger round never stopped), and its pretrained transformer at 3e-5 in
-# DAgger: at DAgger's 3e-4 its DAgger accuracy fell 0.57 -> 0.37 and val success stayed 0 for all 5 rounds; at
-# 3e-5, 0.185 by round 3, then A3C 0.285 (200 val episodes; 0.26 on all 400) at 54 minutes (docs/training.md).
-VTNET_MINI = {**ACRG_MINI, "imitation_epochs": 4, "dagger_rounds": 5, "dagger_done_weight": 3.0,
-              "dagger_lr_pretrained": 3e-5, "time_limit": 60}
+# ACRG costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, and an attention
+# pretraining first, where it learns to read the target. Its first recipe (6 attention epochs, 6 DAgger rounds,
+# everything at DAgger's 3e-4) took 84-93 minutes; cut to 4 epochs and 5 rounds, with the pretrained part at
+# 3e-5 in DAgger as for VTNet, it reached 0, 0, 0, 0.24, 0.205 val success (200 episodes; best at round 4, 53
+# minutes; the fifth round ends at 68: A3C's time limit does not stop imitation) on the demosarpn store.
+ACRG_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5, "dagger_episodes": 512,
+             "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5, "dagger_val": 1, "val_episodes": 200, "time_limit": 60}
+# VTNet: ACRG's recipe with Done weighted 3x in DAgger (at weight 1 its first DAgger round never stopped). At
+# DAgger's 3e-4 for its pretrained transformer too, its DAgger accuracy fell 0.57 -> 0.37 and val success stayed
+# 0 for all 5 rounds; at 3e-5, 0.185 by round 3, then A3C 0.285 (200 val episodes; 0.26 on all 400) at 54
+# minutes (docs/training.md). Its 4 attention epochs: val accuracy 0.44 -> 0.52.
+VTNET_MINI = {**ACRG_MINI, "dagger_done_weight": 3.0}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
     "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
              "acrg": ACRG_MINI},
@@ -335,6 +336,8 @@ class CompareArgs:
     checkpoints: str | None = _help("folder of run folders <method>[-<variant>][-<store>]-s<seed>/ (default: "
                                     "<data>/<preset>/runs)", None)
     train: bool = _help("with --no-train a missing run is an error (default: train or resume it)", True)
+    skip_missing: bool = _help("leave out a repeat that has no finished run (result.json) instead of training it; "
+                               "the tables give each method's repeats, and a method with none is an error", False)
     archive: str | None = _help("folder of archived runs (e.g. docs/results/mini/runs): each evaluated repeat's "
                                 "small outputs (config, result, log.csv, test records) are copied there, and a "
                                 "repeat whose run is not on this machine is taken from its archived records", None)

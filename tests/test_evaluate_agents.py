@@ -76,6 +76,17 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     shutil.rmtree(run / "eval-test")
     fresh = compare(args, progress=False)  # the same checkpoint and seed give the same numbers
     assert fresh["results"] == again["results"] == first["results"]
+    partial = compare(CompareArgs(methods=["random", "org"], preset="tiny", data_dir=str(data), repeats=2,
+                                  checkpoints=str(ckpts), out=str(tmp_path / "res3"), skip_missing=True, envs=2),
+                      progress=False)  # org has seed 0 only: its row is that one repeat, said so
+    assert partial["skipped"] == {"org": [1]} and partial["results"]["org"] == first["results"]["org"]
+    assert len(partial["results"]["random"]["all"]["SR"]["per_repeat"]) == 2
+    md = (tmp_path / "res3" / "compare.md").read_text()
+    assert "FEWER REPEATS for some methods (no finished run, left out): org seed(s) 1" in md
+    assert "| ORG |" in md and md.split("| ORG |")[1].split("\n")[0].endswith("| 1 |")
+    with pytest.raises(FileNotFoundError, match="vtnet: no finished run among seeds 0-1"):
+        compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts), repeats=2,
+                            out=str(tmp_path / "res4"), skip_missing=True), progress=False)
     with pytest.raises(FileNotFoundError, match="no finished run of vtnet seed 0"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
                             out=str(tmp_path / "res2"), train=False), progress=False)

@@ -268,15 +268,20 @@ def test_attention_then_dagger_then_a3c_within_a_time_limit(tiny_store, tmp_path
     out = tmp_path / "both"
     result = train(tiny_args(tiny_store, out, imitation="attention+dagger", episodes=8, time_limit=1e-6),
                    progress=False)
-    assert result["episodes"] == 2  # the first rollout (2 envs) crossed the limit; the other 3 never ran
+    assert result["episodes"] == 0  # imitation used the budget up: no A3C rollout, no second validation
     groups = [r.split(",")[0] for r in (out / "log.csv").read_text().splitlines()[1:]]
     assert groups.index("imitation-attention") < groups.index("imitation-dagger") < groups.index("val")
     ck = load_checkpoint(out / "last.pt")
     assert ck["stage"] == "a3c" and ck["pretrained"] and ck["counters"]["wall"] > 0
     run = read_run(out)
-    assert run.val.episode == [0, 2] and all(w > 0 for w in run.val.wall) and run.imitation_seconds > 0
-    assert summary_rows([run])[0]["validations"] == 2
+    assert run.val.episode == [0] and all(w > 0 for w in run.val.wall) and run.imitation_seconds > 0
+    assert summary_rows([run])[0]["validations"] == 1
     assert plot_curves([run], tmp_path / "curves.png").stat().st_size > 10_000
+    # without imitation, A3C runs until a rollout crosses the limit
+    a3c = train(tiny_args(tiny_store, tmp_path / "a3c", imitation="none", episodes=8, time_limit=1e-6),
+                progress=False)
+    assert a3c["episodes"] == 2  # the first rollout (2 envs) crossed the limit; the other 3 never ran
+    assert read_run(tmp_path / "a3c").val.episode == [0, 2]
 
 
 @pytest.mark.parametrize("stop_after,stage", [(1, "attention"), (2, "dagger")])
@@ -344,7 +349,9 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
     vtnet = TrainArgs(method="vtnet", preset="mini").resolved()
     assert (vtnet.dagger_done_weight, vtnet.dagger_lr_pretrained, vtnet.time_limit) == (3.0, 3e-5, 60)  # VTNET_MINI
-    assert TrainArgs(method="acrg", preset="mini").resolved().dagger_lr_pretrained == 0.0  # not measured for ACRG
+    acrg = TrainArgs(method="acrg", preset="mini").resolved()
+    assert (acrg.dagger_done_weight, acrg.dagger_lr_pretrained, acrg.dagger_rounds) == (1.0, 3e-5, 5)  # ACRG_MINI
+    assert TrainArgs(method="org", preset="mini").resolved().dagger_lr_pretrained == 0.0  # nothing pretrained
 
 
 def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path):

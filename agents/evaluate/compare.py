@@ -5,6 +5,8 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
 1. the run folder ``<checkpoints>/<method>[-<variant>][-<store>]-s<r>`` (default ``<data>/<preset>/runs``): a
    finished run (``result.json``) is reused, an interrupted one (``last.pt``) resumed, a missing one
    trained with the preset's default budget (:data:`agents.config.TRAIN_SCALE`); ``random`` needs none;
+   with ``--skip-missing`` a repeat without a finished run is left out instead (Table I counts each
+   method's repeats, the caption names the seeds left out);
 2. its ``best.pt`` (chosen on val) evaluated on the test episodes (:func:`agents.evaluate.run.eval_agent`)
    into ``<run>/eval-test/``; an evaluation is reused when its key (checkpoint digest, episode file
    digest, preset, split, features) matches, so an interrupted compare picks up where it stopped;
@@ -157,6 +159,13 @@ def _archived_note(from_archive: dict[str, list[int]]) -> str:
         f"{name} s{'/s'.join(map(str, seeds))}" for name, seeds in from_archive.items())
 
 
+def _skipped_note(skipped: dict[str, list[int]]) -> str:
+    if not skipped:
+        return ""
+    return ("; FEWER REPEATS for some methods (no finished run, left out): "
+            + ", ".join(f"{m} seed(s) {', '.join(map(str, s))}" for m, s in skipped.items()))
+
+
 def compare(args: CompareArgs, progress: bool = True) -> dict:
     """Run the comparison (see the module doc); returns what ``compare.json`` holds."""
     preset = get_preset(args.preset)
@@ -167,6 +176,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     first_repeat: dict[str, Summary] = {}
     outcomes: dict[str, dict[str, float]] = {}
     from_archive: dict[str, list[int]] = {}
+    skipped: dict[str, list[int]] = {}  # --skip-missing: seeds without a finished run, per method
     caches = RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size))
     with caches:
         for method, variant in entries(args):
@@ -181,11 +191,19 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                     runs[name].append(str(old[1]))
                     from_archive.setdefault(name, []).append(seed)
                     continue
+                if args.skip_missing and method != "random" and \
+                        not (_run_folder(args, method, variant, seed) / "result.json").exists():
+                    skipped.setdefault(name, []).append(seed)
+                    continue
                 best = ensure_trained(args, method, variant, seed, progress)
                 summaries.append(evaluate_repeat(args, method, variant, seed, best))
                 runs[name].append(None if best is None else str(best.parent))
                 if args.archive and best is not None:
                     archive_repeat(Path(args.archive), best.parent, args.split)
+            if not summaries:
+                raise FileNotFoundError(f"{name}: no finished run among seeds 0-{repeats - 1} in "
+                                        f"{_run_folder(args, method, variant, 0).parent}; train one, or leave "
+                                        "--skip-missing out to train them")
             results[name] = aggregate(summaries, seed=args.seed)
             first_repeat[name] = summaries[0]
             outcomes[name] = mean_outcomes([outcome_fractions(s.results, caches) for s in summaries])
@@ -194,10 +212,11 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else "")
                + (f"; {args.note}" if args.note else "")
-               + _archived_note(from_archive))
+               + _archived_note(from_archive) + _skipped_note(skipped))
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
               "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "archived": from_archive,
+              "skipped": skipped,
               "results": results, "outcomes": outcomes,
               "complexity": complexity_rows([m for m, _ in entries(args)])}
     atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")

@@ -111,14 +111,15 @@ def markdown(results: Mapping[str, Mapping[str, dict]], caption: str) -> str:
     """
     lines = [f"**Table I.** {caption}", "",
              "| Method | SR all | SR all (paper) | SPL all | SPL all (paper) | SR L>=5 | SR L>=5 (paper) "
-             "| SPL L>=5 | SPL L>=5 (paper) | episodes |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| SPL L>=5 | SPL L>=5 (paper) | episodes | repeats |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for method, agg in results.items():
         cells = []
         for key in TABLE_I:
             for metric in ("SR", "SPL"):
                 cells += [_cell(agg.get(key), metric), _paper(method, key, metric)]
-        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + f" | {agg['all']['n']} |")
+        repeats = len(agg["all"]["SR"]["per_repeat"])
+        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + f" | {agg['all']['n']} | {repeats} |")
     lines += ["", f"**Table II.** {caption}", "",
               "| Method | " + " | ".join(f"{m} {k} | {m} {k} (paper)" for k in TABLE_II for m in ("SR", "SPL"))
               + " |", "|---|" + "---|" * (4 * len(TABLE_II))]

@@ -281,7 +281,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
             st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) else "a3c"), None
             save()
         envs.close()  # the A3C workers open their own
-        _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after, elapsed)
+        _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after, elapsed, imitated=bool(parts))
     except Interrupted:
         return None
     finally:
@@ -363,11 +363,12 @@ def _crossed(total: int, added: int, every: int) -> bool:
 
 
 def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, logs: Logs, save, ck: dict | None,
-         out: Path, progress: bool, stop_after: int | None, elapsed) -> None:
+         out: Path, progress: bool, stop_after: int | None, elapsed, imitated: bool = False) -> None:
     """A validation of the starting weights, the A3C stage, then a last validation (unless one just ran) and checkpoint.
 
     The first validation puts the imitation result (or the initial policy) at episode 0 of the
-    curves, and lets ``best.pt`` keep it when A3C never improves on it.
+    curves, and lets ``best.pt`` keep it when A3C never improves on it. When imitation has used the time
+    limit up, no A3C rollout runs (the limit otherwise stops A3C after the rollout that crosses it).
     """
     set_threads(args.threads)
     c = st.counters
@@ -417,6 +418,12 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
     if st.last_val is None:
         validation()
         save(optimizer)
+    if imitated and args.time_limit > 0 and elapsed() >= 60 * args.time_limit \
+            and c.rollouts < rollouts:
+        # imitation used the budget up: no A3C rollout, and so no second validation of the same weights
+        log.info("time limit of %.1f min reached before A3C (imitation took it)", args.time_limit)
+        save(optimizer)
+        return
     try:
         if args.backend == "ray":
             from agents.train.ray_a3c import run_a3c_ray
