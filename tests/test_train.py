@@ -363,6 +363,11 @@ def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path
     assert per_round == [1, 2]
     val_steps = [int(r[1]) for r in rows if r[0] == "val" and r[2] == "success"]
     assert val_steps == [0, 2]  # the last round stands for episode 0: A3C does not validate it again
+    from agents.train.curves import plot_curves, read_run
+
+    run = read_run(out)  # the rounds' validations are a curve of their own, against wall time
+    assert run.dagger.episode == [1, 2] and len(run.dagger.values["success"]) == 2 and run.dagger.wall[0] > 0
+    assert plot_curves([run], tmp_path / "c.png", "x " * 200).stat().st_size > 10_000
     best = torch.load(out / "best.pt", weights_only=False)
     assert best["best"] == result["best"] and math.isfinite(result["best"]["success"])
     if "dagger_round" in result["best"]:  # a DAgger round won: best.pt holds that round's weights

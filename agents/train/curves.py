@@ -7,7 +7,8 @@
   training episodes' success (thin line: sampled actions, the means between log rows);
 * bottom row: episode length, val (markers) and training (thin line);
 * left column against A3C training episodes (imitation ends at episode 0), right column against the
-  run's wall time in minutes, imitation included.
+  run's wall time in minutes, imitation included; there, dashed with squares, the validations of the
+  DAgger rounds (``--dagger-val``), where bc, ORG, VTNet and ACRG do most of their learning on mini.
 
 A run without A3C episodes (``bc``: behaviour cloning only) is a horizontal reference line of its
 val success. Wall time comes from the rows' ``wall`` column; logs written before that column
@@ -19,6 +20,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import textwrap
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,6 +44,7 @@ class RunCurves:
     val: Curve
     imitation_seconds: float
     folder: str = ""  # the run folder's name: the label where two runs share a method and seed
+    dagger: Curve = field(default_factory=Curve)  # the validated DAgger rounds (episode: the round)
 
 
 def run_name(folder: Path) -> str:
@@ -88,7 +91,7 @@ def read_run(folder: Path | str) -> RunCurves:
                 order.append(key)
             rows[key][r["name"]] = float(r["value"])
     tb = None if all("wall" in v for v in rows.values()) else _tb_walls(folder)
-    curves = {"train": Curve(), "val": Curve()}
+    curves, dagger = {"train": Curve(), "val": Curve()}, Curve()
     imitation = 0.0
     for key in order:
         group, step = key
@@ -98,6 +101,12 @@ def read_run(folder: Path | str) -> RunCurves:
             wall = (tb or {}).get(key, float("nan"))
         if group.startswith("imitation"):
             imitation = max(imitation, wall)
+            if group == "imitation-dagger" and "val_success" in values:
+                dagger.episode.append(step)
+                dagger.wall.append(wall)
+                for k in ("success", "spl", "length"):
+                    if f"val_{k}" in values:
+                        dagger.values[k].append(values[f"val_{k}"])
             continue
         if group not in curves:
             continue
@@ -106,7 +115,7 @@ def read_run(folder: Path | str) -> RunCurves:
         c.wall.append(wall)
         for k, v in values.items():
             c.values[k].append(v)
-    return RunCurves(run_name(folder), curves["train"], curves["val"], imitation, folder.name)
+    return RunCurves(run_name(folder), curves["train"], curves["val"], imitation, folder.name, dagger)
 
 
 def plot_curves(runs: list[RunCurves], path: Path | str, title: str = "") -> Path:
@@ -128,6 +137,9 @@ def plot_curves(runs: list[RunCurves], path: Path | str, title: str = "") -> Pat
                                               ([w / 60 for w in run.val.wall], [w / 60 for w in run.train.wall]))):
             for r, key in enumerate(("success", "length")):
                 ax = axes[r, j]
+                if j == 1 and run.dagger.values.get(key):
+                    ax.plot([w / 60 for w in run.dagger.wall], run.dagger.values[key], "s--", color=col, ms=4,
+                            lw=1, label=f"{run.name} DAgger rounds (val)")
                 if not trained:  # imitation only: a reference level
                     if run.val.values.get(key):
                         ax.axhline(run.val.values[key][-1], color=col, ls=":", label=f"{run.name} (val, no A3C)")
@@ -144,10 +156,14 @@ def plot_curves(runs: list[RunCurves], path: Path | str, title: str = "") -> Pat
     for ax in axes.flat:
         ax.grid(alpha=0.3)
     axes[0, 0].set_ylim(bottom=0)
-    handles, labels = axes[0, 0].get_legend_handles_labels()
+    seen: dict[str, object] = {}
+    for ax in axes[0]:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, h)
+    handles, labels = list(seen.values()), list(seen)
     fig.legend(handles, labels, loc="lower center", ncol=min(4, max(len(labels), 1)), fontsize=8)
     if title:
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(textwrap.fill(title, 170), fontsize=9)
     fig.tight_layout(rect=(0, 0.08, 1, 0.97))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100)
