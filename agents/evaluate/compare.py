@@ -183,7 +183,8 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
             name = run_name(method, variant)
             summaries, runs[name] = [], []
             for seed in range(repeats):
-                here = (_run_folder(args, method, variant, seed) / "best.pt").exists()
+                folder = _run_folder(args, method, variant, seed)
+                here = (folder / "best.pt").exists()
                 old = archived_repeat(args, method, variant, seed) \
                     if args.archive and method != "random" and not here else None
                 if old is not None:
@@ -191,8 +192,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                     runs[name].append(str(old[1]))
                     from_archive.setdefault(name, []).append(seed)
                     continue
-                if args.skip_missing and method != "random" and \
-                        not (_run_folder(args, method, variant, seed) / "result.json").exists():
+                if args.skip_missing and method != "random" and not (folder / "result.json").exists():
                     skipped.setdefault(name, []).append(seed)
                     continue
                 best = ensure_trained(args, method, variant, seed, progress)

@@ -381,6 +381,7 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
     bar = tqdm(total=rollouts * args.envs, initial=c.episodes, desc=f"a3c {args.method}", unit="ep",
                disable=not progress or rollouts == 0)
     t0, frames0, seconds0, calls = time.perf_counter(), c.frames, c.seconds, 0
+    over_budget = lambda: args.time_limit > 0 and elapsed() >= 60 * args.time_limit  # noqa: E731
 
     def validation() -> None:
         st.last_val = {"episode": c.episodes, **validate(model.state_dict())}
@@ -412,14 +413,13 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
         calls += 1
         if stop_after is not None and calls >= stop_after:
             raise Interrupted
-        if args.time_limit > 0 and elapsed() >= 60 * args.time_limit:
+        if over_budget():
             raise OverBudget
 
     if st.last_val is None:
         validation()
         save(optimizer)
-    if imitated and args.time_limit > 0 and elapsed() >= 60 * args.time_limit \
-            and c.rollouts < rollouts:
+    if imitated and over_budget() and c.rollouts < rollouts:
         # imitation used the budget up: no A3C rollout, and so no second validation of the same weights
         log.info("time limit of %.1f min reached before A3C (imitation took it)", args.time_limit)
         save(optimizer)
