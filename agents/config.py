@@ -185,17 +185,16 @@ BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "
 # ACRG costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, and an attention
 # pretraining first, where it learns to read the target. Its first recipe (6 attention epochs, 6 DAgger rounds,
 # everything at DAgger's 3e-4) took 84-93 minutes; cut to 4 epochs and 5 rounds, with the pretrained part at
-# 3e-5 in DAgger as for VTNet, it reached 0, 0, 0, 0.24, 0.205 val success (200 episodes; best at round 4, 53
-# minutes; the fifth round ends at 68: A3C's time limit does not stop imitation) on the demosarpn store.
+# 3e-5 in DAgger, it fits the hour. With Done weighted 1, seed 1 never chose Done in rounds 1-4 (val 11.0 %
+# on all 400); weighted 3, as Done is about one label in eight, it stopped from round 1 and reached 19.75 %
+# (docs/training.md, demosarpn store). VTNet failed the same way at weight 1 and takes the same recipe: at
+# DAgger's 3e-4 for its pretrained transformer its DAgger accuracy fell 0.57 -> 0.37 and val success stayed 0;
+# at 3e-5 it reached 0.26 on all 400 val episodes at 54 minutes.
 ACRG_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5, "dagger_episodes": 512,
-             "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5, "dagger_val": 1, "val_episodes": 200, "time_limit": 60}
-# VTNet: ACRG's recipe with Done weighted 3x in DAgger (at weight 1 its first DAgger round never stopped). At
-# DAgger's 3e-4 for its pretrained transformer too, its DAgger accuracy fell 0.57 -> 0.37 and val success stayed
-# 0 for all 5 rounds; at 3e-5, 0.185 by round 3, then A3C 0.285 (200 val episodes; 0.26 on all 400) at 54
-# minutes (docs/training.md). Its 4 attention epochs: val accuracy 0.44 -> 0.52.
-VTNET_MINI = {**ACRG_MINI, "dagger_done_weight": 3.0}
+             "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5, "dagger_done_weight": 3.0, "dagger_val": 1,
+             "val_episodes": 200, "time_limit": 60}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
-    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
+    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": ACRG_MINI,
              "acrg": ACRG_MINI},
 }
 METHOD_SCALE["mini-wide"] = METHOD_SCALE["demo"] = METHOD_SCALE["mini"]

@@ -347,10 +347,10 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     assert TrainArgs(method="org", preset="mini", dagger_rounds=2).resolved().dagger_rounds == 2  # flags win
     assert "tiny" not in METHOD_SCALE  # a preset without method entries: TRAIN_SCALE's values for every method
     assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
-    vtnet = TrainArgs(method="vtnet", preset="mini").resolved()
-    assert (vtnet.dagger_done_weight, vtnet.dagger_lr_pretrained, vtnet.time_limit) == (3.0, 3e-5, 60)  # VTNET_MINI
-    acrg = TrainArgs(method="acrg", preset="mini").resolved()
-    assert (acrg.dagger_done_weight, acrg.dagger_lr_pretrained, acrg.dagger_rounds) == (1.0, 3e-5, 5)  # ACRG_MINI
+    for method in ("vtnet", "acrg"):  # ACRG_MINI
+        got = TrainArgs(method=method, preset="mini").resolved()
+        got = (got.dagger_done_weight, got.dagger_lr_pretrained, got.dagger_rounds, got.time_limit)
+        assert got == (3.0, 3e-5, 5, 60)
     assert TrainArgs(method="org", preset="mini").resolved().dagger_lr_pretrained == 0.0  # nothing pretrained
 
 
