@@ -348,9 +348,8 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     assert "tiny" not in METHOD_SCALE  # a preset without method entries: TRAIN_SCALE's values for every method
     assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
     for method in ("vtnet", "acrg"):  # ACRG_MINI
-        got = TrainArgs(method=method, preset="mini").resolved()
-        got = (got.dagger_done_weight, got.dagger_lr_pretrained, got.dagger_rounds, got.time_limit)
-        assert got == (3.0, 3e-5, 5, 60)
+        r = TrainArgs(method=method, preset="mini").resolved()
+        assert (r.dagger_done_weight, r.dagger_lr_pretrained, r.dagger_rounds, r.time_limit) == (3.0, 3e-5, 5, 60)
     assert TrainArgs(method="org", preset="mini").resolved().dagger_lr_pretrained == 0.0  # nothing pretrained
 
 
