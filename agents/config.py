@@ -257,6 +257,10 @@ class TrainArgs:
     dagger_rounds: int | None = _scale("DAgger rounds (round 0 follows the expert)")
     dagger_episodes: int | None = _scale("episodes collected per DAgger round")
     dagger_epochs: int | None = _scale("epochs over the aggregated DAgger data per round")
+    dagger_min_updates: int = _help("DAgger: at least this many AdamW updates per round (whole epochs over the "
+                                    "aggregate, at least dagger_epochs; 0: off). One epoch over the first "
+                                    "round's 512 expert episodes is about 30 updates, which left ACRG's fresh "
+                                    "LSTM policy predicting one action on 2 of 3 mini seeds", 0)
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_lr_pretrained: float | None = _scale("AdamW learning rate in DAgger of the parameters that attention "
                                                 "pretraining trained (0: dagger_lr), so that the pretrained "

@@ -427,6 +427,22 @@ def test_dagger_done_weight_scales_the_done_labels_only():
         done_weighted(0.0, torch.device("cpu"))
 
 
+def test_dagger_min_updates_adds_whole_epochs_to_small_rounds(tiny_store, tmp_path):
+    from agents.train.imitation import dagger_epochs
+
+    lengths = np.array([8, 8, 8, 8, 8, 8, 8, 8])  # 64 steps: 2 batches of 32 steps an epoch
+    at = lambda **kw: dagger_epochs(lengths, TrainArgs(imitation_batch=32, dagger_epochs=1, **kw))  # noqa: E731
+    assert at() == 1 and at(dagger_min_updates=2) == 1  # off, or already met: the round as before
+    assert at(dagger_min_updates=3) == 2 and at(dagger_min_updates=7) == 4  # whole epochs, rounded up
+    with pytest.raises(ValueError, match="dagger_min_updates"):
+        at(dagger_min_updates=-1)
+    train(tiny_args(tiny_store, tmp_path, method="org", imitation="dagger", episodes=0, dagger_min_updates=50),
+          progress=False)
+    rows = [r.split(",") for r in (tmp_path / "log.csv").read_text().splitlines()[1:]]
+    epochs = [float(r[3]) for r in rows if r[0] == "imitation-dagger" and r[2] == "epochs"]
+    assert len(epochs) == 2 and min(epochs) > 1  # tiny's dagger_epochs is 1: the minimum added epochs
+
+
 def test_every_preset_has_its_budgets():
     """A preset added to acrg_bullet's PRESETS needs its budgets here, or its commands fail with a KeyError."""
     from acrg_bullet.data.presets import PRESETS

@@ -217,6 +217,18 @@ def _episode_batches(lengths: np.ndarray, order: np.ndarray, steps: int) -> list
     return out
 
 
+def dagger_epochs(lengths: np.ndarray, args: TrainArgs) -> int:
+    """Epochs of one round: ``dagger_epochs``, or more whole epochs until ``dagger_min_updates`` updates.
+
+    The batches of an epoch group whole episodes into at least ``imitation_batch`` steps, so their number
+    varies little with the order of the episodes; the count uses the stored order.
+    """
+    if args.dagger_min_updates < 0:
+        raise ValueError(f"dagger_min_updates must be >= 0, got {args.dagger_min_updates}")
+    per_epoch = len(_episode_batches(lengths, np.arange(len(lengths)), args.imitation_batch))
+    return max(args.dagger_epochs, -(-args.dagger_min_updates // max(per_epoch, 1)))
+
+
 def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
     """Observations ``[T, B, ...]``, taken actions, labels and validity (``[T, B]``) of episodes ``batch``."""
     eps = [data[e] for e in batch]
@@ -303,9 +315,10 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         losses, correct, total = [], 0, 0
         model.train()
         lengths = np.array([len(e["states"]) for e in data])
-        bar = tqdm(total=int(lengths.sum()) * args.dagger_epochs, desc=f"dagger {r + 1}/{args.dagger_rounds} train",
+        epochs = dagger_epochs(lengths, args)
+        bar = tqdm(total=int(lengths.sum()) * epochs, desc=f"dagger {r + 1}/{args.dagger_rounds} train",
                    unit="step", disable=not progress)
-        for epoch in range(args.dagger_epochs):
+        for epoch in range(epochs):
             rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
             torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
             for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
@@ -336,7 +349,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         sched.step()
         metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
                    "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
-                   "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k}
+                   "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}
         if on_round is not None:
             on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                                       "data": data, "touched": touched, "pretrained": sorted(pretrained)})
