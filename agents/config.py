@@ -162,15 +162,16 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
              "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "dagger_val": 0,
              "critic_warmup": 0, "val_every": 4, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
-             "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
+             "dagger_frozen_encoder": 0, "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
     "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
              "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 0,
              "critic_warmup": 400, "val_every": 400, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
-             "val_episodes": 100, "checkpoint_every": 200, "log_every": 64, "time_limit": 50},
+             "dagger_frozen_encoder": 0, "val_episodes": 100, "checkpoint_every": 200, "log_every": 64,
+             "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
               "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "dagger_val": 0,
               "critic_warmup": 0, "val_every": 20_000, "dagger_done_weight": 1.0,
-              "dagger_lr_pretrained": 0.0,
+              "dagger_lr_pretrained": 0.0, "dagger_frozen_encoder": 0,
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
@@ -261,6 +262,10 @@ class TrainArgs:
                                     "aggregate, at least dagger_epochs; 0: off). One epoch over the first "
                                     "round's 512 expert episodes is about 30 updates, which left ACRG's fresh "
                                     "LSTM policy predicting one action on 2 of 3 mini seeds", 0)
+    dagger_frozen_encoder: int | None = _scale("1: DAgger leaves VTNet's and ACRG's visual encoder (all but the action "
+                                               "embedding) as attention pretraining left it, and stores its output Z "
+                                               "once per (room, target, state): a round then costs the LSTM's passes, "
+                                               "not the transformer's (0: the whole agent trains)")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_lr_pretrained: float | None = _scale("AdamW learning rate in DAgger of the parameters that attention "
                                                 "pretraining trained (0: dagger_lr), so that the pretrained "

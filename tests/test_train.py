@@ -19,6 +19,7 @@ import torch
 from acrg_bullet.data.features import store_folder
 from acrg_bullet.data.presets import get_preset
 from agents.config import TrainArgs
+from agents.methods.agent import obs_to_tensors
 from agents.methods.registry import build
 from agents.perception.checkpoint import CheckpointError
 from agents.perception.train import NonFiniteLoss
@@ -441,6 +442,55 @@ def test_dagger_min_updates_adds_whole_epochs_to_small_rounds(tiny_store, tmp_pa
     rows = [r.split(",") for r in (tmp_path / "log.csv").read_text().splitlines()[1:]]
     epochs = [float(r[3]) for r in rows if r[0] == "imitation-dagger" and r[2] == "epochs"]
     assert len(epochs) == 2 and min(epochs) > 1  # tiny's dagger_epochs is 1: the minimum added epochs
+
+
+@pytest.mark.parametrize("method", ["vtnet", "acrg"])
+def test_stored_encodings_equal_the_encoder_and_act_the_same(tiny_store, method):
+    """Z per block of states does not depend on which states asked first; acting from it is acting from obs."""
+    from agents.train.encodings import BLOCK, EncodingCache
+    from agents.train.rollout import LockstepEnvs, collect
+
+    torch.manual_seed(0)
+    model = build(method)
+    envs = LockstepEnvs(2, model.observations, preset="tiny", data_dir=str(tiny_store))
+    room = next(iter(envs.base.rooms))
+    states = np.array([BLOCK + 3, 1, 0, BLOCK + 3])
+    cpu = torch.device("cpu")
+    a, b = EncodingCache(model.visual, envs, cpu), EncodingCache(model.visual, envs, cpu)
+    za = a.get(room, 2, states)
+    zb = torch.cat([b.get(room, 2, [s]) for s in states[::-1]]).flip(0)  # another order of first use
+    assert torch.equal(za, zb) and za.shape == (4, model.visual.encoding_dim) and torch.equal(za[0], za[3])
+    assert a.computed == 2 * BLOCK and model.training  # two blocks, each once; the model's mode is left as it was
+    with torch.no_grad():
+        want = model.eval().visual.encode(obs_to_tensors(envs.observe(room, 2, states), model.observations))
+    torch.testing.assert_close(za, want, rtol=1e-5, atol=1e-5)
+    eps = envs.sample_episodes(3)
+    plain = collect(model, envs, eps, torch.Generator().manual_seed(1), greedy=True)
+    stored = collect(model, envs, eps, torch.Generator().manual_seed(1), greedy=True, encodings=a)
+    assert np.array_equal(plain.actions, stored.actions) and np.array_equal(plain.states, stored.states)
+    envs.close()
+
+
+def test_dagger_with_a_frozen_encoder_trains_only_what_follows_it(tiny_store, tmp_path):
+    kw = dict(imitation="attention+dagger", episodes=0, dagger_frozen_encoder=1)
+    train(tiny_args(tiny_store, tmp_path / "attn", **{**kw, "dagger_rounds": 0}), progress=False)
+    train(tiny_args(tiny_store, tmp_path / "both", **kw), progress=False)
+    before = torch.load(tmp_path / "attn" / "last.pt", weights_only=False)["state"]
+    after = torch.load(tmp_path / "both" / "last.pt", weights_only=False)["state"]
+    moved = {k for k in before if not torch.equal(before[k], after[k])}
+    assert moved and all(k.startswith(("policy.", "visual.embed_action.")) for k in moved)
+    assert any(k.startswith("policy.lstm") for k in moved)
+    rows = [r.split(",") for r in (tmp_path / "both" / "log.csv").read_text().splitlines()[1:]]
+    assert any(r[2] == "encoded_states" and float(r[3]) > 0 for r in rows)
+    # the resume starts with an empty store of Z and continues exactly (Z is computed per fixed block)
+    cut = tiny_args(tiny_store, tmp_path / "cut", **kw)
+    assert train(cut, progress=False, stop_after=2) is None  # killed after a DAgger round
+    train(dataclasses.replace(cut, resume=True), progress=False)
+    resumed = torch.load(tmp_path / "cut" / "last.pt", weights_only=False)["state"]
+    assert all(torch.equal(after[k], resumed[k]) for k in after)
+    with pytest.raises(TypeError, match="frozen-encoder"):
+        train(tiny_args(tiny_store, tmp_path / "org", method="org", imitation="dagger", episodes=0,
+                        dagger_frozen_encoder=1), progress=False)
 
 
 def test_every_preset_has_its_budgets():

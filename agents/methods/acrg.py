@@ -27,7 +27,7 @@ from torch import nn
 from torch.nn.functional import one_hot, relu
 
 from agents.methods.attention import MultiHeadAttention, SiameseAttention, Transformer, sine_position_embedding
-from agents.methods.base import NavigationModel, Observations, Visual
+from agents.methods.base import ActionTokenVisual, NavigationModel, Observations
 from agents.methods.complexity import component_parameters as _component_parameters
 from agents.methods.detections import top_per_label as _top_per_label
 from agents.methods.policy import N_ACTIONS, weights_init
@@ -253,7 +253,7 @@ class ConcatAssociation(nn.Module):
 # --- the visual representation ---------------------------------------------------------------------
 
 
-class ACRGVisual(Visual):
+class ACRGVisual(ActionTokenVisual):
     """ACRG's visual representation: graphs, transformer, 49 visual tokens and an action token -> [N, 3200].
 
     Args:
@@ -277,6 +277,7 @@ class ACRGVisual(Visual):
 
     observations = ("resnet", "detr", "detr_depth")
     output_dim = 3200
+    encoding_dim = 3136
 
     def __init__(self, graphs: Mapping[str, Sequence[str]] = ACRG_GRAPHS, vector_inputs: Sequence[str] = (),
                  adjacency_layers: int = 4, node_projection: bool = True, depth_all_nodes: bool = False,
@@ -318,11 +319,15 @@ class ACRGVisual(Visual):
         return G.flatten(2).transpose(1, 2)
 
     def forward(self, obs: Observations, prev_action: torch.Tensor, *, skip_graph: bool = False) -> torch.Tensor:
-        """One step.
+        """One step: :meth:`encode` then the action token (``prev_action`` one-hot [B, 6], zeros at an episode's
+        first step) -> [B, 3200]: 49 visual tokens and the action token, 64 each."""
+        return self.with_action(self.encode(obs, skip_graph=skip_graph), prev_action)
+
+    def encode(self, obs: Observations, *, skip_graph: bool = False) -> torch.Tensor:
+        """The visual tokens of one step.
 
         Args:
             obs: ``detr`` [B, 100, 264], ``target`` long [B], ``resnet`` [B, 512, 7, 7], ``detr_depth`` [B, 100, 2].
-            prev_action: one-hot [B, 6] (zeros at an episode's first step).
             skip_graph: the paper's transformer pretraining, which "skips the graph module": Eqs. (1)-(4)
                 are left out (``F = f``), but the release's node projection still adds each node's box,
                 label and target indicator. Without it the transformer would not know the target, and
@@ -332,7 +337,7 @@ class ACRGVisual(Visual):
                 ``node_projection=False`` (Eqs. 1-4 literally) has no projection, so there ``F = f``.
 
         Returns:
-            [B, 3200]: 49 visual tokens and the action token, 64 each.
+            ``Z`` [B, 3136]: the 49 visual tokens of 64, flattened.
         """
         detr, depth = obs["detr"].float(), obs["detr_depth"].float()
         if self.top_per_label:
@@ -342,9 +347,7 @@ class ACRGVisual(Visual):
                             ground_truth_depth=self.ground_truth_depth)
         F = self.graph(nodes, f, skip_relations=skip_graph)
         G_p = self.global_feature(obs["resnet"].float())
-        tokens = self.visual_rep_embedding(self.transformer(F, G_p))  # [B, 49, 64]
-        action = relu(self.embed_action(prev_action)).unsqueeze(1)  # [B, 1, 64]
-        return torch.cat([tokens, action], dim=1).flatten(1)
+        return self.visual_rep_embedding(self.transformer(F, G_p)).flatten(1)  # [B, 49 x 64]
 
 
 # --- variants --------------------------------------------------------------------------------------

@@ -41,6 +41,34 @@ class Visual(nn.Module):
         raise NotImplementedError
 
 
+class ActionTokenVisual(Visual):
+    """A visual representation whose output is ``[Z, ReLU(embed_action(prev_action))]`` (VTNet's and ACRG's).
+
+    ``Z`` (:meth:`encode`, ``encoding_dim`` long) depends on the observations alone, so where the encoder is
+    frozen, ``Z`` can be computed once per (room, target, state) and reused (DAgger's
+    ``--dagger-frozen-encoder``); the action token, ``embed_action``, still learns.
+    """
+
+    encoding_dim: int = 0
+    embed_action: nn.Linear
+
+    def encode(self, obs: Observations) -> torch.Tensor:
+        """[N, ...] observations -> ``Z`` [N, encoding_dim]."""
+        raise NotImplementedError
+
+    def with_action(self, Z: torch.Tensor, prev_action: torch.Tensor) -> torch.Tensor:
+        """``Z`` [N, encoding_dim] and one-hot ``prev_action`` [N, 6] -> [N, output_dim] (the action token last)."""
+        return torch.cat([Z, torch.relu(self.embed_action(prev_action))], dim=1)
+
+    def encoder_parameters(self) -> list[nn.Parameter]:
+        """The parameters :meth:`encode` uses: all but the action embedding's."""
+        action = {id(p) for p in self.embed_action.parameters()}
+        return [p for p in self.parameters() if id(p) not in action]
+
+    def forward(self, obs: Observations, prev_action: torch.Tensor) -> torch.Tensor:
+        return self.with_action(self.encode(obs), prev_action)
+
+
 class NavigationModel(nn.Module):
     """``visual`` then ``ActorCritic(visual.output_dim)``.
 

@@ -20,7 +20,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from agents.methods.attention import Transformer, sine_position_embedding
-from agents.methods.base import Observations, Visual
+from agents.methods.base import ActionTokenVisual, Observations
 from agents.methods.detections import top_per_label as _top_per_label
 from agents.methods.policy import N_ACTIONS, weights_init
 from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_FEATURE, DETR_LABEL, DETR_SCORE
@@ -133,7 +133,7 @@ class GlobalDescriptor(nn.Module):
         return (F.relu(self.conv(resnet)) + self.position).flatten(2).transpose(1, 2)
 
 
-class VTNetVisual(Visual):
+class VTNetVisual(ActionTokenVisual):
     """VTNet's visual representation: 49 transformer outputs reduced to 64-d, plus a 64-d action token (50 x 64).
 
     Args:
@@ -158,6 +158,7 @@ class VTNetVisual(Visual):
 
     observations = ("resnet", "detr")
     output_dim = 3200
+    encoding_dim = 3136
 
     def __init__(self, nhead: int = 4, num_encoder_layers: int = 2, num_decoder_layers: int = 2,
                  dim_feedforward: int = 512, dropout: float = 0.1, d_model: int = 256, token_dim: int = 64,
@@ -174,7 +175,8 @@ class VTNetVisual(Visual):
         self.visual_rep_embedding = nn.Sequential(
             nn.Linear(d_model, 128), nn.ReLU(), nn.Linear(128, token_dim), nn.ReLU(), nn.Dropout(rep_dropout))
         self.embed_action = nn.Linear(N_ACTIONS, token_dim)
-        self.output_dim = (7 * 7 + 1) * token_dim
+        self.encoding_dim = 7 * 7 * token_dim
+        self.output_dim = self.encoding_dim + token_dim
         self.reset_parameters()
 
     def reset_parameters(self) -> None:
@@ -188,14 +190,12 @@ class VTNetVisual(Visual):
         with torch.no_grad():
             self.global_descriptor.conv.weight.mul_(RELU_GAIN)
 
-    def forward(self, obs: Observations, prev_action: torch.Tensor) -> torch.Tensor:
-        """``resnet`` [N,512,7,7], ``detr`` [N,100,264], ``target`` [N], ``prev_action`` [N,6] -> [N, 3200]."""
+    def encode(self, obs: Observations) -> torch.Tensor:
+        """``resnet`` [N,512,7,7], ``detr`` [N,100,264], ``target`` [N] -> the 49 tokens flattened [N, 3136]."""
         rows, key_bias = top_per_label(obs["detr"]), None
         if self.merge_padding:
             rows, key_bias = merge_padding(rows)  # [N, K, 264]: the same output, on fewer tokens
         local = self.local_descriptor(rows, obs["target"])  # [N, 100 or K, 256]
         queries = self.global_descriptor(obs["resnet"])  # [N, 49, 256]
         out = self.transformer(local, queries, queries if self.image_input else None, key_bias)  # [N, 49, 256]
-        tokens = self.visual_rep_embedding(out)  # [N, 49, 64]
-        action = F.relu(self.embed_action(prev_action)).unsqueeze(1)  # [N, 1, 64]
-        return torch.cat([tokens, action], dim=1).flatten(1)
+        return self.visual_rep_embedding(out).flatten(1)  # [N, 49 x 64]

@@ -38,6 +38,7 @@ from agents.config import TrainArgs
 from agents.methods.agent import obs_to_tensors
 from agents.methods.policy import N_ACTIONS
 from agents.perception.train import NonFiniteLoss
+from agents.train.encodings import EncodingCache
 from agents.train.rollout import (
     LockstepEnvs,
     collect,
@@ -229,22 +230,38 @@ def dagger_epochs(lengths: np.ndarray, args: TrainArgs) -> int:
     return max(args.dagger_epochs, -(-args.dagger_min_updates // max(per_epoch, 1)))
 
 
-def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
-    """Observations ``[T, B, ...]``, taken actions, labels and validity (``[T, B]``) of episodes ``batch``."""
+def _steps(data: list[dict], batch: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Taken actions, labels and validity (``[T, B]``) of episodes ``batch``."""
     eps = [data[e] for e in batch]
     t_max, b = max(len(e["states"]) for e in eps), len(eps)
     actions, labels = np.full((t_max, b), -1, np.int64), np.full((t_max, b), -1, np.int64)
     valid = np.zeros((t_max, b), np.bool_)
-    obs: dict[str, np.ndarray] = {}
     for j, e in enumerate(eps):
         n = len(e["states"])
+        actions[:n, j], labels[:n, j], valid[:n, j] = e["actions"], e["labels"], True
+    return actions, labels, valid
+
+
+def _padded(envs: LockstepEnvs, data: list[dict], batch: np.ndarray) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
+    """Observations ``[T, B, ...]``, taken actions, labels and validity (``[T, B]``) of episodes ``batch``."""
+    actions, labels, valid = _steps(data, batch)
+    obs: dict[str, np.ndarray] = {}
+    for j, e in enumerate(data[i] for i in batch):
         o = envs.observe(e["room"], e["target"], e["states"])
         for k, v in o.items():
             if k not in obs:
-                obs[k] = np.zeros((t_max, b, *v.shape[1:]), v.dtype)
-            obs[k][:n, j] = v
-        actions[:n, j], labels[:n, j], valid[:n, j] = e["actions"], e["labels"], True
+                obs[k] = np.zeros((*valid.shape, *v.shape[1:]), v.dtype)
+            obs[k][:len(v), j] = v
     return obs, actions, labels, valid
+
+
+def _encoded(encodings: EncodingCache, data: list[dict], batch: np.ndarray, valid: np.ndarray) -> Tensor:
+    """The stored ``Z`` of episodes ``batch``'s valid steps, in (t, b) order (as :func:`valid_observations`)."""
+    parts = [encodings.get(data[e]["room"], data[e]["target"], data[e]["states"]) for e in batch]
+    Z = parts[0].new_zeros(*valid.shape, parts[0].shape[1])
+    for j, z in enumerate(parts):
+        Z[:len(z), j] = z
+    return Z[torch.as_tensor(valid)]
 
 
 def done_weighted(done_weight: float, device: torch.device) -> Tensor | None:
@@ -303,12 +320,29 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         opt.load_state_dict(state["optimizer"])
         sched.load_state_dict(state["scheduler"])
         data, start, touched = list(state["data"]), state["round"], dict(state.get("touched", {}))
-    k = len(envs)
     weight = done_weighted(args.dagger_done_weight, device)
+    encodings = EncodingCache(model.visual, envs, device) if args.dagger_frozen_encoder else None
+    frozen = [p for p in model.visual.encoder_parameters() if p.requires_grad] if encodings else []
+    for p in frozen:
+        p.requires_grad_(False)
+    try:
+        return _dagger_rounds(model, envs, args, device, opt, sched, data, start, touched, pretrained, weight,
+                              encodings, on_round, progress)
+    finally:
+        for p in frozen:
+            p.requires_grad_(True)
+
+
+def _dagger_rounds(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device,
+                   opt: torch.optim.Optimizer, sched: torch.optim.lr_scheduler.LRScheduler, data: list[dict],
+                   start: int, touched: dict[str, bool], pretrained: set[str], weight: Tensor | None,
+                   encodings: EncodingCache | None, on_round: OnEpoch | None, progress: bool) -> set[str]:
+    """:func:`dagger`'s rounds ``start..dagger_rounds``: collect, aggregate, train; returns the trained names."""
+    k = len(envs)
     for r in range(start, args.dagger_rounds):
         beta = args.dagger_beta ** r
         t0 = time.perf_counter()
-        new = _dagger_collect(model, envs, args, r, beta, device, progress)
+        new = _dagger_collect(model, envs, args, r, beta, device, progress, encodings)
         data.extend(new)
         success = float(np.mean([e["success"] for e in new])) if new else float("nan")
         collect_s = time.perf_counter() - t0
@@ -322,14 +356,18 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
             rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
             torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
             for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
-                obs, actions, labels, valid = _padded(envs, data, batch)
+                if encodings is None:
+                    obs, actions, labels, valid = _padded(envs, data, batch)
+                    inputs = {"obs": valid_observations(obs, valid, model.observations, device)}
+                else:  # the frozen encoder's stored Z: no observation is read, no transformer runs
+                    actions, labels, valid = _steps(data, batch)
+                    inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid).to(device)}
                 v = torch.as_tensor(valid, device=device)
                 prev = previous_actions(actions)
                 if args.dagger_action_dropout > 0:  # against copying the previous action (the copycat shortcut)
                     keep = torch.rand(prev.shape[:2]) >= args.dagger_action_dropout
                     prev = prev * keep[..., None]
-                logits, _ = sequence_forward(model, valid_observations(obs, valid, model.observations, device),
-                                             prev.to(device), v)
+                logits, _ = sequence_forward(model, prev=prev.to(device), valid=v, **inputs)
                 y = torch.as_tensor(labels, device=device)[v]
                 loss = F.cross_entropy(logits[v].float(), y, weight=weight, ignore_index=-1)
                 _check(loss, f"DAgger round {r}")
@@ -349,7 +387,10 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         sched.step()
         metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
                    "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
-                   "collect_seconds": collect_s, "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}
+                   "collect_seconds": collect_s, "train_seconds": time.perf_counter() - t0 - collect_s,
+                   "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}
+        if encodings is not None:
+            metrics["encoded_states"] = encodings.computed
         if on_round is not None:
             on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
                                       "data": data, "touched": touched, "pretrained": sorted(pretrained)})
@@ -357,7 +398,8 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
 
 
 def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,
-                    device: torch.device, progress: bool = False) -> list[dict]:
+                    device: torch.device, progress: bool = False, encodings: EncodingCache | None = None
+                    ) -> list[dict]:
     """One round's episodes: the learner acts (sampling, eval mode), the expert takes over with probability ``beta``."""
     out: list[dict] = []
     was = model.training
@@ -369,7 +411,7 @@ def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: in
         seed = rollout_seed(args.seed, r * 1_000_000 + j, DAGGER_STREAM + 2)
         gen = torch.Generator().manual_seed(seed)
         ro = collect(model, envs, envs.sample_episodes(seed, min(k, args.dagger_episodes - len(out))), gen,
-                     expert_p=beta, device=device)
+                     expert_p=beta, device=device, encodings=encodings)
         for c, ep in enumerate(ro.episodes):
             n = int(ro.lengths[c])
             out.append({"room": ep.room, "target": TARGET_CATEGORIES.index(ep.target),

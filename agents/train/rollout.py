@@ -39,7 +39,7 @@ from gymnasium.vector import SyncVectorEnv
 from torch import nn
 from torch.utils.checkpoint import checkpoint
 
-from acrg_bullet.config import MAX_STEPS_TRAIN
+from acrg_bullet.config import MAX_STEPS_TRAIN, TARGET_CATEGORIES
 from acrg_bullet.data.episodes import Episode, RoomTable, TrainingSampler
 from acrg_bullet.task.env import ObjectNavEnv
 from acrg_bullet.task.metrics import spl
@@ -275,12 +275,22 @@ def lstm_step(lstm: nn.LSTM, x: Tensor, hidden: tuple[Tensor, Tensor]) -> tuple[
     return x, (torch.stack(h_out), torch.stack(c_out))
 
 
-def act_step(model: nn.Module, obs: Mapping[str, Tensor], prev: Tensor, hidden: tuple[Tensor, ...]
-             ) -> tuple[Tensor, Tensor, tuple[Tensor, ...]]:
-    """``model(obs, prev, hidden)`` for acting; a NavigationModel's LSTM step runs as :func:`lstm_step`."""
+class Encodings(Protocol):
+    """Stored encoder outputs ``Z`` (:class:`agents.train.encodings.EncodingCache`)."""
+
+    def get_many(self, keys: Sequence[tuple[str, int, int]]) -> Tensor: ...
+
+
+def act_step(model: nn.Module, obs: Mapping[str, Tensor], prev: Tensor, hidden: tuple[Tensor, ...],
+             Z: Tensor | None = None) -> tuple[Tensor, Tensor, tuple[Tensor, ...]]:
+    """``model(obs, prev, hidden)`` for acting; a NavigationModel's LSTM step runs as :func:`lstm_step`.
+
+    ``Z``: the steps' stored encoder outputs, which then stand in for ``model.visual.encode(obs)``.
+    """
     if not isinstance(model, NavigationModel):
         return model(obs, prev, hidden)
-    out, hidden = lstm_step(model.policy.lstm, model.visual(obs, prev), hidden)
+    x = model.visual(obs, prev) if Z is None else model.visual.with_action(Z, prev)
+    out, hidden = lstm_step(model.policy.lstm, x, hidden)
     return model.policy.actor(out), model.policy.critic(out), hidden
 
 
@@ -292,7 +302,8 @@ def _choose(logits: Tensor, generator: torch.Generator, greedy: bool) -> Tensor:
 
 @torch.no_grad()
 def collect(model: nn.Module, envs: LockstepEnvs, episodes: Sequence[Episode], generator: torch.Generator, *,
-            greedy: bool = False, expert_p: float = 0.0, device: torch.device | None = None) -> Rollout:
+            greedy: bool = False, expert_p: float = 0.0, device: torch.device | None = None,
+            encodings: Encodings | None = None) -> Rollout:
     """Run ``episodes`` (one per env) in lockstep until all end; one no-grad forward per step for all running.
 
     Args:
@@ -303,8 +314,10 @@ def collect(model: nn.Module, envs: LockstepEnvs, episodes: Sequence[Episode], g
         greedy: argmax actions instead of sampling.
         expert_p: probability that the expert's action is taken instead of the model's (DAgger).
         device: where the model runs.
+        encodings: stored encoder outputs per (room, target, state) to act from (a frozen encoder).
     """
     k, t_max, names = len(episodes), envs.max_steps, model.observations
+    targets = [TARGET_CATEGORIES.index(ep.target) for ep in episodes]
     current = envs.reset(episodes)
     buf: dict[str, np.ndarray] = {}
     actions, expert, states = (np.full((t_max, k), -1, np.int64) for _ in range(3))
@@ -325,7 +338,10 @@ def collect(model: nn.Module, envs: LockstepEnvs, episodes: Sequence[Episode], g
             buf[name][t, active] = v
         rows = torch.as_tensor(active)
         h = tuple(x[:, rows.to(x.device)] for x in hidden)
-        logits, _, h = act_step(model, obs_to_tensors(batch, names, device), one_hot_actions(prev[rows]).to(device), h)
+        Z = None if encodings is None else encodings.get_many(
+            [(episodes[i].room, targets[i], envs.envs[i].state_index) for i in active]).to(device)
+        logits, _, h = act_step(model, obs_to_tensors(batch, names, device), one_hot_actions(prev[rows]).to(device), h,
+                                Z)
         for x, hx in zip(hidden, h):
             x[:, rows.to(x.device)] = hx
         chosen = _choose(logits, generator, greedy)
@@ -389,8 +405,8 @@ def _visual(visual: nn.Module, obs: Mapping[str, Tensor], prev: Tensor, chunk: i
     return torch.cat(parts)
 
 
-def sequence_forward(model: nn.Module, obs: Mapping[str, Tensor], prev: Tensor, valid: Tensor, chunk: int = 0
-                     ) -> tuple[Tensor, Tensor]:
+def sequence_forward(model: nn.Module, obs: Mapping[str, Tensor] | None, prev: Tensor, valid: Tensor, chunk: int = 0,
+                     Z: Tensor | None = None) -> tuple[Tensor, Tensor]:
     """Logits ``[T, K, 6]`` and values ``[T, K]`` of ``K`` episodes that start at ``t = 0``, in one pass.
 
     Args:
@@ -401,12 +417,16 @@ def sequence_forward(model: nn.Module, obs: Mapping[str, Tensor], prev: Tensor, 
         prev: one-hot previous actions ``[T, K, 6]``.
         valid: bool ``[T, K]``.
         chunk: bound the visual part's activations to this many frames (:func:`_visual`; 0: no bound).
+        Z: the valid frames' stored encoder outputs ``[N, encoding_dim]``, in place of ``obs`` (a frozen
+            encoder: only the action token and the policy run).
     """
     t, k = valid.shape
     flat = valid.reshape(-1).nonzero()[:, 0]
     hidden = model.initial_state(k, prev.device)
     if isinstance(model, NavigationModel):
-        x_valid = _visual(model.visual, obs, prev.reshape(t * k, -1)[flat], chunk)
+        prev_valid = prev.reshape(t * k, -1)[flat]
+        x_valid = (_visual(model.visual, obs, prev_valid, chunk) if Z is None
+                   else model.visual.with_action(Z, prev_valid))
         x = x_valid.new_zeros(t * k, x_valid.shape[1]).index_copy(0, flat, x_valid).reshape(t, k, -1)
         logits, value, _ = model.policy.forward_sequence(x, hidden)
     else:

@@ -1,0 +1,80 @@
+"""``Z`` once per (room, target, state): a frozen visual encoder's outputs, computed on first use and reused.
+
+DAgger with ``--dagger-frozen-encoder`` (VTNet, ACRG) trains only what follows the encoder: the action
+embedding, the LSTM, the actor and the critic. The encoder (graphs, transformer, token reduction) then
+maps a state to the same ``Z`` in every round, so each one is computed once, in eval mode and without
+gradients, and a training pass over the aggregate costs the LSTM's work instead of the transformer's.
+
+``Z`` is computed per block of :data:`BLOCK` consecutive state indices: a block is always one batch of
+the same states, whatever visited it first, so a resumed run (whose cache starts empty) computes
+bit-identical encodings.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from agents.methods.agent import obs_to_tensors
+from agents.methods.base import ActionTokenVisual
+from agents.train.rollout import LockstepEnvs
+
+BLOCK = 32  # states per encoder batch (one room, one target)
+
+
+class EncodingCache:
+    """Frozen-encoder outputs ``Z`` [encoding_dim] per (room, target index, state), filled lazily by blocks.
+
+    Args:
+        visual: the method's visual part, with :meth:`~agents.methods.base.ActionTokenVisual.encode`.
+        envs: the envs whose stores are read (:meth:`~agents.train.rollout.LockstepEnvs.observe`).
+        device: where the encoder runs (``Z`` is kept on the CPU, float32).
+
+    Raises:
+        TypeError: ``visual`` has no separate encoder (ORG tiles its action into the map; bc has no encoder).
+    """
+
+    def __init__(self, visual: torch.nn.Module, envs: LockstepEnvs, device: torch.device):
+        if not isinstance(visual, ActionTokenVisual):
+            raise TypeError(f"{type(visual).__name__} has no frozen-encoder split (only VTNet's and ACRG's "
+                            "[Z, action token] outputs have one); leave --dagger-frozen-encoder at 0")
+        self.visual, self.envs, self.device = visual, envs, device
+        self._z: dict[tuple[str, int], dict[int, Tensor]] = {}
+        self.computed = 0  # states encoded so far
+
+    def __len__(self) -> int:
+        return sum(len(v) for v in self._z.values())
+
+    @torch.no_grad()
+    def _fill(self, room: str, target: int, blocks: np.ndarray) -> None:
+        n_states = len(self.envs.base.rooms[room].cache.actions)
+        known = self._z.setdefault((room, target), {})
+        was = self.visual.training
+        self.visual.eval()
+        try:
+            for b in blocks:
+                states = np.arange(b * BLOCK, min((b + 1) * BLOCK, n_states))
+                obs = obs_to_tensors(self.envs.observe(room, target, states), self.visual.observations, self.device)
+                Z = self.visual.encode(obs).float().cpu()
+                known.update(zip(states.tolist(), Z))
+                self.computed += len(states)
+        finally:
+            self.visual.train(was)
+
+    def get(self, room: str, target: int, states: Sequence[int] | np.ndarray) -> Tensor:
+        """``Z`` of ``states`` of ``room`` for target index ``target``, in that order: [len(states), encoding_dim]."""
+        states = np.asarray(states, np.int64)
+        known = self._z.get((room, target), {})
+        missing = [s for s in np.unique(states).tolist() if s not in known]
+        if missing:
+            self._fill(room, target, np.unique(np.asarray(missing) // BLOCK))
+            known = self._z[(room, target)]
+        return torch.stack([known[s] for s in states.tolist()])
+
+    def get_many(self, keys: Sequence[tuple[str, int, int]]) -> Tensor:
+        """``Z`` of (room, target, state) triples, in that order: [len(keys), encoding_dim]."""
+        out = [self.get(room, target, [state])[0] for room, target, state in keys]
+        return torch.stack(out)
