@@ -1,0 +1,108 @@
+"""A DAgger training pass with the whole agent learning, against one with a frozen encoder and stored ``Z``.
+
+Usage: ``python bench/bench_dagger_encoder.py [--preset mini --features demosarpn-b --data-dir D]
+[--methods acrg vtnet] [--episodes 64] [--threads 1]``.
+
+For each method, on the same expert episodes of the store's train rooms (as DAgger's round 1 collects
+them), this prints the machine and the training steps per second of one epoch of DAgger's learning pass
+(episodes grouped into batches of at least 128 steps, cross-entropy, backward, AdamW step), measured in
+one run in three ways:
+
+* ``whole``: every parameter learns (``--dagger-frozen-encoder 0``): the observations are read from the
+  store and the visual part runs forward and backward on every step;
+* ``frozen, cold``: ``--dagger-frozen-encoder 1`` with an empty store of ``Z``, so its encoder forward
+  passes (per block of states, eval mode, no gradient) are counted in;
+* ``frozen, warm``: the same epoch again, every ``Z`` already stored: the LSTM's passes alone, as in the
+  later epochs and rounds once the states have been seen;
+
+and the ratios to ``whole``. Without ``--data-dir`` the tiny preset and the test suite's synthetic
+store are built in a temporary folder (about 30 s).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine, tiny_store  # noqa: E402
+
+from agents.config import TrainArgs  # noqa: E402
+from agents.methods.registry import build  # noqa: E402
+from agents.train.encodings import EncodingCache  # noqa: E402
+from agents.train.imitation import (  # noqa: E402
+    _dagger_collect,
+    _encoded,
+    _episode_batches,
+    _padded,
+    _steps,
+    dagger_optimizer,
+)
+from agents.train.rollout import LockstepEnvs, previous_actions, sequence_forward, valid_observations  # noqa: E402
+
+
+def one_epoch(model, envs, data, args, encodings: EncodingCache | None) -> float:
+    """Training steps per second of one epoch over ``data`` (the trainer's loop body, timed)."""
+    opt = dagger_optimizer(model, args)
+    lengths = np.array([len(e["states"]) for e in data])
+    model.train()
+    t0, steps = time.perf_counter(), 0
+    for batch in _episode_batches(lengths, np.random.default_rng(0).permutation(len(data)), args.imitation_batch):
+        if encodings is None:
+            obs, actions, labels, valid = _padded(envs, data, batch)
+            inputs = {"obs": valid_observations(obs, valid, model.observations)}
+        else:
+            actions, labels, valid = _steps(data, batch)
+            inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid)}
+        v = torch.as_tensor(valid)
+        logits, _ = sequence_forward(model, prev=previous_actions(actions), valid=v, **inputs)
+        loss = torch.nn.functional.cross_entropy(logits[v], torch.as_tensor(labels)[v])
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        steps += int(v.sum())
+    return steps / (time.perf_counter() - t0)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--preset", default=None)
+    p.add_argument("--features", default="oracle")
+    p.add_argument("--data-dir", default=None)
+    p.add_argument("--methods", nargs="+", default=["acrg", "vtnet"])
+    p.add_argument("--episodes", type=int, default=64)
+    p.add_argument("--threads", type=int, default=1)
+    a = p.parse_args()
+    torch.set_num_threads(a.threads)
+    data_dir, preset = (a.data_dir, a.preset or "mini") if a.data_dir else (str(tiny_store()), a.preset or "tiny")
+    print(machine())
+    print(f"torch {torch.__version__}, {a.threads} thread(s); preset {preset}, store {a.features}, "
+          f"{a.episodes} expert episodes of the train rooms")
+    print(f"{'method':8s} {'steps':>6s} {'whole steps/s':>14s} {'frozen cold':>12s} {'frozen warm':>12s} "
+          f"{'cold x':>7s} {'warm x':>7s} {'Z stored':>9s}")
+    for method in a.methods:
+        torch.manual_seed(0)
+        model = build(method)
+        envs = LockstepEnvs(8, model.observations, preset=preset, data_dir=data_dir, features=a.features)
+        args = TrainArgs(method=method, preset=preset, dagger_episodes=a.episodes, dagger_rounds=1).resolved()
+        data = _dagger_collect(model, envs, args, 0, 1.0, torch.device("cpu"))  # round 1: the expert's
+        steps = sum(len(e["states"]) for e in data)
+        whole = one_epoch(model, envs, data, args, None)
+        encodings = EncodingCache(model.visual, envs, torch.device("cpu"))
+        frozen = model.visual.encoder_parameters()
+        for q in frozen:
+            q.requires_grad_(False)
+        cold = one_epoch(model, envs, data, args, encodings)
+        warm = one_epoch(model, envs, data, args, encodings)
+        print(f"{method:8s} {steps:6d} {whole:14.1f} {cold:12.1f} {warm:12.1f} {cold / whole:6.1f}x "
+              f"{warm / whole:6.1f}x {encodings.computed:9d}")
+        envs.close()
+
+
+if __name__ == "__main__":
+    main()
