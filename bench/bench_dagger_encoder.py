@@ -15,7 +15,9 @@ one run in three ways:
 * ``frozen, warm``: the same epoch again, every ``Z`` already stored: the LSTM's passes alone, as in the
   later epochs and rounds once the states have been seen;
 
-and the ratios to ``whole``. Without ``--data-dir`` the tiny preset and the test suite's synthetic
+and the ratios to ``whole``; then the encoder's states per second (eval mode, no gradient) at a batch of
+one, as the store computes each ``Z``, against a batch of 16 (one grid cell's views), alternately on
+the same states. Without ``--data-dir`` the tiny preset and the test suite's synthetic
 store are built in a temporary folder (about 30 s).
 """
 
@@ -69,6 +71,25 @@ def one_epoch(model, envs, data, args, encodings: EncodingCache | None) -> float
     return steps / (time.perf_counter() - t0)
 
 
+@torch.no_grad()
+def encode_rates(model, envs, states: int = 64, repeats: int = 2) -> tuple[float, float]:
+    """The encoder's states/s at batch 1 and at batch 16 on the first ``states`` states of a train room."""
+    from agents.methods.agent import obs_to_tensors
+
+    model.eval()
+    room = next(iter(envs.base.rooms))
+    idx = np.arange(states)
+    rate = {1: [], 16: []}
+    for _ in range(repeats):
+        for bs in (16, 1):
+            t0 = time.perf_counter()
+            for a in range(0, states, bs):
+                model.visual.encode(obs_to_tensors(envs.observe(room, 0, idx[a:a + bs]), model.observations))
+            rate[bs].append(states / (time.perf_counter() - t0))
+    model.train()
+    return float(np.median(rate[1])), float(np.median(rate[16]))
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--preset", default=None)
@@ -84,7 +105,7 @@ def main() -> None:
     print(f"torch {torch.__version__}, {a.threads} thread(s); preset {preset}, store {a.features}, "
           f"{a.episodes} expert episodes of the train rooms")
     print(f"{'method':8s} {'steps':>6s} {'whole steps/s':>14s} {'frozen cold':>12s} {'frozen warm':>12s} "
-          f"{'cold x':>7s} {'warm x':>7s} {'Z stored':>9s}")
+          f"{'cold x':>7s} {'warm x':>7s} {'Z stored':>9s} {'enc/s b1':>9s} {'enc/s b16':>9s} {'b16/b1':>7s}")
     for method in a.methods:
         torch.manual_seed(0)
         model = build(method)
@@ -99,8 +120,9 @@ def main() -> None:
             q.requires_grad_(False)
         cold = one_epoch(model, envs, data, args, encodings)
         warm = one_epoch(model, envs, data, args, encodings)
+        b1, b16 = encode_rates(model, envs)
         print(f"{method:8s} {steps:6d} {whole:14.1f} {cold:12.1f} {warm:12.1f} {cold / whole:6.1f}x "
-              f"{warm / whole:6.1f}x {encodings.computed:9d}")
+              f"{warm / whole:6.1f}x {encodings.computed:9d} {b1:9.1f} {b16:9.1f} {b16 / b1:6.2f}x")
         envs.close()
 
 

@@ -446,7 +446,7 @@ def test_dagger_min_updates_adds_whole_epochs_to_small_rounds(tiny_store, tmp_pa
 
 @pytest.mark.parametrize("method", ["vtnet", "acrg"])
 def test_stored_encodings_equal_the_encoder_and_act_the_same(tiny_store, method):
-    """Z per cell's views does not depend on which states asked first; acting from it is acting from obs."""
+    """Z does not depend on which states asked first or with which others; acting from it is acting from obs."""
     from agents.train.encodings import EncodingCache
     from agents.train.rollout import LockstepEnvs, collect
 
@@ -454,16 +454,13 @@ def test_stored_encodings_equal_the_encoder_and_act_the_same(tiny_store, method)
     model = build(method)
     envs = LockstepEnvs(2, model.observations, preset="tiny", data_dir=str(tiny_store))
     room = next(iter(envs.base.rooms))
-    views = 16  # 8 rotations x 2 horizons: the views of one cell are consecutive states
-    assert envs.base.rooms[room].cache.graph.states[views - 1, :2].tolist() != \
-        envs.base.rooms[room].cache.graph.states[views, :2].tolist()
-    states = np.array([views + 3, 1, 0, views + 3])
+    states = np.array([19, 1, 0, 19])
     cpu = torch.device("cpu")
     a, b = EncodingCache(model.visual, envs, cpu), EncodingCache(model.visual, envs, cpu)
     za = a.get(room, 2, states)
     zb = torch.cat([b.get(room, 2, [s]) for s in states[::-1]]).flip(0)  # another order of first use
     assert torch.equal(za, zb) and za.shape == (4, model.visual.encoding_dim) and torch.equal(za[0], za[3])
-    assert a.computed == 2 * views and model.training  # two cells, each once; the model's mode is left as it was
+    assert a.computed == 3 and model.training  # each state once; the model's mode is left as it was
     with torch.no_grad():
         want = model.eval().visual.encode(obs_to_tensors(envs.observe(room, 2, states), model.observations))
     torch.testing.assert_close(za, want, rtol=1e-5, atol=1e-5)

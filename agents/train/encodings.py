@@ -5,10 +5,11 @@ embedding, the LSTM, the actor and the critic. The encoder (graphs, transformer,
 maps a state to the same ``Z`` in every round, so each one is computed once, in eval mode and without
 gradients, and a training pass over the aggregate costs the LSTM's work instead of the transformer's.
 
-``Z`` is computed per grid cell: the cell's views (8 rotations x 2 horizons, consecutive state
-indices) are one batch, whatever visited the cell first, so a resumed run (whose store starts empty)
-computes bit-identical encodings (the encoder's float results depend on the batch they run in); an
-agent turning or looking down in a cell, as the expert often does, finds the other views stored.
+Each ``Z`` is computed alone (a batch of one): the encoder's float results depend on the batch they
+run in (by up to about 2e-6), so a state encoded with the others that first visited it would differ
+after a resume, whose store starts empty. A batch of one costs about 1.4x a batch of 16 per state
+(ACRG, one core), less than encoding every view of each visited cell, which the expert's episodes
+would need about 7x the states for.
 """
 
 from __future__ import annotations
@@ -19,14 +20,13 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from acrg_bullet.sim.states import ROTATIONS
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import ActionTokenVisual
 from agents.train.rollout import LockstepEnvs
 
 
 class EncodingCache:
-    """Frozen-encoder outputs ``Z`` [encoding_dim] per (room, target index, state), filled lazily by cells.
+    """Frozen-encoder outputs ``Z`` [encoding_dim] per (room, target index, state), filled lazily.
 
     Args:
         visual: the method's visual part, with :meth:`~agents.methods.base.ActionTokenVisual.encode`.
@@ -48,24 +48,17 @@ class EncodingCache:
     def __len__(self) -> int:
         return sum(len(v) for v in self._z.values())
 
-    def views_per_cell(self, room: str) -> int:
-        """States per grid cell of ``room`` (rotations x horizons): the block one encoder batch computes."""
-        return len(ROTATIONS) * len(self.envs.base.rooms[room].cache.graph.horizons)
-
     @torch.no_grad()
-    def _fill(self, room: str, target: int, cells: np.ndarray) -> None:
-        graph = self.envs.base.rooms[room].cache.graph
-        views = self.views_per_cell(room)
+    def _fill(self, room: str, target: int, states: list[int]) -> None:
         known = self._z.setdefault((room, target), {})
         was = self.visual.training
         self.visual.eval()
         try:
-            for c in cells:
-                states = np.arange(c * views, min((c + 1) * views, graph.n_states))
-                obs = obs_to_tensors(self.envs.observe(room, target, states), self.visual.observations, self.device)
-                Z = self.visual.encode(obs).float().cpu()
-                known.update(zip(states.tolist(), Z))
-                self.computed += len(states)
+            for state in states:
+                obs = obs_to_tensors(self.envs.observe(room, target, np.array([state])), self.visual.observations,
+                                     self.device)
+                known[state] = self.visual.encode(obs)[0].float().cpu()
+                self.computed += 1
         finally:
             self.visual.train(was)
 
@@ -75,7 +68,7 @@ class EncodingCache:
         known = self._z.get((room, target), {})
         missing = [s for s in np.unique(states).tolist() if s not in known]
         if missing:
-            self._fill(room, target, np.unique(np.asarray(missing) // self.views_per_cell(room)))
+            self._fill(room, target, missing)
             known = self._z[(room, target)]
         return torch.stack([known[s] for s in states.tolist()])
 
