@@ -50,6 +50,7 @@ from agents.train.rollout import (
     RolloutResult,
     RolloutStats,
     collect,
+    frozen,
     previous_actions,
     rollout_seed,
     sequence_forward,
@@ -244,14 +245,8 @@ def _only_critic_learns(model: nn.Module, on: bool):
     The critic warm-up's value loss then reaches only the critic head: its backward never enters the
     LSTM or the visual part (no wasted pass), and only the critic's gradients are returned.
     """
-    frozen = [p for n, p in model.named_parameters() if n not in critic_names(model)] if on else []
-    for p in frozen:
-        p.requires_grad_(False)
-    try:
+    with frozen([p for n, p in model.named_parameters() if n not in critic_names(model)] if on else []):
         yield
-    finally:
-        for p in frozen:
-            p.requires_grad_(True)
 
 
 def _release_heap() -> None:

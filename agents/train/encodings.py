@@ -45,9 +45,6 @@ class EncodingCache:
         self._z: dict[tuple[str, int], dict[int, Tensor]] = {}
         self.computed = 0  # states encoded so far
 
-    def __len__(self) -> int:
-        return sum(len(v) for v in self._z.values())
-
     @torch.no_grad()
     def _fill(self, room: str, target: int, states: list[int]) -> None:
         known = self._z.setdefault((room, target), {})
@@ -74,5 +71,7 @@ class EncodingCache:
 
     def get_many(self, keys: Sequence[tuple[str, int, int]]) -> Tensor:
         """``Z`` of (room, target, state) triples, in that order: [len(keys), encoding_dim]."""
-        out = [self.get(room, target, [state])[0] for room, target, state in keys]
-        return torch.stack(out)
+        for room, target, state in keys:
+            if state not in self._z.get((room, target), {}):
+                self._fill(room, target, [state])
+        return torch.stack([self._z[(room, target)][state] for room, target, state in keys])

@@ -42,6 +42,7 @@ from agents.train.encodings import EncodingCache
 from agents.train.rollout import (
     LockstepEnvs,
     collect,
+    frozen,
     previous_actions,
     rollout_seed,
     sequence_forward,
@@ -321,79 +322,65 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         sched.load_state_dict(state["scheduler"])
         data, start, touched = list(state["data"]), state["round"], dict(state.get("touched", {}))
     weight = done_weighted(args.dagger_done_weight, device)
-    encodings = EncodingCache(model.visual, envs, device) if args.dagger_frozen_encoder else None
-    frozen = [p for p in model.visual.encoder_parameters() if p.requires_grad] if encodings else []
-    for p in frozen:
-        p.requires_grad_(False)
-    try:
-        return _dagger_rounds(model, envs, args, device, opt, sched, data, start, touched, pretrained, weight,
-                              encodings, on_round, progress)
-    finally:
-        for p in frozen:
-            p.requires_grad_(True)
-
-
-def _dagger_rounds(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device,
-                   opt: torch.optim.Optimizer, sched: torch.optim.lr_scheduler.LRScheduler, data: list[dict],
-                   start: int, touched: dict[str, bool], pretrained: set[str], weight: Tensor | None,
-                   encodings: EncodingCache | None, on_round: OnEpoch | None, progress: bool) -> set[str]:
-    """:func:`dagger`'s rounds ``start..dagger_rounds``: collect, aggregate, train; returns the trained names."""
     k = len(envs)
-    for r in range(start, args.dagger_rounds):
-        beta = args.dagger_beta ** r
-        t0 = time.perf_counter()
-        new = _dagger_collect(model, envs, args, r, beta, device, progress, encodings)
-        data.extend(new)
-        success = float(np.mean([e["success"] for e in new])) if new else float("nan")
-        collect_s = time.perf_counter() - t0
-        losses, correct, total = [], 0, 0
-        model.train()
-        lengths = np.array([len(e["states"]) for e in data])
-        epochs = dagger_epochs(lengths, args)
-        bar = tqdm(total=int(lengths.sum()) * epochs, desc=f"dagger {r + 1}/{args.dagger_rounds} train",
-                   unit="step", disable=not progress)
-        for epoch in range(epochs):
-            rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
-            torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
-            for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
-                if encodings is None:
-                    obs, actions, labels, valid = _padded(envs, data, batch)
-                    inputs = {"obs": valid_observations(obs, valid, model.observations, device)}
-                else:  # the frozen encoder's stored Z: no observation is read, no transformer runs
-                    actions, labels, valid = _steps(data, batch)
-                    inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid).to(device)}
-                v = torch.as_tensor(valid, device=device)
-                prev = previous_actions(actions)
-                if args.dagger_action_dropout > 0:  # against copying the previous action (the copycat shortcut)
-                    keep = torch.rand(prev.shape[:2]) >= args.dagger_action_dropout
-                    prev = prev * keep[..., None]
-                logits, _ = sequence_forward(model, prev=prev.to(device), valid=v, **inputs)
-                y = torch.as_tensor(labels, device=device)[v]
-                loss = F.cross_entropy(logits[v].float(), y, weight=weight, ignore_index=-1)
-                _check(loss, f"DAgger round {r}")
-                opt.zero_grad(set_to_none=True)
-                loss.backward()
-                _mark(model, touched)
-                nn.utils.clip_grad_norm_(model.parameters(), args.imitation_clip)
-                opt.step()
-                losses.append(loss.item())
-                correct += int((logits[v].argmax(-1) == y).sum())
-                total += int(v.sum())
-                bar.update(int(v.sum()))
-                bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
-        bar.close()
-        # the step decay counts DAgger rounds, not epochs: per epoch, 6 rounds of 4 epochs took the rate
-        # to 1e-6 by round 5 and the mini bc run never learned to stop (val success 0)
-        sched.step()
-        metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
-                   "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
-                   "collect_seconds": collect_s, "train_seconds": time.perf_counter() - t0 - collect_s,
-                   "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}
-        if encodings is not None:
-            metrics["encoded_states"] = encodings.computed
-        if on_round is not None:
-            on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
-                                      "data": data, "touched": touched, "pretrained": sorted(pretrained)})
+    encodings = EncodingCache(model.visual, envs, device) if args.dagger_frozen_encoder else None
+    with frozen(model.visual.encoder_parameters() if encodings else []):
+        for r in range(start, args.dagger_rounds):
+            beta = args.dagger_beta ** r
+            t0 = time.perf_counter()
+            new = _dagger_collect(model, envs, args, r, beta, device, progress, encodings)
+            data.extend(new)
+            success = float(np.mean([e["success"] for e in new])) if new else float("nan")
+            collect_s = time.perf_counter() - t0
+            losses, correct, total = [], 0, 0
+            model.train()
+            lengths = np.array([len(e["states"]) for e in data])
+            epochs = dagger_epochs(lengths, args)
+            bar = tqdm(total=int(lengths.sum()) * epochs, desc=f"dagger {r + 1}/{args.dagger_rounds} train",
+                       unit="step", disable=not progress)
+            for epoch in range(epochs):
+                rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
+                torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
+                for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
+                    if encodings is None:
+                        obs, actions, labels, valid = _padded(envs, data, batch)
+                        inputs = {"obs": valid_observations(obs, valid, model.observations, device)}
+                    else:  # the frozen encoder's stored Z: no observation is read, no transformer runs
+                        actions, labels, valid = _steps(data, batch)
+                        inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid).to(device)}
+                    v = torch.as_tensor(valid, device=device)
+                    prev = previous_actions(actions)
+                    if args.dagger_action_dropout > 0:  # against copying the previous action (the copycat shortcut)
+                        keep = torch.rand(prev.shape[:2]) >= args.dagger_action_dropout
+                        prev = prev * keep[..., None]
+                    logits, _ = sequence_forward(model, prev=prev.to(device), valid=v, **inputs)
+                    y = torch.as_tensor(labels, device=device)[v]
+                    loss = F.cross_entropy(logits[v].float(), y, weight=weight, ignore_index=-1)
+                    _check(loss, f"DAgger round {r}")
+                    opt.zero_grad(set_to_none=True)
+                    loss.backward()
+                    _mark(model, touched)
+                    nn.utils.clip_grad_norm_(model.parameters(), args.imitation_clip)
+                    opt.step()
+                    losses.append(loss.item())
+                    correct += int((logits[v].argmax(-1) == y).sum())
+                    total += int(v.sum())
+                    bar.update(int(v.sum()))
+                    bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
+            bar.close()
+            # the step decay counts DAgger rounds, not epochs: per epoch, 6 rounds of 4 epochs took the rate
+            # to 1e-6 by round 5 and the mini bc run never learned to stop (val success 0)
+            sched.step()
+            metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
+                       "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
+                       "collect_seconds": collect_s, "train_seconds": time.perf_counter() - t0 - collect_s,
+                       "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}
+            if encodings is not None:
+                metrics["encoded_states"] = encodings.computed
+            if on_round is not None:
+                on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(),
+                                          "scheduler": sched.state_dict(), "data": data, "touched": touched,
+                                          "pretrained": sorted(pretrained)})
     return {n for n, hit in touched.items() if hit}
 
 

@@ -29,7 +29,8 @@ built from the (picklable) :class:`~agents.config.TrainArgs` alone.
 from __future__ import annotations
 
 import copy
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -275,6 +276,19 @@ def lstm_step(lstm: nn.LSTM, x: Tensor, hidden: tuple[Tensor, Tensor]) -> tuple[
     return x, (torch.stack(h_out), torch.stack(c_out))
 
 
+@contextmanager
+def frozen(params: Iterable[nn.Parameter]) -> Iterator[None]:
+    """``params`` (those that require gradients) stop requiring them inside the block, and require them again after."""
+    held = [p for p in params if p.requires_grad]
+    for p in held:
+        p.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for p in held:
+            p.requires_grad_(True)
+
+
 class Encodings(Protocol):
     """Stored encoder outputs ``Z`` (:class:`agents.train.encodings.EncodingCache`)."""
 
@@ -338,10 +352,12 @@ def collect(model: nn.Module, envs: LockstepEnvs, episodes: Sequence[Episode], g
             buf[name][t, active] = v
         rows = torch.as_tensor(active)
         h = tuple(x[:, rows.to(x.device)] for x in hidden)
-        Z = None if encodings is None else encodings.get_many(
-            [(episodes[i].room, targets[i], envs.envs[i].state_index) for i in active]).to(device)
-        logits, _, h = act_step(model, obs_to_tensors(batch, names, device), one_hot_actions(prev[rows]).to(device), h,
-                                Z)
+        if encodings is None:
+            Z, x = None, obs_to_tensors(batch, names, device)
+        else:  # the stored Z stands in for the encoder's input
+            Z, x = encodings.get_many([(episodes[i].room, targets[i], envs.envs[i].state_index) for i in active]), {}
+        logits, _, h = act_step(model, x, one_hot_actions(prev[rows]).to(device), h,
+                                None if Z is None else Z.to(device))
         for x, hx in zip(hidden, h):
             x[:, rows.to(x.device)] = hx
         chosen = _choose(logits, generator, greedy)
