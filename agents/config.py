@@ -162,16 +162,17 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
              "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "dagger_val": 0,
              "critic_warmup": 0, "val_every": 4, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
-             "dagger_frozen_encoder": 0, "val_episodes": 0, "checkpoint_every": 4, "log_every": 2, "time_limit": 0},
+             "dagger_frozen_encoder": 0, "imitation_graph_epochs": 0, "val_episodes": 0, "checkpoint_every": 4,
+             "log_every": 2, "time_limit": 0},
     "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
              "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 0,
              "critic_warmup": 400, "val_every": 400, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
-             "dagger_frozen_encoder": 0, "val_episodes": 100, "checkpoint_every": 200, "log_every": 64,
-             "time_limit": 50},
+             "dagger_frozen_encoder": 0, "imitation_graph_epochs": 0, "val_episodes": 100, "checkpoint_every": 200,
+             "log_every": 64, "time_limit": 50},
     "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
               "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "dagger_val": 0,
               "critic_warmup": 0, "val_every": 20_000, "dagger_done_weight": 1.0,
-              "dagger_lr_pretrained": 0.0, "dagger_frozen_encoder": 0,
+              "dagger_lr_pretrained": 0.0, "dagger_frozen_encoder": 0, "imitation_graph_epochs": 0,
               "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
 }
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
@@ -250,6 +251,10 @@ class TrainArgs:
     warm_start: int | None = _scale("1: auto imitation ends with DAgger of the whole agent, a warm start for A3C")
     imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
     imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
+    imitation_graph_epochs: int | None = _scale("ACRG: the last N attention-pretraining epochs run the graph "
+                                                "(Eqs. 1-4) as well, which the paper's pretraining skips; with "
+                                                "--dagger-frozen-encoder nothing else would train it (0: skipped "
+                                                "throughout)")
     imitation_batch: int = _help("imitation batch size (states; DAgger: episodes x steps)", 128)
     imitation_lr: float = _help("AdamW learning rate of imitation", 1e-4)
     imitation_weight_decay: float = _help("AdamW weight decay of imitation", 1e-4)
@@ -308,7 +313,12 @@ class TrainArgs:
         if self.method == "bc":
             scale["episodes"] = 0  # the reactive baseline is behaviour cloning only
         fill = {k: v for k, v in scale.items() if getattr(self, k) is None}
-        return dataclasses.replace(self, **fill)
+        out = dataclasses.replace(self, **fill)
+        if out.imitation_graph_epochs and (self.method != "acrg" or out.imitation_graph_epochs > out.imitation_epochs):
+            raise ValueError(f"imitation_graph_epochs={out.imitation_graph_epochs}: only ACRG has a graph to "
+                             f"pretrain, in at most its imitation_epochs ({out.imitation_epochs}) "
+                             f"(method {self.method})")
+        return out
 
 
 @dataclass

@@ -493,6 +493,20 @@ def test_dagger_with_a_frozen_encoder_trains_only_what_follows_it(tiny_store, tm
                         dagger_frozen_encoder=1), progress=False)
 
 
+def test_graph_epochs_pretrain_acrgs_graph_before_it_is_frozen(tiny_store, tmp_path):
+    """The paper's pretraining skips Eqs. (1)-(4); a frozen-encoder DAgger would then keep the graph random."""
+    kw = dict(imitation="attention", episodes=0, imitation_epochs=2)
+    train(tiny_args(tiny_store, tmp_path / "g1", imitation_graph_epochs=1, **kw), progress=False)
+    ck = load_checkpoint(tmp_path / "g1" / "last.pt", {"method": "acrg", "variant": "acrg"}, "tiny")
+    assert any(n.startswith("visual.graph.graphs.ohrg.") for n in ck["pretrained"])
+    assert any(n.startswith("visual.graph.fusion") for n in ck["pretrained"])
+    rows = [r.split(",") for r in (tmp_path / "g1" / "log.csv").read_text().splitlines()[1:]]
+    assert [float(r[3]) for r in rows if r[0] == "imitation-attention" and r[2] == "graph"] == [0.0, 1.0]
+    for bad in (dict(method="vtnet", imitation_graph_epochs=1), dict(imitation_graph_epochs=3)):
+        with pytest.raises(ValueError, match="imitation_graph_epochs"):
+            train(tiny_args(tiny_store, tmp_path / "bad", **{**kw, **bad}), progress=False)
+
+
 def test_every_preset_has_its_budgets():
     """A preset added to acrg_bullet's PRESETS needs its budgets here, or its commands fail with a KeyError."""
     from acrg_bullet.data.presets import PRESETS

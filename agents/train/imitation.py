@@ -8,6 +8,9 @@
   head (the release's ``pretrain_fc``, here over the whole visual output) predicts the action.
   ACRG "skips the graph module" (the paper): its transformer gets the detection features ``f`` as
   ``F``, through the node projection that adds box, label and target indicator (``skip_graph``).
+  With ``imitation_graph_epochs`` the last epochs run the graph as well, so that Eqs. (1)-(4) have
+  learned something before a frozen-encoder DAgger stores ``Z`` (they would otherwise stay at their
+  random initialisation: nothing else trains them there).
   Cross-entropy on the logits (the public code applies a second softmax
   first), AdamW (lr 1e-4, weight decay 1e-4), StepLR x0.1 every 10 epochs, batch 128, gradient norm
   clip 0.1. The head is dropped afterwards; the parameters it trained (:func:`trained_names`) take
@@ -125,7 +128,7 @@ def _check(loss: Tensor, where: str) -> None:
 
 
 def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainArgs, device: torch.device, *,
-                       skip_graph: bool, val: ImitationSamples | None = None, state: dict | None = None,
+                       skip_graph_epochs: int = 0, val: ImitationSamples | None = None, state: dict | None = None,
                        on_epoch: OnEpoch | None = None, progress: bool = False) -> set[str]:
     """Supervised pretraining of ``model.visual`` on the expert first actions; returns the trained names.
 
@@ -134,7 +137,9 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
         samples: the train rooms' labelled samples.
         args: ``imitation_*`` settings, ``seed``.
         device: where it runs.
-        skip_graph: ACRG: feed the detection features to the transformer (the paper's pretraining).
+        skip_graph_epochs: ACRG: the first epochs feed the detection features to the transformer, skipping
+            the graph (the paper's pretraining); the later ones run the graph too (0: every epoch runs the
+            whole visual part, as VTNet's has no graph).
         val: val rooms' samples: accuracy on a fixed subset (up to 512) after each epoch.
         state: a previous call's per-epoch state (resume).
         on_epoch: ``(epoch, metrics, state)`` after each epoch, to log and checkpoint.
@@ -159,6 +164,7 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
         rng = np.random.default_rng(rollout_seed(args.seed, epoch, IMITATION_STREAM))
         order = rng.choice(len(samples), size=per_epoch, replace=per_epoch > len(samples))
         torch.manual_seed(rollout_seed(args.seed, epoch, IMITATION_STREAM + 1))
+        skip_graph = epoch < skip_graph_epochs
         t0, total, correct, losses = time.perf_counter(), 0, 0, []
         bar = tqdm(total=per_epoch, desc=f"attention {epoch + 1}/{args.imitation_epochs}", unit="sample",
                    disable=not progress)
@@ -181,7 +187,8 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
         bar.close()
         sched.step()
         metrics = {"loss": float(np.mean(losses)), "accuracy": correct / max(total, 1),
-                   "samples_per_s": total / (time.perf_counter() - t0), "lr": opt.param_groups[0]["lr"]}
+                   "samples_per_s": total / (time.perf_counter() - t0), "lr": opt.param_groups[0]["lr"],
+                   "graph": float(not skip_graph)}
         if val_idx is not None:
             metrics["val_accuracy"] = _accuracy(model, head, val, val_idx, args.imitation_batch, device, skip_graph)
         if on_epoch is not None:
