@@ -37,37 +37,22 @@ from common import machine, tiny_store  # noqa: E402
 from agents.config import TrainArgs  # noqa: E402
 from agents.methods.registry import build  # noqa: E402
 from agents.train.encodings import EncodingCache  # noqa: E402
-from agents.train.imitation import (  # noqa: E402
-    _dagger_collect,
-    _encoded,
-    _episode_batches,
-    _padded,
-    _steps,
-    dagger_optimizer,
-)
-from agents.train.rollout import LockstepEnvs, previous_actions, sequence_forward, valid_observations  # noqa: E402
+from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches  # noqa: E402
+from agents.train.rollout import LockstepEnvs  # noqa: E402
 
 
 def one_epoch(model, envs, data, args, encodings: EncodingCache | None) -> float:
-    """Training steps per second of one epoch over ``data`` (the trainer's loop body, timed)."""
+    """Training steps per second of one epoch over ``data`` (the trainer's loss, backward and step, timed)."""
     opt = dagger_optimizer(model, args)
     lengths = np.array([len(e["states"]) for e in data])
     model.train()
     t0, steps = time.perf_counter(), 0
-    for batch in _episode_batches(lengths, np.random.default_rng(0).permutation(len(data)), args.imitation_batch):
-        if encodings is None:
-            obs, actions, labels, valid = _padded(envs, data, batch)
-            inputs = {"obs": valid_observations(obs, valid, model.observations)}
-        else:
-            actions, labels, valid = _steps(data, batch)
-            inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid)}
-        v = torch.as_tensor(valid)
-        logits, _ = sequence_forward(model, prev=previous_actions(actions), valid=v, **inputs)
-        loss = torch.nn.functional.cross_entropy(logits[v], torch.as_tensor(labels)[v])
+    for batch in episode_batches(lengths, np.random.default_rng(0).permutation(len(data)), args.imitation_batch):
+        loss, _, y = dagger_loss(model, envs, data, batch, args, torch.device("cpu"), encodings=encodings)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
-        steps += int(v.sum())
+        steps += len(y)
     return steps / (time.perf_counter() - t0)
 
 
@@ -111,7 +96,7 @@ def main() -> None:
         model = build(method)
         envs = LockstepEnvs(8, model.observations, preset=preset, data_dir=data_dir, features=a.features)
         args = TrainArgs(method=method, preset=preset, dagger_episodes=a.episodes, dagger_rounds=1).resolved()
-        data = _dagger_collect(model, envs, args, 0, 1.0, torch.device("cpu"))  # round 1: the expert's
+        data = dagger_collect(model, envs, args, 0, 1.0, torch.device("cpu"))  # round 1: the expert's
         steps = sum(len(e["states"]) for e in data)
         whole = one_epoch(model, envs, data, args, None)
         encodings = EncodingCache(model.visual, envs, torch.device("cpu"))

@@ -212,7 +212,7 @@ def _accuracy(model: nn.Module, head: nn.Module, samples: ImitationSamples, idx:
 
 
 # --- DAgger ----------------------------------------------------------------------------------------
-def _episode_batches(lengths: np.ndarray, order: np.ndarray, steps: int) -> list[np.ndarray]:
+def episode_batches(lengths: np.ndarray, order: np.ndarray, steps: int) -> list[np.ndarray]:
     """Consecutive episodes of ``order`` grouped until each group holds at least ``steps`` steps."""
     out, cur, n = [], [], 0
     for e in order:
@@ -234,7 +234,7 @@ def dagger_epochs(lengths: np.ndarray, args: TrainArgs) -> int:
     """
     if args.dagger_min_updates < 0:
         raise ValueError(f"dagger_min_updates must be >= 0, got {args.dagger_min_updates}")
-    per_epoch = len(_episode_batches(lengths, np.arange(len(lengths)), args.imitation_batch))
+    per_epoch = len(episode_batches(lengths, np.arange(len(lengths)), args.imitation_batch))
     return max(args.dagger_epochs, -(-args.dagger_min_updates // max(per_epoch, 1)))
 
 
@@ -270,6 +270,30 @@ def _encoded(encodings: EncodingCache, data: list[dict], batch: np.ndarray, vali
     for j, z in enumerate(parts):
         Z[:len(z), j] = z
     return Z[torch.as_tensor(valid)]
+
+
+def dagger_loss(model: nn.Module, envs: LockstepEnvs, data: list[dict], batch: np.ndarray, args: TrainArgs,
+                device: torch.device, weight: Tensor | None = None, encodings: EncodingCache | None = None
+                ) -> tuple[Tensor, Tensor, Tensor]:
+    """Cross-entropy of the expert's labels over episodes ``batch`` of ``data``, in one sequence pass.
+
+    Returns:
+        ``(loss, logits [N, 6], labels [N])`` over the ``N`` valid steps.
+    """
+    if encodings is None:
+        obs, actions, labels, valid = _padded(envs, data, batch)
+        inputs = {"obs": valid_observations(obs, valid, model.observations, device)}
+    else:  # the frozen encoder's stored Z: no observation is read, no transformer runs
+        actions, labels, valid = _steps(data, batch)
+        inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid).to(device)}
+    v = torch.as_tensor(valid, device=device)
+    prev = previous_actions(actions)
+    if args.dagger_action_dropout > 0:  # against copying the previous action (the copycat shortcut)
+        keep = torch.rand(prev.shape[:2]) >= args.dagger_action_dropout
+        prev = prev * keep[..., None]
+    logits, _ = sequence_forward(model, prev=prev.to(device), valid=v, **inputs)
+    y = torch.as_tensor(labels, device=device)[v]
+    return F.cross_entropy(logits[v].float(), y, weight=weight, ignore_index=-1), logits[v], y
 
 
 def done_weighted(done_weight: float, device: torch.device) -> Tensor | None:
@@ -335,7 +359,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         for r in range(start, args.dagger_rounds):
             beta = args.dagger_beta ** r
             t0 = time.perf_counter()
-            new = _dagger_collect(model, envs, args, r, beta, device, progress, encodings)
+            new = dagger_collect(model, envs, args, r, beta, device, progress, encodings)
             data.extend(new)
             success = float(np.mean([e["success"] for e in new])) if new else float("nan")
             collect_s = time.perf_counter() - t0
@@ -348,21 +372,8 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
             for epoch in range(epochs):
                 rng = np.random.default_rng(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM))
                 torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
-                for batch in _episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
-                    if encodings is None:
-                        obs, actions, labels, valid = _padded(envs, data, batch)
-                        inputs = {"obs": valid_observations(obs, valid, model.observations, device)}
-                    else:  # the frozen encoder's stored Z: no observation is read, no transformer runs
-                        actions, labels, valid = _steps(data, batch)
-                        inputs = {"obs": None, "Z": _encoded(encodings, data, batch, valid).to(device)}
-                    v = torch.as_tensor(valid, device=device)
-                    prev = previous_actions(actions)
-                    if args.dagger_action_dropout > 0:  # against copying the previous action (the copycat shortcut)
-                        keep = torch.rand(prev.shape[:2]) >= args.dagger_action_dropout
-                        prev = prev * keep[..., None]
-                    logits, _ = sequence_forward(model, prev=prev.to(device), valid=v, **inputs)
-                    y = torch.as_tensor(labels, device=device)[v]
-                    loss = F.cross_entropy(logits[v].float(), y, weight=weight, ignore_index=-1)
+                for batch in episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
+                    loss, logits, y = dagger_loss(model, envs, data, batch, args, device, weight, encodings)
                     _check(loss, f"DAgger round {r}")
                     opt.zero_grad(set_to_none=True)
                     loss.backward()
@@ -370,9 +381,9 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                     nn.utils.clip_grad_norm_(model.parameters(), args.imitation_clip)
                     opt.step()
                     losses.append(loss.item())
-                    correct += int((logits[v].argmax(-1) == y).sum())
-                    total += int(v.sum())
-                    bar.update(int(v.sum()))
+                    correct += int((logits.argmax(-1) == y).sum())
+                    total += len(y)
+                    bar.update(len(y))
                     bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
             bar.close()
             # the step decay counts DAgger rounds, not epochs: per epoch, 6 rounds of 4 epochs took the rate
@@ -391,7 +402,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
     return {n for n, hit in touched.items() if hit}
 
 
-def _dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,
+def dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,
                     device: torch.device, progress: bool = False, encodings: EncodingCache | None = None
                     ) -> list[dict]:
     """One round's episodes: the learner acts (sampling, eval mode), the expert takes over with probability ``beta``."""
