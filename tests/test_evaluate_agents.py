@@ -66,6 +66,9 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     md = (tmp_path / "res" / "compare.md").read_text()
     assert "REDUCED SCALE" in md and "| ORG |" in md and "| Random |" in md
     assert "How the episodes end" in md and first["outcomes"]["org"]["n"] == first["results"]["org"]["all"]["n"]
+    # the run was trained with the test's flags, not the tiny recipe: said per key, and in the caption
+    assert first["recipes"]["org"][0]["episodes"] == [2, 8] and "val_envs" not in first["recipes"]["org"][0]
+    assert "OTHER RECIPE than the preset's (compare.json: recipes): org s0 (" in md
     for png in ("buckets", "learning_curves", "trajectories", "outcomes"):
         assert (tmp_path / "res" / f"{png}.png").stat().st_size > 10_000
     stamp = (run / "eval-test" / "summary.json").stat().st_mtime_ns
@@ -87,6 +90,13 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     with pytest.raises(FileNotFoundError, match="vtnet: no finished run among seeds 0-1"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts), repeats=2,
                             out=str(tmp_path / "res4"), skip_missing=True), progress=False)
+    # an interrupted run of another recipe is not resumed with the preset's
+    cut = tmp_path / "cut"
+    shutil.copytree(run, cut / "org-s0")
+    (cut / "org-s0" / "result.json").unlink()
+    with pytest.raises(ValueError, match="interrupted run with another recipe than the preset's .*episodes=2"):
+        compare(CompareArgs(methods=["org"], preset="tiny", data_dir=str(data), checkpoints=str(cut),
+                            out=str(tmp_path / "res5")), progress=False)
     with pytest.raises(FileNotFoundError, match="no finished run of vtnet seed 0"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
                             out=str(tmp_path / "res2"), train=False), progress=False)

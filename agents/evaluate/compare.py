@@ -12,6 +12,11 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
    digest, preset, split, features) matches, so an interrupted compare picks up where it stopped;
 3. the repeats aggregated (:func:`agents.evaluate.tables.aggregate`).
 
+Every reused run's ``config.json`` is checked against the recipe compare would train
+(:func:`recipe_differences`): a run made with other flags is reported, per key, in ``compare.json``
+(``recipes``) and named in the tables' caption, and an interrupted one is not resumed with the preset's
+recipe (an error says so).
+
 With ``--archive DIR`` every evaluated repeat's small outputs (:data:`ARCHIVED` and the test records)
 are copied into ``DIR/<run folder name>/``, a folder meant for git: checkpoints live in the data
 directory, which a later machine may not have, so a repeat whose run is absent here (no ``best.pt``)
@@ -75,8 +80,42 @@ def _run_folder(args: CompareArgs, method: str, variant: str | None, seed: int) 
     return base / run_dirname(method, variant, seed, args.features)
 
 
+# TrainArgs fields that say where and how fast a run ran, not what it learned: left out of the recipe check
+RUN_LOCAL = frozenset({"data_dir", "out", "device", "threads", "resume", "backend", "ray_address", "ray_max_staleness",
+                       "checkpoint_every", "log_every", "val_envs", "imitation", "variant"})
+
+
+def recipe_differences(args: CompareArgs, method: str, variant: str | None, seed: int, config: Path
+                       ) -> dict[str, list]:
+    """Where a run's ``config.json`` departs from the preset's recipe for ``method``: key -> [run's, recipe's].
+
+    The recipe is what compare would train (``TrainArgs(...).resolved()``: TRAIN_SCALE, METHOD_SCALE). Keys the
+    run's code did not record yet (older runs) and :data:`RUN_LOCAL` are not compared. Empty for ``random`` and
+    for a run without a config.
+    """
+    if method == "random" or not config.exists():
+        return {}
+    stored = json.loads(config.read_text())
+    recipe = asdict(TrainArgs(method=method, variant=variant, preset=args.preset, features=args.features,
+                              seed=seed).resolved())
+    return {k: [stored[k], v] for k, v in recipe.items() if k not in RUN_LOCAL and k in stored and stored[k] != v}
+
+
+def _recipe_note(recipes: dict[str, dict[int, dict]]) -> str:
+    """The caption's words for the repeats trained with another recipe than the preset's, e.g. ``; OTHER ...``."""
+    if not recipes:
+        return ""
+    return "; OTHER RECIPE than the preset's (compare.json: recipes): " + ", ".join(
+        f"{name} s{seed} ({', '.join(diff)})" for name, per_seed in recipes.items() for seed, diff in per_seed.items())
+
+
 def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: int, progress: bool) -> Path | None:
-    """The run's ``best.pt`` (training or resuming it first if allowed); None for ``random``."""
+    """The run's ``best.pt`` (training or resuming it first if allowed); None for ``random``.
+
+    Raises:
+        ValueError: an interrupted run to resume was started with another recipe than the preset's (resuming
+            it with the preset's would mix the two).
+    """
     if method == "random":
         return None
     from agents.train.run import train
@@ -86,6 +125,12 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
         if not args.train:
             raise FileNotFoundError(f"{run}: no finished run of {run_name(method, variant)} seed {seed}; "
                                     "drop --no-train to train it, or pass --checkpoints with the runs")
+        differ = recipe_differences(args, method, variant, seed, run / "config.json") \
+            if (run / "last.pt").exists() else {}
+        if differ:
+            raise ValueError(f"{run}: an interrupted run with another recipe than the preset's "
+                             f"({', '.join(f'{k}={a!r}, recipe {b!r}' for k, (a, b) in differ.items())}); resume it "
+                             "with `acrg-bench train --resume` and its own flags, or move it away to train anew")
         log.info("training %s seed %d into %s", run_name(method, variant), seed, run)
         train(TrainArgs(method=method, variant=variant, preset=args.preset, data_dir=args.data_dir, out=str(run),
                         features=args.features, seed=seed, threads=args.threads, resume=(run / "last.pt").exists()),
@@ -177,6 +222,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     outcomes: dict[str, dict[str, float]] = {}
     from_archive: dict[str, list[int]] = {}
     skipped: dict[str, list[int]] = {}  # --skip-missing: seeds without a finished run, per method
+    recipes: dict[str, dict[int, dict]] = {}  # repeats trained with another recipe than the preset's
     caches = RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size))
     with caches:
         for method, variant in entries(args):
@@ -191,6 +237,8 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                     summaries.append(old[0])
                     runs[name].append(str(old[1]))
                     from_archive.setdefault(name, []).append(seed)
+                    if differ := recipe_differences(args, method, variant, seed, old[1] / "config.json"):
+                        recipes.setdefault(name, {})[seed] = differ
                     continue
                 if args.skip_missing and method != "random" and not (folder / "result.json").exists():
                     skipped.setdefault(name, []).append(seed)
@@ -198,6 +246,9 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                 best = ensure_trained(args, method, variant, seed, progress)
                 summaries.append(evaluate_repeat(args, method, variant, seed, best))
                 runs[name].append(None if best is None else str(best.parent))
+                if best is not None and (differ := recipe_differences(args, method, variant, seed,
+                                                                      best.parent / "config.json")):
+                    recipes.setdefault(name, {})[seed] = differ
                 if args.archive and best is not None:
                     archive_repeat(Path(args.archive), best.parent, args.split)
             if not summaries:
@@ -212,11 +263,11 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else "")
                + (f"; {args.note}" if args.note else "")
-               + _archived_note(from_archive) + _skipped_note(skipped))
+               + _archived_note(from_archive) + _skipped_note(skipped) + _recipe_note(recipes))
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
               "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "archived": from_archive,
-              "skipped": skipped,
+              "skipped": skipped, "recipes": recipes,
               "results": results, "outcomes": outcomes,
               "complexity": complexity_rows([m for m, _ in entries(args)])}
     atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
