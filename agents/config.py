@@ -184,19 +184,24 @@ TRAIN_SCALE["demo"] = TRAIN_SCALE["mini"]  # `acrg-bench demo` cuts it further (
 # DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
 # Every DAgger round is validated on all 400 val episodes, as are the A3C validations (val_episodes 0).
 BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "dagger_val": 1, "val_episodes": 0}
-# ACRG costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, and an attention
-# pretraining first, where it learns to read the target. Its first recipe (6 attention epochs, 6 DAgger rounds,
-# everything at DAgger's 3e-4) took 84-93 minutes; cut to 4 epochs and 5 rounds, with the pretrained part at
-# 3e-5 in DAgger, it fits the hour. With Done weighted 1, seed 1 never chose Done in rounds 1-4 (val 11.0 %
-# on all 400); weighted 3, as Done is about one label in eight, it stopped from round 1 and reached 19.75 %
-# (docs/training.md, demosarpn store). VTNet failed the same way at weight 1 and takes the same recipe: at
-# DAgger's 3e-4 for its pretrained transformer its DAgger accuracy fell 0.57 -> 0.37 and val success stayed 0;
-# at 3e-5 it reached 0.26 on all 400 val episodes at 54 minutes.
-ACRG_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5, "dagger_episodes": 512,
-             "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5, "dagger_done_weight": 3.0, "dagger_val": 1,
-             "val_episodes": 200, "time_limit": 60}
+# VTNet costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, after an attention
+# pretraining where it learns to read the target. At DAgger's 3e-4 for its pretrained transformer its DAgger
+# accuracy fell 0.57 -> 0.37 and val success stayed 0; at 3e-5 it reached 0.26 on all 400 val episodes at 54
+# minutes. Done weighs 3, as Done is about one label in eight: at weight 1 an ACRG seed never chose Done in
+# rounds 1-4 (val 11.0 % on all 400), at 3 it stopped from round 1 and reached 19.75 % (demosarpn store).
+# This was ACRG's recipe too until ACRG_MINI below.
+VTNET_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5, "dagger_episodes": 512,
+              "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5, "dagger_done_weight": 3.0, "dagger_val": 1,
+              "val_episodes": 200, "time_limit": 60}
+# ACRG: the same attention pretraining with its graph in the last 2 of the 4 epochs, then DAgger with the encoder
+# frozen and its output Z stored (a round costs the LSTM's passes), which buys bc's DAgger size, 1,024 episodes
+# and 2 epochs a round, 5 rounds within the hour. On store demosarpn-b, seeds 0 and 1: val 0.32 and 0.35 (200
+# episodes) at 60 minutes, against 0.265 and 0.235 with the graph left random and 0.24 (s0) for VTNET_MINI's
+# values (docs/training.md).
+ACRG_MINI = {**VTNET_MINI, "imitation_graph_epochs": 2, "dagger_frozen_encoder": 1, "dagger_episodes": 1024,
+             "dagger_epochs": 2}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
-    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": ACRG_MINI,
+    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
              "acrg": ACRG_MINI},
 }
 METHOD_SCALE["mini-wide"] = METHOD_SCALE["demo"] = METHOD_SCALE["mini"]
@@ -252,9 +257,9 @@ class TrainArgs:
     imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
     imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
     imitation_graph_epochs: int | None = _scale("ACRG: the last N attention-pretraining epochs run the graph "
-                                                "(Eqs. 1-4) as well, which the paper's pretraining skips; with "
-                                                "--dagger-frozen-encoder nothing else would train it (0: skipped "
-                                                "throughout)")
+                                                "(Eqs. 1-4) as well (all of them if N >= imitation_epochs), which the "
+                                                "paper's pretraining skips; with --dagger-frozen-encoder nothing "
+                                                "else would train it (0: skipped throughout)")
     imitation_batch: int = _help("imitation batch size (states; DAgger: episodes x steps)", 128)
     imitation_lr: float = _help("AdamW learning rate of imitation", 1e-4)
     imitation_weight_decay: float = _help("AdamW weight decay of imitation", 1e-4)
@@ -314,10 +319,9 @@ class TrainArgs:
             scale["episodes"] = 0  # the reactive baseline is behaviour cloning only
         fill = {k: v for k, v in scale.items() if getattr(self, k) is None}
         out = dataclasses.replace(self, **fill)
-        if out.imitation_graph_epochs and (self.method != "acrg" or out.imitation_graph_epochs > out.imitation_epochs):
+        if out.imitation_graph_epochs and self.method != "acrg":
             raise ValueError(f"imitation_graph_epochs={out.imitation_graph_epochs}: only ACRG has a graph to "
-                             f"pretrain, in at most its imitation_epochs ({out.imitation_epochs}) "
-                             f"(method {self.method})")
+                             f"pretrain (method {self.method}); leave it at 0")
         return out
 
 

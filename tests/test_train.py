@@ -348,9 +348,11 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     assert TrainArgs(method="org", preset="mini", dagger_rounds=2).resolved().dagger_rounds == 2  # flags win
     assert "tiny" not in METHOD_SCALE  # a preset without method entries: TRAIN_SCALE's values for every method
     assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
-    for method in ("vtnet", "acrg"):  # ACRG_MINI
+    for method in ("vtnet", "acrg"):  # VTNET_MINI, and ACRG_MINI built on it
         r = TrainArgs(method=method, preset="mini").resolved()
         assert (r.dagger_done_weight, r.dagger_lr_pretrained, r.dagger_rounds, r.time_limit) == (3.0, 3e-5, 5, 60)
+        assert (r.dagger_frozen_encoder, r.imitation_graph_epochs, r.dagger_episodes) == \
+            ((1, 2, 1024) if method == "acrg" else (0, 0, 512))
     assert TrainArgs(method="org", preset="mini").resolved().dagger_lr_pretrained == 0.0  # nothing pretrained
 
 
@@ -502,9 +504,12 @@ def test_graph_epochs_pretrain_acrgs_graph_before_it_is_frozen(tiny_store, tmp_p
     assert any(n.startswith("visual.graph.fusion") for n in ck["pretrained"])
     rows = [r.split(",") for r in (tmp_path / "g1" / "log.csv").read_text().splitlines()[1:]]
     assert [float(r[3]) for r in rows if r[0] == "imitation-attention" and r[2] == "graph"] == [0.0, 1.0]
-    for bad in (dict(method="vtnet", imitation_graph_epochs=1), dict(imitation_graph_epochs=3)):
-        with pytest.raises(ValueError, match="imitation_graph_epochs"):
-            train(tiny_args(tiny_store, tmp_path / "bad", **{**kw, **bad}), progress=False)
+    train(tiny_args(tiny_store, tmp_path / "g5", imitation_graph_epochs=5, **kw), progress=False)  # all of them
+    rows = [r.split(",") for r in (tmp_path / "g5" / "log.csv").read_text().splitlines()[1:]]
+    assert [float(r[3]) for r in rows if r[0] == "imitation-attention" and r[2] == "graph"] == [1.0, 1.0]
+    with pytest.raises(ValueError, match="imitation_graph_epochs=1: only ACRG has a graph"):
+        train(tiny_args(tiny_store, tmp_path / "bad", **{**kw, "method": "vtnet", "imitation_graph_epochs": 1}),
+              progress=False)
 
 
 def test_every_preset_has_its_budgets():

@@ -337,7 +337,7 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
 
     if mode == "attention":
         val = ImitationSamples(validate.envs)
-        skip = args.imitation_epochs - args.imitation_graph_epochs if args.method == "acrg" else 0
+        skip = max(args.imitation_epochs - args.imitation_graph_epochs, 0) if args.method == "acrg" else 0
         names = pretrain_attention(model, ImitationSamples(envs), args, device, skip_graph_epochs=skip,
                                    val=val, state=st.imitation, on_epoch=on_epoch, progress=progress)
         st.pretrained = sorted(names)
