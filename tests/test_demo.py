@@ -37,3 +37,12 @@ def test_the_demo_trains_where_compare_looks(tmp_path):
     args = CompareArgs(preset="demo", checkpoints=str(tmp_path), features=demo_mod.STORE)
     for method in ("bc", "org", "vtnet", "acrg"):
         assert demo_mod.run_folder(tmp_path, method) == _run_folder(args, method, None, 0)
+
+
+def test_the_demo_budget_resolves_for_every_method():
+    """The demo cuts the mini recipes (one attention epoch); ACRG's graph epochs (2 on mini) then cover that epoch."""
+    from agents.config import TrainArgs
+
+    for method in ("bc", "org", "vtnet", "acrg"):
+        r = TrainArgs(method=method, preset="demo", time_limit=3.0, **demo_mod.DEMO_IMITATION).resolved()
+        assert r.imitation_epochs == 1 and r.imitation_graph_epochs == (2 if method == "acrg" else 0)
