@@ -98,6 +98,9 @@ def recipe_differences(args: CompareArgs, method: str, variant: str | None, seed
     stored = json.loads(config.read_text())
     recipe = asdict(TrainArgs(method=method, variant=variant, preset=args.preset, features=args.features,
                               seed=seed).resolved())
+    if "val_episodes" in stored:  # a run records the count it validated on; the recipe's 0 means all of them
+        total = len(json.loads((data_dir(args.data_dir) / args.preset / "episodes_val.json").read_text())["episodes"])
+        recipe["val_episodes"] = min(recipe["val_episodes"] or total, total)
     return {k: [stored[k], v] for k, v in recipe.items() if k not in RUN_LOCAL and k in stored and stored[k] != v}
 
 
