@@ -127,6 +127,17 @@ def _check(loss: Tensor, where: str) -> None:
                             "(lower --imitation-lr)")
 
 
+def _learn(opt: torch.optim.Optimizer, loss: Tensor, where: str, params: list[nn.Parameter], clip: float,
+           marked: nn.Module, touched: dict[str, bool]) -> None:
+    """One imitation update: NaN guard, backward, note which of ``marked``'s parameters it reached, clip, step."""
+    _check(loss, where)
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    _mark(marked, touched)
+    nn.utils.clip_grad_norm_(params, clip)
+    opt.step()
+
+
 def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainArgs, device: torch.device, *,
                        skip_graph_epochs: int = 0, val: ImitationSamples | None = None, state: dict | None = None,
                        on_epoch: OnEpoch | None = None, progress: bool = False) -> set[str]:
@@ -173,12 +184,7 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
             labels = torch.as_tensor(y, device=device)
             logits = imitation_logits(model, head, obs_to_tensors(obs, model.observations, device), skip_graph)
             loss = F.cross_entropy(logits.float(), labels)  # on logits: no second softmax
-            _check(loss, f"imitation epoch {epoch}")
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            _mark(model.visual, touched)
-            nn.utils.clip_grad_norm_(params, args.imitation_clip)
-            opt.step()
+            _learn(opt, loss, f"imitation epoch {epoch}", params, args.imitation_clip, model.visual, touched)
             losses.append(loss.item())
             correct += int((logits.argmax(-1) == labels).sum())
             total += len(y)
@@ -374,12 +380,8 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                 torch.manual_seed(rollout_seed(args.seed, r * 1000 + epoch, DAGGER_STREAM + 1))
                 for batch in episode_batches(lengths, rng.permutation(len(data)), args.imitation_batch):
                     loss, logits, y = dagger_loss(model, envs, data, batch, args, device, weight, encodings)
-                    _check(loss, f"DAgger round {r}")
-                    opt.zero_grad(set_to_none=True)
-                    loss.backward()
-                    _mark(model, touched)
-                    nn.utils.clip_grad_norm_(model.parameters(), args.imitation_clip)
-                    opt.step()
+                    _learn(opt, loss, f"DAgger round {r}", list(model.parameters()), args.imitation_clip, model,
+                           touched)
                     losses.append(loss.item())
                     correct += int((logits.argmax(-1) == y).sum())
                     total += len(y)
