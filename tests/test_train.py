@@ -512,6 +512,19 @@ def test_graph_epochs_pretrain_acrgs_graph_before_it_is_frozen(tiny_store, tmp_p
               progress=False)
 
 
+def test_variants_without_pretraining_train_their_encoder_in_dagger():
+    """ACRG_MINI freezes the pretrained encoder for DAgger; Table IV's w/o-pretraining rows have none to freeze."""
+    from agents.train.run import recipe
+
+    full = recipe(TrainArgs(method="acrg", preset="mini"))
+    assert (full.dagger_frozen_encoder, full.imitation_graph_epochs) == (1, 2)
+    for variant in ("no-pretrain", "mha-no-pretrain", "no-transformer"):
+        r = recipe(TrainArgs(method="acrg", variant=variant, preset="mini"))
+        assert (r.dagger_frozen_encoder, r.imitation_graph_epochs, r.dagger_rounds) == (0, 0, full.dagger_rounds)
+    with pytest.raises(ValueError, match="dagger_frozen_encoder: imitation 'dagger' of acrg 'no-pretrain'"):
+        recipe(TrainArgs(method="acrg", variant="no-pretrain", preset="mini", dagger_frozen_encoder=1))
+
+
 def test_every_preset_has_its_budgets():
     """A preset added to acrg_bullet's PRESETS needs its budgets here, or its commands fail with a KeyError."""
     from acrg_bullet.data.presets import PRESETS

@@ -59,6 +59,7 @@ from agents.evaluate.run import eval_agent
 from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown, mean_outcomes, outcome_markdown
 from agents.methods.registry import run_dirname, run_name
 from agents.train.curves import plot_curves, read_run
+from agents.train.run import recipe as train_recipe
 
 log = logging.getLogger(__name__)
 DEFAULT_REPEATS = {"tiny": 1, "demo": 1, "mini": 3, "mini-wide": 3, "paper": 5}
@@ -89,15 +90,15 @@ def recipe_differences(args: CompareArgs, method: str, variant: str | None, seed
                        ) -> dict[str, list]:
     """Where a run's ``config.json`` departs from the preset's recipe for ``method``: key -> [run's, recipe's].
 
-    The recipe is what compare would train (``TrainArgs(...).resolved()``: TRAIN_SCALE, METHOD_SCALE). Keys the
+    The recipe is what compare would train (:func:`agents.train.run.recipe`: TRAIN_SCALE, METHOD_SCALE). Keys the
     run's code did not record yet (older runs) and :data:`RUN_LOCAL` are not compared. Empty for ``random`` and
     for a run without a config.
     """
     if method == "random" or not config.exists():
         return {}
     stored = json.loads(config.read_text())
-    recipe = asdict(TrainArgs(method=method, variant=variant, preset=args.preset, features=args.features,
-                              seed=seed).resolved())
+    recipe = asdict(train_recipe(TrainArgs(method=method, variant=variant, preset=args.preset,
+                                           features=args.features, seed=seed)))
     if "val_episodes" in stored:  # a run records the count it validated on; the recipe's 0 means all of them
         total = len(json.loads((data_dir(args.data_dir) / args.preset / "episodes_val.json").read_text())["episodes"])
         recipe["val_episodes"] = min(recipe["val_episodes"] or total, total)

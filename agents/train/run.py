@@ -32,7 +32,7 @@ import json
 import logging
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -111,6 +111,27 @@ def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = Fal
 def imitation_parts(mode: str) -> tuple[str, ...]:
     """The imitation stages of ``mode`` in order (each a checkpoint ``stage``; A3C follows)."""
     return () if mode == "none" else tuple(mode.split("+"))
+
+
+def recipe(args: TrainArgs) -> TrainArgs:
+    """What ``train`` runs: :meth:`TrainArgs.resolved`, less a preset's frozen-encoder settings where no attention
+    pretraining comes first (ACRG's ``no-pretrain`` rows of Table IV): frozen, that encoder would stay at its
+    random initialisation, so DAgger trains it instead.
+
+    Raises:
+        ValueError: ``dagger_frozen_encoder`` or ``imitation_graph_epochs`` asked for by flag on such a run.
+    """
+    out = args.resolved()
+    variant = resolve_variant(out.method, out.variant)
+    mode = imitation_mode(out.method, variant, out.imitation, bool(out.warm_start))
+    if "attention" in imitation_parts(mode):
+        return out
+    asked = [k for k in ("dagger_frozen_encoder", "imitation_graph_epochs") if getattr(args, k)]
+    if asked:
+        raise ValueError(f"{', '.join(asked)}: imitation {mode!r} of {out.method} {variant!r} has no "
+                         "attention pretraining, so a frozen encoder would keep its random initialisation; "
+                         "leave them at 0")
+    return replace(out, dagger_frozen_encoder=0, imitation_graph_epochs=0)
 
 
 # --- logs -------------------------------------------------------------------------------------------------
@@ -229,7 +250,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
             names the command that builds them), a checkpoint of another run.
         NonFiniteLoss: a NaN or infinite loss; the last good checkpoint stays.
     """
-    args = args.resolved()
+    args = recipe(args)
     get_preset(args.preset)
     if args.backend == "ray":
         import_ray()  # before imitation, not after it: say now that Ray is missing
