@@ -184,22 +184,24 @@ TRAIN_SCALE["demo"] = TRAIN_SCALE["mini"]  # `acrg-bench demo` cuts it further (
 # DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
 # Every DAgger round is validated on all 400 val episodes, as are the A3C validations (val_episodes 0).
 BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "dagger_val": 1, "val_episodes": 0}
-# VTNet costs about 8x ORG per step, so it gets fewer episodes per round and one epoch, after an attention
+# VTNet costs about 8x ORG per step, so it got fewer episodes per round and one epoch, after an attention
 # pretraining where it learns to read the target. At DAgger's 3e-4 for its pretrained transformer its DAgger
 # accuracy fell 0.57 -> 0.37 and val success stayed 0; at 3e-5 it reached 0.26 on all 400 val episodes at 54
 # minutes. Done weighs 3, as Done is about one label in eight: at weight 1 an ACRG seed never chose Done in
 # rounds 1-4 (val 11.0 % on all 400), at 3 it stopped from round 1 and reached 19.75 % (demosarpn store).
-# This was ACRG's recipe too until ACRG_MINI below.
-VTNET_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5, "dagger_episodes": 512,
-              "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5, "dagger_done_weight": 3.0, "dagger_val": 1,
-              "val_episodes": 200, "time_limit": 60}
-# ACRG: the same attention pretraining with its graph in the last 2 of the 4 epochs, then DAgger with the encoder
-# frozen and its output Z stored (a round costs the LSTM's passes), which buys bc's DAgger size, 1,024 episodes
-# and 2 epochs a round, 5 rounds within the hour. On store demosarpn-b, seeds 0 and 1: val 0.32 and 0.35 (200
-# episodes) at 60 minutes, against 0.265 and 0.235 with the graph left random and 0.24 (s0) for VTNET_MINI's
-# values (docs/training.md).
-ACRG_MINI = {**VTNET_MINI, "imitation_graph_epochs": 2, "dagger_frozen_encoder": 1, "dagger_episodes": 1024,
-             "dagger_epochs": 2}
+# VTNet's and ACRG's recipe until 2026-12-22:
+ATTENTION_DAGGER_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5,
+                         "dagger_episodes": 512, "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5,
+                         "dagger_done_weight": 3.0, "dagger_val": 1, "val_episodes": 200, "time_limit": 60}
+# Then DAgger with the pretrained encoder frozen and its output Z stored (a round costs the LSTM's passes), which
+# buys bc's DAgger size, 1,024 episodes and 2 epochs a round, within the hour. ACRG also runs its graph in the
+# last 2 of the 4 attention epochs (the paper's pretraining skips it, and frozen it would stay random). On store
+# demosarpn-b (docs/training.md): ACRG s0, s1 val 0.32 and 0.35 (200 episodes) at 60 minutes, against 0.265 and
+# 0.235 with the graph left random and 0.24 (s0) for the former recipe; VTNet s0 0.295 after DAgger (44 minutes),
+# then 0.325 in A3C.
+FROZEN_DAGGER = {"dagger_frozen_encoder": 1, "dagger_episodes": 1024, "dagger_epochs": 2}
+VTNET_MINI = {**ATTENTION_DAGGER_MINI, **FROZEN_DAGGER}
+ACRG_MINI = {**VTNET_MINI, "imitation_graph_epochs": 2}
 METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
     "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
              "acrg": ACRG_MINI},

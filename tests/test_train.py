@@ -351,8 +351,8 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     for method in ("vtnet", "acrg"):  # VTNET_MINI, and ACRG_MINI built on it
         r = TrainArgs(method=method, preset="mini").resolved()
         assert (r.dagger_done_weight, r.dagger_lr_pretrained, r.dagger_rounds, r.time_limit) == (3.0, 3e-5, 5, 60)
-        assert (r.dagger_frozen_encoder, r.imitation_graph_epochs, r.dagger_episodes) == \
-            ((1, 2, 1024) if method == "acrg" else (0, 0, 512))
+        assert (r.dagger_frozen_encoder, r.dagger_episodes, r.dagger_epochs) == (1, 1024, 2)
+        assert r.imitation_graph_epochs == (2 if method == "acrg" else 0)
     assert TrainArgs(method="org", preset="mini").resolved().dagger_lr_pretrained == 0.0  # nothing pretrained
 
 
