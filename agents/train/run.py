@@ -124,7 +124,7 @@ def recipe(args: TrainArgs) -> TrainArgs:
     out = args.resolved()
     variant = resolve_variant(out.method, out.variant)
     mode = imitation_mode(out.method, variant, out.imitation, bool(out.warm_start))
-    if "attention" in imitation_parts(mode):
+    if out.method not in ("vtnet", "acrg") or "attention" in imitation_parts(mode):  # others: no encoder to freeze
         return out
     asked = [k for k in ("dagger_frozen_encoder", "imitation_graph_epochs") if getattr(args, k)]
     if asked:
