@@ -279,7 +279,8 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                  + "\n" + complexity_markdown(record["complexity"]))
     trained = [read_run(r[0]) for r in runs.values() if r and r[0] is not None and (Path(r[0]) / "log.csv").exists()]
     if trained:
-        plot_curves(trained, out / "learning_curves.png", f"learning curves, {caption}")
+        plot_curves(trained, out / "learning_curves.png",  # the runs' own val curves, not the table's test split
+                    f"learning curves of each method's first repeat (val and training episodes); table: {caption}")
     bucket_figure(results, out / "buckets.png", caption)
     outcome_figure(outcomes, out / "outcomes.png", caption)
     if first_repeat:
