@@ -1,0 +1,111 @@
+"""Training and inference speed of the DETR-style detector head, to size ``DETECTOR_BUDGET``.
+
+Usage: ``python bench/bench_detector.py [--threads 1] [--steps 6] [--batch 64] [--sizes default,small-q32]
+[--precisions fp32,bf16]``.
+
+A training step of ``acrg-bench pretrain detector`` is the head's forward, the set loss (Hungarian
+matching included) and the backward on a batch of frozen layer4 maps, so its time does not depend
+on the data: random maps ``[B, 512, 7, 7]`` and 3 random objects per state stand in. For each size
+of the transformer, fp32 and bf16 autocast are timed alternately in one run (the first step of
+each is a warm-up and not counted). Printed: the machine, parameters, seconds per step, training
+and inference images per second, and the minutes that ``--budget`` steps would take at this rate.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine  # noqa: E402
+
+from agents.config import DETECTOR_BUDGET  # noqa: E402
+from agents.perception.detr.criterion import SetCriterion  # noqa: E402
+from agents.perception.detr.model import DETRHead  # noqa: E402
+from agents.perception.train import autocast  # noqa: E402
+
+# sizes: (encoder layers, decoder layers, feed-forward width, queries); the width stays 256. Fewer queries
+# than the 100 rows are padded to 100 in the store; a mini state has at most 15 objects (train rooms)
+SIZES = {"default": (2, 3, 1024, 100), "small": (1, 2, 512, 100), "small-q32": (1, 2, 512, 32),
+         "default-q32": (2, 3, 1024, 32), "detr-coco": (6, 6, 2048, 100)}
+
+
+def batch(b: int, seed: int) -> tuple[torch.Tensor, list[dict[str, torch.Tensor]]]:
+    g = torch.Generator().manual_seed(seed)
+    maps = torch.rand(b, 512, 7, 7, generator=g)
+    targets = []
+    for _ in range(b):
+        centre, size = 0.2 + 0.6 * torch.rand(3, 2, generator=g), 0.05 + 0.3 * torch.rand(3, 2, generator=g)
+        targets.append({"labels": torch.randint(0, 22, (3,), generator=g), "boxes": torch.cat([centre, size], 1)})
+    return maps, targets
+
+
+def time_steps(net: DETRHead, criterion: SetCriterion, b: int, steps: int, bf16: str) -> float:
+    """Seconds per training step (forward, set loss, backward, AdamW), the first step not counted."""
+    opt = torch.optim.AdamW(net.parameters(), lr=1e-4)
+    maps, targets = batch(b, 0)
+    times = []
+    for _ in range(steps + 1):
+        t = time.perf_counter()
+        with autocast(torch.device("cpu"), bf16):
+            out = net(maps)
+        loss, _ = criterion(out, targets)
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+        times.append(time.perf_counter() - t)
+    return sum(times[1:]) / steps
+
+
+@torch.no_grad()
+def time_inference(net: DETRHead, b: int, reps: int, bf16: str) -> float:
+    net.eval()
+    maps, _ = batch(b, 1)
+    with autocast(torch.device("cpu"), bf16):
+        net(maps)
+        t = time.perf_counter()
+        for _ in range(reps):
+            net(maps)
+    net.train()
+    return reps * b / (time.perf_counter() - t)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--steps", type=int, default=6, help="timed training steps per setting")
+    p.add_argument("--batch", type=int, default=64, help="states per step (pretrain detector's --batch-size)")
+    p.add_argument("--sizes", default="default,small-q32", help=f"comma-separated, of {', '.join(SIZES)}")
+    p.add_argument("--precisions", default="fp32,bf16", help="comma-separated, of fp32, bf16 (bf16 autocast)")
+    p.add_argument("--budget", type=int, default=DETECTOR_BUDGET["mini"], help="steps to project the time of")
+    a = p.parse_args()
+    torch.set_num_threads(a.threads)
+    print(machine())
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} thread(s), batch {a.batch}, {a.steps} timed steps")
+    print("| size (enc, dec, ffn, queries) | params | precision | s / step | train img/s | infer img/s | "
+          f"{a.budget} steps |")
+    print("|---|---:|---|---:|---:|---:|---:|")
+    criterion = SetCriterion(22, eos_coef=0.1)
+    for name in a.sizes.split(","):
+        if name not in SIZES:
+            raise SystemExit(f"--sizes: unknown size {name!r}; expected some of {', '.join(SIZES)}")
+        enc, dec, ffn, queries = SIZES[name]
+        for precision in a.precisions.split(","):
+            if precision not in ("fp32", "bf16"):
+                raise SystemExit(f"--precisions: unknown {precision!r}; expected fp32 or bf16")
+            bf16 = "on" if precision == "bf16" else "off"
+            torch.manual_seed(0)
+            net = DETRHead(queries=queries, enc_layers=enc, dec_layers=dec, ffn=ffn).train()
+            s = time_steps(net, criterion, a.batch, a.steps, bf16)
+            infer = time_inference(net, 128, 3, bf16)
+            n = sum(q.numel() for q in net.parameters())
+            print(f"| {name} ({enc}, {dec}, {ffn}, {queries}) | {n / 1e6:.1f} M | {precision} | "
+                  f"{s:.2f} | {a.batch / s:.1f} | {infer:.0f} | {a.budget * s / 60:.0f} min |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
