@@ -37,6 +37,11 @@ def _help(text: str, default: Any = dataclasses.MISSING) -> Any:
     return field(default=default, metadata={"help": text})
 
 
+def _detector(text: str) -> Any:
+    """A field whose default comes from the preset's :data:`DETECTOR_SCALE` entry."""
+    return _help(text + " (default: the preset's, DETECTOR_SCALE in agents/config.py)", None)
+
+
 def _scale(text: str) -> Any:
     """A field whose default comes from the preset's :data:`TRAIN_SCALE` entry."""
     return _help(text + " (default: the preset's, TRAIN_SCALE in agents/config.py)", None)
@@ -77,12 +82,22 @@ class PretrainArgs:
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
 
-# Optimiser steps of `pretrain detector` per preset (batch 64, frozen layer4 maps from a feature store).
-# mini: about 11 epochs of its 33,440 train states, for the issue's budget of at most about 90 minutes
-# here; a first measurement beside a 2-worker build gave 2.3 s per step at one thread with bf16 (1.0
-# s forward + backward each), so at 2 threads on a quiet machine it should fit: re-measure before
-# relying on it. paper: for a GPU box.
-DETECTOR_BUDGET = {"tiny": 4, "demo": 6000, "mini": 6000, "mini-wide": 6000, "paper": 150_000}
+# `pretrain detector` per preset: optimiser steps, batch, and the transformer's size (frozen layer4 maps
+# from a feature store, so a step runs no CNN; `bench/bench_detector.py` times each size). mini: the
+# issue allows about 90 minutes of training here. The first sizes (2 encoder and 3 decoder layers,
+# feed-forward 1024, 100 queries, batch 64) took 6.6 s a step at one thread on this AVX2 CPU beside two
+# training runs, 11 hours for 6,000 steps (bf16 autocast: 15x slower still without AMX). One encoder
+# and two decoder layers, feed-forward 512 and 32 queries took 1.3 s a step of 64 there: a mini state
+# holds at most 15 target objects (train rooms; 2.5 on average), and the store pads the 32 rows to
+# the DETR format's 100. 7,000 steps of 32 are 224,000 images, about 7 epochs of the 33,440 train
+# states. paper: the first sizes, for a GPU box (not run).
+_DETECTOR_SMALL = {"queries": 32, "enc_layers": 1, "dec_layers": 2, "ffn": 512}
+DETECTOR_SCALE = {
+    "tiny": {"steps": 4, "batch_size": 8, **_DETECTOR_SMALL},
+    "mini": {"steps": 7000, "batch_size": 32, **_DETECTOR_SMALL},
+    "paper": {"steps": 150_000, "batch_size": 64, "queries": 100, "enc_layers": 2, "dec_layers": 3, "ffn": 1024},
+}
+DETECTOR_SCALE["demo"] = DETECTOR_SCALE["mini-wide"] = DETECTOR_SCALE["mini"]
 
 
 @dataclass
@@ -94,19 +109,21 @@ class DetectorArgs:
     out: str | None = _help("run folder (default: <data>/<preset>/perception/detr)", None)
     features: str = _help("feature store whose `resnet` maps (the backbone's layer4, 512 x 7 x 7) it reads: "
                           "frozen, so that a step runs no CNN", "oracle")
-    steps: int | None = _help("optimiser steps (default: the preset's budget, DETECTOR_BUDGET)", None)
-    batch_size: int = _help("states per step", 64)
+    steps: int | None = _detector("optimiser steps")
+    batch_size: int | None = _detector("states per step")
     lr: float = _help("AdamW learning rate (DETR's transformer rate)", 1e-4)
     weight_decay: float = _help("AdamW weight decay (DETR's)", 1e-4)
     grad_clip: float = _help("gradient norm clip (DETR's 0.1)", 0.1)
     lr_drop: float = _help("fraction of the steps after which the learning rate is cut by 10 (DETR: 200 of 300 "
                            "epochs)", 0.67)
-    queries: int = _help("object queries: the rows of the DETR format", 100)
+    queries: int | None = _detector("object queries, at most the DETR format's 100 rows (fewer are padded to 100 "
+                                    "with no-object rows)")
     d_model: int = _help("transformer width: the row feature the agents read", 256)
     heads: int = _help("attention heads", 8)
-    enc_layers: int = _help("encoder layers (DETR's COCO model: 6; the 49 cells of a 7 x 7 map need fewer)", 2)
-    dec_layers: int = _help("decoder layers (DETR's COCO model: 6), each with its auxiliary loss", 3)
-    ffn: int = _help("feed-forward width (DETR's: 2048)", 1024)
+    enc_layers: int | None = _detector("encoder layers (DETR's COCO model: 6; the 49 cells of a 7 x 7 map need "
+                                       "fewer)")
+    dec_layers: int | None = _detector("decoder layers (DETR's COCO model: 6), each with its auxiliary loss")
+    ffn: int | None = _detector("feed-forward width (DETR's: 2048)")
     dropout: float = _help("dropout in the transformer", 0.1)
     eos_coef: float = _help("weight of the no-object class in the classification loss (DETR's)", 0.1)
     val_every: int = _help("steps between validations (best.pt by val mAP@0.5:0.95)", 500)
@@ -118,6 +135,16 @@ class DetectorArgs:
     bf16: str = _help(BF16_HELP, "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
+
+    def resolved(self) -> DetectorArgs:
+        """A copy with every None field filled from the preset's :data:`DETECTOR_SCALE`."""
+        if self.preset not in DETECTOR_SCALE:
+            raise ValueError(f"unknown preset {self.preset!r}; expected one of {sorted(DETECTOR_SCALE)}")
+        out = dataclasses.replace(self, **{k: v for k, v in DETECTOR_SCALE[self.preset].items()
+                                           if getattr(self, k) is None})
+        if not 1 <= out.queries <= 100:
+            raise ValueError(f"queries {out.queries}; expected 1..100 (the DETR format's rows)")
+        return out
 
 
 @dataclass

@@ -1,4 +1,4 @@
-"""Training and inference speed of the DETR-style detector head, to size ``DETECTOR_BUDGET``.
+"""Training and inference speed of the DETR-style detector head, to size ``DETECTOR_SCALE``.
 
 Usage: ``python bench/bench_detector.py [--threads 1] [--steps 6] [--batch 64] [--sizes default,small-q32]
 [--precisions fp32,bf16]``.
@@ -23,7 +23,7 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import machine  # noqa: E402
 
-from agents.config import DETECTOR_BUDGET  # noqa: E402
+from agents.config import DETECTOR_SCALE  # noqa: E402
 from agents.perception.detr.criterion import SetCriterion  # noqa: E402
 from agents.perception.detr.model import DETRHead  # noqa: E402
 from agents.perception.train import autocast  # noqa: E402
@@ -81,7 +81,7 @@ def main() -> None:
     p.add_argument("--batch", type=int, default=64, help="states per step (pretrain detector's --batch-size)")
     p.add_argument("--sizes", default="default,small-q32", help=f"comma-separated, of {', '.join(SIZES)}")
     p.add_argument("--precisions", default="fp32,bf16", help="comma-separated, of fp32, bf16 (bf16 autocast)")
-    p.add_argument("--budget", type=int, default=DETECTOR_BUDGET["mini"], help="steps to project the time of")
+    p.add_argument("--budget", type=int, default=DETECTOR_SCALE["mini"]["steps"], help="steps to project the time of")
     a = p.parse_args()
     torch.set_num_threads(a.threads)
     print(machine())

@@ -181,3 +181,15 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
     rows = store.get_batch("detr", np.arange(4)).astype(np.float32)
     assert rows.shape == (4, 100, 264) and (rows[..., DETR_LABEL] >= 1).all()
     assert json.loads(store.stamps["detector_settings"])["weights"] != ""
+
+
+def test_detector_args_take_the_presets_size_unless_given():
+    from agents.config import DETECTOR_SCALE
+
+    mini = DetectorArgs(preset="mini").resolved()
+    assert {k: getattr(mini, k) for k in DETECTOR_SCALE["mini"]} == DETECTOR_SCALE["mini"]
+    assert DetectorArgs(preset="paper", queries=100, ffn=256).resolved().ffn == 256
+    with pytest.raises(ValueError, match="queries 101"):
+        DetectorArgs(preset="mini", queries=101).resolved()
+    with pytest.raises(ValueError, match="unknown preset 'huge'"):
+        DetectorArgs(preset="huge").resolved()

@@ -528,10 +528,10 @@ def test_variants_without_pretraining_train_their_encoder_in_dagger():
 def test_every_preset_has_its_budgets():
     """A preset added to acrg_bullet's PRESETS needs its budgets here, or its commands fail with a KeyError."""
     from acrg_bullet.data.presets import PRESETS
-    from agents.config import DETECTOR_BUDGET, EXTRA_VIEWS, PRETRAIN_BUDGET, TRAIN_SCALE
+    from agents.config import DETECTOR_SCALE, EXTRA_VIEWS, PRETRAIN_BUDGET, TRAIN_SCALE
     from agents.evaluate.compare import DEFAULT_REPEATS
 
-    for table in (PRETRAIN_BUDGET, EXTRA_VIEWS, DETECTOR_BUDGET, TRAIN_SCALE, DEFAULT_REPEATS):
+    for table in (PRETRAIN_BUDGET, EXTRA_VIEWS, DETECTOR_SCALE, TRAIN_SCALE, DEFAULT_REPEATS):
         assert set(table) == set(PRESETS)
 
 

@@ -33,7 +33,7 @@ from acrg_bullet.data.features import FeatureStore, store_folder
 from acrg_bullet.data.presets import Preset, data_dir, get_preset
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.sim.visibility import min_pixels
-from agents.config import DETECTOR_BUDGET, DetectorArgs
+from agents.config import DetectorArgs
 from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
 from agents.perception.data import fixed_sample
 from agents.perception.detect import BOX_FRAME, target_labels
@@ -196,13 +196,14 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
 
     ``stop_after`` ends this call after that many steps, as a kill would (returns None).
     """
+    args = args.resolved()
     preset = get_preset(args.preset)
     root = data_dir(args.data_dir) / preset.name
     out = run_folder(args)
     out.mkdir(parents=True, exist_ok=True)
     set_threads(args.threads)
     device = pick_device(args.device)
-    steps = args.steps if args.steps is not None else DETECTOR_BUDGET[preset.name]
+    steps = args.steps
     torch.manual_seed(args.seed)
     net = build_net(args).to(device)
     opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
@@ -218,7 +219,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
         torch.set_rng_state(ck["rng"]["torch"])
         step, best = ck["step"], ck["best"]
         log.info("resumed %s at step %d", last, step)
-    atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps}, indent=1) + "\n")
+    atomic_write(out / "config.json", json.dumps(asdict(args), indent=1) + "\n")
     train = DetectionSamples(preset, root, "train", args.features)
     val = DetectionSamples(preset, root, "val", args.features)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
