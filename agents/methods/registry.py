@@ -13,6 +13,8 @@ from acrg_bullet.task.agent import Agent
 from agents.methods.base import NavigationModel
 
 METHODS = ("random", "bc", "org", "vtnet", "acrg")
+# the methods with a transformer: imitation can pretrain it (the paper's attention stage) and DAgger freeze it
+ATTENTION_METHODS = ("vtnet", "acrg")
 ORG_DROPOUT = 0.5  # the rate of org's dropout variant (the public code's dropout_rate is 0)
 _FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
     "random": ("random",),

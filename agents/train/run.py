@@ -47,7 +47,7 @@ from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
-from agents.methods.registry import build, run_dirname, variants
+from agents.methods.registry import ATTENTION_METHODS, build, run_dirname, variants
 from agents.perception.train import NonFiniteLoss, pick_device, set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
@@ -103,7 +103,7 @@ def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = Fal
         if not warm_start:
             return paper
         return "dagger" if paper == "none" else paper + "+dagger"
-    if asked.startswith("attention") and method in ("bc", "org"):
+    if asked.startswith("attention") and method not in ATTENTION_METHODS:
         raise ValueError(f"imitation {asked!r}: {method} has no attention block to pretrain; use --imitation dagger")
     return asked
 
@@ -124,7 +124,7 @@ def recipe(args: TrainArgs) -> TrainArgs:
     out = args.resolved()
     variant = resolve_variant(out.method, out.variant)
     mode = imitation_mode(out.method, variant, out.imitation, bool(out.warm_start))
-    if out.method not in ("vtnet", "acrg") or "attention" in imitation_parts(mode):  # others: no encoder to freeze
+    if out.method not in ATTENTION_METHODS or "attention" in imitation_parts(mode):  # others: no encoder to freeze
         return out
     asked = [k for k in ("dagger_frozen_encoder", "imitation_graph_epochs") if getattr(args, k)]
     if asked:
