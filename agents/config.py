@@ -331,8 +331,8 @@ class TrainArgs:
     checkpoint_every: int | None = _scale("A3C episodes between checkpoints (last.pt)")
     log_every: int | None = _scale("A3C episodes between TensorBoard/CSV rows")
     time_limit: float | None = _scale("wall-clock budget of the whole run in minutes, imitation included (0: "
-                                      "none): A3C stops after the rollout that crosses it, then validates; imitation "
-                                      "itself is never cut, so a run can pass it by its imitation stages' overrun")
+                                      "none): the epoch, DAgger round or A3C rollout that crosses it is the last "
+                                      "(later imitation stages and A3C are skipped), then a validation")
     resume: bool = _help("continue from the run folder's last checkpoint", False)
 
     def resolved(self) -> TrainArgs:

@@ -267,17 +267,29 @@ def test_attention_then_dagger_then_a3c_within_a_time_limit(tiny_store, tmp_path
     from agents.train.curves import plot_curves, read_run, summary_rows
 
     out = tmp_path / "both"
-    result = train(tiny_args(tiny_store, out, imitation="attention+dagger", episodes=8, time_limit=1e-6),
-                   progress=False)
-    assert result["episodes"] == 0  # imitation used the budget up: no A3C rollout, no second validation
+    result = train(tiny_args(tiny_store, out, imitation="attention+dagger", episodes=8, imitation_epochs=2,
+                             time_limit=1e-6), progress=False)
+    assert result["episodes"] == 0  # the limit cut imitation: no A3C rollout, no second validation
     groups = [r.split(",")[0] for r in (out / "log.csv").read_text().splitlines()[1:]]
-    assert groups.index("imitation-attention") < groups.index("imitation-dagger") < groups.index("val")
+    epochs = {r.split(",")[1] for r in (out / "log.csv").read_text().splitlines()[1:] if r.startswith("imitation-")}
+    # the limit ends the attention stage after the epoch that crossed it; DAgger is skipped
+    assert "imitation-attention" in groups and "imitation-dagger" not in groups and epochs == {"1"}
+    assert groups.index("imitation-attention") < groups.index("val")
     ck = load_checkpoint(out / "last.pt")
     assert ck["stage"] == "a3c" and ck["pretrained"] and ck["counters"]["wall"] > 0
     run = read_run(out)
     assert run.val.episode == [0] and all(w > 0 for w in run.val.wall) and run.imitation_seconds > 0
     assert summary_rows([run])[0]["validations"] == 1
     assert plot_curves([run], tmp_path / "curves.png").stat().st_size > 10_000
+    # a DAgger cut after round 1 of 2, validated: that round's val row starts the curves, and resume finds it done
+    dag = tmp_path / "dagger"
+    kw = dict(imitation="dagger", dagger_val=1, episodes=8, time_limit=1e-6)
+    assert train(tiny_args(tiny_store, dag, **kw), progress=False)["episodes"] == 0
+    rows = (dag / "log.csv").read_text().splitlines()[1:]
+    assert {r.split(",")[1] for r in rows if r.startswith("imitation-dagger")} == {"1"}
+    assert read_run(dag).val.episode == [0]
+    assert train(tiny_args(tiny_store, dag, resume=True, **kw), progress=False)["episodes"] == 0
+    assert (dag / "log.csv").read_text().splitlines()[1:] == rows  # nothing ran again
     # without imitation, A3C runs until a rollout crosses the limit
     a3c = train(tiny_args(tiny_store, tmp_path / "a3c", imitation="none", episodes=8, time_limit=1e-6),
                 progress=False)

@@ -297,10 +297,14 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
         for i, part in enumerate(parts):
             if st.stage != part:
                 continue
-            _imitation(args, part, model, envs, validate, device, st, logs, save, out, stop_after, progress)
+            cut = _imitation(args, part, model, envs, validate, device, st, logs, save, out, stop_after, progress,
+                             elapsed)
             model.cpu()
-            st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) else "a3c"), None
+            st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) and not cut else "a3c"), None
             save()
+            if cut:  # the time limit bounds imitation too: its later epochs, rounds and stages are skipped
+                log.info("time limit of %.1f min reached in imitation stage %s", args.time_limit, part)
+                break
         envs.close()  # the A3C workers open their own
         _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after, elapsed, imitated=bool(parts))
     except Interrupted:
@@ -328,8 +332,9 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
 
 def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
                device: torch.device, st: RunState, logs: Logs, save, out: Path, stop_after: int | None,
-               progress: bool) -> None:
-    """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round.
+               progress: bool, elapsed=lambda: 0.0) -> bool:
+    """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round; True when
+    the run's time limit (``elapsed()`` seconds against ``time_limit`` minutes) ended it after an epoch or round.
 
     With ``dagger_val`` each DAgger round is validated like an A3C checkpoint and may become ``best.pt``.
     """
@@ -338,6 +343,7 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
 
     def on_epoch(epoch: int, metrics: dict[str, float], state: dict) -> None:
         nonlocal calls
+        over = args.time_limit > 0 and elapsed() >= 60 * args.time_limit
         st.imitation = state
         if mode == "attention":
             st.pretrained = sorted(_pretrained_so_far(state))
@@ -348,14 +354,25 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
                 metrics = {**metrics, **{f"val_{k}": v for k, v in val.items() if k in ("success", "spl", "length")}}
                 st.last_val = val  # the A3C stage then starts without validating these weights again
                 keep_best(st, val, lambda: save(None, out / "best.pt"))
-                if epoch == args.dagger_rounds:  # the last round's weights start A3C: the curves' episode 0
+                if epoch == args.dagger_rounds or over:  # the last round's weights start A3C: the curves' episode 0
                     logs.row("val", st.counters.episodes, val)
         logs.row(f"imitation-{mode}", epoch, metrics)
         save()
         calls += 1
         if stop_after is not None and calls >= stop_after:
             raise Interrupted
+        if over:
+            raise OverBudget
 
+    try:
+        _imitation_stage(args, mode, model, envs, validate, device, st, on_epoch, progress)
+    except OverBudget:
+        return True
+    return False
+
+
+def _imitation_stage(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
+                     device: torch.device, st: RunState, on_epoch, progress: bool) -> None:
     if mode == "attention":
         val = ImitationSamples(validate.envs)
         skip = max(args.imitation_epochs - args.imitation_graph_epochs, 0) if args.method == "acrg" else 0
