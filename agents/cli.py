@@ -160,9 +160,13 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from agents.evaluate.compare import compare
+    from agents.evaluate.compare import compare_stores
 
-    result = compare(from_namespace(CompareArgs, args))
+    result = compare_stores(from_namespace(CompareArgs, args))
+    if "stores" in result:  # --features a,b: one compare per store, and the side-by-side table
+        print((Path(result["out"]) / "perception.md").read_text())
+        print(f"wrote {result['out']}/perception.json, perception.md, and each store's compare in its folder")
+        return 0
     print((Path(result["out"]) / "compare.md").read_text())
     print(f"wrote {result['out']}/compare.json, compare.md and the figures")
     return 0

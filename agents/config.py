@@ -393,7 +393,9 @@ class CompareArgs:
                                 "small outputs (config, result, log.csv, test records) are copied there, and a "
                                 "repeat whose run is not on this machine is taken from its archived records", None)
     split: str = _help("the split reported (test; val only to inspect selection)", "test")
-    features: str = _help("feature store the agents read", "oracle")
+    features: str = _help("feature store the agents read; several, comma-separated (e.g. oracle,oracle-noisy,detr): "
+                          "one compare per store into <out>/<store>/, and perception.md with every method under "
+                          "every store", "oracle")
     envs: int = _help("environments stepped together in evaluation", 8)
     episodes: int | None = _help("evaluate only this many of the split's episodes, evenly spaced over every room "
                                  "(a quick look, e.g. the demo; the tables say so; default: all)", None)

@@ -133,3 +133,39 @@ def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, t
     summary.write_text(json.dumps(stored))
     with pytest.raises(ValueError, match="archived with another store"):
         compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "d")), progress=False)
+
+
+def test_compare_over_several_stores_writes_the_side_by_side_table(tmp_path, monkeypatch):
+    """``--features a,b``: one compare per store into <out>/<store>/, then every method under every store."""
+    import agents.evaluate.compare as cmp
+    from agents.config import CompareArgs
+
+    def row(sr):
+        cell = {"mean": sr, "var": 0.0, "per_repeat": [sr], "ci95": [sr - 0.05, sr + 0.05]}
+        return {"all": {"n": 40, "SR": cell, "SPL": {**cell, "mean": sr / 2, "ci95": [sr / 2 - 0.025, sr / 2 + 0.025]}}}
+
+    calls = []
+
+    def fake(args, progress=True):
+        calls.append((args.features, args.out))
+        results = {"random": row(0.05), "org": row(0.25 if args.features == "oracle" else 0.125)}
+        if args.features == "oracle":
+            results["acrg"] = row(0.5)
+        return {"repeats": 1, "reduced_scale": True, "commit": "abc", "results": results, "out": args.out}
+
+    monkeypatch.setattr(cmp, "compare", fake)
+    out = tmp_path / "res"
+    result = cmp.compare_stores(CompareArgs(methods=["random", "org", "acrg"], preset="tiny", out=str(out),
+                                            features="oracle,detr", note="a note"), progress=False)
+    assert calls == [("oracle", str(out / "oracle")), ("detr", str(out / "detr"))]
+    assert result["stores"] == ["oracle", "detr"] and (out / "perception.json").exists()
+    md = (out / "perception.md").read_text()
+    assert "| Method | SR all, oracle | SPL all, oracle | SR all, detr | SPL all, detr |" in md
+    assert "| ORG | 25.0 [20.0, 30.0] | 0.125 [0.100, 0.150] | 12.5 [7.5, 17.5] |" in md
+    assert "| ACRG | 50.0 [45.0, 55.0] | 0.250 [0.225, 0.275] | - | - |" in md  # not run under detr
+    assert "REDUCED SCALE" in md and "a note" in md
+    calls.clear()
+    cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", out=str(out), features="oracle"), progress=False)
+    assert calls == [("oracle", str(out))]  # one store: compare itself, into --out
+    with pytest.raises(ValueError, match="distinct store names"):
+        cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", features="oracle,oracle"), progress=False)

@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import json
 import logging
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 from acrg_bullet.data.cache import CacheSettings
@@ -56,7 +56,14 @@ from agents.config import CompareArgs, EvalArgs, TrainArgs
 from agents.evaluate.complexity import complexity_markdown, complexity_rows
 from agents.evaluate.figures import outcome_figure, trajectory_figure
 from agents.evaluate.run import eval_agent
-from agents.evaluate.tables import BUCKET_KEYS, aggregate, markdown, mean_outcomes, outcome_markdown
+from agents.evaluate.tables import (
+    BUCKET_KEYS,
+    aggregate,
+    markdown,
+    mean_outcomes,
+    outcome_markdown,
+    perception_markdown,
+)
 from agents.methods.registry import run_dirname, run_name
 from agents.train.curves import plot_curves, read_run
 from agents.train.run import recipe as train_recipe
@@ -291,6 +298,31 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
             attention_maps(args, Path(run[0]) / "best.pt", first_repeat[name], out / f"attention_{name}.png",
                            f"{name}: region attention to the target (first repeat), {caption}")
     return {**record, "out": str(out)}
+
+
+def compare_stores(args: CompareArgs, progress: bool = True) -> dict:
+    """``--features a,b,...``: :func:`compare` once per feature store, into ``<out>/<store>/``, then
+    ``perception.md`` and ``perception.json`` in ``<out>``: every method under every store side by side
+    (oracle, noisy-oracle and learned detections: how much of each method's success is perception).
+    One store is :func:`compare` itself."""
+    stores = [s for s in args.features.split(",") if s]
+    if len(set(stores)) != len(stores) or not stores:
+        raise ValueError(f"features {args.features!r}: expected distinct store names separated by commas")
+    if len(stores) == 1:
+        return compare(replace(args, features=stores[0]), progress)
+    preset = get_preset(args.preset)
+    out = Path(args.out) if args.out else Path("results") / preset.name
+    records = {s: compare(replace(args, features=s, out=str(out / s)), progress) for s in stores}
+    first = next(iter(records.values()))
+    caption = (f"{preset.name} preset, {args.split} split, up to {first['repeats']} repeat(s) per store"
+               + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if first["reduced_scale"]
+                  else "") + (f"; {args.note}" if args.note else ""))
+    summary = {"preset": preset.name, "split": args.split, "stores": stores, "commit": first["commit"],
+               "results": {s: r["results"] for s, r in records.items()},
+               "folders": {s: r["out"] for s, r in records.items()}}
+    atomic_write(out / "perception.json", json.dumps(summary, indent=1) + "\n")
+    atomic_write(out / "perception.md", perception_markdown(records, caption))
+    return {**summary, "out": str(out)}
 
 
 def bucket_figure(results: dict[str, dict], path: Path, caption: str) -> Path:

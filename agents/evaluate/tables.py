@@ -159,3 +159,25 @@ def outcome_markdown(outcomes: Mapping[str, Mapping[str, float]], caption: str) 
     lines += ["", f"Percent of episodes. A wrong Done is near when a success state is at most {NEAR_MOVES} moves away; "
               "otherwise the target is in view or not in its last frame (`acrg_bullet/task/outcomes.py`)."]
     return "\n".join(lines) + "\n"
+
+
+def perception_markdown(records: Mapping[str, Mapping], caption: str) -> str:
+    """Methods (rows) under each feature store (columns): SR all and SPL all, the detection issue's table.
+
+    ``records``: store name -> that store's ``compare.json`` record (its ``results``). A method missing
+    under a store is ``-``. Cells as in :func:`markdown`.
+    """
+    stores = list(records)
+    methods = list(dict.fromkeys(m for r in records.values() for m in r["results"]))
+    lines = [f"**Perception.** {caption}", "",
+             "| Method | " + " | ".join(f"SR all, {s} | SPL all, {s}" for s in stores) + " |",
+             "|---|" + "---|" * (2 * len(stores))]
+    for method in methods:
+        cells = []
+        for s in stores:
+            row = records[s]["results"].get(method, {}).get("all")
+            cells += [_cell(row, "SR"), _cell(row, "SPL")]
+        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + " |")
+    lines += ["", "SR in percent, SPL as a fraction: mean over repeats (variance) [bootstrap 95 % interval]; each "
+              "store's own tables are in its folder."]
+    return "\n".join(lines) + "\n"
