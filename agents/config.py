@@ -183,7 +183,8 @@ class FeaturesArgs:
 # by side on this 2-core machine), one deterministic worker, the paper's attention pretraining cut to
 # 4 epochs, then DAgger of the whole agent as a warm start (warm_start), then 400 episodes in which
 # only the critic learns (critic_warmup), then A3C until the time limit, validating on 100 of the 400
-# val episodes (DAgger rounds are validated only with --dagger-val 1: about 150 s a round for ACRG).
+# val episodes (DAgger rounds are validated only with --dagger-val 1: about 150 s a round for ACRG
+# before the agents reused the encoder output of states seen before, ModelAgent(memo=...), about a third since).
 # paper is the paper's schedule (2M episodes, 16 workers, no warm start).
 TRAIN_SCALE: dict[str, dict[str, float]] = {
     "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,

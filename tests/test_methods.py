@@ -307,3 +307,27 @@ def test_vtnet_merged_padding_trains_as_all_rows_without_dropout():
         grads.append((out.detach(), visual.transformer.encoder[0].linear1.weight.grad.clone()))
     assert torch.allclose(grads[0][0], grads[1][0], atol=1e-5, rtol=1e-4)
     assert torch.allclose(grads[0][1], grads[1][1], atol=1e-6, rtol=1e-3)
+
+
+def test_model_agent_memo_gives_the_same_actions_and_forgets_z_when_the_weights_change(models):
+    model = models[("vtnet", None)].eval()
+    a, b = make_obs(2, seed=21), make_obs(2, seed=22)
+    steps = [a, b, a, {k: v[::-1].copy() for k, v in a.items()}, b]  # states seen again, rows swapped too
+    starts = [np.ones(2, bool)] + [np.zeros(2, bool)] * 4
+    memo, plain = ModelAgent(model), ModelAgent(model, memo=False)
+    for obs, start in zip(steps, starts):
+        assert memo.act_batch(obs, start).tolist() == plain.act_batch(obs, start).tolist()
+    assert (memo.memo.misses, memo.memo.hits) == (4, 6) and plain.memo is None
+    p = model.visual.encoder_parameters()[0]
+    try:
+        with torch.no_grad():
+            p.add_(0.5)  # an optimiser step in place: the memo must not serve the old Z
+        fresh = ModelAgent(model, memo=False)
+        for obs, start in zip(steps, starts):
+            assert memo.act_batch(obs, start).tolist() == fresh.act_batch(obs, start).tolist()
+        z = memo.memo(obs_to_tensors(a, model.observations))
+        assert torch.allclose(z, model.visual.encode(obs_to_tensors(a, model.observations)), atol=1e-5)
+    finally:
+        with torch.no_grad():
+            p.sub_(0.5)
+    assert ModelAgent(models[("org", None)]).memo is None  # ORG tiles its action into the map: no Z to reuse

@@ -7,6 +7,7 @@ a vector env; rows whose ``episode_start`` is true get a zero state and no previ
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -15,7 +16,7 @@ import torch
 from torch import nn
 
 from acrg_bullet.task.agent import check_episode_start, check_first_batch
-from agents.methods.base import one_hot_actions
+from agents.methods.base import ActionTokenVisual, NavigationModel, one_hot_actions
 
 
 def obs_to_tensors(obs: Mapping[str, Any], names: Sequence[str], device: torch.device | str | None = None
@@ -40,6 +41,56 @@ def obs_to_tensors(obs: Mapping[str, Any], names: Sequence[str], device: torch.d
     return out
 
 
+class EncodeMemo:
+    """``Z`` (:meth:`ActionTokenVisual.encode`) of the observations an agent has already encoded, keyed by content.
+
+    Argmax episodes revisit states: episodes of one room and target converge on the same cells, and a
+    policy that turns in place or oscillates sees the same views again until the step limit. On 48 mini
+    val episodes of ACRG, 93 % of the encoder's rows had been seen before in the same pass (and the
+    pass took 2.9x less time, with the same results). An agent gets no state ids, so the key is a digest
+    of the observation rows the encoder reads. Rows seen before are taken from the memo and the others
+    encoded together. Any change of the encoder's parameters (an optimiser step or a ``load_state_dict``
+    bumps their version counters) empties it first, so a model trained between two evaluations is never
+    served a stale ``Z``.
+    """
+
+    def __init__(self, visual: ActionTokenVisual):
+        self.visual = visual
+        self._z: dict[bytes, torch.Tensor] = {}
+        self._weights: tuple = ()
+        self.hits = self.misses = 0
+
+    def _check_weights(self) -> None:
+        now = tuple((id(p), p._version) for p in self.visual.encoder_parameters())
+        if now != self._weights:
+            self._z.clear()
+            self._weights = now
+
+    @staticmethod
+    def _keys(obs: Mapping[str, torch.Tensor]) -> list[bytes]:
+        names = sorted(obs)
+        n = len(obs[names[0]])
+        rows = [np.ascontiguousarray(obs[k].detach().cpu().numpy()).reshape(n, -1) for k in names]
+        return [hashlib.blake2b(b"".join(r[i].tobytes() for r in rows), digest_size=16).digest() for i in range(n)]
+
+    def __call__(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
+        """[N, ...] observations -> ``Z`` [N, encoding_dim], encoding only the rows not seen before."""
+        self._check_weights()
+        keys = self._keys(obs)
+        first: dict[bytes, int] = {}
+        for i, k in enumerate(keys):  # a state twice in one batch is encoded once
+            if k not in self._z:
+                first.setdefault(k, i)
+        if first:
+            idx = torch.as_tensor(list(first.values()), device=next(iter(obs.values())).device)
+            Z = self.visual.encode({k: v[idx] for k, v in obs.items()})
+            for j, k in enumerate(first):
+                self._z[k] = Z[j]
+        self.misses += len(first)
+        self.hits += len(keys) - len(first)
+        return torch.stack([self._z[k] for k in keys])
+
+
 class ModelAgent:
     """Acts with a navigation model: argmax actions (``greedy``) or sampled from a seeded generator.
 
@@ -51,10 +102,12 @@ class ModelAgent:
         greedy: argmax of the logits (evaluation, as in the public code) rather than sampling.
         seed: seed of the sampling generator (unused when ``greedy``).
         device: where the model runs (None: where its first parameter is, else CPU).
+        memo: for VTNet's and ACRG's models, reuse the encoder's ``Z`` of states already seen
+            (:class:`EncodeMemo`; the same actions, in a third of the time on mini's val episodes).
     """
 
     def __init__(self, model: nn.Module, *, greedy: bool = True, seed: int = 0,
-                 device: torch.device | str | None = None):
+                 device: torch.device | str | None = None, memo: bool = True):
         if device is None:
             first = next(model.parameters(), None)
             device = first.device if first is not None else torch.device("cpu")
@@ -64,6 +117,9 @@ class ModelAgent:
         self.generator = torch.Generator().manual_seed(seed)  # on CPU: the same draws on any device
         self.hidden: tuple[torch.Tensor, ...] | None = None
         self.prev_action: torch.Tensor | None = None  # long [N], -1 before an episode's first action
+        visual = getattr(model, "visual", None)
+        self.memo = EncodeMemo(visual) if memo and isinstance(visual, ActionTokenVisual) and \
+            isinstance(model, NavigationModel) else None
 
     def reset(self) -> None:
         """Start a new episode in single-environment mode."""
@@ -103,7 +159,12 @@ class ModelAgent:
         self.model.eval()
         try:
             with torch.no_grad():
-                logits, _, self.hidden = self.model(obs, one_hot_actions(self.prev_action), self.hidden)
+                prev = one_hot_actions(self.prev_action)
+                if self.memo is not None:  # NavigationModel.forward with the memo's Z
+                    x = self.model.visual.with_action(self.memo(obs), prev)
+                    logits, _, self.hidden = self.model.policy(x, self.hidden)
+                else:
+                    logits, _, self.hidden = self.model(obs, prev, self.hidden)
         finally:
             self.model.train(was_training)
         if self.greedy:

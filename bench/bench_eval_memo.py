@@ -1,0 +1,72 @@
+"""Evaluation with and without the agent's encoder memo (``ModelAgent(memo=...)``, :class:`EncodeMemo`).
+
+Usage: ``python bench/bench_eval_memo.py --run <run folder> [--episodes 48] [--split val] [--features STORE]
+[--data-dir D] [--preset mini]``.
+
+The run's ``best.pt`` (VTNet or ACRG) acts greedily on ``--episodes`` episodes of the split, spread
+over its rooms, as the trainer's validation does, once with the memo and once without, alternately,
+twice each, at one thread. Printed: the machine, each pass's seconds, its success / SPL / mean length
+(the two must agree), the memo's hits and misses, and the ratio of the mean times.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine  # noqa: E402
+
+from acrg_bullet.task.evaluate import evaluate  # noqa: E402
+from agents.methods.agent import ModelAgent  # noqa: E402
+from agents.methods.registry import build  # noqa: E402
+from agents.train.checkpoint import load_checkpoint  # noqa: E402
+from agents.train.rollout import LockstepEnvs  # noqa: E402
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--run", required=True, help="a training run folder with best.pt and config.json")
+    p.add_argument("--episodes", type=int, default=48)
+    p.add_argument("--split", default="val")
+    p.add_argument("--preset", default=None, help="default: the run's")
+    p.add_argument("--features", default=None, help="default: the run's store")
+    p.add_argument("--data-dir", default=None, help="default: the run's")
+    p.add_argument("--envs", type=int, default=8, help="lockstep envs (the trainer's val_envs)")
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    run = Path(a.run)
+    config = json.loads((run / "config.json").read_text())
+    ck = load_checkpoint(run / "best.pt")
+    model = build(config["method"], config["variant"])
+    model.load_state_dict(ck["state"])
+    envs = LockstepEnvs(a.envs, model.observations, preset=a.preset or config["preset"], split=a.split,
+                        data_dir=a.data_dir or config["data_dir"], features=a.features or config["features"])
+    episodes = envs.spread(a.episodes)
+    vec = envs.vector_env()
+    print(machine())
+    print(f"torch {torch.__version__}, 1 thread; {run.name} best.pt, {episodes} {a.split} episodes, "
+          f"{a.envs} lockstep envs")
+    times: dict[bool, list[float]] = {True: [], False: []}
+    for memo in (True, False, True, False):
+        agent = ModelAgent(model, greedy=True, device="cpu", memo=memo)
+        t = time.perf_counter()
+        summary = evaluate(vec, agent, episodes)
+        times[memo].append(time.perf_counter() - t)
+        table = summary.table()["all"]
+        length = sum(r.length for r in summary.results) / len(summary.results)
+        counts = f", hits {agent.memo.hits}, misses {agent.memo.misses}" if agent.memo is not None else ""
+        print(f"memo {'on ' if memo else 'off'}: {times[memo][-1]:6.1f} s, SR {table['SR']:.4f}, "
+              f"SPL {table['SPL']:.4f}, mean length {length:.2f}{counts}")
+    vec.close()
+    on, off = (sum(times[m]) / len(times[m]) for m in (True, False))
+    print(f"mean: memo on {on:.1f} s, off {off:.1f} s; off / on = {off / on:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
