@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from acrg_bullet.task.references import RandomAgent
-from agents.methods.agent import ModelAgent, obs_to_tensors
+from agents.methods.agent import EncodeMemo, ModelAgent, obs_to_tensors
 from agents.methods.attention import Transformer, sine_position_embedding
 from agents.methods.base import NavigationModel, one_hot_actions
 from agents.methods.complexity import PAPER_PARAMETERS, component_parameters
@@ -331,3 +331,7 @@ def test_model_agent_memo_gives_the_same_actions_and_forgets_z_when_the_weights_
         with torch.no_grad():
             p.sub_(0.5)
     assert ModelAgent(models[("org", None)]).memo is None  # ORG tiles its action into the map: no Z to reuse
+    small = EncodeMemo(model.visual, max_rows=2)
+    small(obs_to_tensors(a, model.observations))
+    small(obs_to_tensors(b, model.observations))  # full at 2 rows: emptied, then b's two rows stored
+    assert small.misses == 4 and len(small._z) == 2

@@ -51,11 +51,11 @@ class EncodeMemo:
     of the observation rows the encoder reads. Rows seen before are taken from the memo and the others
     encoded together. Any change of the encoder's parameters (an optimiser step or a ``load_state_dict``
     bumps their version counters) empties it first, so a model trained between two evaluations is never
-    served a stale ``Z``.
+    served a stale ``Z``. It is also emptied when it holds ``max_rows`` (ACRG's ``Z`` is 12.5 KB a row).
     """
 
-    def __init__(self, visual: ActionTokenVisual):
-        self.visual = visual
+    def __init__(self, visual: ActionTokenVisual, max_rows: int = 20_000):
+        self.visual, self.max_rows = visual, max_rows
         self._z: dict[bytes, torch.Tensor] = {}
         self._weights: tuple = ()
         self.hits = self.misses = 0
@@ -76,6 +76,8 @@ class EncodeMemo:
     def __call__(self, obs: Mapping[str, torch.Tensor]) -> torch.Tensor:
         """[N, ...] observations -> ``Z`` [N, encoding_dim], encoding only the rows not seen before."""
         self._check_weights()
+        if len(self._z) >= self.max_rows:
+            self._z.clear()
         keys = self._keys(obs)
         first: dict[bytes, int] = {}
         for i, k in enumerate(keys):  # a state twice in one batch is encoded once
