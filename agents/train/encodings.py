@@ -75,4 +75,3 @@ class EncodingCache:
             if state not in self._z.get((room, target), {}):
                 self._fill(room, target, [state])
         return torch.stack([self._z[(room, target)][state] for room, target, state in keys])
-
