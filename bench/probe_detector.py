@@ -1,0 +1,49 @@
+"""mAP of a trained detector on a fixed sample of the states of each split, train rooms included.
+
+Usage: ``python bench/probe_detector.py --checkpoint <pretrain detector run>/best.pt --features STORE
+[--preset mini] [--data-dir D] [--states 1024]``.
+
+``pretrain detector`` reports val (selection) and test; the same count on train-room states tells
+underfitting (low on train too) from a failure to generalise (high on train, low on test). Printed:
+the machine, then per split mAP@0.5:0.95, mAP@0.5 and the objects counted (pycocotools, as there).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine  # noqa: E402
+
+from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
+from agents.perception.data import fixed_sample  # noqa: E402
+from agents.perception.detr_train import DetectionSamples, evaluate_map, load_detector  # noqa: E402
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--checkpoint", required=True)
+    p.add_argument("--features", required=True, help="the store whose `resnet` maps the detector reads")
+    p.add_argument("--preset", default="mini")
+    p.add_argument("--data-dir", default=None)
+    p.add_argument("--states", type=int, default=1024, help="states per split (a fixed, seeded sample)")
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    net, weights = load_detector(Path(a.checkpoint))
+    preset = get_preset(a.preset)
+    root = data_dir(a.data_dir) / preset.name
+    print(machine())
+    print(f"detector {a.checkpoint} (weights {weights}), store {a.features}, {a.states} states per split")
+    for split in ("train", "val", "test"):
+        samples = DetectionSamples(preset, root, split, a.features)
+        m = evaluate_map(net, samples, fixed_sample(len(samples), a.states, 5), torch.device("cpu"), "off")
+        samples.close()
+        print(f"{split:5s} mAP@0.5:0.95 {m['mAP']:.4f}  mAP@0.5 {m['AP50']:.4f}  objects {m['objects']}")
+
+
+if __name__ == "__main__":
+    main()
