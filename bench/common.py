@@ -40,6 +40,8 @@ def env_steps_per_second(env, steps: int, seed: int = 0) -> float:
 
 def tiny_store(prefix: str = "acrg-bench-"):
     """The tiny caches and the test suite's synthetic feature store, built in a temporary folder (about 30 s)."""
+    import atexit
+    import shutil
     import tempfile
     from pathlib import Path
 
@@ -48,6 +50,7 @@ def tiny_store(prefix: str = "acrg-bench-"):
     from agents.perception.synthetic import write_synthetic_store
 
     root = Path(tempfile.mkdtemp(prefix=prefix))
+    atexit.register(shutil.rmtree, root, True)  # 250 MB a bench run: do not leave it in /tmp
     build_dataset(get_preset("tiny"), override=root, renderer="tiny", progress=False)
     write_synthetic_store(root)
     return root

@@ -79,6 +79,11 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     shutil.rmtree(run / "eval-test")
     fresh = compare(args, progress=False)  # the same checkpoint and seed give the same numbers
     assert fresh["results"] == again["results"] == first["results"]
+    shutil.rmtree(run / "eval-test")  # a plain `acrg-bench eval` of the run on test is reused as well
+    eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="test", data_dir=str(data), envs=2))
+    stamp = (run / "eval-test" / "summary.json").stat().st_mtime_ns
+    assert compare(args, progress=False)["results"] == first["results"]
+    assert (run / "eval-test" / "summary.json").stat().st_mtime_ns == stamp
     partial = compare(CompareArgs(methods=["random", "org"], preset="tiny", data_dir=str(data), repeats=2,
                                   checkpoints=str(ckpts), out=str(tmp_path / "res3"), skip_missing=True, envs=2),
                       progress=False)  # org has seed 0 only: its row is that one repeat, said so

@@ -384,6 +384,8 @@ def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path
     assert plot_curves([run], tmp_path / "c.png", "x " * 200).stat().st_size > 10_000
     best = torch.load(out / "best.pt", weights_only=False)
     assert best["best"] == result["best"] and math.isfinite(result["best"]["success"])
+    assert best["optimizer"] is None and best["imitation"] is None  # evaluation weights, not a resume point
+    assert (out / "best.pt").stat().st_size < 0.5 * (out / "last.pt").stat().st_size
     if "dagger_round" in result["best"]:  # a DAgger round won: best.pt holds that round's weights
         assert best["stage"] == "dagger"
 

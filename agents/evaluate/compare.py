@@ -9,7 +9,8 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
    method's repeats, the caption names the seeds left out);
 2. its ``best.pt`` (chosen on val) evaluated on the test episodes (:func:`agents.evaluate.run.eval_agent`)
    into ``<run>/eval-test/``; an evaluation is reused when its key (checkpoint digest, episode file
-   digest, preset, split, features) matches, so an interrupted compare picks up where it stopped;
+   digest, preset, split, features) matches, so an interrupted compare picks up where it stopped (a
+   plain ``acrg-bench eval`` of the run's ``best.pt`` on test writes the same key, and is reused too);
 3. the repeats aggregated (:func:`agents.evaluate.tables.aggregate`).
 
 Every reused run's ``config.json`` is checked against the recipe compare would train
@@ -46,7 +47,6 @@ from dataclasses import asdict, replace
 from pathlib import Path
 
 from acrg_bullet.data.cache import CacheSettings
-from acrg_bullet.data.features import file_digest, store_stamp
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
@@ -55,7 +55,7 @@ from acrg_bullet.task.outcomes import RoomCaches, outcome_fractions
 from agents.config import CompareArgs, EvalArgs, TrainArgs
 from agents.evaluate.complexity import complexity_markdown, complexity_rows
 from agents.evaluate.figures import outcome_figure, trajectory_figure
-from agents.evaluate.run import eval_agent
+from agents.evaluate.run import eval_agent, eval_key
 from agents.evaluate.tables import (
     BUCKET_KEYS,
     aggregate,
@@ -153,11 +153,7 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
 
 
 def _eval_key(args: CompareArgs, method: str, checkpoint: Path | None, seed: int) -> dict:
-    root = data_dir(args.data_dir) / args.preset
-    return {"method": method, "preset": args.preset, "split": args.split, "features": args.features,
-            "checkpoint": None if checkpoint is None else file_digest(checkpoint)[:16],
-            "episodes": file_digest(root / f"episodes_{args.split}.json")[:16], "subset": args.episodes, "seed": seed,
-            "store": store_stamp(root, args.features)[:16]}
+    return eval_key(method, args.preset, args.split, args.features, checkpoint, args.episodes, seed, args.data_dir)
 
 
 def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, checkpoint: Path | None

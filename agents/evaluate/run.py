@@ -21,6 +21,7 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+from acrg_bullet.data.features import file_digest, store_stamp
 from acrg_bullet.data.presets import data_dir
 from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
@@ -43,10 +44,22 @@ def summary_table(summary: Summary) -> dict[str, dict[str, float | None]]:
             for key, row in summary.table(BUCKETS).items()}
 
 
+def eval_key(method: str, preset: str, split: str, features: str, checkpoint: str | Path | None,
+             subset: int | None, seed: int, data: str | None) -> dict:
+    """What an evaluation's records depend on, stored in ``summary.json`` as ``key``: ``compare`` reuses the
+    records when it asks for the same key (``seed`` is the run's training seed, or random's action stream)."""
+    root = data_dir(data) / preset
+    return {"method": method, "preset": preset, "split": split, "features": features,
+            "checkpoint": None if checkpoint is None else file_digest(Path(checkpoint))[:16],
+            "episodes": file_digest(root / f"episodes_{split}.json")[:16], "subset": subset, "seed": seed,
+            "store": store_stamp(root, features)[:16]}
+
+
 def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     """Evaluate ``args.method`` (its checkpoint) on ``args.split``; write and return the summary.
 
-    ``extra`` entries are stored in ``summary.json`` too (``compare`` keeps its reuse key there).
+    ``summary.json`` holds the evaluation's :func:`eval_key`; ``extra`` entries are stored there too
+    (and win: ``compare`` keeps its own key).
 
     Raises:
         ValueError: an unknown method or split, a checkpoint missing or of another method, random
@@ -97,7 +110,9 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
               "table": summary_table(summary), "outcomes": outcomes, "seconds": seconds,
               "frames_per_s": frames / max(seconds, 1e-9),
               "episode_check": episode_check, "commit": checkout_commit() or "unknown", "args": asdict(args),
-              "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")}, **(extra or {})}
+              "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")},
+              "key": eval_key(args.method, preset, args.split, features, args.checkpoint, args.episodes,
+                              args.seed if ck is None else ck["args"]["seed"], args.data_dir), **(extra or {})}
     out.mkdir(parents=True, exist_ok=True)
     atomic_write(out / "records.json", summary.to_json())
     atomic_write(out / "summary.json", json.dumps(result, indent=1) + "\n")

@@ -291,7 +291,10 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
 
     def save(optimizer: torch.optim.Optimizer | None = None, path: Path = last) -> None:
         st.counters.wall = elapsed()
-        save_checkpoint(path, _payload(args, variant, digest, model, st, optimizer))
+        payload = _payload(args, variant, digest, model, st, optimizer)
+        if path != last:  # best.pt is for evaluation: no optimizer or imitation state (two thirds of last.pt)
+            payload.update(optimizer=None, imitation=None)
+        save_checkpoint(path, payload)
 
     try:
         for i, part in enumerate(parts):
@@ -343,7 +346,7 @@ def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs,
 
     def on_epoch(epoch: int, metrics: dict[str, float], state: dict) -> None:
         nonlocal calls
-        over = args.time_limit > 0 and elapsed() >= 60 * args.time_limit
+        over = over_time_limit(args, elapsed())
         st.imitation = state
         if mode == "attention":
             st.pretrained = sorted(_pretrained_so_far(state))
@@ -385,6 +388,11 @@ def _imitation_stage(args: TrainArgs, mode: str, model: nn.Module, envs: Lockste
                                                            progress=progress))
 
 
+def over_time_limit(args: TrainArgs, elapsed_s: float) -> bool:
+    """Whether a run that has trained ``elapsed_s`` seconds has used its ``--time-limit`` (minutes; 0: none)."""
+    return args.time_limit > 0 and elapsed_s >= 60 * args.time_limit
+
+
 def keep_best(st: RunState, val: dict, save_best) -> None:
     """Make ``val``'s weights ``best.pt`` (``save_best()``) when they beat the best so far: success, then SPL."""
     if (val["success"], val["spl"]) > (st.best["success"], st.best["spl"]):
@@ -420,7 +428,7 @@ def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, l
     bar = tqdm(total=rollouts * args.envs, initial=c.episodes, desc=f"a3c {args.method}", unit="ep",
                disable=not progress or rollouts == 0)
     t0, frames0, seconds0, calls = time.perf_counter(), c.frames, c.seconds, 0
-    over_budget = lambda: args.time_limit > 0 and elapsed() >= 60 * args.time_limit  # noqa: E731
+    over_budget = lambda: over_time_limit(args, elapsed())  # noqa: E731
 
     def validation() -> None:
         st.last_val = {"episode": c.episodes, **validate(model.state_dict())}
