@@ -292,7 +292,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     def save(optimizer: torch.optim.Optimizer | None = None, path: Path = last) -> None:
         st.counters.wall = elapsed()
         payload = _payload(args, variant, digest, model, st, optimizer)
-        if path != last:  # best.pt is for evaluation: no optimizer or imitation state (two thirds of last.pt)
+        if path != last:  # best.pt is for evaluation: no optimizer or imitation state (3/4 of last.pt)
             payload.update(optimizer=None, imitation=None)
         save_checkpoint(path, payload)
 
