@@ -107,8 +107,10 @@ class DetectorArgs:
     preset: str = _help("preset whose train rooms are trained on (val selects, test reports)", "mini")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str | None = _help("run folder (default: <data>/<preset>/perception/detr)", None)
-    features: str = _help("feature store whose `resnet` maps (the backbone's layer4, 512 x 7 x 7) it reads: "
-                          "frozen, so that a step runs no CNN", "oracle")
+    features: str = _help("feature store whose backbone maps it reads (frozen, so that a step runs no CNN)",
+                          "oracle")
+    map: str = _help("the map it reads: layer4 (the store's `resnet`, 512 x 7 x 7) or layer3 (256 x 14 x 14, "
+                     "a store written with `features --layer3-map`: stride 16 for the small objects)", "layer4")
     steps: int | None = _detector("optimiser steps")
     batch_size: int | None = _detector("states per step")
     lr: float = _help("AdamW learning rate (DETR's transformer rate)", 1e-4)
@@ -169,6 +171,8 @@ class FeaturesArgs:
     depth_scales: int = _help("SARPN scales decoded for the per-row depths: 4 stops at 56 x 56, 1.47x fewer "
                               "MACs than all 5 (the effect on the row means is in docs/perception.md)", 4)
     depth_map: bool = _help("also store the predicted depth map at 28 x 28 (for figures)", False)
+    layer3_map: bool = _help("also store the backbone's layer3 map, 256 x 14 x 14 (100 KB a state), which "
+                             "`pretrain detector --map layer3` reads", False)
     device: str = _help("auto, cpu or cuda", "auto")
     bf16: str = _help(BF16_HELP, "auto")
     threads: int = _help("torch CPU threads (0: one per core; with several workers or Ray: per room, 0 is 1)", 0)

@@ -148,6 +148,29 @@ def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_pa
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
+def test_a_detector_on_layer3_maps(tiny_data, tmp_path):
+    import shutil
+
+    from agents.perception.detr_train import load_detector, train_detector
+    from agents.perception.synthetic import write_synthetic_store
+
+    data = tmp_path / "data"
+    shutil.copytree(tiny_data / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))
+    write_synthetic_store(data, store="l3", layer3_map=True)
+    write_synthetic_store(data, store="plain")
+    with pytest.raises(ValueError, match="no `layer3` maps .*features --layer3-map"):
+        train_detector(_detector_args(data, tmp_path / "x", features="plain", map="layer3"), progress=False)
+    with pytest.raises(ValueError, match="map 'layer5'; expected one of layer4, layer3"):
+        train_detector(_detector_args(data, tmp_path / "y", features="l3", map="layer5"), progress=False)
+    result = train_detector(_detector_args(data, tmp_path / "d", features="l3", map="layer3", steps=2, queries=100,
+                                           d_model=256), progress=False)
+    assert 0.0 <= result["test"]["mAP"] <= 1.0
+    net, _ = load_detector(tmp_path / "d" / "best.pt")
+    detector = DETRDetector(net, "w")
+    assert net.arch["in_channels"] == 256 and detector.input == "layer3"
+    assert detector.settings()["input"] == "layer3" and len(detector.detect(_inputs())) == 3
+
+
 def test_features_with_the_detr_detector(tiny_store, tmp_path):
     import shutil
 
@@ -175,9 +198,10 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
     room = min(sizes, key=sizes.get)
     summary = extract(FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(tmp_path / "sarpn.pt"),
                                    detector="detr", detector_checkpoint=str(tmp_path / "detr" / "best.pt"),
-                                   rooms=[room], batch_size=32, threads=1), progress=False)
+                                   rooms=[room], batch_size=32, threads=1, layer3_map=True), progress=False)
     store = FeatureStore(features_root(data / "tiny", "detr") / room)
     assert summary["computed"] == store.n_states > 0
+    assert store.space_shape("layer3") == (256, 14, 14) and store.stamps["layer3_map"] == "True"
     rows = store.get_batch("detr", np.arange(4)).astype(np.float32)
     assert rows.shape == (4, 100, 264) and (rows[..., DETR_LABEL] >= 1).all()
     assert json.loads(store.stamps["detector_settings"])["weights"] != ""

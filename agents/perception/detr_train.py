@@ -1,8 +1,10 @@
-"""``acrg-bench pretrain detector``: the DETR-style detector on frozen layer4 maps, selected on val, mAP on test.
+"""``acrg-bench pretrain detector``: the DETR-style detector on frozen backbone maps, selected on val, mAP on test.
 
 Reads top to bottom (:func:`train_detector`): the train rooms' states give (map, objects) pairs,
 the maps from a feature store's ``resnet`` array (the backbone's layer4 of every state, written
-once by ``acrg-bench features``, so a step runs no CNN) and the objects from the caches' ground
+once by ``acrg-bench features``, so a step runs no CNN) or, with ``--map layer3``, its ``layer3``
+array (written with ``--layer3-map``: a 14 x 14 map, where most of our objects are smaller than a
+7 x 7 cell) and the objects from the caches' ground
 truth (target instances with at least the task's visible pixels, as the oracle detects them);
 AdamW with DETR's settings, the set loss with auxiliary losses per decoder layer; every
 ``val_every`` steps mAP@0.5:0.95 on a fixed sample of val-room states keeps ``best.pt``; atomic
@@ -40,7 +42,7 @@ from agents.perception.detect import BOX_FRAME, target_labels
 from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.model import DETRHead
-from agents.perception.learned import postprocess
+from agents.perception.learned import MAPS, postprocess
 from agents.perception.train import (
     NonFiniteLoss,
     autocast,
@@ -56,18 +58,24 @@ log = logging.getLogger(__name__)
 
 # --- data -------------------------------------------------------------------------------------------
 class DetectionSamples:
-    """The states of a split's rooms: layer4 maps from a feature store, objects from the caches.
+    """The states of a split's rooms: backbone maps (``map``: layer4 or layer3) from a feature store, objects
+    from the caches.
 
     Sample ``k`` is state ``k - offset[room]`` of its room, rooms in preset order.
     """
 
-    def __init__(self, preset: Preset, root: Path, split: str, store: str):
+    def __init__(self, preset: Preset, root: Path, split: str, store: str, map: str = "layer4"):
+        if map not in MAPS:
+            raise ValueError(f"map {map!r}; expected one of {', '.join(MAPS)}")
+        self.array = MAPS[map][0]
         self.rooms = preset.split_rooms(split)
         self.stores, self.objects = [], []
         for room in self.rooms:
             fs = FeatureStore(store_folder(root, store, room))
-            if "resnet" not in fs.names:
-                raise ValueError(f"feature store {fs.folder} has no `resnet` maps; write it with `acrg-bench features`")
+            if self.array not in fs.names:
+                flag = " --layer3-map" if map == "layer3" else ""
+                raise ValueError(f"feature store {fs.folder} has no `{self.array}` maps ({map}); write it with "
+                                 f"`acrg-bench features{flag}`")
             self.stores.append(fs)
             cache = RoomCache(cache_path(root, room))
             if cache.graph.n_states != fs.n_states:
@@ -85,12 +93,12 @@ class DetectionSamples:
         return room, ks - self.offsets[room]
 
     def maps(self, ks: np.ndarray) -> torch.Tensor:
-        """float32 ``[B, 512, 7, 7]``."""
+        """float32 ``[B, 512, 7, 7]`` (layer4) or ``[B, 256, 14, 14]`` (layer3)."""
         room, state = self._where(np.asarray(ks))
-        out = np.empty((len(ks), *self.stores[0].space_shape("resnet")), np.float32)
+        out = np.empty((len(ks), *self.stores[0].space_shape(self.array)), np.float32)
         for r in np.unique(room):
             m = room == r
-            out[m] = self.stores[r].get_batch("resnet", state[m])
+            out[m] = self.stores[r].get_batch(self.array, state[m])
         return torch.from_numpy(out)
 
     def targets(self, ks: np.ndarray) -> list[dict[str, torch.Tensor]]:
@@ -187,7 +195,7 @@ def run_folder(args: DetectorArgs) -> Path:
 
 
 def build_net(args: DetectorArgs) -> DETRHead:
-    return DETRHead(512, len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads, args.enc_layers,
+    return DETRHead(MAPS[args.map][1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads, args.enc_layers,
                     args.dec_layers, args.ffn, args.dropout)
 
 
@@ -197,6 +205,8 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     ``stop_after`` ends this call after that many steps, as a kill would (returns None).
     """
     args = args.resolved()
+    if args.map not in MAPS:
+        raise ValueError(f"map {args.map!r}; expected one of {', '.join(MAPS)}")
     preset = get_preset(args.preset)
     root = data_dir(args.data_dir) / preset.name
     out = run_folder(args)
@@ -220,8 +230,8 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
         step, best = ck["step"], ck["best"]
         log.info("resumed %s at step %d", last, step)
     atomic_write(out / "config.json", json.dumps(asdict(args), indent=1) + "\n")
-    train = DetectionSamples(preset, root, "train", args.features)
-    val = DetectionSamples(preset, root, "val", args.features)
+    train = DetectionSamples(preset, root, "train", args.features, args.map)
+    val = DetectionSamples(preset, root, "val", args.features, args.map)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
     tb = tensorboard_writer(out / "tb")
     csv_path = out / "log.csv"
@@ -283,7 +293,7 @@ def _final_report(args: DetectorArgs, preset: Preset, root: Path, out: Path, dev
     ck = load_checkpoint(out / "best.pt")
     net = build_net(args).to(device)
     net.load_state_dict(ck["state"])
-    test = DetectionSamples(preset, root, "test", args.features)
+    test = DetectionSamples(preset, root, "test", args.features, args.map)
     ks = np.arange(len(test)) if args.test_states <= 0 else fixed_sample(len(test), args.test_states, args.seed + 2)
     t = time.perf_counter()
     predict(net, test, ks[: min(len(ks), 512)], device, args.bf16)

@@ -11,7 +11,9 @@ settings, and the cache's content stamp, so that readers refuse a stale one. Arr
 * ``detr`` float16 rows [264], up to 100 per state, padded with label 23 (DETR's format);
 * ``detr_depth`` float16 rows [2]: mean SARPN-predicted and ground-truth depth in each DETR box;
 * ``org`` float16 rows [517] in 22 category slots (ORG's format), ``org_depth`` likewise [2];
-* ``depth_map`` float16 [28,28], the predicted depth at 28 x 28 (with ``--depth-map``, for figures).
+* ``depth_map`` float16 [28,28], the predicted depth at 28 x 28 (with ``--depth-map``, for figures);
+* ``layer3`` float16 [256,14,14], the backbone's layer3 (with ``--layer3-map``, for ``pretrain detector
+  --map layer3``).
 
 Writes are resumable block by block and the finished store is renamed into place atomically.
 """
@@ -55,7 +57,7 @@ DEPTH_MAP_SIZE = 28
 N_CATEGORIES = len(TARGET_CATEGORIES)
 
 
-def store_specs(depth_map: bool = False) -> list[FeatureSpec]:
+def store_specs(depth_map: bool = False, layer3_map: bool = False) -> list[FeatureSpec]:
     """The arrays of a store written by this command."""
     specs = [
         FeatureSpec("resnet", "dense", "float16", (512, 7, 7)),
@@ -66,6 +68,8 @@ def store_specs(depth_map: bool = False) -> list[FeatureSpec]:
     ]
     if depth_map:
         specs.append(FeatureSpec("depth_map", "dense", "float16", (DEPTH_MAP_SIZE, DEPTH_MAP_SIZE)))
+    if layer3_map:
+        specs.append(FeatureSpec("layer3", "dense", "float16", (256, 14, 14)))
     return specs
 
 
@@ -105,19 +109,22 @@ def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[Pe
 
 
 def room_stamps(cache: RoomCache, weights: str, detector: Detector, depth_map: bool,
-                depth_scales: int) -> dict[str, str]:
-    return {"features_format": str(FEATURES_FORMAT), "checkpoint": weights, "detector": detector.name,
-            "detector_settings": json.dumps(detector.settings(), sort_keys=True), "cache": cache.content_stamp,
-            "depth_map": str(depth_map), "depth_scales": str(depth_scales)}
+                depth_scales: int, layer3_map: bool = False) -> dict[str, str]:
+    stamps = {"features_format": str(FEATURES_FORMAT), "checkpoint": weights, "detector": detector.name,
+              "detector_settings": json.dumps(detector.settings(), sort_keys=True), "cache": cache.content_stamp,
+              "depth_map": str(depth_map), "depth_scales": str(depth_scales)}
+    if layer3_map:  # only then: the stores written before the option keep their stamps
+        stamps["layer3_map"] = "True"
+    return stamps
 
 
 @torch.no_grad()
 def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Path, detector: Detector,
                  batch: int, device: torch.device, bf16: str, depth_map: bool = False, depth_scales: int = 4,
-                 bar: tqdm | None = None) -> int:
+                 bar: tqdm | None = None, layer3_map: bool = False) -> int:
     """Write the store of one room (resuming a partial one); returns the states computed now."""
-    writer = FeatureWriter(folder, cache.graph.n_states, store_specs(depth_map),
-                           room_stamps(cache, weights, detector, depth_map, depth_scales))
+    writer = FeatureWriter(folder, cache.graph.n_states, store_specs(depth_map, layer3_map),
+                           room_stamps(cache, weights, detector, depth_map, depth_scales, layer3_map))
     todo = np.array(writer.pending(), dtype=np.int64)
     labels = target_labels(cache.kinds)
     for a in range(0, len(todo), batch):
@@ -133,6 +140,8 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Pat
                                 states=states, room=cache.room)
         dets = detector.detect(inputs)
         dense = {"resnet": levels[4].float().cpu().numpy().astype(np.float16)}
+        if layer3_map:
+            dense["layer3"] = levels[3].float().cpu().numpy().astype(np.float16)
         if depth_map:
             small = F.adaptive_avg_pool2d(pred[:, None], DEPTH_MAP_SIZE)[:, 0]
             dense["depth_map"] = small.numpy().astype(np.float16)
@@ -203,7 +212,7 @@ def _extract_here(args: FeaturesArgs, root: Path, ck: Path, rooms: list[str], de
     done = 0
     for c in caches:
         done += extract_room(net, weights, c, store / c.room, detector, args.batch_size, device, args.bf16,
-                             args.depth_map, args.depth_scales, bar)
+                             args.depth_map, args.depth_scales, bar, args.layer3_map)
         bar.refresh()
         c.close()
     bar.close()
@@ -220,7 +229,8 @@ def _extract_job(job: tuple[FeaturesArgs, str, str, str, str]) -> dict:
     cache = RoomCache(cache_path(Path(root), room))
     try:
         computed = extract_room(net, weights, cache, Path(store) / room, detector_for(args, Path(root)),
-                                args.batch_size, device, args.bf16, args.depth_map, args.depth_scales)
+                                args.batch_size, device, args.bf16, args.depth_map, args.depth_scales,
+                                layer3_map=args.layer3_map)
         return {"room": room, "computed": computed, "states": cache.graph.n_states, "weights": weights}
     finally:
         cache.close()

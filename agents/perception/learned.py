@@ -1,6 +1,7 @@
 """The learned detector behind the :class:`~agents.perception.detect.Detector` interface (``--detector detr``).
 
-Per state, the :class:`~agents.perception.detr.model.DETRHead` reads the backbone's layer4 map and
+Per state, the :class:`~agents.perception.detr.model.DETRHead` reads the backbone map it was trained on
+(layer4, or layer3: :func:`map_of`) and
 gives ``Q`` = 100 queries, each a 256-d decoder embedding, a box and class probabilities. DETR's
 post-processing: a query's confidence is its best real class's probability, its label that class
 (the DETR row's label is 23, no object, where the no-object probability is higher). Rows:
@@ -40,6 +41,16 @@ from .detr.box_ops import box_cxcywh_to_xyxy
 from .detr.model import DETRHead
 
 LEARNED_VERSION = 1  # in the settings: bump when the rows change for the same weights
+MAPS = {"layer4": ("resnet", 512), "layer3": ("layer3", 256)}  # a detector's input: the store's array, channels
+
+
+def map_of(in_channels: int) -> str:
+    """The backbone map a detector of ``in_channels`` reads (:data:`MAPS`)."""
+    for name, (_, c) in MAPS.items():
+        if c == in_channels:
+            return name
+    raise ValueError(f"a detector of {in_channels} input channels; expected one of "
+                     f"{', '.join(f'{c} ({n})' for n, (_, c) in MAPS.items())}")
 
 
 @torch.no_grad()
@@ -66,20 +77,21 @@ class DETRDetector(Detector):
         if not 0.0 <= org_threshold <= 1.0:
             raise ValueError(f"org_threshold {org_threshold}; expected a confidence in [0, 1]")
         self.net, self.weights = net.eval(), weights
+        self.input = map_of(net.arch["in_channels"])  # the map it was trained on: layer4 or layer3
         self.org_threshold = float(org_threshold)
         self.roi_size, self.sampling_ratio = int(roi_size), int(sampling_ratio)
 
     def settings(self) -> dict:
         return {"detector": self.name, "version": LEARNED_VERSION, "weights": self.weights, "arch": self.net.arch,
                 "org_threshold": self.org_threshold, "roi_size": self.roi_size, "sampling_ratio": self.sampling_ratio,
-                "box_frame": BOX_FRAME, "input": "layer4", "org_layer": "layer4"}
+                "box_frame": BOX_FRAME, "input": self.input, "org_layer": "layer4"}
 
     @torch.no_grad()
     def detect(self, batch: DetectorInputs) -> list[Detections]:
         n, s = batch.batch_size, batch.frame_size
         device = next(self.net.parameters()).device
         # float16 first: the detector was trained on the feature stores' float16 maps
-        outputs = self.net(batch.layer4.half().float().to(device))
+        outputs = self.net(getattr(batch, self.input).half().float().to(device))
         scores, labels, no_object, boxes, feats = (t.cpu() for t in postprocess(outputs))
         labels = torch.where(no_object, NO_OBJECT, labels)
         order = torch.argsort(scores, dim=1, descending=True, stable=True)

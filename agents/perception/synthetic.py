@@ -21,16 +21,18 @@ from agents.perception.detect import DetectorInputs, OracleDetector, target_labe
 from agents.perception.features import room_stamps, store_specs
 
 
-def write_synthetic_store(data: str | Path, preset: str = "tiny", store: str = "oracle", seed: int = 0) -> None:
-    """Write the store ``store`` for every room of ``preset`` under the data folder ``data``."""
+def write_synthetic_store(data: str | Path, preset: str = "tiny", store: str = "oracle", seed: int = 0,
+                          layer3_map: bool = False) -> None:
+    """Write the store ``store`` for every room of ``preset`` under the data folder ``data`` (with
+    ``layer3_map`` a ``layer3`` array too, as ``features --layer3-map`` writes it)."""
     root = Path(data) / preset
     detector = OracleDetector()
     for room in get_preset(preset).rooms:
         cache = RoomCache(cache_path(root, room))
         n = cache.graph.n_states
         gen = torch.Generator().manual_seed(seed)
-        with FeatureWriter(store_folder(root, store, room), n, store_specs(),
-                           room_stamps(cache, "synthetic", detector, False, 4)) as w:
+        with FeatureWriter(store_folder(root, store, room), n, store_specs(layer3_map=layer3_map),
+                           room_stamps(cache, "synthetic", detector, False, 4, layer3_map)) as w:
             for a in range(0, n, 256):
                 states = np.arange(a, min(a + 256, n))
                 depth = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
@@ -41,7 +43,10 @@ def write_synthetic_store(data: str | Path, preset: str = "tiny", store: str = "
                     layer4=torch.randn(b, 512, 7, 7, generator=gen), depth_pred=torch.from_numpy(depth),
                     depth_gt=depth, states=states, room=room))
                 slots = [np.flatnonzero(d.org_present) for d in dets]
-                w.write(states.tolist(), {"resnet": torch.randn(b, 512, 7, 7, generator=gen).numpy()},
+                dense = {"resnet": torch.randn(b, 512, 7, 7, generator=gen).numpy()}
+                if layer3_map:
+                    dense["layer3"] = torch.randn(b, 256, 14, 14, generator=gen).numpy()
+                w.write(states.tolist(), dense,
                         {"detr": [d.detr for d in dets], "detr_depth": [d.detr_depth for d in dets],
                          "org": [(d.org[s], s) for d, s in zip(dets, slots)],
                          "org_depth": [(d.org_depth[s], s) for d, s in zip(dets, slots)]})
