@@ -22,12 +22,14 @@ from common import machine  # noqa: E402
 from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
 from agents.perception.data import fixed_sample  # noqa: E402
 from agents.perception.detr_train import DetectionSamples, evaluate_map, load_detector  # noqa: E402
+from agents.perception.learned import map_of  # noqa: E402
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--checkpoint", required=True)
-    p.add_argument("--features", required=True, help="the store whose `resnet` maps the detector reads")
+    p.add_argument("--features", required=True,
+                   help="the store whose maps the detector reads (layer4 or layer3, as it was trained)")
     p.add_argument("--preset", default="mini")
     p.add_argument("--data-dir", default=None)
     p.add_argument("--states", type=int, default=1024, help="states per split (a fixed, seeded sample)")
@@ -39,7 +41,7 @@ def main() -> None:
     print(machine())
     print(f"detector {a.checkpoint} (weights {weights}), store {a.features}, {a.states} states per split")
     for split in ("train", "val", "test"):
-        samples = DetectionSamples(preset, root, split, a.features)
+        samples = DetectionSamples(preset, root, split, a.features, map_of(net.arch["in_channels"]))
         m = evaluate_map(net, samples, fixed_sample(len(samples), a.states, 5), torch.device("cpu"), "off")
         samples.close()
         print(f"{split:5s} mAP@0.5:0.95 {m['mAP']:.4f}  mAP@0.5 {m['AP50']:.4f}  objects {m['objects']}")
