@@ -92,6 +92,10 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     md = (tmp_path / "res3" / "compare.md").read_text()
     assert "FEWER REPEATS for some methods (no finished run, left out): org seed(s) 1" in md
     assert "| ORG |" in md and md.split("| ORG |")[1].split("\n")[0].endswith("| 1 |")
+    rows = compare(CompareArgs(methods=["org", "vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
+                               out=str(tmp_path / "res6"), skip_missing=True, envs=2), progress=False)
+    assert set(rows["results"]) == {"org"} and rows["missing"] == ["vtnet"]  # a row not trained yet: left out
+    assert "MISSING ROWS (no finished run, left out): vtnet" in (tmp_path / "res6" / "compare.md").read_text()
     with pytest.raises(FileNotFoundError, match="vtnet: no finished run among seeds 0-1"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts), repeats=2,
                             out=str(tmp_path / "res4"), skip_missing=True), progress=False)

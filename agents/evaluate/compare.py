@@ -6,7 +6,8 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
    finished run (``result.json``) is reused, an interrupted one (``last.pt``) resumed, a missing one
    trained with the preset's default budget (:data:`agents.config.TRAIN_SCALE`); ``random`` needs none;
    with ``--skip-missing`` a repeat without a finished run is left out instead (Table I counts each
-   method's repeats, the caption names the seeds left out);
+   method's repeats, the caption names the seeds left out), and a method or variant with none at all
+   loses its row (named in the caption and ``compare.json``'s ``missing``: an ablation in progress);
 2. its ``best.pt`` (chosen on val) evaluated on the test episodes (:func:`agents.evaluate.run.eval_agent`)
    into ``<run>/eval-test/``; an evaluation is reused when its key (checkpoint digest, episode file
    digest, preset, split, features) matches, so an interrupted compare picks up where it stopped (a
@@ -229,6 +230,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     outcomes: dict[str, dict[str, float]] = {}
     from_archive: dict[str, list[int]] = {}
     skipped: dict[str, list[int]] = {}  # --skip-missing: seeds without a finished run, per method
+    missing: list[str] = []  # --skip-missing: methods (variants) without any, their rows left out
     recipes: dict[str, dict[int, dict]] = {}  # repeats trained with another recipe than the preset's
     caches = RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size))
     with caches:
@@ -259,22 +261,29 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
                 if args.archive and best is not None:
                     archive_repeat(Path(args.archive), best.parent, args.split)
             if not summaries:
-                raise FileNotFoundError(f"{name}: no finished run among seeds 0-{repeats - 1} in "
-                                        f"{_run_folder(args, method, variant, 0).parent}; train one, or leave "
-                                        "--skip-missing out to train them")
+                none = (f"{name}: no finished run among seeds 0-{repeats - 1} in "
+                        f"{_run_folder(args, method, variant, 0).parent}; train one, or leave --skip-missing out "
+                        "to train them")
+                log.warning("%s; its row is left out", none)
+                missing.append(name)
+                skipped.pop(name, None)
+                continue
             results[name] = aggregate(summaries, seed=args.seed)
             first_repeat[name] = summaries[0]
             outcomes[name] = mean_outcomes([outcome_fractions(s.results, caches) for s in summaries])
+    if not results:
+        raise FileNotFoundError(none)
     reduced = preset.name != "paper"
     caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
                + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else "")
                + (f"; {args.note}" if args.note else "")
-               + _archived_note(from_archive) + _skipped_note(skipped) + _recipe_note(recipes))
+               + _archived_note(from_archive) + _skipped_note(skipped) + _recipe_note(recipes)
+               + (f"; MISSING ROWS (no finished run, left out): {', '.join(missing)}" if missing else ""))
     record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
               "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
               "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "archived": from_archive,
-              "skipped": skipped, "recipes": recipes,
+              "skipped": skipped, "missing": missing, "recipes": recipes,
               "results": results, "outcomes": outcomes,
               "complexity": complexity_rows([m for m, _ in entries(args)])}
     atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
