@@ -58,8 +58,8 @@ def eval_key(method: str, preset: str, split: str, features: str, checkpoint: st
 def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     """Evaluate ``args.method`` (its checkpoint) on ``args.split``; write and return the summary.
 
-    ``summary.json`` holds the evaluation's :func:`eval_key`; ``extra`` entries are stored there too
-    (and win: ``compare`` keeps its own key).
+    ``summary.json`` holds the evaluation's :func:`eval_key` unless ``extra`` brings one (``compare``
+    passes the key it looks up); ``extra``'s entries are stored there too.
 
     Raises:
         ValueError: an unknown method or split, a checkpoint missing or of another method, random
@@ -111,8 +111,10 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
               "frames_per_s": frames / max(seconds, 1e-9),
               "episode_check": episode_check, "commit": checkout_commit() or "unknown", "args": asdict(args),
               "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")},
-              "key": eval_key(args.method, preset, args.split, features, args.checkpoint, args.episodes,
-                              args.seed if ck is None else ck["args"]["seed"], args.data_dir), **(extra or {})}
+              **(extra or {})}
+    if "key" not in result:  # compare passes the key it looks up; a plain eval writes the same one
+        result["key"] = eval_key(args.method, preset, args.split, features, args.checkpoint, args.episodes,
+                                 args.seed if ck is None else ck["args"]["seed"], args.data_dir)
     out.mkdir(parents=True, exist_ok=True)
     atomic_write(out / "records.json", summary.to_json())
     atomic_write(out / "summary.json", json.dumps(result, indent=1) + "\n")

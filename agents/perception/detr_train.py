@@ -42,7 +42,7 @@ from agents.perception.detect import BOX_FRAME, target_labels
 from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.model import DETRHead
-from agents.perception.learned import MAPS, postprocess
+from agents.perception.learned import map_spec, postprocess
 from agents.perception.train import (
     NonFiniteLoss,
     autocast,
@@ -65,9 +65,7 @@ class DetectionSamples:
     """
 
     def __init__(self, preset: Preset, root: Path, split: str, store: str, map: str = "layer4"):
-        if map not in MAPS:
-            raise ValueError(f"map {map!r}; expected one of {', '.join(MAPS)}")
-        self.array = MAPS[map][0]
+        self.array = map_spec(map)[0]
         self.rooms = preset.split_rooms(split)
         self.stores, self.objects = [], []
         for room in self.rooms:
@@ -195,8 +193,8 @@ def run_folder(args: DetectorArgs) -> Path:
 
 
 def build_net(args: DetectorArgs) -> DETRHead:
-    return DETRHead(MAPS[args.map][1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads, args.enc_layers,
-                    args.dec_layers, args.ffn, args.dropout)
+    return DETRHead(map_spec(args.map)[1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads,
+                    args.enc_layers, args.dec_layers, args.ffn, args.dropout)
 
 
 def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | None = None) -> dict | None:
@@ -205,8 +203,6 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     ``stop_after`` ends this call after that many steps, as a kill would (returns None).
     """
     args = args.resolved()
-    if args.map not in MAPS:
-        raise ValueError(f"map {args.map!r}; expected one of {', '.join(MAPS)}")
     preset = get_preset(args.preset)
     root = data_dir(args.data_dir) / preset.name
     out = run_folder(args)

@@ -44,6 +44,13 @@ LEARNED_VERSION = 1  # in the settings: bump when the rows change for the same w
 MAPS = {"layer4": ("resnet", 512), "layer3": ("layer3", 256)}  # a detector's input: the store's array, channels
 
 
+def map_spec(name: str) -> tuple[str, int]:
+    """The feature store array and channel count of backbone map ``name`` (layer4 or layer3)."""
+    if name not in MAPS:
+        raise ValueError(f"map {name!r}; expected one of {', '.join(MAPS)}")
+    return MAPS[name]
+
+
 def map_of(in_channels: int) -> str:
     """The backbone map a detector of ``in_channels`` reads (:data:`MAPS`)."""
     for name, (_, c) in MAPS.items():
