@@ -5,7 +5,8 @@ Usage: ``python bench/probe_detector.py --checkpoint <pretrain detector run>/bes
 
 ``pretrain detector`` reports val (selection) and test; the same count on train-room states tells
 underfitting (low on train too) from a failure to generalise (high on train, low on test). Printed:
-the machine, then per split mAP@0.5:0.95, mAP@0.5 and the objects counted (pycocotools, as there).
+the machine, then per split mAP@0.5:0.95, mAP@0.5, recall@100 and the objects counted, and mAP by COCO's
+object sizes in the 300 px frame (small < 32^2 <= medium < 96^2 <= large) (pycocotools, as there).
 """
 
 from __future__ import annotations
@@ -44,7 +45,10 @@ def main() -> None:
         samples = DetectionSamples(preset, root, split, a.features, map_of(net.arch["in_channels"]))
         m = evaluate_map(net, samples, fixed_sample(len(samples), a.states, 5), torch.device("cpu"), "off")
         samples.close()
-        print(f"{split:5s} mAP@0.5:0.95 {m['mAP']:.4f}  mAP@0.5 {m['AP50']:.4f}  objects {m['objects']}")
+        sizes = "  ".join(f"{k} {v['mAP']:.4f} ({v['objects']})" if v["mAP"] is not None else f"{k} - (0)"
+                          for k, v in m["by_area"].items())
+        print(f"{split:5s} mAP@0.5:0.95 {m['mAP']:.4f}  mAP@0.5 {m['AP50']:.4f}  recall@100 {m['AR100']:.4f}  "
+              f"objects {m['objects']}  by size, mAP (objects): {sizes}")
 
 
 if __name__ == "__main__":

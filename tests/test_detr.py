@@ -120,6 +120,13 @@ def test_coco_map_of_the_ground_truth_is_one(tiny_store):
         boxes[i, :n] = box_cxcywh_to_xyxy(t["boxes"]).numpy()
     m = coco_map(samples, ks, scores, labels, boxes)
     assert m["objects"] > 0 and m["mAP"] == pytest.approx(1.0) and m["AP50"] == pytest.approx(1.0)
+    assert sum(a["objects"] for a in m["by_area"].values()) == m["objects"]
+    assert all(a["mAP"] == pytest.approx(1.0) for a in m["by_area"].values() if a["objects"])
+    assert all(a["mAP"] is None for a in m["by_area"].values() if not a["objects"])
+    boxes[:, :, 2:] += 0.5  # every box too large: the size ranges still count the ground truth's areas
+    worse = coco_map(samples, ks, scores, labels, boxes.clip(0, 1))
+    assert worse["mAP"] < 0.5 and worse["by_area"] == {k: {**v, "mAP": worse["by_area"][k]["mAP"]}
+                                                        for k, v in m["by_area"].items()}
     samples.close()
 
 

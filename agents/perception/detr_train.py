@@ -140,7 +140,8 @@ def predict(net: DETRHead, samples: DetectionSamples, ks: np.ndarray, device: to
 
 def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labels: np.ndarray, boxes: np.ndarray
              ) -> dict:
-    """mAP@0.5:0.95 and mAP@0.5, overall and per category, by ``pycocotools`` (boxes in the 300 px frame).
+    """mAP@0.5:0.95, mAP@0.5 and @0.75 and recall@100, overall, per category and by COCO's object sizes
+    (``by_area``: mAP and object count), by ``pycocotools`` (boxes in the 300 px frame).
 
     Every query is a detection of its best real class (``labels`` 1..22) with that class's
     probability (DETR's post-processing); COCO keeps the 100 best per image.
@@ -179,7 +180,13 @@ def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labe
         if (p > -1).any():  # categories with objects in these states
             per_cat[name] = {"mAP": float(np.mean(p[p > -1])), "AP50": float(np.mean(p[0][p[0] > -1])),
                              "objects": sum(a["category_id"] == c + 1 for a in annotations)}
-    return {"mAP": float(ev.stats[0]), "AP50": float(ev.stats[1]), "objects": len(annotations), "states": len(ks),
+    areas = np.array([a["area"] for a in annotations])
+    by_area = {}  # COCO's size ranges in the 300 px frame: small < 32^2 <= medium < 96^2 <= large
+    for j, (name, lo, hi) in enumerate((("small", 0, 32 ** 2), ("medium", 32 ** 2, 96 ** 2), ("large", 96 ** 2, 1e10))):
+        ap = float(ev.stats[3 + j])
+        by_area[name] = {"mAP": ap if ap >= 0 else None, "objects": int(((areas >= lo) & (areas < hi)).sum())}
+    return {"mAP": float(ev.stats[0]), "AP50": float(ev.stats[1]), "AP75": float(ev.stats[2]),
+            "AR100": float(ev.stats[8]), "by_area": by_area, "objects": len(annotations), "states": len(ks),
             "per_category": per_cat}
 
 
@@ -195,6 +202,23 @@ def run_folder(args: DetectorArgs) -> Path:
 def build_net(args: DetectorArgs) -> DETRHead:
     return DETRHead(map_spec(args.map)[1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads,
                     args.enc_layers, args.dec_layers, args.ffn, args.dropout)
+
+
+def train_step(net: DETRHead, opt: torch.optim.Optimizer, criterion: SetCriterion, samples: DetectionSamples,
+               ks: np.ndarray, args: DetectorArgs, device: torch.device) -> tuple[torch.Tensor, dict]:
+    """One optimiser step on samples ``ks``: the set loss, DETR's gradient clip; the loss and its last-layer terms."""
+    maps = samples.maps(ks).to(device)
+    targets = [{k: v.to(device) for k, v in t.items()} for t in samples.targets(ks)]
+    with autocast(device, args.bf16):
+        outputs = net(maps)
+    loss, terms = criterion(outputs, targets)
+    if not torch.isfinite(loss):
+        raise NonFiniteLoss(f"detector loss is {loss.item()} (lower --lr or try --bf16 off)")
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(net.parameters(), args.grad_clip)
+    opt.step()
+    return loss, terms
 
 
 def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | None = None) -> dict | None:
@@ -245,18 +269,10 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
         for g in opt.param_groups:
             g["lr"] = args.lr * (0.1 if step >= args.lr_drop * steps else 1.0)
         ks = rng.integers(len(train), size=args.batch_size)
-        maps, targets = train.maps(ks).to(device), train.targets(ks)
-        targets = [{k: v.to(device) for k, v in t.items()} for t in targets]
-        with autocast(device, args.bf16):
-            outputs = net(maps)
-        loss, terms = criterion(outputs, targets)
-        if not torch.isfinite(loss):
-            raise NonFiniteLoss(f"step {step}: detector loss is {loss.item()}; the last good checkpoint is {last} "
-                                "(lower --lr or try --bf16 off)")
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(net.parameters(), args.grad_clip)
-        opt.step()
+        try:
+            loss, terms = train_step(net, opt, criterion, train, ks, args, device)
+        except NonFiniteLoss as e:
+            raise NonFiniteLoss(f"step {step}: {e}; the last good checkpoint is {last}") from None
         step, seen, calls = step + 1, seen + len(ks), calls + 1
         if stop_after is not None and calls >= stop_after:
             bar.close()
