@@ -1,7 +1,8 @@
 """Can the detector head fit the states it trains on? N fixed train-room states, mAP on them and on val.
 
 Usage: ``python bench/overfit_detector.py --features STORE [--preset mini] [--data-dir D] [--states 256]
-[--steps 1500] [--every 250] [--lr 1e-4] [--grad-clip 0.1] [--map layer4] [--threads 1]``.
+[--steps 1500] [--every 250] [--lr 1e-4] [--grad-clip 0.1] [--dropout 0.1] [--box-prior 0.09] [--map layer4]
+[--threads 1]``.
 
 The same head, loss and optimiser as ``pretrain detector`` (its mini size unless given), trained on a
 fixed, seeded sample of ``--states`` train-room states only. A head that cannot fit a few hundred
@@ -46,6 +47,8 @@ def main() -> None:
     p.add_argument("--dropout", type=float, default=0.1)
     p.add_argument("--batch-size", type=int, default=32)
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--box-prior", type=float, default=0.0,
+                   help="start the box head's width and height here (fraction of the frame; 0: the head's 0.5)")
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args()
     torch.set_num_threads(a.threads)
@@ -56,11 +59,15 @@ def main() -> None:
     root = data_dir(a.data_dir) / preset.name
     print(machine())
     print(f"store {a.features} ({a.map}), {a.states} train states, {a.steps} steps of {a.batch_size}, lr {a.lr}, "
-          f"clip {a.grad_clip}, dropout {a.dropout}, {a.threads} thread(s); head: {args.queries} queries, "
+          f"clip {a.grad_clip}, dropout {a.dropout}, box prior {a.box_prior or 0.5}, {a.threads} thread(s); "
+          f"head: {args.queries} queries, "
           f"{args.enc_layers} encoder / {args.dec_layers} decoder layers, ffn {args.ffn}")
     torch.manual_seed(a.seed)
     device = torch.device("cpu")
     net = build_net(args)
+    if a.box_prior > 0:  # the last box layer is zero-initialised: its bias alone sets the first boxes' size
+        with torch.no_grad():
+            net.bbox_embed.layers[-1].bias[2:] = float(np.log(a.box_prior / (1 - a.box_prior)))
     opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
     criterion = SetCriterion(len(TARGET_CATEGORIES), eos_coef=args.eos_coef)
     train = DetectionSamples(preset, root, "train", a.features, a.map)

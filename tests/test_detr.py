@@ -155,6 +155,24 @@ def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_pa
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
+def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store, tmp_path, monkeypatch):
+    from agents.perception.detr_train import train_detector
+    from agents.perception.train import NonFiniteLoss
+
+    real = SetCriterion.__call__
+    calls = []
+
+    def after_two_steps(self, outputs, targets):
+        loss, terms = real(self, outputs, targets)
+        calls.append(1)
+        return (loss * float("nan") if len(calls) > 2 else loss), terms
+
+    monkeypatch.setattr(SetCriterion, "__call__", after_two_steps)
+    with pytest.raises(NonFiniteLoss, match=r"step 2: detector loss is nan .*last good checkpoint is .*last\.pt"):
+        train_detector(_detector_args(tiny_store, tmp_path / "nan"), progress=False)
+    assert (tmp_path / "nan" / "last.pt").exists()  # written at step 2's validation, before the bad step
+
+
 def test_a_detector_on_layer3_maps(tiny_data, tmp_path):
     import shutil
 
