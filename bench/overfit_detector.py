@@ -25,12 +25,10 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import machine  # noqa: E402
 
-from acrg_bullet.config import TARGET_CATEGORIES  # noqa: E402
 from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
 from agents.config import DetectorArgs  # noqa: E402
 from agents.perception.data import fixed_sample  # noqa: E402
-from agents.perception.detr.criterion import SetCriterion  # noqa: E402
-from agents.perception.detr_train import DetectionSamples, build_net, evaluate_map, train_step  # noqa: E402
+from agents.perception.detr_train import DetectionSamples, build_training, evaluate_map, train_step  # noqa: E402
 
 
 def main() -> None:
@@ -64,12 +62,10 @@ def main() -> None:
           f"{args.enc_layers} encoder / {args.dec_layers} decoder layers, ffn {args.ffn}")
     torch.manual_seed(a.seed)
     device = torch.device("cpu")
-    net = build_net(args)
+    net, opt, criterion = build_training(args, device)
     if a.box_prior > 0:  # the last box layer is zero-initialised: its bias alone sets the first boxes' size
         with torch.no_grad():
             net.bbox_embed.layers[-1].bias[2:] = float(np.log(a.box_prior / (1 - a.box_prior)))
-    opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
-    criterion = SetCriterion(len(TARGET_CATEGORIES), eos_coef=args.eos_coef)
     train = DetectionSamples(preset, root, "train", a.features, a.map)
     val = DetectionSamples(preset, root, "val", a.features, a.map)
     ks_train = fixed_sample(len(train), a.states, a.seed + 3)

@@ -181,8 +181,8 @@ def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labe
             per_cat[name] = {"mAP": float(np.mean(p[p > -1])), "AP50": float(np.mean(p[0][p[0] > -1])),
                              "objects": sum(a["category_id"] == c + 1 for a in annotations)}
     areas = np.array([a["area"] for a in annotations])
-    by_area = {}  # COCO's size ranges in the 300 px frame: small < 32^2 <= medium < 96^2 <= large
-    for j, (name, lo, hi) in enumerate((("small", 0, 32 ** 2), ("medium", 32 ** 2, 96 ** 2), ("large", 96 ** 2, 1e10))):
+    by_area = {}  # COCO's own size ranges (small < 32^2 <= medium < 96^2 <= large), its stats 3..5, in order
+    for j, (name, (lo, hi)) in enumerate(zip(ev.params.areaRngLbl[1:], ev.params.areaRng[1:])):
         ap = float(ev.stats[3 + j])
         by_area[name] = {"mAP": ap if ap >= 0 else None, "objects": int(((areas >= lo) & (areas < hi)).sum())}
     return {"mAP": float(ev.stats[0]), "AP50": float(ev.stats[1]), "AP75": float(ev.stats[2]),
@@ -202,6 +202,14 @@ def run_folder(args: DetectorArgs) -> Path:
 def build_net(args: DetectorArgs) -> DETRHead:
     return DETRHead(map_spec(args.map)[1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads,
                     args.enc_layers, args.dec_layers, args.ffn, args.dropout)
+
+
+def build_training(args: DetectorArgs, device: torch.device
+                   ) -> tuple[DETRHead, torch.optim.Optimizer, SetCriterion]:
+    """The head on ``device``, its AdamW (DETR's settings) and the set loss: what ``pretrain detector`` trains."""
+    net = build_net(args).to(device)
+    opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
+    return net, opt, SetCriterion(len(TARGET_CATEGORIES), eos_coef=args.eos_coef)
 
 
 def train_step(net: DETRHead, opt: torch.optim.Optimizer, criterion: SetCriterion, samples: DetectionSamples,
@@ -235,9 +243,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     device = pick_device(args.device)
     steps = args.steps
     torch.manual_seed(args.seed)
-    net = build_net(args).to(device)
-    opt = torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
-    criterion = SetCriterion(len(TARGET_CATEGORIES), eos_coef=args.eos_coef)
+    net, opt, criterion = build_training(args, device)
     rng = np.random.default_rng(args.seed)
     step, best = 0, {"step": -1, "mAP": -math.inf}
     last = out / "last.pt"
