@@ -128,6 +128,8 @@ class DetectorArgs:
     ffn: int | None = _detector("feed-forward width (DETR's: 2048)")
     dropout: float = _help("dropout in the transformer", 0.1)
     eos_coef: float = _help("weight of the no-object class in the classification loss (DETR's)", 0.1)
+    dn_groups: int = _help("DN-DETR's denoising groups: noised copies of every object as extra training queries, "
+                           "each reconstructing its own object (DN-DETR: 5; 0: none)", 0)
     val_every: int = _help("steps between validations (best.pt by val mAP@0.5:0.95)", 500)
     val_states: int = _help("val states per validation (a fixed, seeded sample)", 512)
     test_states: int = _help("test states for the final mAP (a fixed, seeded sample; 0: all)", 0)

@@ -1,8 +1,8 @@
 """Can the detector head fit the states it trains on? N fixed train-room states, mAP on them and on val.
 
 Usage: ``python bench/overfit_detector.py --features STORE [--preset mini] [--data-dir D] [--states 256]
-[--steps 1500] [--every 250] [--lr 1e-4] [--grad-clip 0.1] [--dropout 0.1] [--box-prior 0.09] [--map layer4]
-[--threads 1]``.
+[--steps 1500] [--every 250] [--lr 1e-4] [--grad-clip 0.1] [--dropout 0.1] [--box-prior 0.09] [--dn-groups 5]
+[--map layer4] [--threads 1]``.
 
 The same head, loss and optimiser as ``pretrain detector`` (its mini size unless given), trained on a
 fixed, seeded sample of ``--states`` train-room states only. A head that cannot fit a few hundred
@@ -47,17 +47,19 @@ def main() -> None:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--box-prior", type=float, default=0.0,
                    help="start the box head's width and height here (fraction of the frame; 0: the head's 0.5)")
+    p.add_argument("--dn-groups", type=int, default=0, help="DN-DETR's denoising groups (0: none)")
     p.add_argument("--seed", type=int, default=0)
     a = p.parse_args()
     torch.set_num_threads(a.threads)
     args = DetectorArgs(preset=a.preset, data_dir=a.data_dir, features=a.features, map=a.map, lr=a.lr,
                         grad_clip=a.grad_clip, dropout=a.dropout, batch_size=a.batch_size, bf16="off",
-                        seed=a.seed).resolved()
+                        dn_groups=a.dn_groups, seed=a.seed).resolved()
     preset = get_preset(a.preset)
     root = data_dir(a.data_dir) / preset.name
     print(machine())
     print(f"store {a.features} ({a.map}), {a.states} train states, {a.steps} steps of {a.batch_size}, lr {a.lr}, "
-          f"clip {a.grad_clip}, dropout {a.dropout}, box prior {a.box_prior or 0.5}, {a.threads} thread(s); "
+          f"clip {a.grad_clip}, dropout {a.dropout}, box prior {a.box_prior or 0.5}, {a.dn_groups} denoising groups, "
+          f"{a.threads} thread(s); "
           f"head: {args.queries} queries, "
           f"{args.enc_layers} encoder / {args.dec_layers} decoder layers, ffn {args.ffn}")
     torch.manual_seed(a.seed)
@@ -76,7 +78,8 @@ def main() -> None:
         _, terms = train_step(net, opt, criterion, train, rng.choice(ks_train, a.batch_size), args, device)
         if step % a.every == 0 or step == a.steps:
             fit, gen = (evaluate_map(net, s, k, device, "off") for s, k in ((train, ks_train), (val, ks_val)))
-            print(f"step {step:5d}  ce {terms['ce']:.3f} l1 {terms['bbox']:.3f} giou {terms['giou']:.3f}  "
+            dn = f"  dn: ce {terms['dn_ce']:.3f} giou {terms['dn_giou']:.3f}" if "dn_ce" in terms else ""
+            print(f"step {step:5d}  ce {terms['ce']:.3f} l1 {terms['bbox']:.3f} giou {terms['giou']:.3f}{dn}  "
                   f"train mAP {fit['mAP']:.4f} AP50 {fit['AP50']:.4f}  val mAP {gen['mAP']:.4f} AP50 {gen['AP50']:.4f}"
                   f"  {time.perf_counter() - t0:.0f} s", flush=True)
     train.close()

@@ -137,17 +137,18 @@ def _detector_args(data, out, **kw) -> DetectorArgs:
     return DetectorArgs(**{**base, **kw})
 
 
-def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_path):
+@pytest.mark.parametrize("dn_groups", [0, 3])  # 3: DN-DETR's denoising queries, drawn from torch's RNG
+def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_path, dn_groups):
     from agents.perception.checkpoint import load_checkpoint
     from agents.perception.detr_train import train_detector
 
-    result = train_detector(_detector_args(tiny_store, tmp_path / "a"), progress=False)
+    result = train_detector(_detector_args(tiny_store, tmp_path / "a", dn_groups=dn_groups), progress=False)
     metrics = json.loads((tmp_path / "a" / "metrics.json").read_text())
     assert metrics["test"]["states"] == 8 and 0.0 <= metrics["test"]["mAP"] <= 1.0 and result["best_step"] in (2, 4)
     assert metrics["train_images_per_s"] > 0 and metrics["inference_images_per_s"] > 0
     assert (tmp_path / "a" / "log.csv").exists() and (tmp_path / "a" / "best.pt").exists()
 
-    args = _detector_args(tiny_store, tmp_path / "b")
+    args = _detector_args(tiny_store, tmp_path / "b", dn_groups=dn_groups)
     assert train_detector(args, progress=False, stop_after=3) is None  # killed after step 3; last.pt at step 2
     train_detector(dataclasses.replace(args, resume=True), progress=False)
     a = load_checkpoint(tmp_path / "a" / "last.pt")["state"]

@@ -41,6 +41,7 @@ from agents.perception.data import fixed_sample
 from agents.perception.detect import BOX_FRAME, target_labels
 from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
+from agents.perception.detr.denoising import make_denoising_queries
 from agents.perception.detr.model import DETRHead
 from agents.perception.learned import map_spec, postprocess
 from agents.perception.train import (
@@ -201,7 +202,7 @@ def run_folder(args: DetectorArgs) -> Path:
 
 def build_net(args: DetectorArgs) -> DETRHead:
     return DETRHead(map_spec(args.map)[1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads,
-                    args.enc_layers, args.dec_layers, args.ffn, args.dropout)
+                    args.enc_layers, args.dec_layers, args.ffn, args.dropout, denoising=args.dn_groups > 0)
 
 
 def build_training(args: DetectorArgs, device: torch.device
@@ -214,12 +215,14 @@ def build_training(args: DetectorArgs, device: torch.device
 
 def train_step(net: DETRHead, opt: torch.optim.Optimizer, criterion: SetCriterion, samples: DetectionSamples,
                ks: np.ndarray, args: DetectorArgs, device: torch.device) -> tuple[torch.Tensor, dict]:
-    """One optimiser step on samples ``ks``: the set loss, DETR's gradient clip; the loss and its last-layer terms."""
+    """One optimiser step on samples ``ks``: the set loss (with ``args.dn_groups`` of DN-DETR's denoising
+    queries), DETR's gradient clip; the loss and its last-layer terms."""
     maps = samples.maps(ks).to(device)
     targets = [{k: v.to(device) for k, v in t.items()} for t in samples.targets(ks)]
+    dn = make_denoising_queries(targets, args.dn_groups, len(TARGET_CATEGORIES))
     with autocast(device, args.bf16):
-        outputs = net(maps)
-    loss, terms = criterion(outputs, targets)
+        outputs = net(maps, dn)
+    loss, terms = criterion(outputs, targets, dn)
     if not torch.isfinite(loss):
         raise NonFiniteLoss(f"detector loss is {loss.item()} (lower --lr or try --bf16 off)")
     opt.zero_grad(set_to_none=True)

@@ -2,6 +2,9 @@
 
 The loss is computed for the last decoder layer and, as auxiliary losses, for every earlier one
 (each matched on its own); box losses are normalised by the number of objects in the batch.
+DN-DETR's denoising queries, where given, add the same three terms per layer without matching:
+each reconstructs its own object (cross-entropy to its class, L1, GIoU), normalised
+by the number of denoising queries that hold an object.
 """
 
 from __future__ import annotations
@@ -11,6 +14,7 @@ import torch.nn.functional as F
 from torch import Tensor
 
 from .box_ops import box_cxcywh_to_xyxy, generalized_box_iou
+from .denoising import DenoisingQueries
 from .matcher import HungarianMatcher
 
 
@@ -42,13 +46,29 @@ class SetCriterion:
         giou = (1 - torch.diag(generalized_box_iou(box_cxcywh_to_xyxy(src), box_cxcywh_to_xyxy(tgt)))).sum() / n
         return {"ce": ce, "bbox": l1, "giou": giou}
 
-    def __call__(self, outputs: dict[str, Tensor], targets: list[dict[str, Tensor]]) -> tuple[Tensor, dict]:
-        """Weighted sum over the terms of every decoder layer; the last layer's terms for logging."""
+    def denoising_loss(self, logits: Tensor, boxes: Tensor, dn: DenoisingQueries) -> dict[str, Tensor]:
+        """The three terms of one layer's denoising queries: ``logits [B, N, C+1]``, ``boxes [B, N, 4]``."""
+        v = dn.valid
+        n = max(int(v.sum()), 1)
+        ce = F.cross_entropy(logits[v].float(), dn.target_labels[v])
+        src, tgt = boxes[v].float(), dn.target_boxes[v]
+        l1 = F.l1_loss(src, tgt, reduction="sum") / n
+        giou = (1 - torch.diag(generalized_box_iou(box_cxcywh_to_xyxy(src), box_cxcywh_to_xyxy(tgt)))).sum() / n
+        return {"ce": ce, "bbox": l1, "giou": giou}
+
+    def __call__(self, outputs: dict[str, Tensor], targets: list[dict[str, Tensor]],
+                 dn: DenoisingQueries | None = None) -> tuple[Tensor, dict]:
+        """Weighted sum over the terms of every decoder layer (and of the denoising queries ``dn``, where
+        given); the last layer's terms for logging (``dn_``-prefixed for the denoising ones)."""
         logits, boxes = outputs["all_logits"], outputs["all_boxes"]  # [L, B, Q, .]
         total = logits.new_zeros(())
         last = {}
         for layer in range(logits.shape[0]):
             terms = self.layer_loss(logits[layer], boxes[layer], targets)
-            total = total + sum(self.weights[k] * v for k, v in terms.items())
+            if dn is not None:
+                dn_terms = self.denoising_loss(outputs["dn_logits"][layer], outputs["dn_boxes"][layer], dn)
+                total = total + sum(self.weights[k] * v for k, v in dn_terms.items())
+                terms = {**terms, **{f"dn_{k}": v for k, v in dn_terms.items()}}
+            total = total + sum(self.weights[k] * v for k, v in terms.items() if k in self.weights)
             last = terms
         return total, {k: float(v.detach()) for k, v in last.items()}

@@ -90,9 +90,10 @@ class DecoderLayer(nn.Module):
         self.norm1, self.norm2, self.norm3 = nn.LayerNorm(d), nn.LayerNorm(d), nn.LayerNorm(d)
         self.drop = nn.Dropout(dropout)
 
-    def forward(self, tgt: Tensor, query_pos: Tensor, spatial: Tensor, memory: Tensor, pos: Tensor) -> Tensor:
+    def forward(self, tgt: Tensor, query_pos: Tensor, spatial: Tensor, memory: Tensor, pos: Tensor,
+                mask: Tensor | None = None) -> Tensor:
         q = tgt + query_pos
-        tgt = self.norm1(tgt + self.drop(self.self_attn(q, q, tgt, need_weights=False)[0]))
+        tgt = self.norm1(tgt + self.drop(self.self_attn(q, q, tgt, attn_mask=mask, need_weights=False)[0]))
         tgt = self.norm2(tgt + self.drop(self.cross_attn(tgt, spatial, memory, pos)))
         return self.norm3(tgt + self.drop(self.ffn(tgt)))
 
@@ -102,7 +103,10 @@ class Transformer(nn.Module):
 
     ``forward(src [B, HW, d], pos [B, HW, d], query_pos [Q, d])`` returns the decoder embeddings
     of every layer ``[L, B, Q, d]`` (final norm applied) and the reference points ``[B, Q, 2]``
-    (unnormalised: the box head adds its offsets to their logits).
+    (unnormalised: the box head adds its offsets to their logits). ``extra`` appends queries given
+    whole, DN-DETR's denoising ones (:mod:`.denoising`): their content ``[B, N, d]``, positional
+    query ``[B, N, d]``, reference points ``[B, N, 2]`` and the self-attention mask ``[Q + N, Q + N]``;
+    the outputs then hold ``Q + N`` queries.
     """
 
     def __init__(self, d: int = 256, heads: int = 8, enc_layers: int = 2, dec_layers: int = 3, ffn: int = 1024,
@@ -118,18 +122,23 @@ class Transformer(nn.Module):
             if p.dim() > 1:
                 nn.init.xavier_uniform_(p)
 
-    def forward(self, src: Tensor, pos: Tensor, query_pos: Tensor) -> tuple[Tensor, Tensor]:
+    def forward(self, src: Tensor, pos: Tensor, query_pos: Tensor,
+                extra: tuple[Tensor, Tensor, Tensor, Tensor] | None = None) -> tuple[Tensor, Tensor]:
         memory = src
         for layer in self.encoder:
             memory = layer(memory, pos)
         b = src.shape[0]
         query_pos = query_pos[None].expand(b, -1, -1)
         reference = self.ref_point(query_pos).sigmoid()  # [B, Q, 2]
+        tgt, mask = torch.zeros_like(query_pos), None
+        if extra is not None:
+            extra_tgt, extra_pos, extra_ref, mask = extra
+            tgt, query_pos = torch.cat([tgt, extra_tgt], 1), torch.cat([query_pos, extra_pos], 1)
+            reference = torch.cat([reference, extra_ref], 1)
         pe = sine_embed(reference, self.d // 2)  # [B, Q, d]
-        tgt = torch.zeros_like(query_pos)
         outs = []
         for i, layer in enumerate(self.decoder):
             scale = 1.0 if i == 0 else self.query_scale(tgt)  # the first layer has no decoder embedding yet
-            tgt = layer(tgt, query_pos, pe * scale, memory, pos)
+            tgt = layer(tgt, query_pos, pe * scale, memory, pos, mask)
             outs.append(self.norm(tgt))
         return torch.stack(outs), reference
