@@ -160,13 +160,14 @@ class FeaturesArgs:
     checkpoint: str | None = _help("SARPN checkpoint (default: <data>/<preset>/perception/sarpn/best.pt)", None)
     backbone_weights: str | None = _help("torchvision ResNet18 state dict used as the backbone instead of "
                                          "the checkpoint's encoder", None)
-    detector: str = _help("oracle, oracle-noisy or detr (the learned detector of `pretrain detector`)", "oracle")
+    detector: str = _help("oracle, oracle-noisy or detr (the learned detector of `pretrain detector`); several, "
+                          "comma-separated, share one encoder pass and write a store each", "oracle")
     detector_checkpoint: str | None = _help("detr: the detector checkpoint (default: "
                                             "<data>/<preset>/perception/detr/best.pt)", None)
     org_threshold: float = _help("detr: confidence an ORG row needs (ORG keeps the top-scoring detection per "
                                  "category above a threshold)", 0.3)
-    store: str | None = _help("feature store name, what `train --features` reads (default: the detector's name)",
-                              None)
+    store: str | None = _help("feature store name, what `train --features` reads (default: the detector's name); "
+                              "comma-separated, one per detector, with several", None)
     noise_seed: int = _help("seed of the oracle-noisy detector", 0)
     rooms: list[str] | None = _help("only these rooms", None)
     batch_size: int = _help("states per forward pass", 64)

@@ -108,7 +108,7 @@ def _features(args: DemoArgs, checkpoint: Path, threads: int) -> None:
     workers = max(min(args.workers, threads), 1)
     r = extract(FeaturesArgs(preset=args.preset, data_dir=args.data_dir, checkpoint=str(checkpoint), store=STORE,
                              threads=1 if workers > 1 else threads, workers=workers))
-    print(f"store {r['store']}: {r['states']} states, {r['computed']} computed in {r['seconds']} s")
+    print(f"store {r['stores'][0]}: {r['states']} states, {r['computed']} computed in {r['seconds']} s")
 
 
 def run_folder(runs: Path, method: str) -> Path:

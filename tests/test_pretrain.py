@@ -155,6 +155,36 @@ def test_features_resume_and_skip_finished_rooms(feature_store):
     assert again["computed"] == 0 and again["states"] == summary["states"]
 
 
+def test_several_detectors_share_one_encoder_pass(feature_store):
+    from dataclasses import replace
+
+    from acrg_bullet.data.features import features_root
+    from agents.perception.features import extract
+
+    data, room, summary, args = feature_store
+    both = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b"), progress=False)
+    alone = extract(replace(args, detector="oracle-noisy", store="pair-c"), progress=False)
+    assert both["computed"] == alone["computed"] == summary["states"]  # one pass for two stores
+    root = data / "tiny"
+
+    def same(x: str, y: str) -> bool:  # the same files, byte for byte
+        a, b = features_root(root, x) / room, features_root(root, y) / room
+        names = sorted(p.name for p in a.iterdir())
+        return names == sorted(p.name for p in b.iterdir()) and all(
+            (a / n).read_bytes() == (b / n).read_bytes() for n in names)
+
+    assert same("oracle", "pair-a") and same("pair-c", "pair-b")  # as passes of their own wrote them
+    shutil.rmtree(features_root(root, "pair-b"))
+    stamp = (features_root(root, "pair-a") / room / "meta.json").stat().st_mtime_ns
+    again = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b"), progress=False)
+    assert again["computed"] == summary["states"] and same("pair-c", "pair-b")  # pair-b written again
+    assert (features_root(root, "pair-a") / room / "meta.json").stat().st_mtime_ns == stamp  # pair-a left alone
+    extract(replace(args, detector="oracle,oracle-noisy", store="pair-d,pair-e", workers=2), progress=False)
+    assert same("pair-a", "pair-d") and same("pair-c", "pair-e")  # a worker process writes the same
+    with pytest.raises(ValueError, match="one distinct store name per detector"):
+        extract(replace(args, detector="oracle,oracle-noisy", store="pair-a"), progress=False)
+
+
 def test_env_serves_the_feature_store(feature_store):
     from gymnasium.utils.env_checker import check_env
 

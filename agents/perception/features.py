@@ -5,7 +5,9 @@ layer3 for the DETR rows' RoI features, and the predicted depth; the detector (`
 default, see :mod:`.detect`) turns the cache's ground-truth boxes into DETR rows, ORG rows and
 per-row depths. The store (:mod:`acrg_bullet.data.features`) is named after the detector, sits
 next to the room caches, and is stamped with the checkpoint's weights hash, the detector and its
-settings, and the cache's content stamp, so that readers refuse a stale one. Arrays:
+settings, and the cache's content stamp, so that readers refuse a stale one. Several detectors
+(``--detector oracle,oracle-noisy,detr``) share one encoder pass, each writing its own store: the
+encoder is about 95 % of a state's cost. Arrays:
 
 * ``resnet`` float16 [512,7,7] (dense);
 * ``detr`` float16 rows [264], up to 100 per state, padded with label 23 (DETR's format);
@@ -41,6 +43,7 @@ from agents.perception.checkpoint import load_checkpoint, weights_hash
 from agents.perception.detect import (
     DETR_PAD_ROW,
     MAX_DETR_ROWS,
+    Detections,
     Detector,
     DetectorInputs,
     NoiseModel,
@@ -89,10 +92,17 @@ def make_detector(name: str, noise_seed: int = 0, checkpoint: str | Path | None 
     raise ValueError(f"detector {name!r}; expected oracle, oracle-noisy or detr")
 
 
-def detector_for(args: FeaturesArgs, root: Path) -> Detector:
-    """The detector ``args`` ask for (a detr checkpoint defaults to ``<root>/perception/detr/best.pt``)."""
+def detectors_for(args: FeaturesArgs, root: Path) -> list[tuple[Detector, Path]]:
+    """Each detector ``args`` ask for (comma-separated) with its store folder (``--store``, likewise
+    comma-separated, or the detectors' names); a detr checkpoint defaults to ``<root>/perception/detr/best.pt``."""
+    names = [n for n in args.detector.split(",") if n]
+    stores = [n for n in args.store.split(",") if n] if args.store else names
+    if not names or len(stores) != len(names) or len(set(stores)) != len(stores):
+        raise ValueError(f"detectors {args.detector!r} and stores {args.store!r}: expected one distinct store name "
+                         "per detector, comma-separated")
     ck = args.detector_checkpoint or root / "perception" / "detr" / "best.pt"
-    return make_detector(args.detector, args.noise_seed, ck, args.org_threshold)
+    return [(make_detector(n, args.noise_seed, ck, args.org_threshold), features_root(root, s))
+            for n, s in zip(names, stores)]
 
 
 def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
@@ -119,13 +129,16 @@ def room_stamps(cache: RoomCache, weights: str, detector: Detector, depth_map: b
 
 
 @torch.no_grad()
-def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Path, detector: Detector,
+def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, outputs: list[tuple[Detector, Path]],
                  batch: int, device: torch.device, bf16: str, depth_map: bool = False, depth_scales: int = 4,
                  bar: tqdm | None = None, layer3_map: bool = False) -> int:
-    """Write the store of one room (resuming a partial one); returns the states computed now."""
-    writer = FeatureWriter(folder, cache.graph.n_states, store_specs(depth_map, layer3_map),
-                           room_stamps(cache, weights, detector, depth_map, depth_scales, layer3_map))
-    todo = np.array(writer.pending(), dtype=np.int64)
+    """Write one room into the store folder of each (detector, folder) in ``outputs``, resuming partial ones;
+    one encoder pass over the states any of them lacks. Returns the states encoded now."""
+    writers = [(d, FeatureWriter(folder, cache.graph.n_states, store_specs(depth_map, layer3_map),
+                                 room_stamps(cache, weights, d, depth_map, depth_scales, layer3_map)))
+               for d, folder in outputs]
+    pending = [set(w.pending()) for _, w in writers]
+    todo = np.array(sorted(set().union(*pending)), dtype=np.int64)
     labels = target_labels(cache.kinds)
     for a in range(0, len(todo), batch):
         states = todo[a:a + batch]
@@ -138,28 +151,38 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, folder: Pat
                                 frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
                                 layer4=levels[4].float().cpu(), depth_pred=pred, depth_gt=depth_gt,
                                 states=states, room=cache.room)
-        dets = detector.detect(inputs)
         dense = {"resnet": levels[4].float().cpu().numpy().astype(np.float16)}
         if layer3_map:
             dense["layer3"] = levels[3].float().cpu().numpy().astype(np.float16)
         if depth_map:
             small = F.adaptive_avg_pool2d(pred[:, None], DEPTH_MAP_SIZE)[:, 0]
             dense["depth_map"] = small.numpy().astype(np.float16)
-        packed = [np.arange(len(d.detr), dtype=np.int16) for d in dets]
-        slots = [np.flatnonzero(d.org_present).astype(np.int16) for d in dets]
-        rows = {"detr": [(d.detr.astype(np.float16), s) for d, s in zip(dets, packed)],
-                "detr_depth": [(d.detr_depth.astype(np.float16), s) for d, s in zip(dets, packed)],
-                "org": [(d.org[sl].astype(np.float16), sl) for d, sl in zip(dets, slots)],
-                "org_depth": [(d.org_depth[sl].astype(np.float16), sl) for d, sl in zip(dets, slots)]}
-        writer.write(states.tolist(), dense, rows)
+        for (detector, writer), wanted in zip(writers, pending):
+            keep = np.flatnonzero([int(s) in wanted for s in states])  # this store's missing states
+            if len(keep):
+                dets = detector.detect(inputs)
+                writer.write(states[keep].tolist(), {k: v[keep] for k, v in dense.items()},
+                             _rows([dets[i] for i in keep]))
         if bar is not None:
             bar.update(len(states))
-    writer.finish()
+    for _, writer in writers:
+        writer.finish()
     return len(todo)
 
 
+def _rows(dets: list[Detections]) -> dict[str, list[tuple[np.ndarray, np.ndarray]]]:
+    """The row arrays of a batch of detections, each row with its slot (DETR rows packed, ORG rows by category)."""
+    packed = [np.arange(len(d.detr), dtype=np.int16) for d in dets]
+    slots = [np.flatnonzero(d.org_present).astype(np.int16) for d in dets]
+    return {"detr": [(d.detr.astype(np.float16), s) for d, s in zip(dets, packed)],
+            "detr_depth": [(d.detr_depth.astype(np.float16), s) for d, s in zip(dets, packed)],
+            "org": [(d.org[sl].astype(np.float16), sl) for d, sl in zip(dets, slots)],
+            "org_depth": [(d.org_depth[sl].astype(np.float16), sl) for d, sl in zip(dets, slots)]}
+
+
 def extract(args: FeaturesArgs, progress: bool = True) -> dict:
-    """Write the store ``args.store`` (default: ``args.detector``) for every room of the preset; timings and sizes.
+    """Write the store of each detector (``args.store``, default: the detector's name) for every room of the
+    preset in one encoder pass; timings and sizes (``stores``: their folders; ``computed``: states encoded now).
 
     One worker on the local backend runs the rooms in turn in this process; otherwise each room is
     a job of :func:`~acrg_bullet.data.parallel.map_rooms` (local processes or Ray tasks) that writes
@@ -173,34 +196,35 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
     unknown = [r for r in rooms if r not in preset.rooms]
     if unknown:
         raise ValueError(f"rooms {unknown} are not in preset {preset.name!r}")
-    detector = detector_for(args, root)
-    store = features_root(root, args.store or detector.name)
+    outputs = detectors_for(args, root)
+    stores = [folder for _, folder in outputs]
+    label = ",".join(f.name for f in stores)
     t0 = time.perf_counter()
     if backend.name == "local" and backend.workers == 1:
-        done, total, weights = _extract_here(args, root, ck, rooms, detector, store, progress)
+        done, total, weights = _extract_here(args, root, ck, rooms, outputs, label, progress)
     else:
         done, total, weights = 0, 0, None
-        bar = tqdm(total=len(rooms), desc=f"features {store.name}", unit="room", disable=not progress)
+        bar = tqdm(total=len(rooms), desc=f"features {label}", unit="room", disable=not progress)
         # the largest rooms first, so that no worker is left with a big one at the end (LivingRoom_03: 6,544
         # states, Bathroom_02: 912); the cache file's size stands in for its state count
         sizes = {r: cache_path(root, r).stat().st_size if cache_path(root, r).exists() else 0 for r in rooms}
         by_size = sorted(rooms, key=lambda r: -sizes[r])
-        jobs = [(args, str(root), str(ck), room, str(store)) for room in by_size]
+        jobs = [(args, str(root), str(ck), room) for room in by_size]
         for r in map_rooms(_extract_job, jobs, backend, cpus_per_job=max(args.threads, 1)):
             done, total, weights = done + r["computed"], total + r["states"], r["weights"]
             bar.set_postfix_str(f"{r['room']}: {r['computed']} states")
             bar.update()
         bar.close()
     seconds = time.perf_counter() - t0
-    size = sum(f.stat().st_size for f in store.rglob("*") if f.is_file())
-    return {"store": str(store), "rooms": len(rooms), "states": total, "computed": done,
+    size = sum(f.stat().st_size for store in stores for f in store.rglob("*") if f.is_file())
+    return {"stores": [str(f) for f in stores], "rooms": len(rooms), "states": total, "computed": done,
             "seconds": round(seconds, 1), "states_per_s": round(done / seconds, 1) if done else None,
             "bytes": size, "bytes_per_state": round(size / max(total, 1)), "checkpoint": str(ck), "weights": weights,
             "backend": backend.name, "workers": backend.workers}
 
 
-def _extract_here(args: FeaturesArgs, root: Path, ck: Path, rooms: list[str], detector: Detector, store: Path,
-                  progress: bool) -> tuple[int, int, str]:
+def _extract_here(args: FeaturesArgs, root: Path, ck: Path, rooms: list[str], outputs: list[tuple[Detector, Path]],
+                  label: str, progress: bool) -> tuple[int, int, str]:
     """Every room in turn in this process, one progress bar over all their states."""
     set_threads(args.threads)
     device = pick_device(args.device)
@@ -208,29 +232,30 @@ def _extract_here(args: FeaturesArgs, root: Path, ck: Path, rooms: list[str], de
     net.to(device, memory_format=torch.channels_last)
     caches = [RoomCache(cache_path(root, r)) for r in rooms]
     total = sum(c.graph.n_states for c in caches)
-    bar = tqdm(total=total, desc=f"features {store.name}", unit="state", disable=not progress)
+    bar = tqdm(total=total, desc=f"features {label}", unit="state", disable=not progress)
     done = 0
     for c in caches:
-        done += extract_room(net, weights, c, store / c.room, detector, args.batch_size, device, args.bf16,
-                             args.depth_map, args.depth_scales, bar, args.layer3_map)
+        done += extract_room(net, weights, c, [(d, store / c.room) for d, store in outputs], args.batch_size,
+                             device, args.bf16, args.depth_map, args.depth_scales, bar, args.layer3_map)
         bar.refresh()
         c.close()
     bar.close()
     return done, total, weights
 
 
-def _extract_job(job: tuple[FeaturesArgs, str, str, str, str]) -> dict:
-    """One room's store, in a worker process or Ray task (loads the network itself; ``threads`` 0 is 1 here)."""
-    args, root, ck, room, store = job
+def _extract_job(job: tuple[FeaturesArgs, str, str, str]) -> dict:
+    """One room of every store, in a worker process or Ray task (loads the networks itself; ``threads`` 0 is 1
+    here)."""
+    args, root, ck, room = job
     set_threads(max(args.threads, 1))  # a job's share of the cores, not all of them
     device = pick_device(args.device)
     net, weights = load_perception(Path(ck), args.backbone_weights)
     net.to(device, memory_format=torch.channels_last)
     cache = RoomCache(cache_path(Path(root), room))
     try:
-        computed = extract_room(net, weights, cache, Path(store) / room, detector_for(args, Path(root)),
-                                args.batch_size, device, args.bf16, args.depth_map, args.depth_scales,
-                                layer3_map=args.layer3_map)
+        outputs = [(d, store / room) for d, store in detectors_for(args, Path(root))]
+        computed = extract_room(net, weights, cache, outputs, args.batch_size, device, args.bf16, args.depth_map,
+                                args.depth_scales, layer3_map=args.layer3_map)
         return {"room": room, "computed": computed, "states": cache.graph.n_states, "weights": weights}
     finally:
         cache.close()

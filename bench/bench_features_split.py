@@ -1,0 +1,87 @@
+"""Where a state's time goes in ``acrg-bench features``: reading the cache, the SARPN encoder pass, each detector.
+
+Usage: ``python bench/bench_features_split.py --checkpoint SARPN.pt [--detr DETR.pt] [--preset mini]
+[--data-dir D] [--room Kitchen_01] [--states 64] [--iters 3] [--threads 1]``.
+
+The steps of :func:`agents.perception.features.extract_room` for one batch of ``--states`` states of
+one room, timed apart: the frames read from the cache, the encoder and depth decoder (``net(...)``)
+and ``detect`` of the oracle, the noisy oracle and, with ``--detr``, the learned detector. Printed:
+the machine, then milliseconds per state (best of ``--iters``) and each step's share. The share of
+the encoder is what several detectors in one pass (``--detector a,b,c``) save on every store after
+the first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import machine  # noqa: E402
+
+from acrg_bullet.data.cache import RoomCache, cache_path  # noqa: E402
+from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
+from agents.perception.backbone import normalise01  # noqa: E402
+from agents.perception.detect import DetectorInputs, target_labels  # noqa: E402
+from agents.perception.features import load_perception, make_detector  # noqa: E402
+from agents.perception.train import to_input  # noqa: E402
+
+
+def best_of(iters: int, fn) -> tuple[float, object]:
+    times, out = [], None
+    for _ in range(iters):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), out
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--checkpoint", required=True, help="a `pretrain depth` SARPN checkpoint")
+    p.add_argument("--detr", default=None, help="a `pretrain detector` checkpoint (adds the learned detector)")
+    p.add_argument("--preset", default="mini")
+    p.add_argument("--data-dir", default=None)
+    p.add_argument("--room", default="Kitchen_01")
+    p.add_argument("--states", type=int, default=64)
+    p.add_argument("--iters", type=int, default=3)
+    p.add_argument("--threads", type=int, default=1)
+    a = p.parse_args()
+    torch.set_num_threads(a.threads)
+    root = data_dir(a.data_dir) / get_preset(a.preset).name
+    net, _ = load_perception(Path(a.checkpoint))
+    net.to(memory_format=torch.channels_last)
+    cache = RoomCache(cache_path(root, a.room))
+    states = np.arange(min(a.states, cache.graph.n_states))
+    print(machine())
+    print(f"{len(states)} states of {a.room}, {a.threads} thread(s), best of {a.iters}")
+
+    def read():
+        return (np.stack([cache.rgb(int(s)) for s in states]),
+                np.stack([cache.depth(int(s)) for s in states]).astype(np.float32))
+
+    t_read, (rgb, depth_gt) = best_of(a.iters, read)
+    with torch.no_grad():
+        t_net, (depths, _, levels) = best_of(a.iters, lambda: net(normalise01(to_input(rgb, torch.device("cpu"))), 4))
+    inputs = DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),
+                            frame_size=cache.settings.size, layer3=levels[3].float(), layer4=levels[4].float(),
+                            depth_pred=depths[-1].float()[:, 0], depth_gt=depth_gt, states=states, room=cache.room)
+    steps = {"read frames": t_read, "encoder and depth (SARPN)": t_net}
+    detectors = [("oracle", None), ("oracle-noisy", None)] + ([("detr", a.detr)] if a.detr else [])
+    for name, ck in detectors:
+        det = make_detector(name, 0, ck)
+        with torch.no_grad():
+            steps[f"detect: {name}"] = best_of(a.iters, lambda: det.detect(inputs))[0]
+    total = sum(steps.values())
+    for name, t in steps.items():
+        print(f"{name:28s} {1000 * t / len(states):8.2f} ms/state  {100 * t / total:5.1f} %")
+    cache.close()
+
+
+if __name__ == "__main__":
+    main()
