@@ -127,6 +127,9 @@ def test_coco_map_of_the_ground_truth_is_one(tiny_store):
     worse = coco_map(samples, ks, scores, labels, boxes.clip(0, 1))
     assert worse["mAP"] < 0.5 and worse["by_area"] == {k: {**v, "mAP": worse["by_area"][k]["mAP"]}
                                                         for k, v in m["by_area"].items()}
+    stored = samples.stored_detections(ks)  # the oracle store's rows are the ground truth, padded with no-object
+    assert stored[0].shape == (len(ks), 100) and (stored[1] == 23).any()
+    assert coco_map(samples, ks, *stored)["mAP"] == pytest.approx(1.0, abs=1e-3)
     samples.close()
 
 

@@ -38,7 +38,16 @@ from acrg_bullet.sim.visibility import min_pixels
 from agents.config import DetectorArgs
 from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
 from agents.perception.data import fixed_sample
-from agents.perception.detect import BOX_FRAME, target_labels
+from agents.perception.detect import (
+    BOX_FRAME,
+    DETR_BOX,
+    DETR_LABEL,
+    DETR_SCORE,
+    DETR_WIDTH,
+    MAX_DETR_ROWS,
+    NO_OBJECT,
+    target_labels,
+)
 from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.denoising import make_denoising_queries
@@ -100,6 +109,17 @@ class DetectionSamples:
             out[m] = self.stores[r].get_batch(self.array, state[m])
         return torch.from_numpy(out)
 
+    def stored_detections(self, ks: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The detections the store's ``detr`` rows hold for samples ``ks``, as :func:`predict` gives them:
+        ``scores [n, 100]``, ``labels [n, 100]`` (1..22, or 23 for no object and padding), ``boxes [n, 100, 4]``
+        xyxy in [0, 1]."""
+        room, state = self._where(np.asarray(ks))
+        rows = np.empty((len(ks), MAX_DETR_ROWS, DETR_WIDTH), np.float32)
+        for r in np.unique(room):
+            m = room == r
+            rows[m] = self.stores[r].get_batch("detr", state[m])
+        return rows[..., DETR_SCORE], rows[..., DETR_LABEL].round().astype(np.int64), rows[..., DETR_BOX] / BOX_FRAME
+
     def targets(self, ks: np.ndarray) -> list[dict[str, torch.Tensor]]:
         """Per state ``labels`` (0-based: category ``c`` is ``c - 1``) and ``boxes`` (cxcywh in [0, 1])."""
         out = []
@@ -145,7 +165,8 @@ def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labe
     (``by_area``: mAP and object count), by ``pycocotools`` (boxes in the 300 px frame).
 
     Every query is a detection of its best real class (``labels`` 1..22) with that class's
-    probability (DETR's post-processing); COCO keeps the 100 best per image.
+    probability (DETR's post-processing); COCO keeps the 100 best per image. Rows labelled no object
+    (23: a store's padding, or a stored query whose no-object class won) are not detections.
     """
     from pycocotools.coco import COCO
     from pycocotools.cocoeval import COCOeval
@@ -161,6 +182,8 @@ def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labe
                                 "area": float(w * h)})
         b = boxes[i] * BOX_FRAME
         for q in range(len(b)):
+            if labels[i, q] == NO_OBJECT:
+                continue
             x1, y1, x2, y2 = b[q]
             dets.append({"image_id": i, "category_id": int(labels[i, q]), "score": float(scores[i, q]),
                          "bbox": [float(x1), float(y1), float(x2 - x1), float(y2 - y1)]})
