@@ -1,11 +1,12 @@
-"""Where a state's time goes in ``acrg-bench features``: reading the cache, the SARPN encoder pass, each detector.
+"""Where a state's time goes in ``acrg-bench features``: the SARPN encoder pass, then each detector.
 
 Usage: ``python bench/bench_features_split.py --checkpoint SARPN.pt [--detr DETR.pt] [--preset mini]
 [--data-dir D] [--room Kitchen_01] [--states 64] [--iters 3] [--threads 1]``.
 
 The steps of :func:`agents.perception.features.extract_room` for one batch of ``--states`` states of
-one room, timed apart: the frames read from the cache, the encoder and depth decoder (``net(...)``)
-and ``detect`` of the oracle, the noisy oracle and, with ``--detr``, the learned detector. Printed:
+one room, timed apart: :func:`~agents.perception.features.encode` (the frames read from the cache,
+the encoder and the depth decoder) and ``detect`` of the oracle, the noisy oracle and, with
+``--detr``, the learned detector. Printed:
 the machine, then milliseconds per state (best of ``--iters``) and each step's share. The share of
 the encoder is what several detectors in one pass (``--detector a,b,c``) save on every store after
 the first.
@@ -26,10 +27,7 @@ from common import machine  # noqa: E402
 
 from acrg_bullet.data.cache import RoomCache, cache_path  # noqa: E402
 from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
-from agents.perception.backbone import normalise01  # noqa: E402
-from agents.perception.detect import DetectorInputs, target_labels  # noqa: E402
-from agents.perception.features import load_perception, make_detector  # noqa: E402
-from agents.perception.train import to_input  # noqa: E402
+from agents.perception.features import encode, load_perception, make_detector  # noqa: E402
 
 
 def best_of(iters: int, fn) -> tuple[float, object]:
@@ -61,17 +59,8 @@ def main() -> None:
     print(machine())
     print(f"{len(states)} states of {a.room}, {a.threads} thread(s), best of {a.iters}")
 
-    def read():
-        return (np.stack([cache.rgb(int(s)) for s in states]),
-                np.stack([cache.depth(int(s)) for s in states]).astype(np.float32))
-
-    t_read, (rgb, depth_gt) = best_of(a.iters, read)
-    with torch.no_grad():
-        t_net, (depths, _, levels) = best_of(a.iters, lambda: net(normalise01(to_input(rgb, torch.device("cpu"))), 4))
-    inputs = DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),
-                            frame_size=cache.settings.size, layer3=levels[3].float(), layer4=levels[4].float(),
-                            depth_pred=depths[-1].float()[:, 0], depth_gt=depth_gt, states=states, room=cache.room)
-    steps = {"read frames": t_read, "encoder and depth (SARPN)": t_net}
+    t_encode, inputs = best_of(a.iters, lambda: encode(net, cache, states, torch.device("cpu"), "off"))
+    steps = {"frames, encoder and depth": t_encode}
     detectors = [("oracle", None), ("oracle-noisy", None)] + ([("detr", a.detr)] if a.detr else [])
     for name, ck in detectors:
         det = make_detector(name, 0, ck)

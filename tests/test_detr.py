@@ -166,8 +166,8 @@ def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store,
     real = SetCriterion.__call__
     calls = []
 
-    def after_two_steps(self, outputs, targets):
-        loss, terms = real(self, outputs, targets)
+    def after_two_steps(self, outputs, targets, dn=None):
+        loss, terms = real(self, outputs, targets, dn)
         calls.append(1)
         return (loss * float("nan") if len(calls) > 2 else loss), terms
 

@@ -43,8 +43,6 @@ from agents.perception.detect import (
     DETR_BOX,
     DETR_LABEL,
     DETR_SCORE,
-    DETR_WIDTH,
-    MAX_DETR_ROWS,
     NO_OBJECT,
     target_labels,
 )
@@ -100,24 +98,24 @@ class DetectionSamples:
         room = np.searchsorted(self.offsets, ks, side="right") - 1
         return room, ks - self.offsets[room]
 
-    def maps(self, ks: np.ndarray) -> torch.Tensor:
-        """float32 ``[B, 512, 7, 7]`` (layer4) or ``[B, 256, 14, 14]`` (layer3)."""
+    def _gather(self, name: str, ks: np.ndarray) -> np.ndarray:
+        """float32 values of the stores' array ``name`` at samples ``ks``, room by room."""
         room, state = self._where(np.asarray(ks))
-        out = np.empty((len(ks), *self.stores[0].space_shape(self.array)), np.float32)
+        out = np.empty((len(ks), *self.stores[0].space_shape(name)), np.float32)
         for r in np.unique(room):
             m = room == r
-            out[m] = self.stores[r].get_batch(self.array, state[m])
-        return torch.from_numpy(out)
+            out[m] = self.stores[r].get_batch(name, state[m])
+        return out
+
+    def maps(self, ks: np.ndarray) -> torch.Tensor:
+        """float32 ``[B, 512, 7, 7]`` (layer4) or ``[B, 256, 14, 14]`` (layer3)."""
+        return torch.from_numpy(self._gather(self.array, ks))
 
     def stored_detections(self, ks: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The detections the store's ``detr`` rows hold for samples ``ks``, as :func:`predict` gives them:
         ``scores [n, 100]``, ``labels [n, 100]`` (1..22, or 23 for no object and padding), ``boxes [n, 100, 4]``
         xyxy in [0, 1]."""
-        room, state = self._where(np.asarray(ks))
-        rows = np.empty((len(ks), MAX_DETR_ROWS, DETR_WIDTH), np.float32)
-        for r in np.unique(room):
-            m = room == r
-            rows[m] = self.stores[r].get_batch("detr", state[m])
+        rows = self._gather("detr", ks)
         return rows[..., DETR_SCORE], rows[..., DETR_LABEL].round().astype(np.int64), rows[..., DETR_BOX] / BOX_FRAME
 
     def targets(self, ks: np.ndarray) -> list[dict[str, torch.Tensor]]:

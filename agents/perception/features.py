@@ -129,6 +129,21 @@ def room_stamps(cache: RoomCache, weights: str, detector: Detector, depth_map: b
 
 
 @torch.no_grad()
+def encode(net: PerceptionNet, cache: RoomCache, states: np.ndarray, device: torch.device, bf16: str,
+           depth_scales: int = 4) -> DetectorInputs:
+    """The frames of ``states`` through the SARPN encoder and depth decoder: what every detector reads
+    (layer3, layer4 and the predicted depth on the CPU in float32, with the cache's boxes and depths)."""
+    rgb = np.stack([cache.rgb(int(s)) for s in states])
+    depth_gt = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
+    with autocast(device, bf16):
+        depths, _, levels = net(normalise01(to_input(rgb, device)), depth_scales)
+    return DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),
+                          frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
+                          layer4=levels[4].float().cpu(), depth_pred=depths[-1].float()[:, 0].cpu(),
+                          depth_gt=depth_gt, states=states, room=cache.room)
+
+
+@torch.no_grad()
 def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, outputs: list[tuple[Detector, Path]],
                  batch: int, device: torch.device, bf16: str, depth_map: bool = False, depth_scales: int = 4,
                  bar: tqdm | None = None, layer3_map: bool = False) -> int:
@@ -139,23 +154,14 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, outputs: li
                for d, folder in outputs]
     pending = [set(w.pending()) for _, w in writers]
     todo = np.array(sorted(set().union(*pending)), dtype=np.int64)
-    labels = target_labels(cache.kinds)
     for a in range(0, len(todo), batch):
         states = todo[a:a + batch]
-        rgb = np.stack([cache.rgb(int(s)) for s in states])
-        depth_gt = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
-        with autocast(device, bf16):
-            depths, _, levels = net(normalise01(to_input(rgb, device)), depth_scales)
-        pred = depths[-1].float()[:, 0].cpu()
-        inputs = DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=labels,
-                                frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
-                                layer4=levels[4].float().cpu(), depth_pred=pred, depth_gt=depth_gt,
-                                states=states, room=cache.room)
-        dense = {"resnet": levels[4].float().cpu().numpy().astype(np.float16)}
+        inputs = encode(net, cache, states, device, bf16, depth_scales)
+        dense = {"resnet": inputs.layer4.numpy().astype(np.float16)}
         if layer3_map:
-            dense["layer3"] = levels[3].float().cpu().numpy().astype(np.float16)
+            dense["layer3"] = inputs.layer3.numpy().astype(np.float16)
         if depth_map:
-            small = F.adaptive_avg_pool2d(pred[:, None], DEPTH_MAP_SIZE)[:, 0]
+            small = F.adaptive_avg_pool2d(inputs.depth_pred[:, None], DEPTH_MAP_SIZE)[:, 0]
             dense["depth_map"] = small.numpy().astype(np.float16)
         for (detector, writer), wanted in zip(writers, pending):
             keep = np.flatnonzero([int(s) in wanted for s in states])  # this store's missing states

@@ -18,6 +18,13 @@ from .denoising import DenoisingQueries
 from .matcher import HungarianMatcher
 
 
+def box_terms(src: Tensor, tgt: Tensor, n: int) -> dict[str, Tensor]:
+    """L1 and GIoU losses (``bbox``, ``giou``) of paired cxcywh boxes ``[M, 4]``, summed and divided by ``n``."""
+    src, tgt = src.float(), tgt.float()
+    giou = torch.diag(generalized_box_iou(box_cxcywh_to_xyxy(src), box_cxcywh_to_xyxy(tgt)))
+    return {"bbox": F.l1_loss(src, tgt, reduction="sum") / n, "giou": (1 - giou).sum() / n}
+
+
 class SetCriterion:
     """Args: ``num_classes`` (no-object is class ``num_classes``), ``eos_coef`` (its weight, DETR's 0.1),
     the matcher, and the weights of the ``ce``, ``bbox`` (L1) and ``giou`` terms (DETR's 1, 5, 2)."""
@@ -40,21 +47,14 @@ class SetCriterion:
         ce = F.cross_entropy(logits.float().transpose(1, 2), target_classes,
                              weight=self.class_weight.to(logits.device))
         n = max(sum(len(t["labels"]) for t in targets), 1)
-        src = boxes[batch, pred].float()
-        tgt = torch.cat([t["boxes"][c] for t, (_, c) in zip(targets, match)]).float()
-        l1 = F.l1_loss(src, tgt, reduction="sum") / n
-        giou = (1 - torch.diag(generalized_box_iou(box_cxcywh_to_xyxy(src), box_cxcywh_to_xyxy(tgt)))).sum() / n
-        return {"ce": ce, "bbox": l1, "giou": giou}
+        tgt = torch.cat([t["boxes"][c] for t, (_, c) in zip(targets, match)])
+        return {"ce": ce, **box_terms(boxes[batch, pred], tgt, n)}
 
     def denoising_loss(self, logits: Tensor, boxes: Tensor, dn: DenoisingQueries) -> dict[str, Tensor]:
         """The three terms of one layer's denoising queries: ``logits [B, N, C+1]``, ``boxes [B, N, 4]``."""
         v = dn.valid
-        n = max(int(v.sum()), 1)
         ce = F.cross_entropy(logits[v].float(), dn.target_labels[v])
-        src, tgt = boxes[v].float(), dn.target_boxes[v]
-        l1 = F.l1_loss(src, tgt, reduction="sum") / n
-        giou = (1 - torch.diag(generalized_box_iou(box_cxcywh_to_xyxy(src), box_cxcywh_to_xyxy(tgt)))).sum() / n
-        return {"ce": ce, "bbox": l1, "giou": giou}
+        return {"ce": ce, **box_terms(boxes[v], dn.target_boxes[v], max(int(v.sum()), 1))}
 
     def __call__(self, outputs: dict[str, Tensor], targets: list[dict[str, Tensor]],
                  dn: DenoisingQueries | None = None) -> tuple[Tensor, dict]:
