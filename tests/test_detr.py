@@ -159,6 +159,29 @@ def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_pa
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
+def test_a_checkpoint_older_than_the_denoising_key_resumes_and_loads(tiny_store, tmp_path):
+    from agents.perception.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+    from agents.perception.detr_train import load_detector, train_detector
+
+    args = _detector_args(tiny_store, tmp_path / "old")
+    assert train_detector(args, progress=False, stop_after=3) is None
+    last = tmp_path / "old" / "last.pt"
+    ck = load_checkpoint(last)
+    ck["arch"].pop("denoising")  # as written before DN-DETR's queries (8827bd1)
+    save_checkpoint(last, {k: v for k, v in ck.items() if k not in ("kind", "format")})
+    with pytest.raises(CheckpointError, match="denoising"):
+        load_checkpoint(last, {"model": "detr", **ck["arch"], "denoising": False})  # no defaults: refused
+    train_detector(dataclasses.replace(args, resume=True), progress=False)  # resumed, not refused
+    assert load_checkpoint(last)["step"] == 4
+    ck = load_checkpoint(last)
+    ck["arch"].pop("denoising")
+    save_checkpoint(last, {k: v for k, v in ck.items() if k not in ("kind", "format")})
+    net, _ = load_detector(last)
+    assert net.arch["denoising"] is False
+    with pytest.raises(CheckpointError, match=r"denoising: False vs True"):  # a DN run does not resume it
+        train_detector(dataclasses.replace(args, resume=True, steps=6, dn_groups=3), progress=False)
+
+
 def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store, tmp_path, monkeypatch):
     from agents.perception.detr_train import train_detector
     from agents.perception.train import NonFiniteLoss

@@ -53,10 +53,14 @@ def read_checkpoint(path: str | os.PathLike, kind: str, missing: str) -> dict[st
 
 
 def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
-                    preset: str | None = None) -> dict[str, Any]:
-    """Read a checkpoint; refuse one of another kind, format, architecture (``arch``) or ``preset``."""
+                    preset: str | None = None, arch_defaults: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Read a checkpoint; refuse one of another kind, format, architecture (``arch``) or ``preset``.
+
+    ``arch_defaults``: architecture keys added after some checkpoints were written, with the value such
+    a checkpoint implies; they fill its ``arch`` before the comparison (and in the returned dict)."""
     path = Path(path)
     ck = read_checkpoint(path, KIND, "train one with `acrg-bench pretrain depth`")
+    ck["arch"] = {**(arch_defaults or {}), **ck["arch"]}
     if arch is not None and ck["arch"] != arch:
         diff = ", ".join(f"{k}: {ck['arch'].get(k)!r} vs {v!r}" for k, v in arch.items() if ck["arch"].get(k) != v)
         raise CheckpointError(path, f"made for architecture {ck['arch']}, expected {arch} (differs in {diff})")

@@ -272,7 +272,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     step, best = 0, {"step": -1, "mAP": -math.inf}
     last = out / "last.pt"
     if args.resume and last.exists():
-        ck = load_checkpoint(last, {"model": "detr", **net.arch}, preset.name)
+        ck = load_checkpoint(last, {"model": "detr", **net.arch}, preset.name, DETRHead.ARCH_ADDED)
         net.load_state_dict(ck["state"])
         opt.load_state_dict(ck["optimizer"])
         rng.bit_generator.state = ck["rng"]["numpy"]
@@ -352,7 +352,7 @@ def _final_report(args: DetectorArgs, preset: Preset, root: Path, out: Path, dev
 
 def load_detector(path: Path) -> tuple[DETRHead, str]:
     """The network of a ``pretrain detector`` checkpoint and the hash naming its weights."""
-    ck = load_checkpoint(path)
+    ck = load_checkpoint(path, arch_defaults=DETRHead.ARCH_ADDED)
     arch = dict(ck["arch"])
     if arch.pop("model", None) != "detr":
         raise ValueError(f"{path}: not a detector checkpoint (acrg-bench pretrain detector)")

@@ -26,6 +26,8 @@ class DETRHead(nn.Module):
     """Args: ``in_channels``, ``num_classes`` (22), ``queries`` (100), the transformer's sizes, and
     ``denoising`` (the modules that embed DN-DETR's denoising queries)."""
 
+    ARCH_ADDED = {"denoising": False}  # arch keys newer than the first checkpoints, as those were built
+
     def __init__(self, in_channels: int = 512, num_classes: int = 22, queries: int = 100, d: int = 256,
                  heads: int = 8, enc_layers: int = 2, dec_layers: int = 3, ffn: int = 1024, dropout: float = 0.1,
                  denoising: bool = False):
