@@ -168,6 +168,7 @@ def test_compare_over_several_stores_writes_the_side_by_side_table(tmp_path, mon
                                             features="oracle,detr", note="a note"), progress=False)
     assert calls == [("oracle", str(out / "oracle")), ("detr", str(out / "detr"))]
     assert result["stores"] == ["oracle", "detr"] and (out / "perception.json").exists()
+    assert (out / "perception.png").stat().st_size > 10_000  # SR and SPL bars, acrg's absent under detr
     md = (out / "perception.md").read_text()
     assert "| Method | SR all, oracle | SPL all, oracle | SR all, detr | SPL all, detr |" in md
     assert "| ORG | 25.0 [20.0, 30.0] | 0.125 [0.100, 0.150] | 12.5 [7.5, 17.5] |" in md

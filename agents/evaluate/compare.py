@@ -59,6 +59,7 @@ from agents.evaluate.figures import outcome_figure, trajectory_figure
 from agents.evaluate.run import eval_agent, eval_key
 from agents.evaluate.tables import (
     BUCKET_KEYS,
+    LABELS,
     aggregate,
     markdown,
     mean_outcomes,
@@ -307,8 +308,9 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
 
 def compare_stores(args: CompareArgs, progress: bool = True) -> dict:
     """``--features a,b,...``: :func:`compare` once per feature store, into ``<out>/<store>/``, then
-    ``perception.md`` and ``perception.json`` in ``<out>``: every method under every store side by side
-    (oracle, noisy-oracle and learned detections: how much of each method's success is perception).
+    ``perception.md``, ``perception.json`` and ``perception.png`` in ``<out>``: every method under every
+    store side by side (oracle, noisy-oracle and learned detections: how much of each method's success is
+    perception).
     One store is :func:`compare` itself."""
     stores = [s for s in args.features.split(",") if s]
     if len(set(stores)) != len(stores) or not stores:
@@ -327,36 +329,61 @@ def compare_stores(args: CompareArgs, progress: bool = True) -> dict:
                "folders": {s: r["out"] for s, r in records.items()}}
     atomic_write(out / "perception.json", json.dumps(summary, indent=1) + "\n")
     atomic_write(out / "perception.md", perception_markdown(records, caption))
+    perception_figure(records, out / "perception.png", caption)
     return {**summary, "out": str(out)}
 
 
-def bucket_figure(results: dict[str, dict], path: Path, caption: str) -> Path:
-    """SR and SPL by L_opt bucket, one bar group per bucket and one bar per method (error bars: the 95 % CI)."""
+def _bars(ax, groups: list[str], series: dict[str, list[dict | None]], metric: str) -> None:
+    """One bar group per ``groups`` entry and one bar per ``series`` name; a series holds each group's
+    aggregated row (its ``metric``'s mean and 95 % CI as error bars) or None, drawn as no bar."""
+    import numpy as np
+
+    width = 0.8 / max(len(series), 1)
+    for i, (name, rows) in enumerate(series.items()):
+        means = [r[metric]["mean"] if r and r[metric]["mean"] is not None else np.nan for r in rows]
+        cis = [r[metric]["ci95"] if r and r[metric]["ci95"] else None for r in rows]
+        lo = [m - c[0] if c else 0 for m, c in zip(means, cis)]
+        hi = [c[1] - m if c else 0 for m, c in zip(means, cis)]
+        ax.bar(np.arange(len(groups)) + i * width, means, width, yerr=[lo, hi], capsize=2, label=name)
+    ax.set_xticks(np.arange(len(groups)) + width * (len(series) - 1) / 2, groups)
+    ax.set_ylabel(metric)
+    ax.set_ylim(0, 1)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def _two_panel_figure(draw, path: Path, title: str) -> Path:
+    """An SR panel and an SPL panel, ``draw(ax, metric)`` filling each, saved to ``path``."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 4))
-    width = 0.8 / max(len(results), 1)
     for ax, metric in zip(axes, ("SR", "SPL")):
-        for i, (name, agg) in enumerate(results.items()):
-            means = [agg[k][metric]["mean"] if agg[k][metric]["mean"] is not None else np.nan for k in BUCKET_KEYS]
-            lo = [m - agg[k][metric]["ci95"][0] if agg[k][metric]["ci95"] else 0 for k, m in zip(BUCKET_KEYS, means)]
-            hi = [agg[k][metric]["ci95"][1] - m if agg[k][metric]["ci95"] else 0 for k, m in zip(BUCKET_KEYS, means)]
-            ax.bar(np.arange(len(BUCKET_KEYS)) + i * width, means, width, yerr=[lo, hi], capsize=2, label=name)
-        ax.set_xticks(np.arange(len(BUCKET_KEYS)) + width * (len(results) - 1) / 2, BUCKET_KEYS)
-        ax.set_ylabel(metric)
-        ax.set_ylim(0, 1)
-        ax.grid(axis="y", alpha=0.3)
+        draw(ax, metric)
     axes[0].legend(fontsize=8)
-    fig.suptitle(f"success and SPL by L_opt bucket: {caption}", fontsize=9)
+    fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
+
+
+def bucket_figure(results: dict[str, dict], path: Path, caption: str) -> Path:
+    """SR and SPL by L_opt bucket, one bar group per bucket and one bar per method (error bars: the 95 % CI)."""
+    series = {name: [agg[k] for k in BUCKET_KEYS] for name, agg in results.items()}
+    return _two_panel_figure(lambda ax, metric: _bars(ax, list(BUCKET_KEYS), series, metric), path,
+                             f"success and SPL by L_opt bucket: {caption}")
+
+
+def perception_figure(records: dict[str, dict], path: Path, caption: str) -> Path:
+    """SR and SPL (all episodes) per method, one bar per feature store: how much of each method's success
+    is perception. ``records``: store -> its ``compare.json`` record; a method a store lacks has no bar."""
+    methods = list(dict.fromkeys(m for r in records.values() for m in r["results"]))
+    series = {s: [r["results"].get(m, {}).get("all") for m in methods] for s, r in records.items()}
+    return _two_panel_figure(lambda ax, metric: _bars(ax, [LABELS.get(m, m) for m in methods], series, metric), path,
+                             f"success and SPL under each store's detections: {caption}")
 
 
 def attention_maps(args: CompareArgs, checkpoint: Path, records: Summary, path: Path, title: str) -> Path | None:
