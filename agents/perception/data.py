@@ -5,7 +5,9 @@ A :class:`PerceptionSamples` draws from the rooms of one split: every cached sta
 plus, for the train split, the room's extra off-grid views (:mod:`agents.perception.views`).
 Presence labels come from the caches' visibility tables: a category is present in a state when
 one of its instances shows at least ``min_pixels`` pixels (any distance; the success rule's
-1.5 m is a navigation matter). Augmentation (train only): horizontal flips and colour jitter.
+1.5 m is a navigation matter). With ``objects``, each cached state also carries those instances'
+boxes (the object-centre target; extra views have none). Augmentation (train only): horizontal
+flips and colour jitter.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from acrg_bullet.data.cache import DEPTH_SCALE, RoomCache, cache_path
 from acrg_bullet.data.presets import Preset
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.visibility import min_pixels
+from agents.perception.detect import target_labels
 from agents.perception.views import ViewSet, load_or_render_views
 
 JITTER = 0.2  # colour jitter: brightness, contrast and saturation factors in 1 +- JITTER
@@ -36,26 +39,38 @@ def presence_table(cache: RoomCache, size: int) -> np.ndarray:
     return out
 
 
+def room_objects(cache: RoomCache) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per state, (labels 1..22, boxes xyxy in [0, 1]) of the targets the oracle would detect."""
+    size = cache.settings.size
+    labels = target_labels(cache.kinds)
+    pixels, boxes = np.asarray(cache.pixels), np.asarray(cache.boxes, np.float32) / size
+    ok = (labels[None] > 0) & (pixels >= min_pixels(size))
+    return [(labels[ok[s]], boxes[s, ok[s]]) for s in range(len(pixels))]
+
+
 @dataclass
 class Batch:
-    """A batch of samples: ``rgb`` uint8 [B,S,S,3], ``depth`` float32 [B,S,S] metres, ``presence`` float32 [B,22]."""
+    """A batch of samples: ``rgb`` uint8 [B,S,S,3], ``depth`` float32 [B,S,S] metres, ``presence`` float32 [B,22],
+    and with ``objects`` per sample its :func:`room_objects` entry (None for an extra view)."""
 
     rgb: np.ndarray
     depth: np.ndarray
     presence: np.ndarray
+    objects: list[tuple[np.ndarray, np.ndarray] | None] | None = None
 
 
 class PerceptionSamples:
     """Samples of one split of a preset; index ``k`` runs over the cached states, then the extra views."""
 
     def __init__(self, preset: Preset, root: Path, split: str, extra_views: int = 0, seed: int = 0,
-                 views_renderer: str = "auto", rooms: list[str] | None = None):
+                 views_renderer: str = "auto", rooms: list[str] | None = None, objects: bool = False):
         self.preset, self.size = preset, preset.size
         self.rooms = rooms or preset.split_rooms(split)
         if not self.rooms:
             raise ValueError(f"preset {preset.name!r} has no {split} rooms")
         self.caches = [RoomCache(cache_path(root, r)) for r in self.rooms]
         self.presence = [presence_table(c, self.size) for c in self.caches]
+        self.objects = [room_objects(c) for c in self.caches] if objects else None
         self.views: list[ViewSet] = []
         if extra_views:
             self.views = [load_or_render_views(root, load_spec(r), extra_views, self.size, seed, views_renderer)
@@ -78,19 +93,22 @@ class PerceptionSamples:
 
     def get(self, ks: np.ndarray) -> Batch:
         """The samples ``ks`` (indices into this set), unaugmented."""
-        rgb, depth, pres = [], [], []
+        rgb, depth, pres, objects = [], [], [], []
         for src, i, s in self.index[ks]:
             if src == 0:
                 c = self.caches[i]
                 rgb.append(c.rgb(int(s)))
                 depth.append(c.depth(int(s)))
                 pres.append(self.presence[i][s])
+                objects.append(self.objects[i][s] if self.objects is not None else None)
             else:
                 v = self.views[i]
                 rgb.append(v.rgb[s])
                 depth.append(v.depth_mm[s].astype(np.float32) / DEPTH_SCALE)
                 pres.append(v.presence[s])
-        return Batch(np.stack(rgb), np.stack(depth).astype(np.float32), np.stack(pres).astype(np.float32))
+                objects.append(None)
+        return Batch(np.stack(rgb), np.stack(depth).astype(np.float32), np.stack(pres).astype(np.float32),
+                     objects if self.objects is not None else None)
 
     def close(self) -> None:
         for c in self.caches:
@@ -103,7 +121,8 @@ def fixed_sample(n_total: int, n: int, seed: int) -> np.ndarray:
     return np.sort(rng.choice(n_total, size=min(n, n_total), replace=False))
 
 
-def augment(rgb: torch.Tensor, depth: torch.Tensor, gen: torch.Generator) -> tuple[torch.Tensor, torch.Tensor]:
+def augment(rgb: torch.Tensor, depth: torch.Tensor, gen: torch.Generator
+            ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Random horizontal flips and colour jitter of a batch.
 
     Args:
@@ -112,7 +131,8 @@ def augment(rgb: torch.Tensor, depth: torch.Tensor, gen: torch.Generator) -> tup
         gen: the generator all randomness comes from (seeded, saved in checkpoints).
 
     Returns:
-        The augmented ``(rgb, depth)``; presence is unchanged by both.
+        The augmented ``(rgb, depth)`` and the flipped samples ``flip`` (bool [B]: their boxes mirror);
+        presence is unchanged by both.
     """
     b = rgb.shape[0]
     flip = torch.rand(b, generator=gen) < 0.5
@@ -123,4 +143,4 @@ def augment(rgb: torch.Tensor, depth: torch.Tensor, gen: torch.Generator) -> tup
     rgb = grey + (rgb - grey) * f[0]  # saturation
     mean = rgb.mean((1, 2, 3), keepdim=True)
     rgb = mean + (rgb - mean) * f[1]  # contrast
-    return (rgb * f[2]).clamp(0, 1), depth  # brightness
+    return (rgb * f[2]).clamp(0, 1), depth, flip  # brightness

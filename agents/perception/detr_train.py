@@ -16,8 +16,6 @@ detections per image), and training and inference images per second.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import logging
 import math
@@ -34,17 +32,15 @@ from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.features import FeatureStore, store_folder
 from acrg_bullet.data.presets import Preset, data_dir, get_preset
 from acrg_bullet.roomspec.io import atomic_write
-from acrg_bullet.sim.visibility import min_pixels
 from agents.config import DetectorArgs
 from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
-from agents.perception.data import fixed_sample
+from agents.perception.coco import detection_map
+from agents.perception.data import fixed_sample, room_objects
 from agents.perception.detect import (
     BOX_FRAME,
     DETR_BOX,
     DETR_LABEL,
     DETR_SCORE,
-    NO_OBJECT,
-    target_labels,
 )
 from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
@@ -87,7 +83,7 @@ class DetectionSamples:
             if cache.graph.n_states != fs.n_states:
                 raise ValueError(f"{fs.folder}: {fs.n_states} states, its cache {cache.path} {cache.graph.n_states}; "
                                  "rebuild the store with `acrg-bench features`")
-            self.objects.append(_room_objects(cache))
+            self.objects.append(room_objects(cache))
             cache.close()
         self.offsets = np.cumsum([0] + [fs.n_states for fs in self.stores])
 
@@ -118,26 +114,18 @@ class DetectionSamples:
         rows = self._gather("detr", ks)
         return rows[..., DETR_SCORE], rows[..., DETR_LABEL].round().astype(np.int64), rows[..., DETR_BOX] / BOX_FRAME
 
+    def truth(self, ks: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Per state (labels 1..22, boxes xyxy in [0, 1]): :func:`~agents.perception.data.room_objects`."""
+        return [self.objects[r][s] for r, s in zip(*self._where(np.asarray(ks)))]
+
     def targets(self, ks: np.ndarray) -> list[dict[str, torch.Tensor]]:
         """Per state ``labels`` (0-based: category ``c`` is ``c - 1``) and ``boxes`` (cxcywh in [0, 1])."""
-        out = []
-        for r, s in zip(*self._where(np.asarray(ks))):
-            labels, boxes = self.objects[r][s]
-            out.append({"labels": torch.from_numpy(labels - 1), "boxes": box_xyxy_to_cxcywh(torch.from_numpy(boxes))})
-        return out
+        return [{"labels": torch.from_numpy(labels - 1), "boxes": box_xyxy_to_cxcywh(torch.from_numpy(boxes))}
+                for labels, boxes in self.truth(ks)]
 
     def close(self) -> None:
         for fs in self.stores:
             fs.close()
-
-
-def _room_objects(cache: RoomCache) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Per state, (labels 1..22, boxes xyxy in [0, 1]) of the targets the oracle would detect."""
-    size = cache.settings.size
-    labels = target_labels(cache.kinds)
-    pixels, boxes = np.asarray(cache.pixels), np.asarray(cache.boxes, np.float32) / size
-    ok = (labels[None] > 0) & (pixels >= min_pixels(size))
-    return [(labels[ok[s]], boxes[s, ok[s]]) for s in range(len(pixels))]
 
 
 # --- evaluation ----------------------------------------------------------------------------------------
@@ -159,57 +147,8 @@ def predict(net: DETRHead, samples: DetectionSamples, ks: np.ndarray, device: to
 
 def coco_map(samples: DetectionSamples, ks: np.ndarray, scores: np.ndarray, labels: np.ndarray, boxes: np.ndarray
              ) -> dict:
-    """mAP@0.5:0.95, mAP@0.5 and @0.75 and recall@100, overall, per category and by COCO's object sizes
-    (``by_area``: mAP and object count), by ``pycocotools`` (boxes in the 300 px frame).
-
-    Every query is a detection of its best real class (``labels`` 1..22) with that class's
-    probability (DETR's post-processing); COCO keeps the 100 best per image. Rows labelled no object
-    (23: a store's padding, or a stored query whose no-object class won) are not detections.
-    """
-    from pycocotools.coco import COCO
-    from pycocotools.cocoeval import COCOeval
-
-    images, annotations, dets = [], [], []
-    for i, k in enumerate(ks):
-        images.append({"id": i, "width": BOX_FRAME, "height": BOX_FRAME})
-        t = samples.targets(np.array([k]))[0]
-        truth, cx = t["labels"].numpy() + 1, t["boxes"].numpy() * BOX_FRAME
-        for lab, (x, y, w, h) in zip(truth, cx):
-            annotations.append({"id": len(annotations) + 1, "image_id": i, "category_id": int(lab), "iscrowd": 0,
-                                "bbox": [float(x - w / 2), float(y - h / 2), float(w), float(h)],
-                                "area": float(w * h)})
-        b = boxes[i] * BOX_FRAME
-        for q in range(len(b)):
-            if labels[i, q] == NO_OBJECT:
-                continue
-            x1, y1, x2, y2 = b[q]
-            dets.append({"image_id": i, "category_id": int(labels[i, q]), "score": float(scores[i, q]),
-                         "bbox": [float(x1), float(y1), float(x2 - x1), float(y2 - y1)]})
-    categories = [{"id": c + 1, "name": n} for c, n in enumerate(TARGET_CATEGORIES)]
-    with contextlib.redirect_stdout(io.StringIO()):  # pycocotools prints its progress
-        gt = COCO()
-        gt.dataset = {"images": images, "annotations": annotations, "categories": categories}
-        gt.createIndex()
-        dt = gt.loadRes(dets) if dets else COCO()
-        ev = COCOeval(gt, dt, "bbox")
-        ev.evaluate()
-        ev.accumulate()
-        ev.summarize()
-    precision = ev.eval["precision"]  # [iou thresholds, recall points, categories, areas, max dets]
-    per_cat = {}
-    for c, name in enumerate(TARGET_CATEGORIES):
-        p = precision[:, :, c, 0, -1]
-        if (p > -1).any():  # categories with objects in these states
-            per_cat[name] = {"mAP": float(np.mean(p[p > -1])), "AP50": float(np.mean(p[0][p[0] > -1])),
-                             "objects": sum(a["category_id"] == c + 1 for a in annotations)}
-    areas = np.array([a["area"] for a in annotations])
-    by_area = {}  # COCO's own size ranges (small < 32^2 <= medium < 96^2 <= large), its stats 3..5, in order
-    for j, (name, (lo, hi)) in enumerate(zip(ev.params.areaRngLbl[1:], ev.params.areaRng[1:])):
-        ap = float(ev.stats[3 + j])
-        by_area[name] = {"mAP": ap if ap >= 0 else None, "objects": int(((areas >= lo) & (areas < hi)).sum())}
-    return {"mAP": float(ev.stats[0]), "AP50": float(ev.stats[1]), "AP75": float(ev.stats[2]),
-            "AR100": float(ev.stats[8]), "by_area": by_area, "objects": len(annotations), "states": len(ks),
-            "per_category": per_cat}
+    """:func:`~agents.perception.coco.detection_map` of detections on samples ``ks``' ground truth."""
+    return detection_map(samples.truth(ks), scores, labels, boxes)
 
 
 def evaluate_map(net: DETRHead, samples: DetectionSamples, ks: np.ndarray, device: torch.device, bf16: str) -> dict:

@@ -107,11 +107,11 @@ def detectors_for(args: FeaturesArgs, root: Path) -> list[tuple[Detector, Path]]
 
 def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
     """The SARPN network of a ``pretrain depth`` checkpoint, and the hash naming its weights."""
-    ck = load_checkpoint(path)
+    ck = load_checkpoint(path, arch_defaults=PerceptionNet.ARCH_ADDED)
     if ck["arch"]["model"] != "sarpn":
         raise ValueError(f"{path}: a {ck['arch']['model']!r} checkpoint; features need a sarpn one "
                          f"(acrg-bench pretrain depth)")
-    net = PerceptionNet("sarpn", ck["arch"]["encoder"])
+    net = PerceptionNet("sarpn", ck["arch"]["encoder"], ck["arch"]["centres"])
     net.load_state_dict(ck["state"])
     if backbone_weights:
         load_backbone_weights(net.encoder, backbone_weights)

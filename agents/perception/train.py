@@ -47,7 +47,9 @@ from agents.perception.backbone import (
     resnet34,
     resnet50,
 )
-from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
+from agents.perception.centres import CentreHead, centre_loss, centre_targets, decode_centres
+from agents.perception.checkpoint import CheckpointError, load_checkpoint, save_checkpoint, weights_hash
+from agents.perception.coco import detection_map
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth, SmallDepthNet
 from agents.perception.depth_metrics import DepthMetrics
@@ -71,24 +73,32 @@ class PerceptionNet(nn.Module):
     Args:
         model: ``sarpn`` | ``backbone`` | ``small``.
         encoder: ``resnet18`` | ``resnet34`` | ``resnet50`` (ignored by ``small``).
+        centres: with the object-centre head on layer4 (:class:`~.centres.CentreHead`).
     """
 
-    def __init__(self, model: str = "sarpn", encoder: str = "resnet18"):
+    ARCH_ADDED = {"centres": False}  # arch keys newer than the first checkpoints, as those were built
+
+    def __init__(self, model: str = "sarpn", encoder: str = "resnet18", centres: bool = False):
         super().__init__()
         if model not in MODELS:
             raise ValueError(f"model {model!r}; expected one of {MODELS}")
         if encoder not in ENCODERS:
             raise ValueError(f"encoder {encoder!r}; expected one of {sorted(ENCODERS)}")
         self.model, self.encoder_name = model, encoder
-        self.arch = {"model": model, "encoder": encoder if model != "small" else None}
+        if centres and model == "small":
+            raise ValueError("the object-centre head needs a ResNet encoder; model 'small' has none")
+        self.arch = {"model": model, "encoder": encoder if model != "small" else None, "centres": centres}
         self.depth: nn.Module | None = None
         self.encoder: ResNet | None = None
         self.presence: PresenceHead | None = None
+        self.centres: CentreHead | None = None
         if model == "small":
             self.depth = SmallDepthNet()
             return
         self.encoder = ENCODERS[encoder]()
         self.presence = PresenceHead(self.encoder.fc.in_features)
+        if centres:
+            self.centres = CentreHead(self.encoder.fc.in_features)
         if model == "sarpn":
             self.depth = SARPN(self.encoder)
 
@@ -206,6 +216,24 @@ def predict_states(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarra
 
 
 @torch.no_grad()
+def centre_map(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device, bf16: str,
+               batch: int = 32) -> dict:
+    """COCO mAP of the object-centre head's own detections (:func:`~.centres.decode_centres`) on samples
+    ``ks`` (cached states: ``samples`` made with ``objects``): how well layer4 holds the boxes."""
+    net.eval()
+    parts, truth = [], []
+    for a in range(0, len(ks), batch):
+        b = samples.get(ks[a:a + batch])
+        with autocast(device, bf16):
+            _, _, levels = net(normalise01(to_input(b.rgb, device)))
+            heads = net.centres(levels[-1])
+        parts.append([x.cpu().numpy() for x in decode_centres(*heads)])
+        truth += b.objects
+    net.train()
+    return detection_map(truth, *(np.concatenate(p) for p in zip(*parts)))
+
+
+@torch.no_grad()
 def evaluate_mean(mean: MeanDepth, samples: PerceptionSamples, ks: np.ndarray, batch: int = 64) -> dict[str, float]:
     m = DepthMetrics()
     for a in range(0, len(ks), batch):
@@ -274,14 +302,14 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     steps = args.steps if args.steps is not None else PRETRAIN_BUDGET[preset.name]
     n_views = args.extra_views if args.extra_views is not None else EXTRA_VIEWS[preset.name]
     torch.manual_seed(args.seed)
-    net = PerceptionNet(args.model, args.encoder).to(device, memory_format=torch.channels_last)
+    net = PerceptionNet(args.model, args.encoder, args.centre_weight > 0).to(device, memory_format=torch.channels_last)
     opt = torch.optim.Adam(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
     gen = torch.Generator().manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
     step, best = 0, {"step": -1, "score": math.inf}
     last = out / "last.pt"
     if args.resume and last.exists():
-        ck = load_checkpoint(last, net.arch, preset.name)
+        ck = load_checkpoint(last, net.arch, preset.name, PerceptionNet.ARCH_ADDED)
         net.load_state_dict(ck["state"])
         opt.load_state_dict(ck["optimizer"])
         gen.set_state(ck["rng"]["torch"])
@@ -292,11 +320,20 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if args.backbone_weights and net.encoder is not None:
             load_backbone_weights(net.encoder, args.backbone_weights)
         if args.depth_weights:
-            net.load_state_dict(load_checkpoint(args.depth_weights, net.arch)["state"])
+            start = load_checkpoint(args.depth_weights, arch_defaults=PerceptionNet.ARCH_ADDED)
+            if {**start["arch"], "centres": net.arch["centres"]} != net.arch:
+                raise CheckpointError(args.depth_weights, f"made for architecture {start['arch']}, expected {net.arch}")
+            # the centre head is the one part that may differ: one it lacks starts fresh, one it has is dropped
+            state = {k: v for k, v in start["state"].items() if not k.startswith("centres.")}
+            missing, unexpected = net.load_state_dict(state, strict=False)
+            if unexpected or any(not k.startswith("centres.") for k in missing):
+                raise CheckpointError(args.depth_weights, f"its weights do not fit (missing {missing[:4]}, "
+                                                          f"unexpected {unexpected[:4]})")
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views}, indent=1))
 
-    train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer)
-    val = PerceptionSamples(preset, root, "val")
+    train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer,
+                              objects=net.centres is not None)
+    val = PerceptionSamples(preset, root, "val", objects=net.centres is not None)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
     tb = tensorboard_writer(out / "tb")
     csv_path = out / "log.csv"
@@ -315,9 +352,10 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         b = train.get(rng.integers(len(train), size=args.batch_size))
         rgb01 = to_input(b.rgb, device)
         depth = torch.from_numpy(b.depth).to(device)[:, None]
-        rgb01, depth = augment(rgb01, depth, gen)
+        rgb01, depth, flip = augment(rgb01, depth, gen)
         with autocast(device, args.bf16):
-            depths, logits, _ = net(normalise01(rgb01))
+            depths, logits, levels = net(normalise01(rgb01))
+            centres = net.centres(levels[-1]) if net.centres is not None else None
         terms: dict[str, torch.Tensor] = {}
         loss = torch.zeros((), device=device)
         if depths is not None:
@@ -327,6 +365,10 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
             target = torch.from_numpy(b.presence).to(device)
             terms["presence"] = F.binary_cross_entropy_with_logits(logits.float(), target)
             loss = loss + args.presence_weight * terms["presence"]
+        if centres is not None:
+            c_terms = centre_loss(*centres, centre_targets(b.objects, flip, tuple(centres[0].shape[-2:])))
+            terms.update(c_terms)
+            loss = loss + args.centre_weight * sum(c_terms.values())
         if not torch.isfinite(loss):
             raise NonFiniteLoss(f"step {step}: loss is {loss.item()}; the last good checkpoint is {last} "
                                 f"(lower --lr or try --bf16 off)")
@@ -365,14 +407,18 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
 
 def _validate(net: PerceptionNet, val: PerceptionSamples, ks: np.ndarray, device: torch.device,
               args: PretrainArgs) -> dict[str, float]:
+    centres = {}
+    if net.centres is not None:  # logged, not selected on: the run stays a depth (or presence) run
+        m = centre_map(net, val, ks, device, args.bf16)
+        centres = {"centre_mAP": m["mAP"], "centre_AP50": m["AP50"]}
     if net.depth is not None:
-        return evaluate_depth(net, val, ks, device, args.bf16)
+        return {**evaluate_depth(net, val, ks, device, args.bf16), **centres}
     _, probs, labels = pooled_features(net, val, ks, device, args.bf16)
     from sklearn.metrics import average_precision_score
 
     aps = [average_precision_score(labels[:, c], probs[:, c]) for c in range(labels.shape[1])
            if 0 < labels[:, c].sum() < len(labels)]
-    return {"presence_map": float(np.mean(aps)) if aps else 0.0}
+    return {"presence_map": float(np.mean(aps)) if aps else 0.0, **centres}
 
 
 def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: PerceptionSamples,
@@ -382,7 +428,7 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
     net = PerceptionNet(**{k: v for k, v in ck["arch"].items() if v is not None})
     net.to(device, memory_format=torch.channels_last)
     net.load_state_dict(ck["state"])
-    test = PerceptionSamples(preset, root, "test")
+    test = PerceptionSamples(preset, root, "test", objects=net.centres is not None)
     ks_test = fixed_sample(len(test), args.test_states, args.seed + 2)
     result: dict = {"model": args.model, "preset": preset.name, "steps": steps, "best_step": ck["step"],
                     "train_seconds": round(train_time, 1), "train_samples": len(train),
@@ -402,6 +448,8 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
     if net.presence is not None:
         ks_probe = fixed_sample(len(train), args.probe_states, args.seed + 4)
         result["backbone"] = backbone_probes(net, train, test, ks_probe, ks_test, device, args.bf16)
+    if net.centres is not None:
+        result["centres"] = centre_map(net, test, ks_test, device, args.bf16)
     test.close()
     (out / "metrics.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
