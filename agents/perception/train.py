@@ -10,7 +10,8 @@ One readable loop (CleanRL style) serves the three models of :class:`PerceptionN
 
 Samples are the train rooms' cached states plus extra off-grid views (:mod:`.data`, :mod:`.views`),
 frames resized to 224 x 224. Loss: SARPN's multi-scale loss (:func:`~.sarpn.sarpn_loss`) plus
-``presence_weight`` times the presence head's binary cross-entropy. Adam (SARPN's release: lr
+``presence_weight`` times the presence head's binary cross-entropy, plus with ``centre_weight`` the
+object-centre head's CenterNet loss on layer4 (:mod:`.centres`; its own mAP is logged). Adam (SARPN's release: lr
 1e-4, weight decay 1e-5), the rate cut by 10 ``lr_drops`` times evenly over the steps. Every
 ``val_every`` steps the val rooms' depth metrics select ``best.pt``; the test rooms are measured
 once, at the end, with the best checkpoint. Checkpoints are atomic and carry the optimiser and
