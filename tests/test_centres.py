@@ -133,3 +133,36 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     with pytest.raises(CheckpointError, match="architecture"):
         pretrain(PretrainArgs(**{**base, "steps": 2}, out=str(tmp_path / "d"), encoder="resnet34",
                               depth_weights=str(tmp_path / "old.pt")), progress=False)
+
+
+def test_start_weights_may_differ_only_in_the_optional_parts(tmp_path):
+    from agents.perception.checkpoint import CheckpointError, load_start_weights, save_checkpoint
+
+    def net(head: bool, width: int = 3) -> torch.nn.Module:
+        m = torch.nn.Module()
+        m.body = torch.nn.Linear(width, 2)
+        if head:
+            m.centres = torch.nn.Linear(2, 1)
+        return m
+
+    def arch(head: bool, width: int = 3) -> dict:
+        return {"width": width, "centres": head}
+
+    torch.manual_seed(0)
+    src = net(True)
+    save_checkpoint(tmp_path / "a.pt", {"arch": arch(True), "preset": "tiny", "state": src.state_dict()})
+    for head in (False, True):  # a head the start lacks is dropped; one both have is loaded
+        dst = net(head)
+        load_start_weights(tmp_path / "a.pt", dst, arch(head), optional={"centres"})
+        assert torch.equal(dst.body.weight, src.body.weight)
+        if head:
+            assert torch.equal(dst.centres.weight, src.centres.weight)
+    save_checkpoint(tmp_path / "b.pt", {"arch": {"width": 3}, "preset": "tiny", "state": net(False).state_dict()})
+    dst = net(True)
+    fresh = dst.centres.weight.clone()
+    load_start_weights(tmp_path / "b.pt", dst, arch(True), {"centres": False}, optional={"centres"})
+    assert torch.equal(dst.centres.weight, fresh)  # a head the checkpoint lacks starts fresh
+    with pytest.raises(CheckpointError, match="differs in width"):
+        load_start_weights(tmp_path / "a.pt", net(True, 4), arch(True, 4), optional={"centres"})
+    with pytest.raises(CheckpointError, match="do not fit"):
+        load_start_weights(tmp_path / "a.pt", net(True, 4), arch(True), optional={"centres"})

@@ -70,6 +70,30 @@ def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
     return ck
 
 
+def load_start_weights(path: str | os.PathLike, net: torch.nn.Module, arch: dict[str, Any],
+                       arch_defaults: dict[str, Any] | None = None, optional: set[str] = frozenset()) -> dict[str, Any]:
+    """Start ``net`` (of architecture ``arch``) from the weights of checkpoint ``path``, of any preset.
+
+    ``optional``: arch keys that switch a part on or off, each named as its state-dict prefix. They may
+    differ from the checkpoint's: a part it lacks keeps ``net``'s fresh weights, one ``net`` lacks is
+    dropped, one both have is loaded. Every other key and weight must match. Returns the checkpoint."""
+    ck = load_checkpoint(path, arch_defaults=arch_defaults)
+    if {**ck["arch"], **{k: arch[k] for k in optional}} != arch:
+        diff = ", ".join(f"{k}: {ck['arch'].get(k)!r} vs {v!r}" for k, v in arch.items()
+                         if k not in optional and ck["arch"].get(k) != v)
+        raise CheckpointError(path, f"made for architecture {ck['arch']}, expected {arch} (differs in {diff})")
+    parts, own = tuple(f"{k}." for k in optional), net.state_dict().keys()
+    state = {k: v for k, v in ck["state"].items() if k in own or not k.startswith(parts)}
+    try:
+        missing, unexpected = net.load_state_dict(state, strict=False)
+    except RuntimeError as e:  # a shape mismatch raises even when not strict
+        raise CheckpointError(path, f"its weights do not fit ({str(e).splitlines()[-1].strip()})") from None
+    missing = [k for k in missing if not k.startswith(parts)]
+    if missing or unexpected:
+        raise CheckpointError(path, f"its weights do not fit (missing {missing[:4]}, unexpected {unexpected[:4]})")
+    return ck
+
+
 def weights_hash(state: dict[str, torch.Tensor]) -> str:
     """SHA-256 (first 16 hex digits) of a state dict's names, shapes, dtypes and values."""
     h = hashlib.sha256()

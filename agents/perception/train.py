@@ -49,7 +49,7 @@ from agents.perception.backbone import (
     resnet50,
 )
 from agents.perception.centres import CentreHead, centre_loss, centre_targets, decode_centres
-from agents.perception.checkpoint import CheckpointError, load_checkpoint, save_checkpoint, weights_hash
+from agents.perception.checkpoint import load_checkpoint, load_start_weights, save_checkpoint, weights_hash
 from agents.perception.coco import detection_map
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth, SmallDepthNet
@@ -190,18 +190,35 @@ def lr_at(step: int, args: PretrainArgs, steps: int) -> float:
 
 # --- evaluation ------------------------------------------------------------------------------------
 @torch.no_grad()
-def evaluate_depth(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device,
-                   bf16: str, batch: int = 32) -> dict[str, float]:
-    """Depth metrics of ``net`` on samples ``ks``, at the frame size (:class:`DepthMetrics`)."""
+def evaluate(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device,
+             bf16: str, batch: int = 32) -> dict[str, dict]:
+    """One pass of ``net`` over samples ``ks``, scoring each head it has.
+
+    Returns:
+        ``depth``: depth metrics at the frame size (:class:`DepthMetrics`), when ``net`` decodes depth;
+        ``centres``: COCO mAP of the object-centre head's own detections (:func:`~.centres.decode_centres`),
+        how well layer4 holds the boxes, when it has that head (``samples`` made with ``objects``).
+    """
     net.eval()
-    m = DepthMetrics()
+    depth = DepthMetrics() if net.depth is not None else None
+    parts, truth = [], []
     for a in range(0, len(ks), batch):
         b = samples.get(ks[a:a + batch])
         with autocast(device, bf16):
-            depths, _, _ = net(normalise01(to_input(b.rgb, device)))
-        m.update(finest(depths, samples.size).cpu(), torch.from_numpy(b.depth))
+            depths, _, levels = net(normalise01(to_input(b.rgb, device)))
+            heads = net.centres(levels[-1]) if net.centres is not None else None
+        if depth is not None:
+            depth.update(finest(depths, samples.size).cpu(), torch.from_numpy(b.depth))
+        if heads is not None:
+            parts.append([x.cpu().numpy() for x in decode_centres(*heads)])
+            truth += b.objects
     net.train()
-    return m.compute()
+    result = {}
+    if depth is not None:
+        result["depth"] = depth.compute()
+    if parts:
+        result["centres"] = detection_map(truth, *(np.concatenate(p) for p in zip(*parts)))
+    return result
 
 
 @torch.no_grad()
@@ -214,24 +231,6 @@ def predict_states(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarra
         depths, _, _ = net(normalise01(to_input(b.rgb, device)))
     net.train()
     return b.rgb, b.depth, finest(depths, samples.size).cpu().numpy()
-
-
-@torch.no_grad()
-def centre_map(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device, bf16: str,
-               batch: int = 32) -> dict:
-    """COCO mAP of the object-centre head's own detections (:func:`~.centres.decode_centres`) on samples
-    ``ks`` (cached states: ``samples`` made with ``objects``): how well layer4 holds the boxes."""
-    net.eval()
-    parts, truth = [], []
-    for a in range(0, len(ks), batch):
-        b = samples.get(ks[a:a + batch])
-        with autocast(device, bf16):
-            _, _, levels = net(normalise01(to_input(b.rgb, device)))
-            heads = net.centres(levels[-1])
-        parts.append([x.cpu().numpy() for x in decode_centres(*heads)])
-        truth += b.objects
-    net.train()
-    return detection_map(truth, *(np.concatenate(p) for p in zip(*parts)))
 
 
 @torch.no_grad()
@@ -321,15 +320,8 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if args.backbone_weights and net.encoder is not None:
             load_backbone_weights(net.encoder, args.backbone_weights)
         if args.depth_weights:
-            start = load_checkpoint(args.depth_weights, arch_defaults=PerceptionNet.ARCH_ADDED)
-            if {**start["arch"], "centres": net.arch["centres"]} != net.arch:
-                raise CheckpointError(args.depth_weights, f"made for architecture {start['arch']}, expected {net.arch}")
-            # the centre head is the one part that may differ: one it lacks starts fresh, one it has is dropped
-            state = {k: v for k, v in start["state"].items() if not k.startswith("centres.")}
-            missing, unexpected = net.load_state_dict(state, strict=False)
-            if unexpected or any(not k.startswith("centres.") for k in missing):
-                raise CheckpointError(args.depth_weights, f"its weights do not fit (missing {missing[:4]}, "
-                                                          f"unexpected {unexpected[:4]})")
+            # the centre head may differ: one the checkpoint lacks starts fresh, one it has is dropped
+            load_start_weights(args.depth_weights, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres"})
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views}, indent=1))
 
     train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer,
@@ -408,12 +400,12 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
 
 def _validate(net: PerceptionNet, val: PerceptionSamples, ks: np.ndarray, device: torch.device,
               args: PretrainArgs) -> dict[str, float]:
+    scores = evaluate(net, val, ks, device, args.bf16) if net.depth is not None or net.centres is not None else {}
     centres = {}
-    if net.centres is not None:  # logged, not selected on: the run stays a depth (or presence) run
-        m = centre_map(net, val, ks, device, args.bf16)
-        centres = {"centre_mAP": m["mAP"], "centre_AP50": m["AP50"]}
-    if net.depth is not None:
-        return {**evaluate_depth(net, val, ks, device, args.bf16), **centres}
+    if "centres" in scores:  # logged, not selected on: the run stays a depth (or presence) run
+        centres = {"centre_mAP": scores["centres"]["mAP"], "centre_AP50": scores["centres"]["AP50"]}
+    if "depth" in scores:
+        return {**scores["depth"], **centres}
     _, probs, labels = pooled_features(net, val, ks, device, args.bf16)
     from sklearn.metrics import average_precision_score
 
@@ -437,8 +429,8 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
                     "test_states": len(ks_test), "weights_hash": weights_hash(ck["state"]),
                     "threads": torch.get_num_threads(), "device": str(device), "bf16": args.bf16,
                     "bf16_used": bf16_used(device, args.bf16)}
+    result.update(evaluate(net, test, ks_test, device, args.bf16))  # depth and centres, in one pass
     if net.depth is not None:
-        result["depth"] = evaluate_depth(net, test, ks_test, device, args.bf16)
         shown = ks_test[np.linspace(0, len(ks_test) - 1, min(4, len(ks_test))).astype(int)]
         depth_figure(*predict_states(net, test, shown, device, args.bf16), out / "depth_examples.png",
                      f"{args.model} on {preset.name} test rooms (step {ck['step']}, AbsRel "
@@ -449,8 +441,6 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
     if net.presence is not None:
         ks_probe = fixed_sample(len(train), args.probe_states, args.seed + 4)
         result["backbone"] = backbone_probes(net, train, test, ks_probe, ks_test, device, args.bf16)
-    if net.centres is not None:
-        result["centres"] = centre_map(net, test, ks_test, device, args.bf16)
     test.close()
     (out / "metrics.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
