@@ -320,7 +320,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if args.backbone_weights and net.encoder is not None:
             load_backbone_weights(net.encoder, args.backbone_weights)
         if args.depth_weights:
-            # the centre head may differ: one the checkpoint lacks starts fresh, one it has is dropped
+            # the centre head may differ: one the checkpoint lacks starts fresh, one the run lacks is dropped
             load_start_weights(args.depth_weights, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres"})
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views}, indent=1))
 
