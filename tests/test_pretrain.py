@@ -238,3 +238,10 @@ def test_bf16_auto_follows_the_hardware(monkeypatch):
             assert not torch.is_autocast_enabled("cpu")
     with pytest.raises(ValueError, match="bf16 'yes'"):
         pt.autocast(cpu, "yes")
+
+
+def test_a_backbone_without_the_centre_head_has_nothing_to_evaluate():
+    from agents.perception.train import PerceptionNet, evaluate
+
+    # no depth decoder and no centre head: no pass over the states (they are not even read)
+    assert evaluate(PerceptionNet("backbone"), None, np.arange(4), torch.device("cpu"), "off") == {}

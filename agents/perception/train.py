@@ -199,6 +199,8 @@ def evaluate(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, dev
         ``centres``: COCO mAP of the object-centre head's own detections (:func:`~.centres.decode_centres`),
         how well layer4 holds the boxes, when it has that head (``samples`` made with ``objects``).
     """
+    if net.depth is None and net.centres is None:
+        return {}  # nothing to score: no pass
     net.eval()
     depth = DepthMetrics() if net.depth is not None else None
     parts, truth = [], []
@@ -400,7 +402,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
 
 def _validate(net: PerceptionNet, val: PerceptionSamples, ks: np.ndarray, device: torch.device,
               args: PretrainArgs) -> dict[str, float]:
-    scores = evaluate(net, val, ks, device, args.bf16) if net.depth is not None or net.centres is not None else {}
+    scores = evaluate(net, val, ks, device, args.bf16)
     centres = {}
     if "centres" in scores:  # logged, not selected on: the run stays a depth (or presence) run
         centres = {"centre_mAP": scores["centres"]["mAP"], "centre_AP50": scores["centres"]["AP50"]}
