@@ -39,3 +39,29 @@ def checkout_commit() -> str | None:
     except (OSError, subprocess.SubprocessError):
         return None
     return head + ("+dirty" if dirty else "")
+
+
+SPEED_FLAGS = ("avx2", "avx512f", "avx512_bf16", "amx_tile", "amx_bf16")  # what sets the matrix-product rate
+
+
+def machine() -> dict[str, object]:
+    """The CPU model, its flags among :data:`SPEED_FLAGS` and the core count: what a timing or a training ran on."""
+    cpu, flags = "unknown CPU", set()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name") and cpu == "unknown CPU":
+                cpu = line.split(":", 1)[1].strip()
+            elif line.startswith("flags") and not flags:
+                flags = set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return {"cpu": cpu, "flags": [f for f in SPEED_FLAGS if f in flags], "cores": len(os.sched_getaffinity(0))}
+
+
+def code_version() -> dict[str, object]:
+    """``commit`` (sha or None), ``dirty`` (bool or None) and ``machine``: what a run's config records, so that
+    ``acrg-bench zoo add`` can copy where its weights came from."""
+    found = checkout_commit()
+    commit = {"commit": None, "dirty": None} if found is None else \
+        {"commit": found.removesuffix("+dirty"), "dirty": found.endswith("+dirty")}
+    return {**commit, "machine": machine()}

@@ -37,6 +37,7 @@ from torch import nn
 from tqdm import tqdm
 
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from agents.config import EXTRA_VIEWS, PRETRAIN_BUDGET, PretrainArgs
 from agents.perception.backbone import (
@@ -324,7 +325,8 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if args.depth_weights:
             # the centre head may differ: one the checkpoint lacks starts fresh, one the run lacks is dropped
             load_start_weights(args.depth_weights, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres"})
-    atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views}, indent=1))
+    atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views,
+                                                  **code_version()}, indent=1))
 
     train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer,
                               objects=net.centres is not None)

@@ -43,6 +43,7 @@ from tqdm import tqdm
 
 from acrg_bullet.data.parallel import import_ray
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
@@ -280,7 +281,8 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
         log.info("resumed %s: stage %s, %d episodes", last, st.stage, st.counters.episodes)
     out.mkdir(parents=True, exist_ok=True)
     config = {**asdict(args), "variant": variant, "imitation": mode, "train_rooms": list(envs.base.rooms),
-              "val_episodes": validate.episodes, "features_digest": digest, "device": str(device)}
+              "val_episodes": validate.episodes, "features_digest": digest, "device": str(device),
+              **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
     t_call, wall0 = time.perf_counter(), st.counters.wall
 
