@@ -9,7 +9,9 @@
 from __future__ import annotations
 
 import os
+import shlex
 import subprocess
+import sys
 from pathlib import Path
 
 CHECKOUT = Path(__file__).resolve().parents[2]  # the repository root when not installed from a wheel
@@ -59,9 +61,10 @@ def machine() -> dict[str, object]:
 
 
 def code_version() -> dict[str, object]:
-    """``commit`` (sha or None), ``dirty`` (bool or None) and ``machine``: what a run's config records, so that
-    ``acrg-bench zoo add`` can copy where its weights came from."""
+    """``commit`` (sha or None), ``dirty`` (bool or None), ``command`` (this process's command line) and
+    ``machine``: what a run's config records, so that ``acrg-bench zoo add`` can copy where its weights came from."""
     found = checkout_commit()
     commit = {"commit": None, "dirty": None} if found is None else \
         {"commit": found.removesuffix("+dirty"), "dirty": found.endswith("+dirty")}
-    return {**commit, "machine": machine()}
+    command = shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]]) if sys.argv and sys.argv[0] else None
+    return {**commit, "command": command, "machine": machine()}
