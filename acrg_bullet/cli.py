@@ -150,8 +150,15 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
     from acrg_bullet.data.dataset import preset_root
     from acrg_bullet.data.presets import get_preset
-    from acrg_bullet.data.verify import repair, verify_preset
+    from acrg_bullet.data.verify import repair, verify_preset, verify_zoo
 
+    zoo = verify_zoo(args.weights_dir)
+    for f in zoo:
+        print(f.line())
+    zoo_bad = [f for f in zoo if not f.ok]
+    print(f"verify: zoo {len(zoo) - len(zoo_bad)} entries ok, {len(zoo_bad)} with problems")
+    if args.zoo_only:
+        return 1 if zoo_bad else 0
     preset = get_preset(args.preset)
     kw = dict(override=args.data_dir, scenes_dir=args.scenes_dir, assets_dir=args.assets_dir,
               episodes_dir=args.episodes_dir)
@@ -165,7 +172,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     root = preset_root(preset, args.data_dir)
     print(f"verify: {len(findings) - len(bad)} files ok, {len(bad)} with problems, in {root}"
           + ("" if not bad or args.repair else "; `acrg-bench verify --repair` rebuilds them"))
-    return 1 if bad else 0
+    return 1 if bad or zoo_bad else 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -210,6 +217,10 @@ def build_parser() -> argparse.ArgumentParser:
     add_preset_option(p)
     p.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
     p.add_argument("--repair", action="store_true", help="rebuild the damaged or stale caches and episode files")
+    p.add_argument("--zoo-only", action="store_true", help="check only the model zoo (weights/: files, sha256, "
+                                                           "dependencies, the data each entry was measured on)")
+    p.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or the "
+                                                       "repository's weights/)")
     p.add_argument("--workers", type=int, default=1, help="parallel rebuilds with --repair (default: %(default)s)")
     p.add_argument("--renderer", default=None, choices=["auto", "egl", "tiny"],
                    help="rendering backend of --repair (default: $ACRG_RENDERER or auto)")

@@ -68,6 +68,22 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _command(sub, "demo", "what `make demo` runs: build the mini preset, pretrain perception, write the features, "
                           "train every method and compare them, all on a demo budget (about an hour on 2 cores)",
              DemoArgs, _cmd_demo)
+    p = sub.add_parser("zoo", help="the model zoo in weights/: list its entries, or add a run's best weights as a "
+                                   "new version (measured again with the stored weights, refused if worse on val)")
+    zoo = p.add_subparsers(dest="zoo_command", required=True, metavar="ZOO_COMMAND")
+    z = zoo.add_parser("list", help="every entry: version (* current), kind, size, cumulative steps, val and test")
+    z.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or weights/)")
+    z.set_defaults(fn=_cmd_zoo_list)
+    z = zoo.add_parser("add", help="export RUN's best.pt (a `pretrain depth` or `train` run) as the next version of "
+                                   "NAME; compared with the current version on val only")
+    z.add_argument("run", help="the run folder (holds best.pt and config.json)")
+    z.add_argument("--name", required=True, help="the zoo name, e.g. sarpn-mini, acrg-mini")
+    z.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
+    z.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or weights/)")
+    z.add_argument("--allow-dirty", action="store_true", help="accept a run trained from a dirty tree (recorded)")
+    z.add_argument("--threads", type=int, default=1, help="torch CPU threads of the measurement")
+    z.set_defaults(fn=_cmd_zoo_add)
+
     p = _command(sub, "curves", "learning curves of training runs (val and training success and episode length "
                                 "against episodes and wall time), all runs on one PNG", None, _cmd_curves)
     p.add_argument("runs", nargs="+", help="run folders of `acrg-bench train` (each with its log.csv)")
@@ -169,6 +185,22 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         return 0
     print((Path(result["out"]) / "compare.md").read_text())
     print(f"wrote {result['out']}/compare.json, compare.md and the figures")
+    return 0
+
+
+def _cmd_zoo_list(args: argparse.Namespace) -> int:
+    from agents.zoo import list_rows
+
+    print("\n".join(list_rows(args.weights_dir)))
+    return 0
+
+
+def _cmd_zoo_add(args: argparse.Namespace) -> int:
+    from agents.zoo import add, list_rows
+
+    entry = add(args.run, args.name, args.data_dir, args.weights_dir, args.allow_dirty, args.threads)
+    print(json.dumps({"added": entry.ref, "file": str(entry.path), "metrics": entry.record["metrics"]}, indent=1))
+    print("\n".join(list_rows(args.weights_dir)))
     return 0
 
 

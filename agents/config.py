@@ -31,10 +31,12 @@ EXTRA_VIEWS = {"tiny": 4, "demo": 400, "mini": 400, "mini-wide": 400, "paper": 1
 BF16_HELP = "bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off"
 
 
-def _help(text: str, default: Any = dataclasses.MISSING) -> Any:
+def _help(text: str, default: Any = dataclasses.MISSING, flag: str | None = None) -> Any:
+    """A field with its help text; ``flag`` names its option when the field's name cannot (``--continue``)."""
+    meta = {"help": text, **({"flag": flag} if flag else {})}
     if isinstance(default, list):  # a mutable default: each instance gets its own copy
-        return field(default_factory=lambda: list(default), metadata={"help": text})
-    return field(default=default, metadata={"help": text})
+        return field(default_factory=lambda: list(default), metadata=meta)
+    return field(default=default, metadata=meta)
 
 
 def _detector(text: str) -> Any:
@@ -59,7 +61,14 @@ class PretrainArgs:
     out: str | None = _help("run folder (default: <data>/<preset>/perception/<model>)", None)
     encoder: str = _help("ResNet encoder: resnet18, resnet34 or resnet50", "resnet18")
     backbone_weights: str | None = _help("torchvision ResNet state dict to start the encoder from", None)
-    depth_weights: str | None = _help("one of our SARPN checkpoints to start from", None)
+    depth_weights: str | None = _help("one of our SARPN checkpoints, or a zoo name, to start from (a fresh count)",
+                                      None)
+    continue_from: str | None = _help("continue a zoo backbone, e.g. zoo:sarpn-mini: its weights, a fresh optimiser, "
+                                      "and the step count carried on (zoo add records the sum); the rate starts at "
+                                      "--continue-lr with no warm-up and is cut by 10 at --lr-cut-at (0.8 if 0)",
+                                      None, flag="--continue")
+    continue_lr: float = _help("a continued run's starting rate: a third of a scratch run's, so that each "
+                               "continuation refines instead of re-running the high-rate phase", 1e-4)
     steps: int | None = _help("optimiser steps (default: the preset's budget, PRETRAIN_BUDGET)", None)
     batch_size: int = _help("images per step", 16)
     lr: float = _help("Adam learning rate (3e-4 from scratch; SARPN's release used 1e-4 on an ImageNet encoder)", 3e-4)
@@ -160,7 +169,8 @@ class FeaturesArgs:
 
     preset: str = _help("preset whose rooms (all splits) get features", "mini")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
-    checkpoint: str | None = _help("SARPN checkpoint (default: <data>/<preset>/perception/sarpn/best.pt)", None)
+    checkpoint: str | None = _help("SARPN checkpoint: a run's best.pt or a zoo name, e.g. zoo:sarpn-mini (default: "
+                                   "<data>/<preset>/perception/sarpn/best.pt)", None)
     backbone_weights: str | None = _help("torchvision ResNet18 state dict used as the backbone instead of "
                                          "the checkpoint's encoder", None)
     detector: str = _help("oracle, oracle-noisy or detr (the learned detector of `pretrain detector`); several, "
@@ -180,7 +190,9 @@ class FeaturesArgs:
     layer3_map: bool = _help("also store the backbone's layer3 map, 256 x 14 x 14 (100 KB a state), which "
                              "`pretrain detector --map layer3` reads", False)
     device: str = _help("auto, cpu or cuda", "auto")
-    bf16: str = _help(BF16_HELP, "auto")
+    bf16: str = _help("bf16 autocast of the encoder: off (the default: float32, so that every machine builds the "
+                      "same store from the same zoo weights), on, or auto (on where bf16 is native); the store's "
+                      "stamp names the precision", "off")
     threads: int = _help("torch CPU threads (0: one per core; with several workers or Ray: per room, 0 is 1)", 0)
     workers: int = _help("rooms written at once: local processes, or the local Ray instance's CPUs (1: this "
                          "process, one batched pass over the rooms in turn)", 1)
@@ -435,7 +447,7 @@ def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...
     for f in dataclasses.fields(cls):
         if f.name in exclude:
             continue
-        name = "--" + f.name.replace("_", "-")
+        name = f.metadata.get("flag") or "--" + f.name.replace("_", "-")
         default = f.default_factory() if f.default is dataclasses.MISSING and \
             f.default_factory is not dataclasses.MISSING else f.default
         text = f.metadata.get("help", "")
@@ -449,7 +461,7 @@ def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...
         else:
             typ = int if kind.startswith("int") else float if kind.startswith("float") else str
             shown = "" if default is None else f" (default: {default})"
-            p.add_argument(name, type=typ, default=default, help=text + shown)
+            p.add_argument(name, type=typ, default=default, help=text + shown, dest=f.name)
     return p
 
 

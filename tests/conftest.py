@@ -97,3 +97,17 @@ def tiny_store(tiny_data):
     torch.set_num_threads(1)
     write_synthetic_store(tiny_data)
     return tiny_data
+
+
+@pytest.fixture(scope="session")
+def perception_run(tiny_data, tmp_path_factory):
+    """SARPN trained for a few steps on tiny (``tests/runs.py``): (data, run folder, metrics)."""
+    import torch
+
+    from agents.perception.train import pretrain
+    from tests.runs import pretrain_args
+
+    torch.set_num_threads(1)
+    out = tmp_path_factory.mktemp("perception") / "sarpn"
+    result = pretrain(pretrain_args(tiny_data, out), progress=False)
+    return tiny_data, out, result

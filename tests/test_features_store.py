@@ -233,7 +233,7 @@ def test_damage_is_found_by_verify_true(data):
     raw = bytearray(path.read_bytes())
     raw[-7] ^= 0x01
     path.write_bytes(bytes(raw))
-    FeatureStore(folder)  # digests are not read on a plain open
+    FeatureStore(folder, verify=False)  # digests are not read when told not to
     with pytest.raises(FeatureStoreError, match="checksum mismatch in detr.rows.npy"):
         FeatureStore(folder, verify=True)
     os.truncate(folder / "feat.npy", 1000)

@@ -15,25 +15,8 @@ import pytest
 import torch
 
 from agents.config import PretrainArgs
-
-STEPS = 4
-
-
-def _args(root, out, **kw) -> PretrainArgs:
-    base = dict(preset="tiny", data_dir=str(root), out=str(out), steps=STEPS, batch_size=2, extra_views=2,
-                views_renderer="tiny", val_every=2, val_states=4, test_states=6, probe_states=24, log_every=1,
-                threads=1, seed=3)
-    return PretrainArgs(**{**base, **kw})
-
-
-@pytest.fixture(scope="session")
-def perception_run(tiny_data, tmp_path_factory):
-    from agents.perception.train import pretrain
-
-    torch.set_num_threads(1)
-    out = tmp_path_factory.mktemp("perception") / "sarpn"
-    result = pretrain(_args(tiny_data, out), progress=False)
-    return tiny_data, out, result
+from tests.runs import STEPS
+from tests.runs import pretrain_args as _args
 
 
 def test_pretrain_writes_its_run_folder(perception_run):

@@ -17,10 +17,13 @@ models: it holds arrays, each one of two kinds (:class:`FeatureSpec`):
 was made from, e.g. the room cache's :attr:`~acrg_bullet.data.cache.RoomCache.content_stamp`, a
 checkpoint's hash, the detector's settings: content, never the storage layout), one entry per
 array and the SHA-256 of every ``.npy`` file. :class:`FeatureStore` refuses a missing, incomplete or
-other-format store, and stamps other than the expected ones, with a :class:`FeatureStoreError`
-naming the file and what differs; digests are checked on request (``verify=True``, what
-``acrg-bench verify`` does), not on every open. Arrays are opened with ``np.load(mmap_mode="r")``,
-so the processes of a vector env share one copy in the page cache.
+other-format store, stamps other than the expected ones and a file whose SHA-256 is not the one in
+``meta.json``, with a :class:`FeatureStoreError` naming the file and what differs. A file is hashed
+once per process and version (:func:`verified_digest` remembers its digest by path, inode, size,
+mtime and ctime), so reopening a store (another env in the same process) reads nothing again;
+``verify=True`` (what ``acrg-bench verify`` does) hashes every file again, ``verify=False`` not at all.
+Arrays are opened with ``np.load(mmap_mode="r")``, so the processes of a vector env share one copy in
+the page cache.
 
 :class:`FeatureWriter` writes ``<Room>.part/`` block by block and resumes a killed job from the
 blocks done; :meth:`FeatureWriter.finish` checksums the files, writes ``meta.json`` and swaps the
@@ -210,9 +213,37 @@ def store_stamp(preset_root: str | os.PathLike, store: str) -> str:
 
 
 def file_digest(path: Path) -> str:
-    """SHA-256 of a file's bytes (hex)."""
+    """SHA-256 of a file's bytes (hex), read in chunks."""
     with open(path, "rb") as f:
         return hashlib.file_digest(f, "sha256").hexdigest()
+
+
+_DIGESTS: dict[Path, tuple[tuple[int, ...], str]] = {}  # resolved path -> (its version, its SHA-256)
+
+
+def _version(path: Path) -> tuple[int, ...]:
+    """What changes when a file is rewritten, replaced or touched: inode, size, mtime and ctime."""
+    st = path.stat()
+    return st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns
+
+
+def verified_digest(path: Path, force: bool = False) -> str:
+    """:func:`file_digest`, remembered for this process until the file changes (``force``: hash it again).
+
+    Raises:
+        OSError: the file is missing or cannot be read.
+    """
+    key = path.resolve()
+    version = _version(key)
+    seen = _DIGESTS.get(key)
+    if seen is not None and seen[0] == version and not force:
+        return seen[1]
+    digest = file_digest(key)
+    if _version(key) == version:  # not remembered if the file changed while it was read
+        _DIGESTS[key] = (version, digest)
+    else:
+        _DIGESTS.pop(key, None)
+    return digest
 
 
 def _save_npy(path: Path, arrays: Mapping[str, np.ndarray] | np.ndarray) -> None:
@@ -588,15 +619,18 @@ class FeatureStore:
     Args:
         folder: ``store_folder(preset_root, store, room)``.
         expect: stamps the store must carry with these values (others are not checked).
-        verify: check the SHA-256 of every file first (reads them whole: for ``acrg-bench verify``).
+        verify: ``None``: check every file's SHA-256 once per process and file version (see
+            :func:`verified_digest`); ``True``: hash every file again first, all problems in one error
+            (``acrg-bench verify``); ``False``: do not read the digests.
 
     Raises:
         FeatureStoreError: no store, an incomplete one or one of another format; a stamp that
-            differs from ``expect``; a file missing, truncated, of another shape or (with
-            ``verify``) whose digest differs; offsets or slots that are inconsistent.
+            differs from ``expect``; a file missing, truncated, of another shape or whose digest
+            differs; offsets or slots that are inconsistent.
     """
 
-    def __init__(self, folder: str | os.PathLike, expect: Mapping[str, str] | None = None, verify: bool = False):
+    def __init__(self, folder: str | os.PathLike, expect: Mapping[str, str] | None = None,
+                 verify: bool | None = None):
         self.folder = Path(folder)
         self.meta_path = self.folder / META
         meta = self._read_meta()
@@ -620,6 +654,12 @@ class FeatureStore:
         self._arrays: dict[str, tuple] = {}
         for spec in self.specs.values():
             self._open(spec)
+        if verify is None:  # after the opens: a missing or truncated file is named as such, not as a mismatch
+            try:
+                self._check_digests()
+            except FeatureStoreError:
+                self.close()
+                raise
 
     def _read_meta(self) -> dict:
         if not self.meta_path.exists():
@@ -652,9 +692,23 @@ class FeatureStore:
                 path = self.folder / f
                 if not path.exists():
                     problems.append(f"{f} is missing")
-                elif file_digest(path) != self.sha256.get(f):
+                elif verified_digest(path, force=True) != self.sha256.get(f):
                     problems.append(f"checksum mismatch in {f} (the stored data is damaged)")
         return problems
+
+    def _check_digests(self) -> None:
+        """Every file's SHA-256 (:func:`verified_digest`, remembered) against ``meta.json``; a mismatch raises."""
+        for spec in self.specs.values():
+            for f in spec.files:
+                path = self.folder / f
+                try:
+                    have = verified_digest(path)
+                except OSError as err:
+                    raise FeatureStoreError(path, f"cannot be read ({err})") from err
+                want = self.sha256.get(f)
+                if have != want:
+                    raise FeatureStoreError(path, f"checksum mismatch: SHA-256 {_short(have)}, meta.json says "
+                                                  f"{_short(want)} (the stored data is damaged)")
 
     def _load(self, spec: FeatureSpec, file: str, dtype: str, shape: tuple[int | None, ...],
               mmap: bool = True) -> np.ndarray:

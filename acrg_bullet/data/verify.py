@@ -42,6 +42,7 @@ from acrg_bullet.data.episodes import (
 )
 from acrg_bullet.data.features import FeatureStore, FeatureStoreError, list_stores, store_folder
 from acrg_bullet.data.presets import Preset
+from acrg_bullet.data.zoo import Zoo, ZooError
 from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.spec import SpecError
 from acrg_bullet.roomspec.store import load_spec
@@ -66,6 +67,20 @@ class Finding:
         if self.ok:
             return f"ok   {self.path}" + (f" ({self.note})" if self.note else "")
         return f"BAD  {self.path}: {self.problem}" + (f"; {self.remedy}" if self.remedy else "")
+
+
+def verify_zoo(weights_dir: str | Path | None = None) -> list[Finding]:
+    """One :class:`Finding` per zoo entry (file, sha256, the entries it depends on, the data it was measured
+    on), plus one for the manifest's current versions and budget when they are wrong."""
+    try:
+        zoo = Zoo(weights_dir)
+    except ZooError as err:
+        return [Finding(err.path, False, err.problem, err.remedy)]
+    out = []
+    for key, problem in zoo.problems():
+        path = zoo.root / f"{key}.safetensors" if key in zoo.manifest["entries"] else zoo.path
+        out.append(Finding(path, problem is None, problem or "", note="" if problem else f"zoo:{key}"))
+    return out
 
 
 def _listed(problems: list[str]) -> str:

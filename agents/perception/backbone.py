@@ -224,7 +224,11 @@ def load_backbone_weights(model: ResNet, path: str | Path) -> None:
             break
     if not isinstance(obj, dict) or not all(isinstance(v, Tensor) for v in obj.values()):
         raise ValueError(f"backbone weights {path}: expected a state dict of tensors, got {type(obj).__name__}")
-    state = {k.removeprefix("module."): v for k, v in obj.items()}
+    load_backbone_state(model, {k.removeprefix("module."): v for k, v in obj.items()}, path)
+
+
+def load_backbone_state(model: ResNet, state: dict[str, Tensor], path: str | Path) -> None:
+    """Load torchvision-named ResNet ``state`` (from ``path``, named in errors) into ``model``, strictly."""
     expected = model.state_dict()
     missing = sorted(set(expected) - set(state))
     unexpected = sorted(set(state) - set(expected))

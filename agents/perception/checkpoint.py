@@ -1,5 +1,9 @@
 """Perception checkpoints: atomic writes, refusal of other architectures or presets, a content hash.
 
+Wherever a checkpoint path is read, a zoo reference (``zoo:sarpn-mini``, ``zoo:sarpn-mini.1``) may stand
+instead: :func:`zoo_checkpoint` builds the same dict from the committed entry (weights checked by sha256,
+half precision widened to float32, ``zoo`` holding the entry).
+
 A checkpoint is a ``torch.save`` dict with ``kind`` (:data:`KIND`), ``format``, ``arch`` (the
 constructor numbers: model, encoder), ``preset``, ``step``, the model ``state``, the optimiser
 state, the random states and the run's arguments. :func:`weights_hash` names the weights alone
@@ -16,10 +20,15 @@ from typing import Any
 
 import torch
 
+from acrg_bullet.data.zoo import Entry, Zoo, ZooError, is_ref
 from acrg_bullet.roomspec.io import DataFileError
+from agents.perception.backbone import load_backbone_state, load_backbone_weights
 
 KIND = "acrg-bench perception"
 FORMAT = 1
+# The layout version of each zoo method's module: bump it when a change of code makes old weights unloadable,
+# so that an old entry is refused by name instead of failing inside load_state_dict.
+ARCH_VERSIONS = {"sarpn": 1, "detr": 1, "bc": 1, "org": 1, "vtnet": 1, "acrg": 1}
 
 
 class CheckpointError(DataFileError):
@@ -37,6 +46,8 @@ def save_checkpoint(path: Path, payload: dict[str, Any], kind: str = KIND) -> No
 def read_checkpoint(path: str | os.PathLike, kind: str, missing: str) -> dict[str, Any]:
     """Read a checkpoint of ``kind``; refuse a missing (``missing`` says how to make one), unreadable,
     other-kind or other-format file. Perception and training checkpoints share this reader."""
+    if is_ref(path):
+        return zoo_checkpoint(str(path), kind)
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(path, "no such checkpoint", missing)
@@ -58,7 +69,6 @@ def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
 
     ``arch_defaults``: architecture keys added after some checkpoints were written, with the value such
     a checkpoint implies; they fill its ``arch`` before the comparison (and in the returned dict)."""
-    path = Path(path)
     ck = read_checkpoint(path, KIND, "train one with `acrg-bench pretrain depth`")
     ck["arch"] = {**(arch_defaults or {}), **ck["arch"]}
     if arch is not None and ck["arch"] != arch:
@@ -102,3 +112,43 @@ def weights_hash(state: dict[str, torch.Tensor]) -> str:
         h.update(f"{name}:{tuple(t.shape)}:{t.dtype}".encode())
         h.update(t.reshape(-1).view(torch.uint8).numpy().tobytes() if t.numel() else b"")
     return h.hexdigest()[:16]
+
+
+def zoo_state(entry: Entry) -> dict[str, torch.Tensor]:
+    """An entry's weights as tensors: floating point widened to float32, integer buffers as stored."""
+    return {k: torch.from_numpy(v.copy()).float() if v.dtype.kind == "f" else torch.from_numpy(v.copy())
+            for k, v in entry.arrays().items()}
+
+
+def zoo_checkpoint(ref: str, kind: str) -> dict[str, Any]:
+    """The checkpoint dict of zoo entry ``ref`` as :func:`read_checkpoint` returns one of ``kind``: ``arch``,
+    ``preset``, ``step`` (its cumulative steps), ``state``, and ``zoo`` (the :class:`Entry`); a navigation entry
+    adds ``args`` (its store and seed), ``counters`` and ``best`` as its record keeps them."""
+    try:
+        entry = Zoo().resolve(ref)
+    except ZooError as e:
+        raise CheckpointError(e.path, e.problem, e.remedy) from None
+    rec = entry.record
+    if rec["checkpoint_kind"] != kind:
+        raise CheckpointError(entry.path, f"zoo entry {entry.key} holds an {rec['checkpoint_kind']} network, "
+                                          f"expected an {kind} one", "pass a zoo name of the right kind")
+    want = ARCH_VERSIONS.get(rec["method"])
+    if rec["arch_version"] != want:
+        raise CheckpointError(entry.path, f"zoo entry {entry.key}: architecture version {rec['arch_version']} of "
+                                          f"{rec['method']}, this code builds version {want}",
+                              "use the acrg-bench commit that made it, or retrain and `acrg-bench zoo add` a version")
+    try:
+        state = zoo_state(entry)
+    except ZooError as e:
+        raise CheckpointError(e.path, e.problem, e.remedy) from None
+    return {"kind": kind, "format": FORMAT, "arch": dict(rec["arch"]), "preset": rec["preset"],
+            "step": rec["cumulative"].get("steps"), "state": state, "zoo": entry, **rec.get("checkpoint", {})}
+
+
+def load_encoder_weights(encoder: torch.nn.Module, source: str | os.PathLike) -> None:
+    """``--backbone-weights``: a torchvision ResNet state dict file, or the encoder of a zoo SARPN entry."""
+    if not is_ref(source):
+        return load_backbone_weights(encoder, source)
+    state = zoo_checkpoint(str(source), KIND)["state"]
+    load_backbone_state(encoder, {k.removeprefix("encoder."): v for k, v in state.items() if k.startswith("encoder.")},
+                        source)

@@ -37,9 +37,10 @@ from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.features import FeatureSpec, FeatureWriter, features_root
 from acrg_bullet.data.parallel import Backend, map_rooms
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.data.zoo import is_ref
 from agents.config import FeaturesArgs
-from agents.perception.backbone import load_backbone_weights, normalise01
-from agents.perception.checkpoint import load_checkpoint, weights_hash
+from agents.perception.backbone import normalise01
+from agents.perception.checkpoint import load_checkpoint, load_encoder_weights, weights_hash
 from agents.perception.detect import (
     DETR_PAD_ROW,
     MAX_DETR_ROWS,
@@ -52,7 +53,7 @@ from agents.perception.detect import (
 )
 from agents.perception.detr_train import load_detector
 from agents.perception.learned import DETRDetector
-from agents.perception.train import PerceptionNet, autocast, pick_device, set_threads, to_input
+from agents.perception.train import PerceptionNet, autocast, bf16_used, pick_device, set_threads, to_input
 
 log = logging.getLogger(__name__)
 FEATURES_FORMAT = 1
@@ -105,8 +106,9 @@ def detectors_for(args: FeaturesArgs, root: Path) -> list[tuple[Detector, Path]]
             for n, s in zip(names, stores)]
 
 
-def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
-    """The SARPN network of a ``pretrain depth`` checkpoint, and the hash naming its weights."""
+def load_perception(path: Path | str, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
+    """The SARPN network of a ``pretrain depth`` checkpoint or zoo entry (``zoo:sarpn-mini``), and the hash
+    naming its weights (a zoo entry's: of its float16 values widened to float32, the same on every machine)."""
     ck = load_checkpoint(path, arch_defaults=PerceptionNet.ARCH_ADDED)
     if ck["arch"]["model"] != "sarpn":
         raise ValueError(f"{path}: a {ck['arch']['model']!r} checkpoint; features need a sarpn one "
@@ -114,15 +116,17 @@ def load_perception(path: Path, backbone_weights: str | None = None) -> tuple[Pe
     net = PerceptionNet("sarpn", ck["arch"]["encoder"], ck["arch"]["centres"])
     net.load_state_dict(ck["state"])
     if backbone_weights:
-        load_backbone_weights(net.encoder, backbone_weights)
+        load_encoder_weights(net.encoder, backbone_weights)
     return net.eval(), weights_hash(net.state_dict())
 
 
 def room_stamps(cache: RoomCache, weights: str, detector: Detector, depth_map: bool,
-                depth_scales: int, layer3_map: bool = False) -> dict[str, str]:
+                depth_scales: int, layer3_map: bool = False, precision: str = "fp32") -> dict[str, str]:
+    """What a room of a store is made from: the backbone weights, detector, cache, options and the encoder's
+    ``precision`` (``fp32`` or ``bf16``: a store is the same on two machines only at the same precision)."""
     stamps = {"features_format": str(FEATURES_FORMAT), "checkpoint": weights, "detector": detector.name,
               "detector_settings": json.dumps(detector.settings(), sort_keys=True), "cache": cache.content_stamp,
-              "depth_map": str(depth_map), "depth_scales": str(depth_scales)}
+              "depth_map": str(depth_map), "depth_scales": str(depth_scales), "precision": precision}
     if layer3_map:  # only then: the stores written before the option keep their stamps
         stamps["layer3_map"] = "True"
     return stamps
@@ -149,8 +153,9 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, outputs: li
                  bar: tqdm | None = None, layer3_map: bool = False) -> int:
     """Write one room into the store folder of each (detector, folder) in ``outputs``, resuming partial ones;
     one encoder pass over the states any of them lacks. Returns the states encoded now."""
+    precision = "bf16" if bf16_used(device, bf16) else "fp32"
     writers = [(d, FeatureWriter(folder, cache.graph.n_states, store_specs(depth_map, layer3_map),
-                                 room_stamps(cache, weights, d, depth_map, depth_scales, layer3_map)))
+                                 room_stamps(cache, weights, d, depth_map, depth_scales, layer3_map, precision)))
                for d, folder in outputs]
     pending = [set(w.pending()) for _, w in writers]
     todo = np.array(sorted(set().union(*pending)), dtype=np.int64)
@@ -197,7 +202,8 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
     preset = get_preset(args.preset)
     root = data_dir(args.data_dir) / preset.name
     backend = Backend(args.backend, args.workers, args.ray_address)
-    ck = Path(args.checkpoint) if args.checkpoint else root / "perception" / "sarpn" / "best.pt"
+    ck = args.checkpoint if is_ref(args.checkpoint) else \
+        Path(args.checkpoint) if args.checkpoint else root / "perception" / "sarpn" / "best.pt"
     rooms = args.rooms or list(preset.rooms)
     unknown = [r for r in rooms if r not in preset.rooms]
     if unknown:
@@ -215,7 +221,7 @@ def extract(args: FeaturesArgs, progress: bool = True) -> dict:
         # states, Bathroom_02: 912); the cache file's size stands in for its state count
         sizes = {r: cache_path(root, r).stat().st_size if cache_path(root, r).exists() else 0 for r in rooms}
         by_size = sorted(rooms, key=lambda r: -sizes[r])
-        jobs = [(args, str(root), str(ck), room) for room in by_size]
+        jobs = [(args, str(root), ck if is_ref(ck) else str(ck), room) for room in by_size]
         for r in map_rooms(_extract_job, jobs, backend, cpus_per_job=max(args.threads, 1)):
             done, total, weights = done + r["computed"], total + r["states"], r["weights"]
             bar.set_postfix_str(f"{r['room']}: {r['computed']} states")
@@ -255,7 +261,7 @@ def _extract_job(job: tuple[FeaturesArgs, str, str, str]) -> dict:
     args, root, ck, room = job
     set_threads(max(args.threads, 1))  # a job's share of the cores, not all of them
     device = pick_device(args.device)
-    net, weights = load_perception(Path(ck), args.backbone_weights)
+    net, weights = load_perception(ck, args.backbone_weights)
     net.to(device, memory_format=torch.channels_last)
     cache = RoomCache(cache_path(Path(root), room))
     try:

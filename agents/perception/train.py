@@ -27,7 +27,7 @@ import logging
 import math
 import os
 import time
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -37,20 +37,26 @@ from torch import nn
 from tqdm import tqdm
 
 from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.data.zoo import Zoo
 from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from agents.config import EXTRA_VIEWS, PRETRAIN_BUDGET, PretrainArgs
 from agents.perception.backbone import (
     PresenceHead,
     ResNet,
-    load_backbone_weights,
     normalise01,
     resnet18,
     resnet34,
     resnet50,
 )
 from agents.perception.centres import CentreHead, centre_loss, centre_targets, decode_centres
-from agents.perception.checkpoint import load_checkpoint, load_start_weights, save_checkpoint, weights_hash
+from agents.perception.checkpoint import (
+    load_checkpoint,
+    load_encoder_weights,
+    load_start_weights,
+    save_checkpoint,
+    weights_hash,
+)
 from agents.perception.coco import detection_map
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth, SmallDepthNet
@@ -189,6 +195,32 @@ def lr_at(step: int, args: PretrainArgs, steps: int) -> float:
     return args.lr * 0.1**k
 
 
+def schedule_args(args: PretrainArgs) -> PretrainArgs:
+    """The arguments :func:`lr_at` runs on: a continued run (``--continue``) starts at ``continue_lr`` and makes
+    one cut by 10 at ``lr_cut_at`` (0.8 when that is 0), so that repeated continuations never rerun the high rate."""
+    if not args.continue_from:
+        return args
+    return replace(args, lr=args.continue_lr, lr_cut_at=args.lr_cut_at or 0.8)
+
+
+def schedule(args: PretrainArgs) -> dict:
+    """The learning-rate schedule in words and numbers, for the run's config."""
+    a = schedule_args(args)
+    cuts = f"one cut by 10 at {a.lr_cut_at:.0%} of the steps" if a.lr_cut_at else f"{a.lr_drops} even cuts by 10"
+    return {"start": a.lr, "cuts": cuts, "warmup": None, "continued": bool(args.continue_from)}
+
+
+def continued_from(args: PretrainArgs) -> dict | None:
+    """What a ``--continue`` run starts from: the entry, its sha256 and its cumulative count (None from scratch)."""
+    if not args.continue_from:
+        return None
+    if args.depth_weights:
+        raise ValueError("pass --continue or --depth-weights, not both: --continue carries the zoo entry's count, "
+                         "--depth-weights starts a fresh one")
+    entry = Zoo().resolve(args.continue_from)
+    return {"entry": entry.key, "sha256": entry.record["sha256"], "cumulative": dict(entry.record["cumulative"])}
+
+
 # --- evaluation ------------------------------------------------------------------------------------
 @torch.no_grad()
 def evaluate(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device,
@@ -321,11 +353,13 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         log.info("resumed %s at step %d", last, step)
     else:
         if args.backbone_weights and net.encoder is not None:
-            load_backbone_weights(net.encoder, args.backbone_weights)
-        if args.depth_weights:
-            # the centre head may differ: one the checkpoint lacks starts fresh, one the run lacks is dropped
-            load_start_weights(args.depth_weights, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres"})
+            load_encoder_weights(net.encoder, args.backbone_weights)
+        for start in (args.depth_weights, args.continue_from):
+            if start:  # the centre head may differ: one the start lacks starts fresh, one the run lacks is dropped
+                load_start_weights(start, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres"})
+    continued = continued_from(args)
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views,
+                                                  "continued_from": continued, "lr_schedule": schedule(args),
                                                   **code_version()}, indent=1))
 
     train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer,
@@ -345,7 +379,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     t0, seen = time.perf_counter(), 0
     while step < steps:
         for g in opt.param_groups:
-            g["lr"] = lr_at(step, args, steps)
+            g["lr"] = lr_at(step, schedule_args(args), steps)
         b = train.get(rng.integers(len(train), size=args.batch_size))
         rgb01 = to_input(b.rgb, device)
         depth = torch.from_numpy(b.depth).to(device)[:, None]

@@ -1,0 +1,256 @@
+"""``acrg-bench zoo list | add``: trained weights into the committed zoo (:mod:`acrg_bullet.data.zoo`).
+
+``add RUN --name NAME`` exports a run's ``best.pt`` (a ``pretrain depth`` or a ``train`` run) as the next
+version of ``NAME``: the weights in half precision as safetensors, then measured again *with those rounded
+weights* on val and test in float32, so that the manifest's numbers are the shipped file's. The candidate
+is compared with the current version on val only (the test number is recorded, never used to choose), and
+a worse one is refused. The record copies the run's provenance (command, commit, dirty flag, machine, wall
+time), counts its steps or episodes over every continuation, and names what it depends on: for an agent,
+the backbone (and detector) entries its store was built from, the store's precision and digest; for every
+entry, the digests of the room specs, asset library and frozen episodes it was measured on.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+from safetensors.torch import save_file
+from torch import nn
+
+from acrg_bullet.data.features import META, store_folder
+from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_digests, file_sha256
+from agents.perception.checkpoint import ARCH_VERSIONS, CheckpointError, read_checkpoint, weights_hash, zoo_state
+from agents.perception.checkpoint import KIND as PERCEPTION
+from agents.train.checkpoint import KIND as NAVIGATION
+from agents.train.checkpoint import features_digest
+
+DTYPE = torch.float16  # half precision: half the bytes; the measured metrics are the rounded weights'
+
+
+# --- the file -------------------------------------------------------------------------------------------
+def export_weights(state: dict[str, torch.Tensor], path: Path, meta: dict[str, str] | None = None) -> str:
+    """Write ``state`` to ``path`` as safetensors, floating point in :data:`DTYPE`, integers as they are;
+    returns the file's SHA-256. A tensor shared under several names (SARPN's encoder is also its depth
+    network's) is stored once, the other names listed in the metadata's ``aliases``. Refuses a weight that half
+    precision cannot hold (it would become inf)."""
+    out, aliases, seen = {}, {}, {}
+    for k in sorted(state):
+        v = state[k].detach().cpu()
+        where = (v.untyped_storage().data_ptr(), v.storage_offset(), tuple(v.shape), tuple(v.stride()), v.dtype)
+        if v.numel() and where in seen:
+            aliases[k] = seen[where]
+            continue
+        seen[where] = k
+        v = v.contiguous()
+        if v.is_floating_point():
+            half = v.to(DTYPE)
+            if not torch.isfinite(half).all() and torch.isfinite(v).all():
+                raise ValueError(f"weight {k}: values beyond float16's range ({v.abs().max().item():.3g})")
+            v = half
+        out[k] = v
+    path.parent.mkdir(parents=True, exist_ok=True)
+    save_file(out, str(path), metadata={**(meta or {}), ALIASES: json.dumps(aliases, sort_keys=True)})
+    return file_sha256(path, memo=False)
+
+
+def rounded(state: dict[str, torch.Tensor], folder: Path) -> tuple[dict[str, torch.Tensor], Path, str]:
+    """``state`` through a safetensors file in ``folder`` and back: the weights exactly as the zoo serves them."""
+    path = folder / "candidate.safetensors"
+    sha = export_weights(state, path)
+    return zoo_state(Entry("candidate", {"sha256": sha}, path)), path, sha
+
+
+def n_params(module: nn.Module) -> int:
+    return sum(p.numel() for p in module.parameters())
+
+
+# --- measuring --------------------------------------------------------------------------------------------
+def measure_backbone(net: nn.Module, preset: str, data: str | None, config: dict) -> dict[str, dict]:
+    """Depth metrics of ``net`` on the run's fixed val and test states, in float32 (the same samples as
+    ``pretrain``: ``val_states`` seeded ``seed + 1``, ``test_states`` seeded ``seed + 2``)."""
+    from agents.perception.data import PerceptionSamples, fixed_sample
+    from agents.perception.train import evaluate
+
+    p, root = get_preset(preset), data_dir(data) / preset
+    out = {}
+    for split, n, seed in (("val", config["val_states"], config["seed"] + 1),
+                           ("test", config["test_states"], config["seed"] + 2)):
+        samples = PerceptionSamples(p, root, split)
+        ks = fixed_sample(len(samples), n, seed)
+        out[split] = {**evaluate(net, samples, ks, torch.device("cpu"), "off")["depth"], "states": int(len(ks))}
+        samples.close()
+    return out
+
+
+def measure_agent(ck: dict, state: dict[str, torch.Tensor], data: str | None, features: str,
+                  threads: int = 1) -> dict[str, dict]:
+    """SR and SPL of the agent with weights ``state`` on every val and test episode (argmax actions)."""
+    from agents.config import EvalArgs
+    from agents.evaluate.run import eval_agent
+
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "rounded.pt"
+        torch.save({**ck, "state": state}, path)
+        for split in ("val", "test"):
+            r = eval_agent(EvalArgs(method=ck["arch"]["method"], checkpoint=str(path), split=split,
+                                    preset=ck["preset"], data_dir=data, features=features, out=str(Path(tmp) / split),
+                                    threads=threads))
+            out[split] = {"SR": r["table"]["all"]["SR"], "SPL": r["table"]["all"]["SPL"], "episodes": r["episodes"]}
+    return out
+
+
+def score(kind: str, metrics: dict) -> float:
+    """The val number that chooses between versions, higher is better: SR, or minus AbsRel for depth."""
+    return metrics["val"]["SR"] if kind == "agent" else -metrics["val"]["AbsRel"]
+
+
+# --- what an entry depends on ---------------------------------------------------------------------------
+def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
+    """The backbone and detector entries an agent's store was built from, its precision and its digest."""
+    preset, store = ck["preset"], ck["args"]["features"]
+    root = data_dir(data) / preset
+    rooms = list(get_preset(preset).rooms)
+    stamps = {}
+    for room in rooms:
+        meta = store_folder(root, store, room) / META
+        if not meta.is_file():
+            raise ZooError(meta, f"store {store!r} has no room {room}: the zoo records what an agent was scored on",
+                           f"build it: `acrg-bench features --preset {preset} --checkpoint zoo:sarpn-{preset}`")
+        stamps[room] = json.loads(meta.read_text())["stamps"]
+    weights = {s["checkpoint"] for s in stamps.values()}
+    backbone = [e.key for e in zoo.entries() if e.record.get("weights_hash") in weights]
+    if len(weights) != 1 or not backbone:
+        raise ZooError(root / "features" / store, f"built from backbone weights {sorted(weights)}, none of them a zoo "
+                                                  "entry's", "rebuild the store from a zoo backbone "
+                                                  f"(`acrg-bench features --checkpoint zoo:sarpn-{preset}`)")
+    detector = next(iter(stamps.values()))["detector"]
+    det_entry = None
+    if detector not in ("oracle", "oracle-noisy"):
+        hashes = {json.loads(s["detector_settings"]).get("weights") for s in stamps.values()}
+        found = [e.key for e in zoo.entries() if e.record.get("weights_hash") in hashes]
+        if not found:
+            raise ZooError(root / "features" / store, f"its detector {detector!r} is not a zoo entry",
+                           "add the detector to the zoo first")
+        det_entry = found[0]
+    return {"entries": {"backbone": backbone[0], "detector": det_entry},
+            "store": {"name": store, "detector": detector, "precision": next(iter(stamps.values())).get("precision"),
+                      "digest": features_digest(root, store, rooms), "rooms": len(rooms)}}
+
+
+# --- add ------------------------------------------------------------------------------------------------
+def add(run: str | Path, name: str, data: str | None = None, root: str | Path | None = None,
+        allow_dirty: bool = False, threads: int = 1) -> Entry:
+    """Export ``run``'s ``best.pt`` as the next version of ``name``; see the module docstring.
+
+    Raises:
+        ZooError: a run from a dirty tree (unless ``allow_dirty``), a candidate worse on val than the current
+            version, a size past the budget, a store not built from a zoo backbone.
+    """
+    torch.set_num_threads(threads)
+    run = Path(run)
+    zoo = Zoo(root)
+    raw = torch.load(run / "best.pt", map_location="cpu", weights_only=False) if (run / "best.pt").is_file() else None
+    if raw is None:
+        raise CheckpointError(run / "best.pt", "no such checkpoint", "zoo add takes a run folder with its best.pt")
+    ck = read_checkpoint(run / "best.pt", raw.get("kind"), "")
+    config = json.loads((run / "config.json").read_text())
+    if config.get("dirty") and not allow_dirty:
+        raise ZooError(run / "config.json", f"trained from a dirty tree ({config.get('commit')}+dirty): not a result",
+                       "retrain from a clean commit, or pass --allow-dirty to record it as dirty")
+    kind, net = _build(ck)
+    net.load_state_dict(ck["state"])
+    version = zoo.next_version(name)
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        state, path, sha = rounded(net.state_dict(), Path(tmp))
+        net.load_state_dict(state)
+        net.eval()
+        if kind == "agent":
+            depends = store_dependencies(zoo, ck, data)
+            metrics = measure_agent(ck, state, data, ck["args"]["features"], threads)
+        else:
+            depends = {"entries": {}}
+            metrics = measure_backbone(net, ck["preset"], data, config)
+        depends["data"] = data_digests(ck["preset"])
+        record = _record(name, version, kind, ck, config, run, net, state, sha, metrics, depends)
+        record["metrics"]["seconds"] = round(time.perf_counter() - t0, 1)
+        current = zoo.manifest["current"].get(name)
+        if current is not None:
+            old = zoo.entry(f"{name}.{current}").record
+            if score(kind, metrics) < score(kind, old["metrics"]):
+                raise ZooError(zoo.path, f"candidate {name}.{version} is worse on val than {name}.{current} "
+                                         f"({_val(kind, metrics)} vs {_val(kind, old['metrics'])}): refused",
+                               "train longer, or keep the current version")
+        return zoo.add(record, path)
+
+
+def _build(ck: dict) -> tuple[str, nn.Module]:
+    """(``backbone`` | ``agent``, the fresh module) of a checkpoint."""
+    if ck["kind"] == PERCEPTION:
+        from agents.perception.train import PerceptionNet
+
+        if ck["arch"].get("model") != "sarpn":
+            raise ValueError(f"zoo add takes SARPN (pretrain depth) and agent runs; this is {ck['arch']}")
+        return "backbone", PerceptionNet(**{k: v for k, v in ck["arch"].items() if v is not None})
+    if ck["kind"] == NAVIGATION:
+        from agents.methods.registry import build
+
+        return "agent", build(ck["arch"]["method"], ck["arch"]["variant"])
+    raise ValueError(f"checkpoint kind {ck['kind']!r}; zoo add takes perception or navigation runs")
+
+
+def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Path, net: nn.Module,
+            state: dict[str, torch.Tensor], sha: str, metrics: dict, depends: dict) -> dict[str, Any]:
+    method = ck["arch"].get("method") or ck["arch"].get("model")
+    prev = config.get("continued_from")
+    if kind == "agent":
+        done = {"episodes": int(ck["counters"]["episodes"])}
+        wall = ck["counters"]["wall"]
+    else:
+        done = {"steps": int(config["steps"])}
+        result = json.loads((run / "metrics.json").read_text()) if (run / "metrics.json").is_file() else {}
+        wall = result.get("train_seconds")
+    cumulative = {k: v + int((prev or {}).get("cumulative", {}).get(k, 0)) for k, v in done.items()}
+    record = {"name": name, "version": version, "kind": kind, "checkpoint_kind": ck["kind"], "method": method,
+              "variant": ck["arch"].get("variant"), "preset": ck["preset"], "arch": ck["arch"],
+              "arch_version": ARCH_VERSIONS[method], "sha256": sha, "dtype": str(DTYPE).removeprefix("torch."),
+              "params": n_params(net), "weights_hash": weights_hash(state),
+              "training": {"command": config.get("command"), "commit": config.get("commit"),
+                           "dirty": config.get("dirty"), "machine": config.get("machine"), "wall_seconds": wall,
+                           "run": str(run), "this_run": done},
+              "cumulative": cumulative, "continued_from": prev and {k: prev[k] for k in ("entry", "sha256")},
+              "metrics": {**metrics, "precision": "fp32", "with": "the stored float16 weights, widened to float32"},
+              "depends": depends, "added": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+    if kind == "agent":  # what eval needs of a checkpoint beside the weights
+        record["checkpoint"] = {"args": {"features": ck["args"]["features"], "seed": ck["args"]["seed"]},
+                                "counters": ck["counters"], "best": ck.get("best")}
+    return record
+
+
+def _val(kind: str, metrics: dict) -> str:
+    return f"val SR {metrics['val']['SR']:.4f}" if kind == "agent" else f"val AbsRel {metrics['val']['AbsRel']:.4f}"
+
+
+# --- list -----------------------------------------------------------------------------------------------
+def list_rows(root: str | Path | None = None) -> list[str]:
+    """One line per entry: key (``*`` current), kind, params, MB, cumulative count, val and test numbers."""
+    zoo = Zoo(root)
+    lines = [f"zoo {zoo.root}: {len(zoo.manifest['entries'])} entries, {zoo.size() / 1e6:.1f} MB"]
+    for e in zoo.entries():
+        r = e.record
+        mark = "*" if zoo.manifest["current"].get(r["name"]) == r["version"] else " "
+        m = r["metrics"]
+        nums = (f"val SR {m['val']['SR']:.3f} test SR {m['test']['SR']:.3f}" if r["kind"] == "agent" else
+                f"val AbsRel {m['val']['AbsRel']:.3f} test AbsRel {m['test']['AbsRel']:.3f} "
+                f"delta1 {m['test']['delta1']:.3f}")
+        count = ", ".join(f"{v} {k}" for k, v in r["cumulative"].items())
+        lines.append(f"{mark} {PREFIX}{e.key:<16} {r['kind']:<8} {r['params'] / 1e6:6.2f} M params "
+                     f"{r['bytes'] / 1e6:6.1f} MB  {count:<16} {nums}")
+    return lines
