@@ -1,4 +1,4 @@
-"""Ship the committed ``assets/``, ``scenes/`` and ``episodes/`` in the wheel, as ``acrg_bullet/_data/<name>``.
+"""Ship the committed ``assets/``, ``scenes/``, ``episodes/`` and ``weights/`` (the model zoo) in the wheel, as ``acrg_bullet/_data/<name>``.
 
 Everything else is in pyproject.toml. The folders stay at the top of the repository (where the
 builders write them and a source checkout reads them, see ``acrg_bullet/roomspec/folders.py``);
@@ -12,9 +12,10 @@ from setuptools import setup
 from setuptools.command.build_py import build_py
 
 HERE = Path(__file__).resolve().parent
-DATA_FOLDERS = ("assets", "scenes", "episodes")
-# a file each folder must hold for the wheel to be built: the catalog, the manifest, a frozen episode set
-REQUIRED = {"assets": "catalog.json", "scenes": "manifest.json", "episodes": "mini/episodes_test.json"}
+DATA_FOLDERS = ("assets", "scenes", "episodes", "weights")
+# a file each folder must hold for the wheel to be built: the catalog, the manifests, a frozen episode set
+REQUIRED = {"assets": "catalog.json", "scenes": "manifest.json", "episodes": "mini/episodes_test.json",
+            "weights": "manifest.json"}
 
 
 class BuildPyWithData(build_py):

@@ -178,6 +178,14 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 def _cmd_compare(args: argparse.Namespace) -> int:
     from agents.evaluate.compare import compare_stores
 
+    if args.zoo:
+        from agents.zoo import compare_zoo
+
+        result = compare_zoo(from_namespace(CompareArgs, args))
+        print((Path(result["out"]) / "zoo.md").read_text())
+        print(f"wrote {result['out']}/zoo.json and zoo.md")
+        return 0
+
     result = compare_stores(from_namespace(CompareArgs, args))
     if "stores" in result:  # --features a,b: one compare per store, and the side-by-side table
         print((Path(result["out"]) / "perception.md").read_text())

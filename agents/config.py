@@ -273,6 +273,9 @@ class TrainArgs:
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str | None = _help("run folder (default: <data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>)", None)
     features: str = _help("feature store the env serves observations from", "oracle")
+    continue_from: str | None = _help("continue a zoo agent, e.g. zoo:acrg-mini: its weights, imitation skipped, A3C "
+                                      "with its imitation-trained parameters at lr_pretrained; zoo add sums the "
+                                      "episodes", None, flag="--continue")
     rooms: list[str] | None = _help("only these train rooms", None)
     seed: int = _help("seed of episodes, sampling, dropout and initialisation", 0)
     device: str = _help("auto, cpu or cuda (the workers' forward and backward passes)", "auto")
@@ -382,7 +385,8 @@ class EvalArgs:
     """``acrg-bench eval``: a trained agent on a split's fixed episodes, argmax actions, evaluation step limits."""
 
     method: str = _help("random, bc, org, vtnet or acrg", "acrg")
-    checkpoint: str | None = _help("the run's checkpoint (best.pt: chosen on val); not for random", None)
+    checkpoint: str | None = _help("the run's checkpoint (best.pt: chosen on val) or a zoo agent, e.g. zoo:acrg-mini; "
+                                   "not for random", None)
     split: str = _help("val or test (test only reports: checkpoints are chosen on val)", "val")
     preset: str | None = _help("preset of the episodes (default: the checkpoint's)", None)
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
@@ -425,6 +429,9 @@ class CompareArgs:
     seed: int = _help("seed of the bootstrap intervals", 0)
     threads: int = _help("torch CPU threads", 1)
     note: str = _help("words added to the tables' and figures' caption (e.g. the demo's budget)", "")
+    zoo: bool = _help("evaluate the zoo's agents (weights/: <method>-<preset>) instead of training any: one seed "
+                      "each, a table of its own (zoo.md) beside the manifest's numbers, on the store each agent "
+                      "records", False)
 
 
 @dataclass
@@ -436,10 +443,13 @@ class DemoArgs:
     out: str = _help("folder for the pictures, the results and stages.json", "out/demo")
     methods: list[str] = _help("methods trained and compared", ["random", "bc", "org", "vtnet", "acrg"])
     pretrain_steps: int = _help("SARPN pretraining steps (batch 16)", 120)
-    train_minutes: float = _help("wall-clock budget of each method's training, imitation included", 3.0)
+    train_minutes: float = _help("wall-clock budget of the continued run (zoo demo), or of each method's training "
+                                 "with --from-scratch, imitation included", 3.0)
     episodes: int = _help("test episodes evaluated per method, spread over the test rooms", 80)
     workers: int = _help("parallel cache builders and feature writers (processes)", 2)
     threads: int = _help("torch CPU threads (0: one per core)", 0)
+    from_scratch: bool = _help("the former demo: pretrain SARPN, build the store `demo`, train every method for "
+                               "train_minutes and compare (its agents barely learn); default: the zoo's agents", False)
 
 
 def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...] = ()) -> argparse.ArgumentParser:

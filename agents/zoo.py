@@ -12,12 +12,14 @@ entry, the digests of the room specs, asset library and frozen episodes it was m
 
 from __future__ import annotations
 
+import hashlib
 import json
 import tempfile
 import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 from safetensors.torch import save_file
 from torch import nn
@@ -25,6 +27,9 @@ from torch import nn
 from acrg_bullet.data.features import META, store_folder
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_digests, file_sha256
+from acrg_bullet.roomspec.folders import checkout_commit, machine
+from acrg_bullet.roomspec.io import atomic_write
+from acrg_bullet.task.metrics import Summary
 from agents.perception.checkpoint import ARCH_VERSIONS, CheckpointError, read_checkpoint, weights_hash, zoo_state
 from agents.perception.checkpoint import KIND as PERCEPTION
 from agents.train.checkpoint import KIND as NAVIGATION
@@ -102,8 +107,24 @@ def measure_agent(ck: dict, state: dict[str, torch.Tensor], data: str | None, fe
             r = eval_agent(EvalArgs(method=ck["arch"]["method"], checkpoint=str(path), split=split,
                                     preset=ck["preset"], data_dir=data, features=features, out=str(Path(tmp) / split),
                                     threads=threads))
-            out[split] = {"SR": r["table"]["all"]["SR"], "SPL": r["table"]["all"]["SPL"], "episodes": r["episodes"]}
+            records = Summary.from_json((Path(tmp) / split / "records.json").read_text())
+            out[split] = {"SR": r["table"]["all"]["SR"], "SPL": r["table"]["all"]["SPL"], "episodes": r["episodes"],
+                          "successes": success_bits(records)}
     return out
+
+
+def success_bits(summary: Summary) -> str:
+    """Each episode's success, in the records' order, as hex (400 episodes: 100 digits): so that another
+    machine's evaluation can say how many outcomes differ, not only whether the rate does."""
+    bits = np.packbits(np.array([r.success > 0 for r in summary.results], dtype=bool))
+    return bits.tobytes().hex()
+
+
+def outcomes_differ(a: str, b: str, n: int) -> int:
+    """How many of the first ``n`` episodes' outcomes differ between two :func:`success_bits` strings."""
+    x = np.unpackbits(np.frombuffer(bytes.fromhex(a), np.uint8))[:n]
+    y = np.unpackbits(np.frombuffer(bytes.fromhex(b), np.uint8))[:n]
+    return int((x != y).sum()) if len(x) == len(y) else n
 
 
 def score(kind: str, metrics: dict) -> float:
@@ -117,7 +138,7 @@ def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
     preset, store = ck["preset"], ck["args"]["features"]
     root = data_dir(data) / preset
     rooms = list(get_preset(preset).rooms)
-    stamps = {}
+    stamps: dict[str, dict] = {}
     for room in rooms:
         meta = store_folder(root, store, room) / META
         if not meta.is_file():
@@ -141,7 +162,14 @@ def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
         det_entry = found[0]
     return {"entries": {"backbone": backbone[0], "detector": det_entry},
             "store": {"name": store, "detector": detector, "precision": next(iter(stamps.values())).get("precision"),
-                      "digest": features_digest(root, store, rooms), "rooms": len(rooms)}}
+                      "digest": features_digest(root, store, rooms), "rooms": len(rooms),
+                      "room_stamps": {room: stamp_digest(st) for room, st in stamps.items()}}}
+
+
+def stamp_digest(stamps: dict) -> str:
+    """16 hex digits of one room's store stamps: equal on two machines exactly when the room was built from the
+    same backbone, detector, precision and cache content (the arrays may still differ in the last bits)."""
+    return hashlib.sha256(json.dumps(stamps, sort_keys=True).encode()).hexdigest()[:16]
 
 
 # --- add ------------------------------------------------------------------------------------------------
@@ -230,7 +258,8 @@ def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Pat
               "depends": depends, "added": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
     if kind == "agent":  # what eval needs of a checkpoint beside the weights
         record["checkpoint"] = {"args": {"features": ck["args"]["features"], "seed": ck["args"]["seed"]},
-                                "counters": ck["counters"], "best": ck.get("best")}
+                                "counters": ck["counters"], "best": ck.get("best"),
+                                "pretrained": ck.get("pretrained") or []}
     return record
 
 
@@ -254,3 +283,94 @@ def list_rows(root: str | Path | None = None) -> list[str]:
         lines.append(f"{mark} {PREFIX}{e.key:<16} {r['kind']:<8} {r['params'] / 1e6:6.2f} M params "
                      f"{r['bytes'] / 1e6:6.1f} MB  {count:<16} {nums}")
     return lines
+
+
+# --- compare --zoo --------------------------------------------------------------------------------------
+TOLERANCE_SR = 0.02  # |SR - the manifest's| allowed on another machine: 8 of 400 episodes (docs/results/zoo)
+
+
+def compatible_rooms(entry: Entry, root: Path, store: str, rooms: list[str]) -> list[str]:
+    """The rooms of ``rooms`` whose local store stamps differ from those the entry was scored on (empty: the
+    store is this entry's on those rooms, whatever preset it was built for)."""
+    want = entry.record["depends"]["store"]["room_stamps"]
+    bad = []
+    for room in rooms:
+        meta = store_folder(root, store, room) / META
+        have = stamp_digest(json.loads(meta.read_text())["stamps"]) if meta.is_file() else None
+        if have != want.get(room):
+            bad.append(room)
+    return bad
+
+
+def compare_zoo(args, progress: bool = True) -> dict:
+    """``compare --zoo``: each method's current zoo agent (``<method>-<preset>``, the preset whose episodes
+    ``args.preset`` uses) evaluated on ``args.split`` on the store it records, beside the manifest's number.
+
+    Nothing is trained. The table is labelled ZOO AGENTS, ONE SEED EACH and is not Table I. ``random`` (no
+    weights) is evaluated as it is. A store whose stamps differ from the entry's on the split's rooms is an
+    error naming the rooms and the command that builds a compatible one.
+    """
+    from agents.config import EvalArgs
+    from agents.evaluate.run import eval_agent
+    from agents.evaluate.tables import aggregate
+
+    preset = get_preset(args.preset)
+    owner = preset.frozen_from or preset.name
+    root = data_dir(args.data_dir) / preset.name
+    out = Path(args.out) if args.out else Path("results") / preset.name / "zoo"
+    zoo = Zoo()
+    rows, missing = {}, []
+    agents = {m: zoo.resolve(f"{PREFIX}{m}-{owner}") for m in args.methods
+              if m != "random" and f"{m}-{owner}" in zoo.manifest["current"]}
+    missing = [m for m in args.methods if m != "random" and m not in agents]
+    rooms = preset.split_rooms(args.split)
+    for method in args.methods:
+        entry = agents.get(method)
+        if method != "random" and entry is None:
+            continue
+        store = entry.record["depends"]["store"]["name"] if entry else next(
+            (e.record["depends"]["store"]["name"] for e in agents.values()), args.features)
+        if entry is not None and (bad := compatible_rooms(entry, root, store, rooms)):
+            raise ZooError(root / "features" / store, f"rooms {bad} were not built as {entry.key}'s store (other "
+                                                      "backbone, detector, precision or cache)",
+                           f"build it: `acrg-bench features --preset {preset.name} --checkpoint "
+                           f"{PREFIX}{entry.record['depends']['entries']['backbone']} --store {store}`")
+        folder = out / (entry.key if entry else "random") / f"eval-{args.split}"
+        r = eval_agent(EvalArgs(method=method, checkpoint=entry.ref if entry else None, split=args.split,
+                                preset=preset.name, data_dir=args.data_dir, features=store, out=str(folder),
+                                envs=args.envs, episodes=args.episodes, threads=args.threads))
+        summary = Summary.from_json((folder / "records.json").read_text())
+        row = {"entry": entry.key if entry else None, "store": store, "aggregate": aggregate([summary], args.seed),
+               "SR": r["table"]["all"]["SR"], "SPL": r["table"]["all"]["SPL"], "episodes": r["episodes"]}
+        shipped = entry.record["metrics"].get(args.split) if entry else None
+        if shipped and not args.episodes:
+            row.update(manifest_SR=shipped["SR"], difference=row["SR"] - shipped["SR"],
+                       outcomes_differ=outcomes_differ(success_bits(summary), shipped["successes"], r["episodes"]),
+                       within_tolerance=abs(row["SR"] - shipped["SR"]) <= TOLERANCE_SR)
+        rows[method] = row
+    caption = (f"ZOO AGENTS, ONE SEED EACH (not Table I: no repeats, no training): {preset.name} preset, {args.split} "
+               f"split, {next(iter(rows.values()))['episodes'] if rows else 0} episodes"
+               + (" (REDUCED SCALE)" if preset.name != "paper" else "")
+               + (f"; no zoo agent for {', '.join(missing)}" if missing else "")
+               + (f"; {args.note}" if args.note else ""))
+    record = {"preset": preset.name, "split": args.split, "caption": caption, "rows": rows, "missing": missing,
+              "tolerance_SR": TOLERANCE_SR, "commit": checkout_commit() or "unknown", "machine": machine()}
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write(out / "zoo.json", json.dumps(record, indent=1) + "\n")
+    atomic_write(out / "zoo.md", zoo_markdown(record))
+    return {**record, "out": str(out)}
+
+
+def zoo_markdown(record: dict) -> str:
+    """The zoo table: SR with its bootstrap interval and SPL, beside the manifest's SR and how many outcomes differ."""
+    lines = [f"**{record['caption']}**", "",
+             "| method | zoo entry | SR (%) [95 % CI] | SPL | manifest SR (%) | difference | outcomes differ |",
+             "|---|---|---|---|---|---|---|"]
+    for method, r in record["rows"].items():
+        ci = r["aggregate"]["all"]["SR"]["ci95"] or (float("nan"), float("nan"))
+        shipped = f"{100 * r['manifest_SR']:.1f}" if "manifest_SR" in r else "-"
+        diff = f"{100 * r['difference']:+.1f}" if "difference" in r else "-"
+        differ = f"{r['outcomes_differ']} of {r['episodes']}" if "outcomes_differ" in r else "-"
+        lines.append(f"| {method} | {r['entry'] or '-'} | {100 * r['SR']:.1f} [{100 * ci[0]:.1f}, {100 * ci[1]:.1f}] "
+                     f"| {r['SPL']:.3f} | {shipped} | {diff} | {differ} |")
+    return "\n".join(lines) + "\n"

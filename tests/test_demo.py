@@ -21,7 +21,7 @@ def test_the_demo_runs_every_stage_and_reuses_them(tiny_data, tmp_path, monkeypa
                                                      "envs": 2, "max_steps": 6, "val_episodes": 2,
                                                      "val_max_steps": 6})
     args = DemoArgs(preset="tiny", data_dir=str(data), out=str(tmp_path / "demo"), methods=["random", "org"],
-                    pretrain_steps=2, train_minutes=0.01, episodes=3, workers=1, threads=1)
+                    pretrain_steps=2, train_minutes=0.01, episodes=3, workers=1, threads=1, from_scratch=True)
     assert demo_mod.demo(args) == 0
     stages = json.loads((tmp_path / "demo" / "stages.json").read_text())["stages_s"]
     assert list(stages) == ["sim", "pretrain", "features", "train org", "compare"]
@@ -46,3 +46,34 @@ def test_the_demo_budget_resolves_for_every_method():
     for method in ("bc", "org", "vtnet", "acrg"):
         r = TrainArgs(method=method, preset="demo", time_limit=3.0, **demo_mod.DEMO_IMITATION).resolved()
         assert r.imitation_epochs == 1 and r.imitation_graph_epochs == (2 if method == "acrg" else 0)
+
+
+@pytest.mark.slow
+def test_the_zoo_demo_evaluates_the_zoo_agents_and_continues_one(perception_run, tmp_path, monkeypatch):
+    """The default demo: features from the zoo backbone, the zoo agents beside the manifest, one continued run."""
+    from agents.config import FeaturesArgs
+    from agents.perception.features import extract
+    from agents.train.run import train
+    from agents.zoo import add
+    from tests.test_train import tiny_args
+
+    monkeypatch.setenv("ACRG_WEIGHTS_DIR", str(tmp_path / "weights"))
+    data, sarpn, _ = perception_run
+    trained = tmp_path / "trained"
+    shutil.copytree(data, trained, ignore=shutil.ignore_patterns("features", "runs"))
+    add(sarpn, "sarpn-tiny", data=str(trained), allow_dirty=True)
+    extract(FeaturesArgs(preset="tiny", data_dir=str(trained), checkpoint="zoo:sarpn-tiny", store="zoo1", threads=1),
+            progress=False)
+    train(tiny_args(trained, tmp_path / "bc", method="bc", features="zoo1"), progress=False)
+    add(tmp_path / "bc", "bc-tiny", data=str(trained), allow_dirty=True)
+    fresh = tmp_path / "fresh"  # a newcomer's machine: caches only
+    shutil.copytree(data, fresh, ignore=shutil.ignore_patterns("features", "runs", "perception"))
+    args = DemoArgs(preset="tiny", data_dir=str(fresh), out=str(tmp_path / "demo"), methods=["random", "bc"],
+                    train_minutes=0.05, workers=1, threads=1)
+    monkeypatch.setattr(demo_mod, "ZOO_OWNER", "tiny")
+    assert demo_mod.demo(args) == 0
+    stages = json.loads((tmp_path / "demo" / "stages.json").read_text())["stages_s"]
+    assert list(stages) == ["sim", "features", "zoo agents", "continue bc"]
+    zoo = json.loads((tmp_path / "demo" / "results" / "zoo.json").read_text())
+    assert zoo["rows"]["bc"]["outcomes_differ"] == 0  # the same store, rebuilt from the same zoo weights
+    assert (tmp_path / "demo" / "results" / "continued_curve.png").is_file()

@@ -22,7 +22,8 @@ from dataclasses import asdict
 from pathlib import Path
 
 from acrg_bullet.data.features import file_digest, store_stamp
-from acrg_bullet.data.presets import data_dir
+from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.data.zoo import Zoo, is_ref
 from acrg_bullet.roomspec.folders import checkout_commit
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
@@ -50,9 +51,16 @@ def eval_key(method: str, preset: str, split: str, features: str, checkpoint: st
     records when it asks for the same key (``seed`` is the run's training seed, or random's action stream)."""
     root = data_dir(data) / preset
     return {"method": method, "preset": preset, "split": split, "features": features,
-            "checkpoint": None if checkpoint is None else file_digest(Path(checkpoint))[:16],
+            "checkpoint": None if checkpoint is None else checkpoint_digest(checkpoint),
             "episodes": file_digest(root / f"episodes_{split}.json")[:16], "subset": subset, "seed": seed,
             "store": store_stamp(root, features)[:16]}
+
+
+def checkpoint_digest(checkpoint: str | Path) -> str:
+    """16 hex digits naming an agent's weights: a checkpoint file's SHA-256, or a zoo entry's."""
+    if is_ref(checkpoint):
+        return Zoo().resolve(str(checkpoint)).record["sha256"][:16]
+    return file_digest(Path(checkpoint))[:16]
 
 
 def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
@@ -84,7 +92,7 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
             raise ValueError(f"{args.checkpoint}: a checkpoint of method {ck['arch']['method']!r}, not "
                              f"{args.method!r}; pass --method {ck['arch']['method']}")
         preset = args.preset or ck["preset"]
-        if preset != ck["preset"]:
+        if preset != ck["preset"] and get_preset(preset).frozen_from != ck["preset"]:  # demo: mini's episodes
             raise ValueError(f"{args.checkpoint}: trained on preset {ck['preset']!r}, asked to evaluate on "
                              f"{preset!r}; features and episodes differ between presets")
         features = args.features or ck["args"]["features"]
@@ -124,6 +132,8 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
 def _out_folder(args: EvalArgs, preset: str) -> Path:
     if args.out:
         return Path(args.out)
+    if is_ref(args.checkpoint):  # zoo:acrg-mini -> <data>/<preset>/zoo/acrg-mini.1/eval-<split>
+        return data_dir(args.data_dir) / preset / "zoo" / Zoo().resolve(args.checkpoint).key / f"eval-{args.split}"
     if args.checkpoint:
         return Path(args.checkpoint).parent / f"eval-{args.split}"
     return data_dir(args.data_dir) / preset / "runs" / f"random-s{args.seed}" / f"eval-{args.split}"

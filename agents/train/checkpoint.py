@@ -40,8 +40,7 @@ def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
     Raises:
         CheckpointError: naming the file, what differs and what to do.
     """
-    path = Path(path)
-    ck = read_checkpoint(path, KIND, "train one with `acrg-bench train --method NAME`")
+    ck = read_checkpoint(path, KIND, "train one with `acrg-bench train --method NAME`")  # a path or a zoo: name
     if arch is not None and ck["arch"] != arch:
         raise CheckpointError(path, f"made for method {ck['arch']['method']!r} variant {ck['arch']['variant']!r}, "
                                     f"expected method {arch['method']!r} variant {arch['variant']!r}",

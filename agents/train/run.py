@@ -270,7 +270,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     root = data_dir(args.data_dir) / args.preset
     digest = features_digest(root, args.features, list(envs.base.rooms) + list(validate.envs.base.rooms))
     last = out / "last.pt"
-    parts = imitation_parts(mode)
+    parts = () if args.continue_from else imitation_parts(mode)  # a continued agent starts at A3C
     st = RunState(stage=parts[0] if parts else "a3c")
     if last.exists() and not args.resume:
         raise ValueError(f"{out} already holds a run (last.pt); pass --resume to continue it, or another --out/--seed")
@@ -279,8 +279,12 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     if ck is not None:
         st = _restore(ck, model, digest, last)
         log.info("resumed %s: stage %s, %d episodes", last, st.stage, st.counters.episodes)
+    continued = _continue(args, variant, model, st) if args.continue_from else None
+    if continued is not None and ck is not None:  # a resumed continuation keeps its counters and weights
+        continued = json.loads((out / "config.json").read_text())["continued_from"]
     out.mkdir(parents=True, exist_ok=True)
-    config = {**asdict(args), "variant": variant, "imitation": mode, "train_rooms": list(envs.base.rooms),
+    config = {**asdict(args), "variant": variant, "imitation": "none (continued)" if continued else mode,
+              "continued_from": continued, "train_rooms": list(envs.base.rooms),
               "val_episodes": validate.episodes, "features_digest": digest, "device": str(device),
               **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
@@ -324,6 +328,19 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
               "best": st.best, "last_val": st.last_val, "run": str(out)}
     (out / "result.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
+
+
+def _continue(args: TrainArgs, variant: str, model: nn.Module, st: RunState) -> dict:
+    """``--continue zoo:NAME``: the entry's weights into ``model``, its imitation-trained parameters as the
+    ``pretrained`` ones (``lr_pretrained`` in A3C, as after imitation); what the run's config records."""
+    ck = load_checkpoint(args.continue_from)
+    if ck["arch"] != {"method": args.method, "variant": variant}:
+        raise ValueError(f"{args.continue_from} is {ck['arch']['method']} ({ck['arch']['variant']}), not "
+                         f"{args.method} ({variant}); pass --method {ck['arch']['method']}")
+    model.load_state_dict(ck["state"])
+    st.pretrained = sorted(ck.get("pretrained") or [])
+    entry = ck["zoo"]
+    return {"entry": entry.key, "sha256": entry.record["sha256"], "cumulative": dict(entry.record["cumulative"])}
 
 
 def _random_record(args: TrainArgs, out: Path) -> dict:
