@@ -199,3 +199,33 @@ def test_a_store_from_a_zoo_backbone_is_stamped_with_its_weights_and_precision(p
     stamps = json.loads((store_folder(copy / "tiny", "oracle", room) / META).read_text())["stamps"]
     assert stamps["checkpoint"] == entry.record["weights_hash"]  # the widened float16 weights, on any machine
     assert stamps["precision"] == "fp32"  # features default to float32
+
+
+def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(perception_run, zoo_dir, tmp_path):
+    """Thread count changes float32 summation order, so an activation may land one float16 step apart: the
+    stated tolerance is one unit in the last place of float16 (2**-10 of the value), and no more."""
+    import numpy as np
+
+    from acrg_bullet.data.cache import RoomCache, cache_path
+    from acrg_bullet.data.features import FeatureStore, store_folder
+    from acrg_bullet.data.presets import get_preset
+    from agents.config import FeaturesArgs
+    from agents.perception.features import extract
+    from agents.zoo import add
+
+    data, run, _ = perception_run
+    add(run, "sarpn-tiny", data=str(data), allow_dirty=True)
+    sizes = {r: RoomCache(cache_path(data / "tiny", r)).graph.n_states for r in get_preset("tiny").rooms}
+    room = min(sizes, key=sizes.get)
+    copy = tmp_path / "data"
+    shutil.copytree(data / "tiny", copy / "tiny", ignore=shutil.ignore_patterns("features", "runs"))
+    for threads in (1, 2):
+        extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
+                             threads=threads, store=f"t{threads}"), progress=False)
+    one, two = (FeatureStore(store_folder(copy / "tiny", f"t{t}", room)) for t in (1, 2))
+    assert one.stamps == two.stamps  # the same weights, detector, cache and precision
+    for name in ("resnet", "org", "detr_depth"):
+        a, b = (np.asarray(s._arrays[name][0], dtype=np.float32) for s in (one, two))
+        assert a.shape == b.shape, name
+        ulp = np.maximum(np.abs(a), np.abs(b)) * 2.0**-10 + 2.0**-24  # float16's spacing (and its subnormals)
+        assert (np.abs(a - b) <= ulp).all(), (name, float(np.abs(a - b).max()))
