@@ -126,7 +126,7 @@ def _flip_frame(path, state=3):
 
 
 def test_verify_finds_every_damaged_file_and_repairs_them(data, capsys):
-    argv = ["verify", "--preset", "tiny", "--data-dir", str(data)]
+    argv = ["verify", "--preset", "tiny", "--data-dir", str(data), "--weights-dir", str(data / "no-zoo")]  # no entries
     assert main(argv) == 0
     out = capsys.readouterr().out
     assert out.count("ok   ") == len(TINY.rooms) + 2 and "BAD" not in out

@@ -242,7 +242,7 @@ def test_damage_is_found_by_verify_true(data):
 
 
 def test_acrg_bench_verify_reports_every_store_room(data, capsys):
-    argv = ["verify", "--preset", "tiny", "--data-dir", str(data)]
+    argv = ["verify", "--preset", "tiny", "--data-dir", str(data), "--weights-dir", str(data / "no-zoo")]  # no entries
     assert main(argv) == 0
     out = capsys.readouterr().out
     assert out.count("ok   ") == 2 * len(TINY.rooms) + 2 and "BAD" not in out

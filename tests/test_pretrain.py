@@ -192,7 +192,7 @@ def test_config_is_the_help(capsys):
     text = capsys.readouterr().out
     for f in dataclasses.fields(PretrainArgs):
         if f.name != "model":
-            assert "--" + f.name.replace("_", "-") in text
+            assert f.metadata.get("flag", "--" + f.name.replace("_", "-")) in text
 
 
 def test_lr_schedule_even_cuts_or_one_cut_at_a_fraction():

@@ -346,7 +346,7 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     with pytest.raises(ValueError, match="no attention block"):
         imitation_mode("org", "org", "attention+dagger")
     scaled = {f.name for f in dataclasses.fields(TrainArgs) if f.default is None and f.name not in
-              ("variant", "data_dir", "out", "rooms", "val_max_steps", "ray_address")}
+              ("variant", "data_dir", "out", "rooms", "val_max_steps", "ray_address", "continue_from")}
     for preset, scale in TRAIN_SCALE.items():
         assert set(scale) == scaled, preset  # every preset sets every scale field
         assert all(getattr(TrainArgs(preset=preset).resolved(), k) is not None for k in scaled)
