@@ -27,7 +27,7 @@ from torch import nn
 from acrg_bullet.data.features import META, store_folder
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_digests, file_sha256
-from acrg_bullet.roomspec.folders import checkout_commit, machine
+from acrg_bullet.roomspec.folders import checkout_commit, code_version, machine
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
 from agents.perception.checkpoint import ARCH_VERSIONS, CheckpointError, read_checkpoint, weights_hash, zoo_state
@@ -239,7 +239,7 @@ def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Pat
     method = ck["arch"].get("method") or ck["arch"].get("model")
     prev = config.get("continued_from")
     if kind == "agent":
-        done = {"episodes": int(ck["counters"]["episodes"])}
+        done = {"a3c_episodes": int(ck["counters"]["episodes"])}  # imitation's rounds are in checkpoint.best
         wall = ck["counters"]["wall"]
     else:
         done = {"steps": int(config["steps"])}
@@ -255,7 +255,8 @@ def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Pat
                            "run": str(run), "this_run": done},
               "cumulative": cumulative, "continued_from": prev and {k: prev[k] for k in ("entry", "sha256")},
               "metrics": {**metrics, "precision": "fp32", "with": "the stored float16 weights, widened to float32"},
-              "depends": depends, "added": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+              "depends": depends, "added": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+              "measured_with": {k: v for k, v in code_version().items() if k in ("commit", "dirty", "machine")}}
     if kind == "agent":  # what eval needs of a checkpoint beside the weights
         record["checkpoint"] = {"args": {"features": ck["args"]["features"], "seed": ck["args"]["seed"]},
                                 "counters": ck["counters"], "best": ck.get("best"),

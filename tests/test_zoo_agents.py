@@ -40,7 +40,7 @@ def test_add_records_the_store_and_backbone(zoo_bc):
     store = rec["depends"]["store"]
     assert store["name"] == "oracle" and store["precision"] == "fp32" and len(store["room_stamps"]) == 4
     ck = torch.load(run / "best.pt", weights_only=False)
-    assert rec["cumulative"] == {"episodes": ck["counters"]["episodes"]}
+    assert rec["cumulative"] == {"a3c_episodes": ck["counters"]["episodes"]}
     assert set(rec["metrics"]["test"]) >= {"SR", "SPL", "episodes", "successes"}
 
 
