@@ -240,7 +240,8 @@ def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Pat
     prev = config.get("continued_from")
     if kind == "agent":
         done = {"a3c_episodes": int(ck["counters"]["episodes"])}  # imitation's rounds are in checkpoint.best
-        wall = ck["counters"]["wall"]
+        result = json.loads((run / "result.json").read_text()) if (run / "result.json").is_file() else {}
+        wall = result.get("wall", ck["counters"]["wall"])  # the whole run's, not the best checkpoint's moment
     else:
         done = {"steps": int(config["steps"])}
         result = json.loads((run / "metrics.json").read_text()) if (run / "metrics.json").is_file() else {}
