@@ -28,6 +28,7 @@ from common import machine  # noqa: E402
 
 from acrg_bullet.data.features import FeatureStore, store_folder  # noqa: E402
 from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
+from acrg_bullet.roomspec.folders import checkout_commit  # noqa: E402
 
 
 def ulps(a: np.ndarray, b: np.ndarray) -> int:
@@ -58,7 +59,8 @@ def main() -> int:
     preset = get_preset(a.preset)
     rooms = a.rooms or preset.split_rooms("test")
     src = data_dir(a.data_dir) / preset.name
-    result: dict = {"machine": machine(), "backbone": a.backbone, "rooms": rooms, "builds": {}}
+    result: dict = {"machine": machine(), "commit": checkout_commit(), "backbone": a.backbone, "rooms": rooms,
+                    "builds": {}}
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp) / preset.name
         root.mkdir()
