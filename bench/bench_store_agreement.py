@@ -78,8 +78,11 @@ def main() -> int:
             stores = {t: FeatureStore(store_folder(root, f"t{t}", room)) for t in a.threads}
             for name in stores[first].specs:
                 base = np.asarray(stores[first]._arrays[name][0])
-                row = arrays.setdefault(name, {"max_abs": 0.0, "max_ulp": 0, "elements_differing": 0, "elements": 0})
+                row = arrays.setdefault(name, {"max_abs": 0.0, "max_ulp": 0, "elements_differing": 0, "elements": 0,
+                                               "max_value": 0.0})
                 row["elements"] += int(base.size)
+                top = float(np.abs(base.astype(np.float32)).max()) if base.size else 0.0
+                row["max_value"] = max(row["max_value"], top)
                 for t in rest:
                     other = np.asarray(stores[t]._arrays[name][0])
                     d = np.abs(base.astype(np.float32) - other.astype(np.float32))
