@@ -233,3 +233,12 @@ def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(perception_
         d = np.abs(a - b)
         assert d.max() <= 2.0**-10 * np.abs(a).max(), (name, float(d.max()), float(np.abs(a).max()))
         assert (d > np.abs(a) * 2.0**-10 + 2.0**-24).mean() <= 0.01, name
+
+
+def test_the_committed_zoo_verifies():
+    """weights/ as committed: every file's sha256, every dependency, the data each entry was measured on."""
+    from acrg_bullet.data.verify import verify_zoo
+    from acrg_bullet.data.zoo import weights_dir
+
+    findings = verify_zoo(weights_dir())
+    assert findings and all(f.ok for f in findings), [f.line() for f in findings if not f.ok]
