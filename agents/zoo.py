@@ -321,7 +321,7 @@ def compare_zoo(args, progress: bool = True) -> dict:
     root = data_dir(args.data_dir) / preset.name
     out = Path(args.out) if args.out else Path("results") / preset.name / "zoo"
     zoo = Zoo()
-    rows, missing = {}, []
+    rows: dict[str, dict] = {}
     agents = {m: zoo.resolve(f"{PREFIX}{m}-{owner}") for m in args.methods
               if m != "random" and f"{m}-{owner}" in zoo.manifest["current"]}
     missing = [m for m in args.methods if m != "random" and m not in agents]

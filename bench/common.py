@@ -7,14 +7,9 @@ import platform
 
 
 def machine() -> str:
-    cpu = "unknown CPU"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
+    from acrg_bullet.roomspec.folders import machine as cpu_info  # one reader of /proc/cpuinfo
+
+    cpu = cpu_info()["cpu"]
     import numpy as np
     import pybullet  # noqa: F401  (version printed below)
 
