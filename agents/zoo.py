@@ -30,7 +30,7 @@ from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_dig
 from acrg_bullet.roomspec.folders import checkout_commit, code_version, machine
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
-from agents.perception.checkpoint import ARCH_VERSIONS, CheckpointError, read_checkpoint, weights_hash, zoo_state
+from agents.perception.checkpoint import ARCH_VERSIONS, read_checkpoint, weights_hash, zoo_state
 from agents.perception.checkpoint import KIND as PERCEPTION
 from agents.train.checkpoint import KIND as NAVIGATION
 from agents.train.checkpoint import features_digest
@@ -184,10 +184,7 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
     torch.set_num_threads(threads)
     run = Path(run)
     zoo = Zoo(root)
-    raw = torch.load(run / "best.pt", map_location="cpu", weights_only=False) if (run / "best.pt").is_file() else None
-    if raw is None:
-        raise CheckpointError(run / "best.pt", "no such checkpoint", "zoo add takes a run folder with its best.pt")
-    ck = read_checkpoint(run / "best.pt", raw.get("kind"), "")
+    ck = read_checkpoint(run / "best.pt", (PERCEPTION, NAVIGATION), "zoo add takes a run folder with its best.pt")
     config = json.loads((run / "config.json").read_text())
     if config.get("dirty") and not allow_dirty:
         raise ZooError(run / "config.json", f"trained from a dirty tree ({config.get('commit')}+dirty): not a result",

@@ -43,9 +43,9 @@ def save_checkpoint(path: Path, payload: dict[str, Any], kind: str = KIND) -> No
     os.replace(tmp, path)  # a kill during torch.save leaves the previous checkpoint whole
 
 
-def read_checkpoint(path: str | os.PathLike, kind: str, missing: str) -> dict[str, Any]:
-    """Read a checkpoint of ``kind``; refuse a missing (``missing`` says how to make one), unreadable,
-    other-kind or other-format file. Perception and training checkpoints share this reader."""
+def read_checkpoint(path: str | os.PathLike, kind: str | tuple[str, ...], missing: str) -> dict[str, Any]:
+    """Read a checkpoint of ``kind`` (or of any of several); refuse a missing (``missing`` says how to make one),
+    unreadable, other-kind or other-format file. Perception and training checkpoints share this reader."""
     if is_ref(path):
         return zoo_checkpoint(str(path), kind)
     path = Path(path)
@@ -56,8 +56,9 @@ def read_checkpoint(path: str | os.PathLike, kind: str, missing: str) -> dict[st
     except Exception as e:  # noqa: BLE001 (torch raises many kinds for a bad file)
         raise CheckpointError(path, f"not a readable torch checkpoint ({type(e).__name__}: {e})") from None
     found = ck.get("kind") if isinstance(ck, dict) else type(ck).__name__
-    if found != kind:
-        raise CheckpointError(path, f"not an {kind} checkpoint (kind {found!r}, expected {kind!r})")
+    kinds = (kind,) if isinstance(kind, str) else kind
+    if found not in kinds:
+        raise CheckpointError(path, f"not an {' or '.join(kinds)} checkpoint (kind {found!r}, expected {kind!r})")
     if ck.get("format") != FORMAT:
         raise CheckpointError(path, f"checkpoint format {ck.get('format')}, expected {FORMAT}", "retrain it")
     return ck
