@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from agents.config import PretrainArgs
+from agents.config import PretrainArgs, TrainArgs
 
 STEPS = 4  # the shared SARPN run's optimiser steps (conftest's ``perception_run``)
 
@@ -13,3 +13,12 @@ def pretrain_args(root, out, **kw) -> PretrainArgs:
                 views_renderer="tiny", val_every=2, val_states=4, test_states=6, probe_states=24, log_every=1,
                 threads=1, seed=3)
     return PretrainArgs(**{**base, **kw})
+
+
+def tiny_args(data, out, **kw) -> TrainArgs:
+    """A few seconds of navigation training on tiny: 2 envs, 6-step episodes, short validations."""
+    base = dict(method="acrg", preset="tiny", data_dir=str(data), out=str(out), device="cpu", threads=1, workers=1,
+                envs=2, episodes=4, max_steps=6, imitation_epochs=1, imitation_samples=16, imitation_batch=8,
+                dagger_rounds=2, dagger_episodes=2, dagger_epochs=1, val_every=4, val_episodes=2, val_max_steps=6,
+                val_envs=2, checkpoint_every=4, log_every=2)
+    return TrainArgs(**{**base, **kw})

@@ -21,7 +21,7 @@ from agents.methods.registry import build
 from agents.train.checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
 from agents.train.run import train
-from tests.test_train import tiny_args
+from tests.runs import tiny_args
 
 
 @pytest.mark.parametrize("method", ["acrg", "vtnet"])

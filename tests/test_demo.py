@@ -55,7 +55,7 @@ def test_the_zoo_demo_evaluates_the_zoo_agents_and_continues_one(perception_run,
     from agents.perception.features import extract
     from agents.train.run import train
     from agents.zoo import add
-    from tests.test_train import tiny_args
+    from tests.runs import tiny_args
 
     monkeypatch.setenv("ACRG_WEIGHTS_DIR", str(tmp_path / "weights"))
     data, sarpn, _ = perception_run

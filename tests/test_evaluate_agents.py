@@ -11,7 +11,7 @@ from acrg_bullet.task.outcomes import OUTCOMES
 from agents.config import EvalArgs
 from agents.evaluate.run import BUCKETS, eval_agent
 from agents.train.run import train
-from tests.test_train import tiny_args
+from tests.runs import tiny_args
 
 
 @pytest.fixture(scope="module")

@@ -27,17 +27,9 @@ from agents.train import a3c as a3c_mod
 from agents.train.a3c import SharedAdam, a3c_loss, gae
 from agents.train.checkpoint import load_checkpoint, load_model
 from agents.train.run import train
+from tests.runs import tiny_args
 
 TINY = get_preset("tiny")
-
-
-def tiny_args(data, out, **kw) -> TrainArgs:
-    """A few seconds of training: 2 envs, 6-step episodes, short validations."""
-    base = dict(method="acrg", preset="tiny", data_dir=str(data), out=str(out), device="cpu", threads=1, workers=1,
-                envs=2, episodes=4, max_steps=6, imitation_epochs=1, imitation_samples=16, imitation_batch=8,
-                dagger_rounds=2, dagger_episodes=2, dagger_epochs=1, val_every=4, val_episodes=2, val_max_steps=6,
-                val_envs=2, checkpoint_every=4, log_every=2)
-    return TrainArgs(**{**base, **kw})
 
 
 # --- numerics ------------------------------------------------------------------------------------------

@@ -12,7 +12,7 @@ import torch
 from acrg_bullet.data.verify import verify_zoo
 from acrg_bullet.data.zoo import Zoo
 from agents.zoo import export_weights
-from tests.test_train import tiny_args
+from tests.runs import tiny_args
 
 
 @pytest.fixture()
