@@ -46,6 +46,7 @@ import pybullet as p
 
 from acrg_bullet.config import CAMERA_HEIGHT, FOV_DEG
 from acrg_bullet.sim.client import connect, egl_clients, egl_lock, holds_egl, register_egl, unregister_egl
+from acrg_bullet.sim.culling import FrustumCuller
 
 log = logging.getLogger(__name__)
 
@@ -121,8 +122,11 @@ def linear_depth(buffer: np.ndarray, near: float = NEAR, far: float = FAR) -> np
 
     Computed in float64: in float32 the denominator cancels badly near the far plane.
     """
-    b = np.asarray(buffer, dtype=np.float64)
-    return (far * near / (far - (far - near) * b)).astype(np.float32)
+    b = np.array(buffer, dtype=np.float64)  # a copy, worked on in place: the same operations, fewer passes
+    b *= far - near
+    np.subtract(far, b, out=b)
+    np.divide(far * near, b, out=b)
+    return b.astype(np.float32)
 
 
 def _camera_image(client: int, view: list[float], size: int, renderer: int, fov_deg: float) -> Frame:
@@ -134,8 +138,10 @@ def _camera_image(client: int, view: list[float], size: int, renderer: int, fov_
     rgba = np.asarray(rgba, dtype=np.uint8).reshape(size, size, 4)
     depth = linear_depth(np.asarray(depth, dtype=np.float32).reshape(size, size))
     seg = np.asarray(seg, dtype=np.int32).reshape(size, size)
-    # flags=0 already gives plain uids; the mask keeps that true should link bits ever be asked for
-    seg = np.where(seg < 0, -1, seg & _SEG_UID_BITS).astype(np.int32)
+    # flags=0 already gives plain uids (checked in one pass); the mask keeps that true should link
+    # bits ever be asked for
+    if seg.size and (seg.min() < -1 or seg.max() > _SEG_UID_BITS):
+        seg = np.where(seg < 0, -1, seg & _SEG_UID_BITS).astype(np.int32)
     return Frame(rgba[..., :3].copy(), depth, seg)
 
 
@@ -172,7 +178,7 @@ def check_frame(frame: Frame, expected_uids: Iterable[int], expect_content: bool
                             "(TinyRenderer does this where a vertex lies on the camera plane)")
     if depth.min() < NEAR * 0.5:
         raise BadFrameError(f"depth {depth.min():.4f} m is nearer than the near plane ({NEAR} m)")
-    ids = np.unique(seg)
+    ids = _present_ids(seg)
     unknown = sorted(int(u) for u in ids if u != -1 and u not in expected)
     if unknown:
         raise BadFrameError(f"segmentation ids {unknown[:10]} match no loaded body "
@@ -188,6 +194,13 @@ def check_frame(frame: Frame, expected_uids: Iterable[int], expect_content: bool
     bad = float((background != at_far).mean())
     if bad > max_inconsistent:
         raise BadFrameError(f"mask and depth disagree on {bad:.1%} of pixels (expected <= {max_inconsistent:.1%})")
+
+
+def _present_ids(seg: np.ndarray) -> np.ndarray:
+    """The distinct values of a mask, sorted: a count per value where they are small uids (a sort otherwise)."""
+    if seg.size and seg.min() >= -1 and seg.max() < 1 << 16:
+        return np.flatnonzero(np.bincount(seg.ravel() + 1)) - 1
+    return np.unique(seg)
 
 
 # --- the EGL plugin -----------------------------------------------------------------------------
@@ -341,15 +354,21 @@ class Renderer:
     Args:
         client: PyBullet client id.
         backend: ``"egl"`` or ``"tiny"`` (resolve ``"auto"`` first with :func:`resolve_backend`).
+        cull: with TinyRenderer, skip the bodies wholly outside each frame's view
+            (:class:`~acrg_bullet.sim.culling.FrustumCuller`): the same frames, faster. Recolour
+            bodies by whole links only (PyBullet does not report per-visual colours back).
     """
 
-    def __init__(self, client: int, backend: str = "tiny"):
+    def __init__(self, client: int, backend: str = "tiny", cull: bool = True):
         if backend not in ("egl", "tiny"):
             raise ValueError(f"backend {backend!r}: expected 'egl' or 'tiny' (resolve 'auto' first)")
         self.client = client
         self.backend = backend
         self.plugin: int | None = None
         self.gl = GlInfo()
+        # TinyRenderer only: it skips alpha-0 visuals before their vertex stage; EGL draws on a GPU
+        # (or llvmpipe) where the bodies outside the view cost little, and its frames stay untouched
+        self.culler = FrustumCuller(client) if cull and backend == "tiny" else None
         if backend == "egl":
             self.plugin, self.gl = load_egl(client, owner=self)
 
@@ -360,7 +379,11 @@ class Renderer:
     def render(self, view: list[float], size: int, fov_deg: float = FOV_DEG,
                expected_uids: Iterable[int] | None = None) -> Frame:
         """Render one square frame; with ``expected_uids`` it is checked by :func:`check_frame`."""
-        frame = _camera_image(self.client, view, size, self.flag, fov_deg)
+        if self.culler is None:
+            frame = _camera_image(self.client, view, size, self.flag, fov_deg)
+        else:
+            with self.culler.hidden(view, projection_matrix(fov_deg)):
+                frame = _camera_image(self.client, view, size, self.flag, fov_deg)
         if expected_uids is not None:
             check_frame(frame, expected_uids)
         return frame
