@@ -50,7 +50,7 @@ from acrg_bullet.sim.graph import StateGraph, room_graph
 from acrg_bullet.sim.grid import cell_xy
 from acrg_bullet.sim.paths import path_table
 from acrg_bullet.sim.render import connect_rendering, view_matrix
-from acrg_bullet.sim.visibility import VisibilityTable, instance_ids, instance_stats, is_visible, min_pixels
+from acrg_bullet.sim.visibility import InstanceLabels, VisibilityTable, instance_ids, is_visible, min_pixels
 from acrg_bullet.sim.world import load_room
 
 # 2: frames Zstd-9 + Fletcher-32 (1: gzip-4, no checksum). Bumping it rebuilds every cache; the
@@ -296,9 +296,10 @@ def _build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, re
         expected = list(room.uids.values())
         with _open_part(part, spec, settings, graph, ids, kinds, library_hash(assets_dir)) as f:
             done = int(f.attrs["n_done"])
+            labels = InstanceLabels(room, ids)
             for start in range(done, graph.n_states, BLOCK):
                 stop = min(start + BLOCK, graph.n_states)
-                _render_block(f, room, rend, graph, ids, settings, start, stop, expected)
+                _render_block(f, labels, rend, graph, settings, start, stop, expected)
                 f.attrs["n_done"] = stop
                 f.flush()
                 if on_frames:
@@ -330,7 +331,7 @@ def _build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, re
             "seconds": time.perf_counter() - t0, "bytes": final.stat().st_size, "warnings": warnings}
 
 
-def _render_block(f: h5py.File, room, rend, graph: StateGraph, ids: list[str], settings: CacheSettings,
+def _render_block(f: h5py.File, labels: InstanceLabels, rend, graph: StateGraph, settings: CacheSettings,
                   start: int, stop: int, expected: list[int]) -> None:
     s = settings.size
     rgb = np.empty((stop - start, s, s, 3), np.uint8)
@@ -341,7 +342,7 @@ def _render_block(f: h5py.File, room, rend, graph: StateGraph, ids: list[str], s
         frame = rend.render(view_matrix(x, y, int(rot), int(hor)), s, settings.fov_deg, expected_uids=expected)
         rgb[k] = frame.rgb
         depth[k] = quantise_depth(frame.depth)
-        stats.append(instance_stats(frame, room, ids, dequantise_depth(depth[k]), settings.fov_deg))
+        stats.append(labels.stats(frame, dequantise_depth(depth[k]), settings.fov_deg))
     f["frames/rgb"][start:stop] = rgb
     f["frames/depth"][start:stop] = depth
     f["vis/pixels"][start:stop] = np.stack([st.pixels for st in stats])

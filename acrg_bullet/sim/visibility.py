@@ -71,20 +71,25 @@ def label_stats(labels: np.ndarray, depth: np.ndarray, n_labels: int, fov_deg: f
     h, w = labels.shape
     if depth.shape != (h, w):
         raise ValueError(f"depth shape {depth.shape}; expected the label image's {(h, w)}")
-    mask = labels >= 0
-    lab = labels[mask].astype(np.int64)
+    at = np.flatnonzero(labels >= 0)  # row-major, as labels[mask] would be
+    lab = labels.ravel()[at].astype(np.int64)
     if lab.size and lab.max() >= n_labels:
         raise ValueError(f"label {int(lab.max())} >= n_labels {n_labels}")
-    vs, us = np.nonzero(mask)  # row-major, the order of labels[mask]
-    d = depth[mask].astype(np.float64)
+    vs, us = np.divmod(at, w)
+    d = depth.ravel()[at].astype(np.float64)
     pixels = np.bincount(lab, minlength=n_labels)
-    # TinyRenderer writes NaN depth on some edge-on faces: those pixels count, their depth not
+    dist = d * ray_factors(h, w, fov_deg).ravel()[at]
+    # TinyRenderer writes NaN depth on some edge-on faces: those pixels count, their depth not. The
+    # cache and the env pass millimetre depth, always finite: then no pixel needs leaving out
+    lab_f = lab
     fin = np.isfinite(d)
+    if not fin.all():
+        lab_f, d, dist = lab[fin], d[fin], dist[fin]
     with np.errstate(invalid="ignore", divide="ignore"):
-        mean_depth = (np.bincount(lab[fin], weights=d[fin], minlength=n_labels)
-                      / np.bincount(lab[fin], minlength=n_labels))
+        mean_depth = (np.bincount(lab_f, weights=d, minlength=n_labels)
+                      / (pixels if lab_f is lab else np.bincount(lab_f, minlength=n_labels)))
     nearest = np.full(n_labels, np.inf)
-    np.minimum.at(nearest, lab[fin], (d * ray_factors(h, w, fov_deg)[mask])[fin])
+    np.minimum.at(nearest, lab_f, dist)
     rows = np.bincount(lab * h + vs, minlength=n_labels * h).reshape(n_labels, h) > 0
     cols = np.bincount(lab * w + us, minlength=n_labels * w).reshape(n_labels, w) > 0
     present = pixels > 0
@@ -133,6 +138,32 @@ def label_image(seg: np.ndarray, lut: np.ndarray) -> np.ndarray:
     return lut[np.clip(seg.astype(np.int64) + 1, 0, len(lut) - 1)]
 
 
+class InstanceLabels:
+    """The uid -> instance index table of a loaded room, made once for all its frames.
+
+    Args:
+        room: the ``LoadedRoom`` whose frames are labelled.
+        ids: instance ids in index order; default :func:`instance_ids` (sorted).
+    """
+
+    def __init__(self, room: LoadedRoom, ids: Sequence[str] | None = None):
+        self.ids = list(instance_ids(room) if ids is None else ids)
+        self.lut = instance_lut(instance_uids(room), self.ids)
+        self.top = max(room.uids.values())
+
+    def mask(self, seg: np.ndarray) -> np.ndarray:
+        """:func:`instance_mask` of ``seg`` (:class:`BadFrameError` for uids that are no body of the room)."""
+        if seg.size and (seg.min() < -1 or seg.max() > self.top):
+            raise BadFrameError(f"segmentation ids in [{seg.min()}, {seg.max()}] outside the room's uids "
+                                f"[-1, {self.top}]")
+        return label_image(seg, self.lut)
+
+    def stats(self, frame: Frame, depth: np.ndarray | None = None, fov_deg: float = FOV_DEG) -> LabelStats:
+        """:func:`instance_stats` of ``frame`` (``depth``: what to measure on, default ``frame.depth``)."""
+        depth = frame.depth if depth is None else depth
+        return label_stats(self.mask(frame.seg), depth, len(self.ids), fov_deg)
+
+
 def instance_mask(seg: np.ndarray, room: LoadedRoom, ids: Sequence[str] | None = None) -> np.ndarray:
     """Map a mask of PyBullet uids (``Frame.seg``) to instance indices into ``ids`` (int16).
 
@@ -148,10 +179,7 @@ def instance_mask(seg: np.ndarray, room: LoadedRoom, ids: Sequence[str] | None =
     Raises:
         BadFrameError: ``seg`` holds uids that are no body of the room.
     """
-    top = max(room.uids.values())
-    if seg.size and (seg.min() < -1 or seg.max() > top):
-        raise BadFrameError(f"segmentation ids in [{seg.min()}, {seg.max()}] outside the room's uids [-1, {top}]")
-    return label_image(seg, instance_lut(instance_uids(room), instance_ids(room) if ids is None else ids))
+    return InstanceLabels(room, ids).mask(seg)
 
 
 def instance_stats(frame: Frame, room: LoadedRoom, ids: Sequence[str], depth: np.ndarray | None = None,
@@ -165,9 +193,10 @@ def instance_stats(frame: Frame, room: LoadedRoom, ids: Sequence[str], depth: np
         depth: the depth to measure on, default ``frame.depth`` (the cache passes the depth it
             stores, rounded to millimetres, so that live and cached detections agree).
         fov_deg: the camera's field of view.
+
+    For many frames of one room, :class:`InstanceLabels` makes the uid table once.
     """
-    depth = frame.depth if depth is None else depth
-    return label_stats(instance_mask(frame.seg, room, ids), depth, len(ids), fov_deg)
+    return InstanceLabels(room, ids).stats(frame, depth, fov_deg)
 
 
 # --- what a frame sees ---------------------------------------------------------------------------

@@ -42,7 +42,7 @@ from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy
 from acrg_bullet.sim.render import connect_rendering, view_matrix
 from acrg_bullet.sim.states import DONE
-from acrg_bullet.sim.visibility import instance_stats
+from acrg_bullet.sim.visibility import InstanceLabels
 
 OBSERVATIONS = ("rgb", "depth", "detections")
 BUILT_IN = ("target", *OBSERVATIONS)  # what ``observations`` may name besides a feature store's arrays
@@ -88,7 +88,7 @@ class _Room:
         vis = cache.visible
         self.goal = {c: vis[:, [k for k, kind in enumerate(cache.kinds) if kind == c]].any(axis=1)
                      for c in cache.categories}
-        self.live = None  # (client, renderer, loaded room) once a live frame is asked for
+        self.live = None  # (client, renderer, instance labels of the loaded room) once a live frame is asked for
         self.getters: tuple = ()  # (name, state -> array) per stored observation
 
 
@@ -360,14 +360,15 @@ class ObjectNavEnv(gym.Env):
 
             # by default the backend the cache was rendered with, so live frames equal cached ones
             client, rend = connect_rendering(self.renderer or room.cache.renderer, self.size)
-            room.live = (client, rend, load_room(room.spec, client, self._catalog))
-        client, rend, loaded = room.live
+            loaded = load_room(room.spec, client, self._catalog)
+            room.live = (client, rend, InstanceLabels(loaded, room.cache.instances))
+        client, rend, labels = room.live
         i, j, rot, hor = (int(v) for v in room.cache.graph.states[self._state])
         x, y = cell_xy((i, j))
         frame = rend.render(view_matrix(x, y, rot, hor), self.size, room.cache.settings.fov_deg)
         depth_mm = quantise_depth(frame.depth)
         depth = dequantise_depth(depth_mm)
-        st = instance_stats(frame, loaded, room.cache.instances, depth, room.cache.settings.fov_deg)
+        st = labels.stats(frame, depth, room.cache.settings.fov_deg)
         det = detection_rows(st.pixels, st.boxes, st.mean_depth, st.nearest, room.category_index, self.size)
         return frame.rgb, depth, det
 
