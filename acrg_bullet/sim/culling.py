@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+from collections import Counter
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -128,15 +129,14 @@ def _bound_body(client: int, uid: int) -> _Body | None:
 
 
 def _restore_calls(shapes: Sequence[tuple]) -> tuple[tuple[int, int, tuple[float, ...]], ...]:
-    """``(link, shape index, rgba)`` calls that give every visual its colour back: one per link whose
-    visuals share a colour (shape index -1 sets them all), else one per visual."""
+    """``(link, shape index, rgba)`` calls that give every visual its colour back: per link, its most
+    common colour for all its visuals at once (shape index -1), then each visual of another colour."""
     calls: list[tuple[int, int, tuple[float, ...]]] = []
     for link in sorted({int(s[1]) for s in shapes}):
         own = [(k, tuple(float(c) for c in s[7])) for k, s in enumerate(shapes) if int(s[1]) == link]
-        if len({rgba for _, rgba in own}) == 1:
-            calls.append((link, -1, own[0][1]))
-        else:
-            calls += [(link, k, rgba) for k, rgba in own]
+        common = Counter(rgba for _, rgba in own).most_common(1)[0][0]
+        calls.append((link, -1, common))
+        calls += [(link, k, rgba) for k, rgba in own if rgba != common]
     return tuple(calls)
 
 
