@@ -98,6 +98,9 @@ def report(got: dict[str, dict[str, list[dict]]], rooms: list[str]) -> None:
               f"{states} states" + (f", rounds {min(rates):.1f}-{max(rates):.1f}" if rounds > 1 else ""))
     names = list(got)
     for other in names[:-1]:
+        if any(got[other][r][0]["states"] != got[names[-1]][r][0]["states"] for r in rooms):
+            print(f"  caches of {other} and {names[-1]}: not comparable (other room specs: other state graphs)")
+            continue
         same = all(got[other][r][0][k] == got[names[-1]][r][0][k] for r in rooms for k in ("frames", "tables"))
         print(f"  caches of {other} and {names[-1]}: {'byte-identical' if same else 'DIFFERENT'} (frames and tables)")
 

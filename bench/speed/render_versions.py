@@ -1,6 +1,6 @@
 """TinyRenderer frame rate of room set v3 against v4, side by side in one run (issue 41's render goal).
 
-    python -m bench.speed.render_versions [--room Kitchen_01] [--sizes 128 300] [--frames 60] [--rounds 5]
+    python -m bench.speed.render_versions [--rooms Kitchen_01 ...] [--sizes 128 300] [--frames 60] [--rounds 5]
                                           [--ref before=COMMIT] [--smoke]
 
 Variants, each in a fresh process per round, interleaved round by round so that load on the core
@@ -80,7 +80,7 @@ def variants(refs: list[str]) -> list[tuple[str, Path, list[str]]]:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--room", default="Kitchen_01")
+    ap.add_argument("--rooms", nargs="+", default=["Kitchen_01"], help="each measured on its own")
     ap.add_argument("--sizes", type=int, nargs="+", default=[128, 300])
     ap.add_argument("--frames", type=int, default=60)
     ap.add_argument("--rounds", type=int, default=5)
@@ -88,29 +88,31 @@ def main() -> None:
     ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01, 48 px, 4 frames, 1 round")
     args = ap.parse_args()
     if args.smoke:
-        args.room, args.sizes, args.frames, args.rounds = "Bathroom_01", [48], 4, 1
+        args.rooms, args.sizes, args.frames, args.rounds = ["Bathroom_01"], [48], 4, 1
     from bench.common import machine
     from bench.speed.trees import cpu_line, run_worker
 
     print(machine())
     print(cpu_line())
-    print(f"room {args.room}, TinyRenderer, {args.frames} states per size, {args.rounds} interleaved rounds, "
+    print(f"TinyRenderer, {args.frames} states per size, {args.rounds} interleaved rounds, "
           f"fresh process per variant and round; fps per CPU second (wall in brackets)")
     runs = variants(args.ref)
-    got: dict[str, list[dict]] = {name: [] for name, _, _ in runs}
-    for _ in range(args.rounds):
-        for name, tree, extra in runs:
-            res = run_worker(Path(__file__), tree, ["--room", args.room, "--frames", str(args.frames), "--sizes",
-                                                    *map(str, args.sizes), *extra])
-            got[name].append(res["frames"])
-    report(got, args.sizes)
+    for room in args.rooms:
+        got: dict[str, list[dict]] = {name: [] for name, _, _ in runs}
+        for _ in range(args.rounds):
+            for name, tree, extra in runs:
+                res = run_worker(Path(__file__), tree, ["--room", room, "--frames", str(args.frames), "--sizes",
+                                                        *map(str, args.sizes), *extra])
+                got[name].append(res["frames"])
+        print(f"\n{room}")
+        report(got, args.sizes)
 
 
 def report(got: dict[str, list[dict]], sizes: list[int]) -> None:
     """Per variant and size: median fps (CPU and wall), visibility ms; per v4 variant the ratio to v3 per round."""
     for size in sizes:
         s = str(size)
-        print(f"\n{size} px")
+        print(f"{size} px")
         for name, rounds in got.items():
             fps = [1e3 / r[s]["cpu_ms"] for r in rounds]
             wall = [1e3 / r[s]["wall_ms"] for r in rounds]
