@@ -41,11 +41,15 @@ def worker(argv: list[str]) -> None:
     c0, t0 = time.process_time(), time.perf_counter()
     r = build_room_cache(spec, Path(a.out), CacheSettings.for_size(a.size), "tiny")
     cpu, wall = time.process_time() - c0, time.perf_counter() - t0
+    tables = hashlib.sha256()
     with h5py.File(cache_path(Path(a.out), a.room), "r") as f:
         frames = {k: hashlib.sha256(f[f"frames/{k}"][()].tobytes()).hexdigest()[:16] for k in ("rgb", "depth")}
-        tables = str(f.attrs["table_sha256"])
+        names: list[str] = []
+        f.visit(lambda n: names.append(n) if isinstance(f[n], h5py.Dataset) and not n.startswith("frames/") else None)
+        for n in sorted(names):  # every table, in any cache format (older ones store no table digests)
+            tables.update(n.encode() + f[n][()].tobytes())
     print(json.dumps({"states": r["states"], "cpu_s": cpu, "wall_s": wall, "frames": frames,
-                      "tables": hashlib.sha256(tables.encode()).hexdigest()[:16]}))
+                      "tables": tables.hexdigest()[:16]}))
 
 
 def main() -> None:
