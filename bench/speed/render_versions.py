@@ -14,7 +14,8 @@ the instance statistics of each frame (the visibility pass of the cache build).
 Frame rates are per CPU second of the process (``time.process_time``): on a core shared with other
 jobs they stay what the code costs, where wall-clock rates also count the other jobs' turns (also
 printed). Pin it to one core: ``OMP_NUM_THREADS=1 taskset -c 1 python -m bench.speed...``.
-Ratios are taken within each round, and the median and range over rounds are printed.
+Ratios are taken within each round (median and range over rounds printed), and between each
+variant's best round (other jobs on the core only add time).
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ def worker(argv: list[str]) -> None:
     print(json.dumps({"frames": out, "bodies": len(room.uids)}))
 
 
-def variants(refs: list[str]) -> list[tuple[str, Path, list[str]]]:
+def variants(refs: list[str], plain: bool = True) -> list[tuple[str, Path, list[str]]]:
     """(name, tree, extra worker arguments) of every variant; v3 is left out with a message where git cannot give it."""
     from bench.speed.trees import ROOT, V3_COMMIT, extract
 
@@ -75,7 +76,7 @@ def variants(refs: list[str]) -> list[tuple[str, Path, list[str]]]:
             out.append((name, extract(ref), []))
         except RuntimeError as err:
             print(f"{name}: skipped ({err})")
-    return out + [("v4 no culling", ROOT, ["--no-cull"]), ("v4", ROOT, [])]
+    return out + [("v4 no culling", ROOT, ["--no-cull"])] * plain + [("v4", ROOT, [])]
 
 
 def main() -> None:
@@ -85,6 +86,7 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=60)
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--ref", action="append", default=[], help="NAME=COMMIT: one more variant (repeatable)")
+    ap.add_argument("--no-plain", action="store_true", help="leave out the 'v4 no culling' variant")
     ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01, 48 px, 4 frames, 1 round")
     args = ap.parse_args()
     if args.smoke:
@@ -96,7 +98,7 @@ def main() -> None:
     print(cpu_line())
     print(f"TinyRenderer, {args.frames} states per size, {args.rounds} interleaved rounds, "
           f"fresh process per variant and round; fps per CPU second (wall in brackets)")
-    runs = variants(args.ref)
+    runs = variants(args.ref, plain=not args.no_plain)
     for room in args.rooms:
         got: dict[str, list[dict]] = {name: [] for name, _, _ in runs}
         for _ in range(args.rounds):
@@ -121,7 +123,10 @@ def report(got: dict[str, list[dict]], sizes: list[int]) -> None:
                     f"  {1e3 / statistics.median(fps):6.2f} ms/frame  visibility {vis:5.2f} ms")
             if "v3" in got and name != "v3":
                 ratios = [f / (1e3 / v[s]["cpu_ms"]) for f, v in zip(fps, got["v3"])]
-                line += f"   x v3: {statistics.median(ratios):.2f} (rounds {min(ratios):.2f}-{max(ratios):.2f})"
+                # other jobs on the core only ever add time: the best rounds are the least disturbed
+                best = min(r[s]["cpu_ms"] for r in got["v3"]) / min(r[s]["cpu_ms"] for r in rounds)
+                line += (f"   x v3: {statistics.median(ratios):.2f} (rounds {min(ratios):.2f}-{max(ratios):.2f}; "
+                         f"best rounds {best:.2f})")
             print(line)
 
 
