@@ -110,3 +110,26 @@ def test_a_box_is_outside_only_when_all_corners_are_beyond_one_plane():
                       corners([5, 0.5, 1], [6, 1, 1.2]),  # far right of a 100 degree view
                       corners([-1.6, 1.0, 1], [-1.0, 1.5, 1.2])])  # left edge, partly inside
     assert outside(boxes, m).tolist() == [False, True, False, True, False]
+
+
+def test_a_second_culling_renderer_on_a_recoloured_client_culls_nothing():
+    """PyBullet misreports a link's colours once they were set one by one: a second culler must not read them."""
+    client = connect()
+    try:
+        first, plain = Renderer(client, "tiny"), Renderer(client, "tiny", cull=False)
+        room = load_room(load_spec("Bathroom_01"), client)
+        cells = walkable_cells(room, walk_on_ids(room))
+        views = [view_matrix(*cell_xy(cells[0]), rot, 0) for rot in (0, 90, 180, 270)]
+        for v in views:
+            first.render(v, 64)
+        second = Renderer(client, "tiny")
+        for v in views:
+            assert same(second.render(v, 64), plain.render(v, 64)) and second.culler.last_culled == 0
+        assert first.render(views[0], 64) and first.culler.last_culled > 0  # the first one goes on culling
+    finally:
+        p.disconnect(client)
+    fresh = connect()  # the id comes back as a new connection: culling is allowed again
+    try:
+        assert fresh != client or Renderer(fresh, "tiny").culler.enabled
+    finally:
+        p.disconnect(fresh)

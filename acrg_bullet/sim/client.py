@@ -27,6 +27,9 @@ GRAVITY = (0.0, 0.0, -9.81)
 
 _LOCK = threading.RLock()
 _EGL_OWNERS: dict[int, object] = {}  # client id -> who loaded the EGL plugin into it
+# clients whose visuals a frustum culler recoloured one by one (acrg_bullet.sim.culling): PyBullet
+# misreports their colours since, so no other culler may read them there
+_RECOLOURED: set[int] = set()
 
 
 def connect() -> int:
@@ -34,6 +37,7 @@ def connect() -> int:
     with _LOCK:
         client = p.connect(p.DIRECT)
         _EGL_OWNERS.pop(client, None)  # the id of a client the user disconnected: this connection is new
+        _RECOLOURED.discard(client)
     p.setGravity(*GRAVITY, physicsClientId=client)
     return client
 
@@ -80,3 +84,17 @@ def unregister_egl(client: int, owner: object) -> bool:
             return False
         del _EGL_OWNERS[client]
         return True
+
+
+def mark_recoloured(client: int) -> None:
+    """Record that a culler set colours of ``client``'s visuals one by one (see :func:`recoloured`)."""
+    with _LOCK:
+        _RECOLOURED.add(client)
+
+
+def recoloured(client: int) -> bool:
+    """True when a culler may have recoloured ``client``'s visuals: ``getVisualShapeData`` then reports
+    a link's last colour for all its visuals. An id reused by a plain ``p.connect`` stays marked (safe:
+    it only turns culling off there); :func:`connect` clears it."""
+    with _LOCK:
+        return client in _RECOLOURED

@@ -31,8 +31,10 @@ PyBullet facts this relies on (pybullet 3.2.7, checked by ``tests/test_culling.p
   link (no ``shapeIndex``), as :func:`acrg_bullet.sim.world.load_room` does.
 
 Between frames every body has its own colours again: the culler only changes them inside
-:meth:`FrustumCuller.hidden`. Bodies may be added and moved between frames (each frame reads the
-base poses); removing bodies and reusing their ids in one client is not supported.
+:meth:`FrustumCuller.hidden`. Since PyBullet misreports the colours afterwards, a second culler on
+a client the first one recoloured culls nothing (:func:`acrg_bullet.sim.client.recoloured`).
+Bodies may be added and moved between frames (each frame reads the base poses); removing bodies
+and reusing their ids in one client is not supported.
 """
 
 from __future__ import annotations
@@ -46,6 +48,8 @@ from pathlib import Path
 
 import numpy as np
 import pybullet as p
+
+from acrg_bullet.sim.client import mark_recoloured, recoloured
 
 MARGIN = 0.02  # metres added on every side of a body's visual box
 _HIDDEN = (0.0, 0.0, 0.0, 0.0)
@@ -153,6 +157,9 @@ class FrustumCuller:
 
     def __init__(self, client: int):
         self.client = client
+        # where another culler already recoloured visuals, PyBullet reports wrong colours to restore:
+        # this one then culls nothing (the frames stay right, only slower)
+        self.enabled = not recoloured(client)
         self._known: dict[int, _Body | None] = {}  # uid -> box (None: always drawn)
         self._bodies: list[_Body] = []  # the cullable ones, in the row order of _corners
         self._corners = np.zeros((0, 8, 4))  # homogeneous world corners of each cullable body
@@ -187,9 +194,11 @@ class FrustumCuller:
     @contextlib.contextmanager
     def hidden(self, view: Sequence[float], projection: Sequence[float]) -> Iterator[None]:
         """Within: the bodies outside the frame have alpha 0; after it (even on an error), their own colours."""
-        hide = self.culled(view, projection)
+        hide = self.culled(view, projection) if self.enabled else []
         self.last_culled = len(hide)
         c = self.client
+        if hide:
+            mark_recoloured(c)
         try:
             for b in hide:
                 p.changeVisualShape(b.uid, -1, rgbaColor=_HIDDEN, physicsClientId=c)
