@@ -1,13 +1,15 @@
 """Where a TinyRenderer frame's time goes, by stage, from a ``perf`` profile of the render loop alone.
 
     python -m bench.speed.render_profile [--ref v3=cf7a2f9] [--room Kitchen_01] [--size 128] [--frames 200]
-                                         [--no-cull] [--smoke]
+                                         [--no-cull] [--env] [--smoke]
 
 Runs the same loop as ``bench.speed.render_versions`` (load the room, render ``--frames`` states, then
 the instance statistics of each) in the tree of ``--ref`` (default: this checkout) under
 ``perf record``, sampling only the loop (perf's control FIFO is enabled around it), then sorts the
 samples of TinyRenderer's functions into stages (the symbol lists of :data:`STAGES`) and prints the
-CPU milliseconds per frame of each. Needs Linux ``perf`` (PyBullet's wheel keeps its symbols).
+CPU milliseconds per frame of each. ``--env`` profiles live env steps instead (``--frames`` of
+them, RGB, depth and detections, the room's cache built first). Needs Linux ``perf`` (PyBullet's
+wheel keeps its symbols).
 Pin it to one core: ``OMP_NUM_THREADS=1 taskset -c 1 python -m bench.speed.render_profile``.
 """
 
@@ -43,7 +45,10 @@ def worker(argv: list[str]) -> None:
     ap.add_argument("--size", type=int)
     ap.add_argument("--frames", type=int)
     ap.add_argument("--no-cull", action="store_true")
+    ap.add_argument("--env", action="store_true")
     a = ap.parse_args(argv)
+    if a.env:
+        return env_worker(a.room, a.size, a.frames)
     from acrg_bullet.roomspec.store import load_spec
     from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
     from acrg_bullet.sim.render import Renderer, view_matrix
@@ -65,6 +70,34 @@ def worker(argv: list[str]) -> None:
     cpu = time.process_time() - c0
     _perf("disable")
     print(f'{{"cpu_ms": {1e3 * cpu / len(views)}}}')
+
+
+def env_worker(room: str, size: int, steps: int) -> None:
+    """The live env's steps (RGB, depth, detections; its cache built first, outside the sampling)."""
+    import tempfile
+
+    import numpy as np
+
+    from acrg_bullet.data.dataset import build_dataset
+    from acrg_bullet.data.presets import PRESETS, Preset
+    from acrg_bullet.task.env import ObjectNavEnv
+
+    with tempfile.TemporaryDirectory(prefix="acrg-bench-profile-") as data:
+        PRESETS["profile"] = Preset("profile", (room,), size, 1)
+        build_dataset(PRESETS["profile"], override=data, renderer="tiny", progress=False)
+        env = ObjectNavEnv("profile", "train", backend="live", renderer="tiny", data_dir=data)
+        env.reset(seed=0)
+        env.step(1)  # loads the room
+        _perf("enable")
+        c0 = time.process_time()
+        for a in np.random.default_rng(0).integers(0, 5, steps):
+            _, _, term, trunc, _ = env.step(int(a))
+            if term or trunc:
+                env.reset()
+        cpu = time.process_time() - c0
+        _perf("disable")
+        env.close()
+    print(f'{{"cpu_ms": {1e3 * cpu / steps}}}')
 
 
 def _perf(command: str) -> None:
@@ -96,6 +129,7 @@ def main() -> None:
     ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--frames", type=int, default=200)
     ap.add_argument("--no-cull", action="store_true")
+    ap.add_argument("--env", action="store_true", help="profile live env steps (RGB, depth, detections) instead")
     ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01, 48 px, 10 frames")
     args = ap.parse_args()
     if args.smoke:
@@ -108,6 +142,7 @@ def main() -> None:
     name, tree = ("this checkout", ROOT) if not args.ref else (args.ref.split("=")[0], extract(args.ref.split("=")[-1]))
     worker_args = ["--room", args.room, "--size", str(args.size), "--frames", str(args.frames)]
     worker_args += ["--no-cull"] if args.no_cull else []
+    worker_args += ["--env"] if args.env else []
     if shutil.which("perf") is None:
         sys.exit("perf is not installed here (linux-perf): no profile")
     with tempfile.TemporaryDirectory(prefix="acrg-bench-perf-") as tmp:
@@ -122,8 +157,9 @@ def main() -> None:
         if out.returncode != 0:
             sys.exit(f"perf record failed:\n{out.stderr[-2000:]}")
         cpu_ms = float(re.findall(r'"cpu_ms": ([\d.e+-]+)', out.stdout)[-1])
-        print(f"{name}: {args.room} at {args.size} px, {args.frames} frames{' (no culling)' * args.no_cull}: "
-              f"{cpu_ms:.2f} CPU ms per frame (render and instance statistics)")
+        what = "live env steps (RGB, depth, detections)" if args.env else "frames (render and instance statistics)"
+        print(f"{name}: {args.room} at {args.size} px, {args.frames} {what}{' (no culling)' * args.no_cull}: "
+              f"{cpu_ms:.2f} CPU ms each")
         for stage, ms in stages(data, args.frames):
             print(f"  {stage:48s} {ms:6.2f} ms")
 
