@@ -19,9 +19,9 @@ from acrg_bullet.data.parallel import BACKEND_HELP, RAY_ADDRESS_HELP, Backend
 T = TypeVar("T")
 
 # Optimiser steps of `pretrain` per preset (batch 16). mini: about 30 minutes on this 2-core machine
-# (1,000 steps took 33 min at 2 threads, docs/perception.md). paper: about 14 epochs over the paper
-# preset's ~284,000 train samples (204,000 cached states + 80,000 extra views), for a GPU box (SARPN's
-# release: 20 epochs from an ImageNet encoder).
+# (1,000 steps took 33 min at 2 threads, docs/log/2026-12-13-sarpn-first-mini-run.md). paper: about 14
+# epochs over the paper preset's ~284,000 train samples (204,000 cached states + 80,000 extra views), for
+# a GPU box (SARPN's release: 20 epochs from an ImageNet encoder).
 PRETRAIN_BUDGET = {"tiny": 4, "demo": 1000, "mini": 1000, "mini-wide": 1000, "paper": 250_000}
 # Off-grid views rendered live per train room, added to the cached states (see perception/views.py): in
 # mini, 400 per room add 14 % to the 33,440 train states. Their gain on depth is not measured yet.
@@ -228,7 +228,7 @@ TRAIN_SCALE: dict[str, dict[str, float]] = {
 TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
 TRAIN_SCALE["demo"] = TRAIN_SCALE["mini"]  # `acrg-bench demo` cuts it further (agents/demo.py)
 
-# Per preset and method, what replaces TRAIN_SCALE's values: the recipes measured in docs/training.md.
+# Per preset and method, what replaces TRAIN_SCALE's values: the recipes measured in docs/log (docs/training.md).
 # On mini, ORG memorised the 6 x 128-episode DAgger set (0.96 of the expert's actions, 0.13 val success);
 # 8 rounds of 1,024 episodes, 2 epochs each, took it to 0.28, bc's level, in 49 minutes. bc gets the same
 # DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
@@ -246,7 +246,7 @@ ATTENTION_DAGGER_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dag
 # Then DAgger with the pretrained encoder frozen and its output Z stored (a round costs the LSTM's passes), which
 # buys bc's DAgger size, 1,024 episodes and 2 epochs a round, within the hour. ACRG also runs its graph in the
 # last 2 of the 4 attention epochs (the paper's pretraining skips it, and frozen it would stay random). On store
-# demosarpn-b (docs/training.md): ACRG s0, s1 val 0.32 and 0.35 (200 episodes) at 60 minutes, against 0.265 and
+# demosarpn-b (docs/log/2026-12-22-*.md): ACRG s0, s1 val 0.32 and 0.35 (200 episodes) at 60 minutes, against 0.265 and
 # 0.235 with the graph left random and 0.24 (s0) for the former recipe; VTNet s0 0.295 after DAgger (44 minutes),
 # then 0.325 in A3C.
 FROZEN_DAGGER = {"dagger_frozen_encoder": 1, "dagger_episodes": 1024, "dagger_epochs": 2}

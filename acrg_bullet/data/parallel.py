@@ -4,7 +4,7 @@
 The local backend is a spawn process pool (or this process with one worker); the Ray backend runs
 one Ray task per room, retried on a lost worker (``max_retries``; an exception raised by the job
 itself is not retried, it propagates with its message). A task writes its outputs where the driver
-reads them, so on a cluster the data directory must be shared (NFS or the like; see the README).
+reads them, so on a cluster the data directory must be shared (NFS or the like; see docs/setup.md).
 The jobs are the same functions on both backends and write atomically (temp file, then rename),
 so a Ray build gives the same files as a local one and resumes the same way.
 

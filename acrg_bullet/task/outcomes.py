@@ -13,7 +13,7 @@ read from its last action and last state against the room's cache:
 * ``step_limit``: no Done before the evaluation's step limit.
 
 Measured on the mini test split, the split between the last three is what tells a reactive policy
-from a recurrent one that stops by habit (``docs/training.md``).
+from a recurrent one that stops by habit (``docs/log/2026-12-13-first-test-table.md``).
 """
 
 from __future__ import annotations

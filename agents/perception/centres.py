@@ -1,7 +1,7 @@
 """Object centres on layer4, a pretraining target: CenterNet's head (Zhou et al. 2019, "Objects as Points").
 
 Why: SARPN's depth loss and the pooled presence head leave layer4 without object extents. The DN-DETR
-check of docs/perception.md showed it: denoising queries handed their object's box within 40 % could
+check of docs/log/2026-12-23-dn-detr-check.md showed it: denoising queries handed their object's box within 40 % could
 not correct it from the frozen 7 x 7 map. Asking layer4 where each target object's centre lies, how
 large the object is and where in its cell the centre falls makes the map the detector reads hold
 exactly that. The head is for pretraining only, like the presence head; the features store layer4.
