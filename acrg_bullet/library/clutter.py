@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 
+from acrg_bullet.library.kit import ALONG_X, ALONG_Y, ZERO, Asset, moved, tint
 from acrg_bullet.library.palettes import (
     AMBER,
     APPLE_RED,
@@ -60,7 +61,6 @@ from acrg_bullet.library.palettes import OBJECT_STEEL as STEEL
 from acrg_bullet.library.parts import RGBA, AssetSpec, Mesh, Placement, Vec3, lathe, rotate_rpy, torus
 from acrg_bullet.library.registry import register
 from acrg_bullet.library.shapes import band, loft, puffy, puffy_top, sweep
-from acrg_bullet.library.targets import ALONG_X, ALONG_Y, ZERO, _Asset, _moved, _tint
 
 KITCHEN, LIVING, BEDROOM, BATHROOM = "kitchen", "livingroom", "bedroom", "bathroom"
 
@@ -77,11 +77,11 @@ def _hollow(outer: list[tuple[float, float]], wall: float, floor: float | None =
 
 def _loop(major: float, minor: float, centre: Vec3, stretch: float = 1.0, yaw: float = 0.0) -> Mesh:
     """A vertical ring (a mug handle) in the plane through ``centre`` at angle ``yaw`` from the xz plane."""
-    ring = _moved(torus(major, minor, 0.0, 24, 8), scale=(1.0, stretch, 1.0), rpy=(math.pi / 2, 0.0, 0.0))
-    return _moved(ring, rpy=(0.0, 0.0, yaw), xyz=centre)
+    ring = moved(torus(major, minor, 0.0, 24, 8), scale=(1.0, stretch, 1.0), rpy=(math.pi / 2, 0.0, 0.0))
+    return moved(ring, rpy=(0.0, 0.0, yaw), xyz=centre)
 
 
-def _soft(a: _Asset, name: str, size: Vec3, xyz: Vec3, rgba: RGBA, power: float = 4.0, puff: float = 0.5,
+def _soft(a: Asset, name: str, size: Vec3, xyz: Vec3, rgba: RGBA, power: float = 4.0, puff: float = 0.5,
           base: float = 0.25, yaw: float = 0.0) -> None:
     """Add a soft solid (cushion, folded cloth) with bottom centre at ``xyz``; it is convex, so its
     collision shape is itself, resting on the broad, nearly flat bottom that ``base`` gives it."""
@@ -105,7 +105,7 @@ def _fruit(kind: str, r: float) -> list[tuple[float, float]]:
     return pts
 
 
-def _add_fruit(a: _Asset, name: str, kind: str, r: float, xyz: Vec3, rgba: RGBA, collide: bool) -> None:
+def _add_fruit(a: Asset, name: str, kind: str, r: float, xyz: Vec3, rgba: RGBA, collide: bool) -> None:
     a.lathe(name, _fruit(kind, r), rgba, collide, xy=xyz[:2], z0=xyz[2], segments=20)
     top = {"apple": 1.5, "pear": 2.14, "orange": 1.95}[kind] * r
     if kind != "orange":
@@ -121,7 +121,7 @@ def _add_fruit(a: _Asset, name: str, kind: str, r: float, xyz: Vec3, rgba: RGBA,
 @register("Cup", 3)
 def cup(v: int) -> AssetSpec:
     """Build a straight mug of coffee, a tea cup on its saucer, a tall tapered stoneware mug."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, h, body = 0.041, 0.095, WHITE
         a.lathe("body", _hollow([(0.0, 0.0), (r * 0.92, 0.0), (r, 0.006), (r, h)], 0.004, 0.008), body)
@@ -141,7 +141,7 @@ def cup(v: int) -> AssetSpec:
     else:
         rb, rr, h, body = 0.034, 0.045, 0.112, RED
         a.lathe("body", _hollow([(0.0, 0.0), (rb, 0.0), (rb, 0.006), (rr, h)], 0.004, 0.008), body)
-        a.ring("rim", rr - 0.002, 0.0022, h, _tint(body, 0.6))
+        a.ring("rim", rr - 0.002, 0.0022, h, tint(body, 0.6))
         a.lathe("foot", [(0.0, -0.0001), (rb + 0.0008, -0.0001), (rb + 0.0008, 0.012), (0.0, 0.012)], CREAM,
                 collide=False)  # unglazed foot
         a.mesh("handle", _loop(0.03, 0.0065, (rr + 0.004, 0.0, h * 0.5), 1.15), body, collide=False)
@@ -152,7 +152,7 @@ def cup(v: int) -> AssetSpec:
 @register("WineBottle", 3)
 def wine_bottle(v: int) -> AssetSpec:
     """Build a high-shouldered Bordeaux bottle, a sloping Burgundy bottle, a slender corked hock bottle."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, glass, foil, label = 0.037, BOTTLE_GREEN, RED, CREAM
         prof = [(0.0, 0.0), (0.033, 0.0), (r, 0.004), (r, 0.205), (0.034, 0.222), (0.022, 0.24), (0.0145, 0.255),
@@ -183,12 +183,12 @@ def wine_bottle(v: int) -> AssetSpec:
 @register("Fruit", 3)
 def fruit(v: int) -> AssetSpec:
     """Build a wooden bowl of oranges and apples, a white footed bowl of pears and a lemon, loose fruit."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, h = 0.13, 0.075
         a.lathe("bowl", _hollow([(0.0, 0.0), (0.06, 0.0), (0.065, 0.01), (0.105, 0.035), (r, h)], 0.008, 0.014),
                 WOOD_MID)
-        a.ring("rim", r - 0.004, 0.004, h, _tint(WOOD_MID, 0.8))
+        a.ring("rim", r - 0.004, 0.004, h, tint(WOOD_MID, 0.8))
         items = [("orange", 0.037, (0.0, 0.0, 0.014), ORANGE), ("orange", 0.036, (0.062, 0.02, 0.028), ORANGE),
                  ("apple", 0.038, (-0.055, 0.035, 0.026), APPLE_RED), ("orange", 0.035, (-0.02, -0.065, 0.03), ORANGE),
                  ("apple", 0.036, (0.04, -0.05, 0.03), PEAR_GREEN)]
@@ -213,7 +213,7 @@ def fruit(v: int) -> AssetSpec:
 @register("KnifeBlock", 3)
 def knife_block(v: int) -> AssetSpec:
     """Build a slanted oak knife block, an upright black block, a round bristle knife holder."""
-    a = _Asset()
+    a = Asset()
     if v in (0, 1):
         sx, sy, sz, tilt = (0.11, 0.085, 0.23, 0.36) if v == 0 else (0.1, 0.1, 0.22, 0.0)
         wood, handle = (WOOD_LIGHT, BLACK) if v == 0 else (CHARCOAL, STEEL)
@@ -226,7 +226,7 @@ def knife_block(v: int) -> AssetSpec:
             return (q[0] + centre[0], q[1] + centre[1], q[2] + centre[2])
 
         plate = (sx + 0.02, sy / 2 * math.cos(tilt) + sz / 2 * math.sin(tilt) + 0.02)
-        a.box((plate[0], 2 * plate[1], 0.016), (0, 0, 0.008), _tint(wood, 0.8) if v == 0 else STEEL)
+        a.box((plate[0], 2 * plate[1], 0.016), (0, 0, 0.008), tint(wood, 0.8) if v == 0 else STEEL)
         a.box((sx, sy, sz), centre, wood, rpy=rpy)
         slots = [(-0.03, 0.018, 0.028), (0.0, 0.018, 0.03), (0.03, 0.018, 0.026), (-0.025, -0.02, 0.022),
                  (0.012, -0.02, 0.024), (0.038, -0.022, 0.018)]
@@ -256,7 +256,7 @@ def knife_block(v: int) -> AssetSpec:
 @register("Jar", 3)
 def jar(v: int) -> AssetSpec:
     """Build a jam jar with a lid and label, a ceramic canister with a wooden lid, a corked glass jar."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, h = 0.036, 0.09
         a.lathe("body", [(0.0, 0.0), (r - 0.004, 0.0), (r, 0.006), (r, h - 0.015), (0.031, h - 0.008),
@@ -290,7 +290,7 @@ def jar(v: int) -> AssetSpec:
 @register("DishRack", 3)
 def dish_rack(v: int) -> AssetSpec:
     """Build a steel wire rack with plates, a white plastic rack on a drip tray, a bamboo rack with a bowl."""
-    a = _Asset()
+    a = Asset()
     plates: list[tuple[float, float, RGBA]] = []
     if v == 0:
         w, d, h, wire = 0.44, 0.32, 0.11, STEEL
@@ -333,14 +333,14 @@ def dish_rack(v: int) -> AssetSpec:
             a.box((0.02, 0.02, h), (sx * (w / 2 - 0.01), -d / 2 + 0.01, h / 2), wood, collide=False)
             a.box((0.02, 0.02, h * 0.6), (sx * (w / 2 - 0.01), d / 2 - 0.01, h * 0.3), wood, collide=False)
         for y, z in ((-d / 2 + 0.01, h - 0.01), (d / 2 - 0.01, h * 0.6 - 0.01), (-0.04, 0.02), (0.04, 0.02)):
-            a.rod((-w / 2, y, z), (w / 2, y, z), 0.006, _tint(wood, 0.9))
+            a.rod((-w / 2, y, z), (w / 2, y, z), 0.006, tint(wood, 0.9))
         plates = [(-0.12, 0.1, WHITE), (-0.06, 0.095, GREEN), (0.0, 0.1, WHITE)]
         a.lathe("bowl", _hollow([(0.0, 0.0), (0.035, 0.0), (0.07, 0.045), (0.08, 0.065)], 0.004), OFF_WHITE,
                 collide=False, xy=(0.1, 0.0), z0=0.026)
     for x, pr, colour in plates:
         z = 0.018 + pr
         a.cyl(pr, 0.01, (x, 0.0, z), colour, collide=False, rpy=(0.0, math.pi / 2 - 0.12, 0.0))
-        a.mesh(f"plate{len(a.meshes)}", _moved(torus(pr - 0.004, 0.004, 0.0, 32, 6), rpy=(0.0, math.pi / 2 - 0.12, 0.0),
+        a.mesh(f"plate{len(a.meshes)}", moved(torus(pr - 0.004, 0.004, 0.0, 32, 6), rpy=(0.0, math.pi / 2 - 0.12, 0.0),
                                                xyz=(x + 0.004, 0.0, z)), colour, collide=False)
     return a.spec("DishRack", v, Placement.SURFACE, mass=1.4, tags=(KITCHEN,))
 
@@ -348,7 +348,7 @@ def dish_rack(v: int) -> AssetSpec:
 @register("CuttingBoard", 3)
 def cutting_board(v: int) -> AssetSpec:
     """Build an oak board with a handle and juice groove, a round walnut board, two stacked plastic boards."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         w, d, t, wood = 0.38, 0.25, 0.022, WOOD_LIGHT
         a.box((w, d, t), (0, 0, t / 2), wood)
@@ -356,18 +356,18 @@ def cutting_board(v: int) -> AssetSpec:
         a.box((0.09, 0.03, t), (hx, -0.035, t / 2), wood)  # a handle with a hole: three bars
         a.box((0.09, 0.03, t), (hx, 0.035, t / 2), wood)
         a.box((0.025, 0.1, t), (hx + 0.0325, 0.0, t / 2), wood)
-        groove = _tint(wood, 0.8)
+        groove = tint(wood, 0.8)
         for sy in (-1, 1):
             a.box((w - 0.05, 0.006, 0.001), (0, sy * (d / 2 - 0.025), t + 0.0005), groove, collide=False)
         for sx in (-1, 1):
             a.box((0.006, d - 0.05, 0.001), (sx * (w / 2 - 0.025), 0, t + 0.0005), groove, collide=False)
         for i in range(5):  # end-grain strips
-            a.box((0.002, d, 0.0006), (-0.15 + i * 0.075, 0, t + 0.0003), _tint(wood, 0.9), collide=False)
+            a.box((0.002, d, 0.0006), (-0.15 + i * 0.075, 0, t + 0.0003), tint(wood, 0.9), collide=False)
         mass = 1.1
     elif v == 1:
         r, t, wood = 0.16, 0.028, WOOD_MID
         a.lathe("board", [(0.0, 0.0), (r - 0.004, 0.0), (r, 0.004), (r, t - 0.004), (r - 0.004, t), (0.0, t)], wood)
-        a.ring("groove", r - 0.022, 0.003, t, _tint(wood, 0.75))
+        a.ring("groove", r - 0.022, 0.003, t, tint(wood, 0.75))
         a.cyl(0.008, 0.04, (r + 0.01, 0, t / 2), CHARCOAL, collide=False, rpy=ALONG_X)  # hanging loop knob
         mass = 1.3
     else:
@@ -390,12 +390,12 @@ def cutting_board(v: int) -> AssetSpec:
 @register("Vase", 3)
 def vase(v: int) -> AssetSpec:
     """Build a glazed amphora vase, a glass cylinder of flowers, a squat teal vase of leafy twigs."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         prof = [(0.0, 0.0), (0.045, 0.0), (0.05, 0.01), (0.075, 0.06), (0.088, 0.12), (0.08, 0.18), (0.05, 0.235),
                 (0.038, 0.265), (0.042, 0.285), (0.046, 0.295)]
         a.lathe("body", _hollow(prof, 0.005, 0.2), BLUE)
-        a.ring("lip", 0.043, 0.004, 0.294, _tint(BLUE, 0.7))
+        a.ring("lip", 0.043, 0.004, 0.294, tint(BLUE, 0.7))
         a.mesh("band", band(0.0871, 0.11, 0.14, 0.0014), CREAM, collide=False)
         mass = 1.3
     elif v == 1:
@@ -407,7 +407,7 @@ def vase(v: int) -> AssetSpec:
         for i, (x, y, z, colour) in enumerate(blooms):
             a.rod((x * 0.15, y * 0.15, 0.05), (x, y, z - 0.02), 0.0025, LEAVES[i % 3])
             a.sphere(0.028 if colour != WHITE else 0.022, (x, y, z), colour, collide=False)
-            a.sphere(0.008, (x, y + 0.02, z + 0.012), _tint(colour, 0.7), collide=False)
+            a.sphere(0.008, (x, y + 0.02, z + 0.012), tint(colour, 0.7), collide=False)
         for k in range(4):
             ang = 2 * math.pi * k / 4 + 0.4
             a.box((0.035, 0.004, 0.1), (0.04 * math.cos(ang), 0.04 * math.sin(ang), h + 0.03), LEAVES[k % 3],
@@ -429,7 +429,7 @@ def vase(v: int) -> AssetSpec:
     return a.spec("Vase", v, Placement.SURFACE, mass=mass, tags=(LIVING, BEDROOM, KITCHEN))
 
 
-def _magazine(a: _Asset, w: float, d: float, t: float, z: float, yaw: float, dx: float, dy: float,
+def _magazine(a: Asset, w: float, d: float, t: float, z: float, yaw: float, dx: float, dy: float,
               cover: RGBA, picture: RGBA, title: RGBA) -> None:
     """Add one magazine lying flat, its cover seen from above."""
     rpy = (0.0, 0.0, yaw)
@@ -448,7 +448,7 @@ def _magazine(a: _Asset, w: float, d: float, t: float, z: float, yaw: float, dx:
 @register("Magazine", 3)
 def magazine(v: int) -> AssetSpec:
     """Build a loose stack of three magazines, a single large one, a neat stack of five smaller ones."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         stack = [(0.21, 0.28, 0.005, 0.0, 0.0, 0.0, TEAL, LEMON, WHITE),
                  (0.21, 0.28, 0.004, 0.12, 0.01, -0.006, RED, CREAM, BLACK),
@@ -469,7 +469,7 @@ def magazine(v: int) -> AssetSpec:
 @register("Candle", 3)
 def candle(v: int) -> AssetSpec:
     """Build a pillar candle on a stone dish, a pair of taper candles in brass holders, a jar candle."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         a.lathe("dish", [(0.0, 0.0), (0.05, 0.0), (0.062, 0.008), (0.064, 0.012), (0.05, 0.006), (0.0, 0.006)], STONE)
         r, h = 0.038, 0.11
@@ -503,7 +503,7 @@ def candle(v: int) -> AssetSpec:
 @register("RemoteHolder", 3)
 def remote_holder(v: int) -> AssetSpec:
     """Build a wooden three-slot caddy, a low leather tray, a stepped felt organiser."""
-    a = _Asset()
+    a = Asset()
 
     def tub(w: float, d: float, h: float, t: float, colour: RGBA, x: float = 0.0, y: float = 0.0,
             dividers: int = 0, base: float | None = None) -> None:
@@ -519,7 +519,7 @@ def remote_holder(v: int) -> AssetSpec:
 
     if v == 0:
         tub(0.24, 0.11, 0.085, 0.01, WOOD_MID, dividers=2)
-        a.box((0.24, 0.001, 0.02), (0, 0.0555, 0.06), _tint(WOOD_MID, 0.8), collide=False)
+        a.box((0.24, 0.001, 0.02), (0, 0.0555, 0.06), tint(WOOD_MID, 0.8), collide=False)
         mass = 0.45
     elif v == 1:
         tub(0.3, 0.17, 0.035, 0.012, WOOD_DARK, base=0.008)
@@ -538,13 +538,13 @@ def remote_holder(v: int) -> AssetSpec:
 @register("Cushion", 3)
 def cushion(v: int) -> AssetSpec:
     """Build a square scatter cushion, a lumbar cushion with a piped seam, a round button-tufted cushion."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         _soft(a, "cushion", (0.45, 0.45, 0.15), ZERO, BLUE, power=2.8, puff=1.1, base=0.45)
         mass = 0.5
     elif v == 1:
         _soft(a, "cushion", (0.52, 0.3, 0.12), ZERO, MUSTARD, power=4.0, puff=0.6, base=0.35)
-        a.mesh("piping", band(1.0, 0.058, 0.062, 0.012, 0.248, 0.144, 4.0, 40), _tint(MUSTARD, 0.7),
+        a.mesh("piping", band(1.0, 0.058, 0.062, 0.012, 0.248, 0.144, 4.0, 40), tint(MUSTARD, 0.7),
                collide=False)
         mass = 0.4
     else:
@@ -553,9 +553,9 @@ def cushion(v: int) -> AssetSpec:
         a.lathe("cushion", [(0.2 * r, z) for r, z in prof], TEAL, segments=36)
         for k in range(12):  # the gathered pleats towards the centre button
             ang = 2 * math.pi * k / 12
-            a.box((0.12, 0.003, 0.002), (0.09 * math.cos(ang), 0.09 * math.sin(ang), 0.121), _tint(TEAL, 0.75),
+            a.box((0.12, 0.003, 0.002), (0.09 * math.cos(ang), 0.09 * math.sin(ang), 0.121), tint(TEAL, 0.75),
                   collide=False, rpy=(0.0, -0.05, ang))
-        a.cyl(0.015, 0.012, (0, 0, 0.126), _tint(TEAL, 0.8), collide=False)
+        a.cyl(0.015, 0.012, (0, 0, 0.126), tint(TEAL, 0.8), collide=False)
         mass = 0.45
     return a.spec("Cushion", v, Placement.SURFACE, mass=mass, tags=(LIVING, BEDROOM))
 
@@ -566,20 +566,20 @@ def cushion(v: int) -> AssetSpec:
 @register("Pillow", 3)
 def pillow(v: int) -> AssetSpec:
     """Build a white bed pillow, a linen pillow in a hemmed case, a square tufted decorative pillow."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         _soft(a, "pillow", (0.68, 0.45, 0.14), ZERO, WHITE, power=2.6, puff=1.2, base=0.5)
         mass = 0.8
     elif v == 1:
         _soft(a, "pillow", (0.72, 0.48, 0.16), ZERO, LINEN, power=3.0, puff=0.9, base=0.45)
-        a.mesh("hem", band(1.0, 0.074, 0.086, 0.03, 0.355, 0.235, 3.0, 48), _tint(LINEN, 0.85),
+        a.mesh("hem", band(1.0, 0.074, 0.086, 0.03, 0.355, 0.235, 3.0, 48), tint(LINEN, 0.85),
                collide=False)
         mass = 0.9
     else:
         _soft(a, "pillow", (0.5, 0.5, 0.16), ZERO, ROSE, power=2.6, puff=1.0, base=0.45)
         for x, y in ((0.0, 0.0), (-0.11, -0.11), (0.11, -0.11), (-0.11, 0.11), (0.11, 0.11)):
             z = puffy_top(0.5, 0.5, 0.16, x, y, 2.6, 1.0)
-            a.cyl(0.012, 0.008, (x, y, z - 0.001), _tint(ROSE, 0.7), collide=False)
+            a.cyl(0.012, 0.008, (x, y, z - 0.001), tint(ROSE, 0.7), collide=False)
         mass = 0.6
     return a.spec("Pillow", v, Placement.SURFACE, mass=mass, tags=(BEDROOM,))
 
@@ -587,7 +587,7 @@ def pillow(v: int) -> AssetSpec:
 @register("Clothes", 3)
 def clothes(v: int) -> AssetSpec:
     """Build a pile of three folded T-shirts, jeans under a sweater, a tall pile of five garments."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         pile = [((0.28, 0.22, 0.035), 0.0, 0.0, WHITE), ((0.28, 0.22, 0.035), 0.01, 0.05, GREY),
                 ((0.27, 0.21, 0.033), -0.008, -0.04, NAVY)]
@@ -606,23 +606,23 @@ def clothes(v: int) -> AssetSpec:
 @register("JewelleryBox", 3)
 def jewellery_box(v: int) -> AssetSpec:
     """Build a wooden box with a brass clasp, a red two-drawer box, a round lidded trinket pot."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         w, d, h, wood = 0.2, 0.13, 0.075, WOOD_DARK
         for sx in (-1, 1):
             for sy in (-1, 1):
                 a.cyl(0.008, 0.008, (sx * (w / 2 - 0.015), sy * (d / 2 - 0.015), 0.004), GOLD)
         a.box((w, d, h - 0.025), (0, 0, 0.008 + (h - 0.025) / 2), wood)
-        a.box((w + 0.004, d + 0.004, 0.025), (0, 0, 0.008 + h - 0.0125), _tint(wood, 1.2))
-        a.box((w - 0.04, d - 0.04, 0.001), (0, 0, 0.008 + h + 0.0005), _tint(wood, 0.8), collide=False)  # inlay
+        a.box((w + 0.004, d + 0.004, 0.025), (0, 0, 0.008 + h - 0.0125), tint(wood, 1.2))
+        a.box((w - 0.04, d - 0.04, 0.001), (0, 0, 0.008 + h + 0.0005), tint(wood, 0.8), collide=False)  # inlay
         a.box((0.018, 0.004, 0.022), (0, d / 2 + 0.003, 0.008 + h - 0.025), GOLD, collide=False)
         mass = 0.6
     elif v == 1:
         w, d, h, body = 0.22, 0.15, 0.1, RED
         a.box((w, d, h), (0, 0, h / 2), body)
-        a.box((w + 0.004, d + 0.004, 0.03), (0, 0, h + 0.015), _tint(body, 1.15))
+        a.box((w + 0.004, d + 0.004, 0.03), (0, 0, h + 0.015), tint(body, 1.15))
         for z in (0.025, 0.07):
-            a.box((w - 0.02, 0.003, 0.038), (0, d / 2 + 0.0015, z), _tint(body, 0.85), collide=False)
+            a.box((w - 0.02, 0.003, 0.038), (0, d / 2 + 0.0015, z), tint(body, 0.85), collide=False)
             a.sphere(0.006, (0, d / 2 + 0.006, z), GOLD, collide=False)
         a.box((w + 0.005, d + 0.005, 0.002), (0, 0, h + 0.001), GOLD, collide=False)  # the trim at the lid seam
         mass = 0.8
@@ -639,7 +639,7 @@ def jewellery_box(v: int) -> AssetSpec:
 @register("WaterGlass", 3)
 def water_glass(v: int) -> AssetSpec:
     """Build a straight tumbler of water, a tapered highball, a stemmed water goblet."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, h, glass = 0.036, 0.1, GLASS
         a.lathe("glass", _hollow([(0.0, 0.0), (r, 0.0), (r, h)], 0.0025, 0.012), glass)
@@ -656,23 +656,23 @@ def water_glass(v: int) -> AssetSpec:
                           (0.04, 0.11), (0.042, 0.165), (0.04, 0.165), (0.038, 0.115), (0.0, 0.082)], glass)
         water = (0.037, 0.13)
         mass = 0.25
-    a.cyl(water[0], 0.002, (0, 0, water[1]), _tint(glass, 0.85), collide=False)
+    a.cyl(water[0], 0.002, (0, 0, water[1]), tint(glass, 0.85), collide=False)
     return a.spec("WaterGlass", v, Placement.SURFACE, mass=mass, tags=(BEDROOM, KITCHEN))
 
 
-def _picture(a: _Asset, at, w: float, h: float, rpy: Vec3, scene: int) -> None:
+def _picture(a: Asset, at, w: float, h: float, rpy: Vec3, scene: int) -> None:
     """Add a photo ``w`` x ``h`` on the front of a frame; ``at(x, z)`` maps face coordinates to the asset frame."""
     sky, ground, thing = [(WINDOW_GLASS, GREEN, ROSE), (LEMON, SAND, NAVY), (GREY, TEAL, WHITE)][scene]
     a.box((w, 0.001, h), at(0.0, 0.0, 0.0), sky, collide=False, rpy=rpy)
     a.box((w, 0.0012, h * 0.4), at(0.0, -h * 0.3, 0.0002), ground, collide=False, rpy=rpy)
     a.box((w * 0.22, 0.0014, h * 0.38), at(w * 0.12, -h * 0.05, 0.0004), thing, collide=False, rpy=rpy)
-    a.box((w * 0.16, 0.0014, w * 0.16), at(w * 0.12, h * 0.2, 0.0004), _tint(thing, 0.8), collide=False, rpy=rpy)
+    a.box((w * 0.16, 0.0014, w * 0.16), at(w * 0.12, h * 0.2, 0.0004), tint(thing, 0.8), collide=False, rpy=rpy)
 
 
 @register("PhotoFrame", 3)
 def photo_frame(v: int) -> AssetSpec:
     """Build a portrait frame on a kickstand, a landscape frame on a kickstand, a hinged double frame."""
-    a = _Asset()
+    a = Asset()
     if v < 2:
         w, h, t, bar, colour = ((0.15, 0.2, 0.015, 0.018, WOOD_DARK), (0.25, 0.2, 0.018, 0.014, BLACK))[v]
         tilt = 0.26
@@ -717,7 +717,7 @@ def photo_frame(v: int) -> AssetSpec:
 @register("Towel", 3)
 def towel(v: int) -> AssetSpec:
     """Build a folded bath towel with a woven band, a bath towel under a hand towel, three rolled towels."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         _soft(a, "towel", (0.32, 0.22, 0.065), ZERO, WHITE, power=8.0, puff=0.4, base=0.2)
         for x in (-0.11, 0.11):
@@ -732,8 +732,8 @@ def towel(v: int) -> AssetSpec:
         r, length = 0.038, 0.22
         for k, (x, z, colour) in enumerate(((-r, r, ROSE), (r, r, ROSE), (0.0, r + 2 * r * 0.86, LEMON))):
             a.cyl(r, length, (x, 0.0, z), colour, rpy=ALONG_Y)
-            a.mesh(f"spiral{k}", _moved(torus(r * 0.5, 0.002, 0.0, 24, 4), rpy=ALONG_Y, xyz=(x, length / 2 + 0.001, z)),
-                   _tint(colour, 0.75), collide=False)
+            a.mesh(f"spiral{k}", moved(torus(r * 0.5, 0.002, 0.0, 24, 4), rpy=ALONG_Y, xyz=(x, length / 2 + 0.001, z)),
+                   tint(colour, 0.75), collide=False)
         mass = 0.7
     return a.spec("Towel", v, Placement.SURFACE, mass=mass, tags=(BATHROOM,))
 
@@ -741,12 +741,12 @@ def towel(v: int) -> AssetSpec:
 @register("Soap", 3)
 def soap(v: int) -> AssetSpec:
     """Build a bar of soap on a ribbed dish, a round pump dispenser, a square foam dispenser."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         dish = lathe([(0.0, 0.0), (0.05, 0.0), (0.064, 0.014), (0.066, 0.018), (0.058, 0.012), (0.0, 0.008)], 28)
-        a.mesh("dish", _moved(dish, scale=(1.0, 0.72, 1.0)), WHITE)
+        a.mesh("dish", moved(dish, scale=(1.0, 0.72, 1.0)), WHITE)
         for k in range(5):
-            a.box((0.07, 0.004, 0.003), (0.0, -0.02 + k * 0.01, 0.009), _tint(WHITE, 0.9), collide=False)
+            a.box((0.07, 0.004, 0.003), (0.0, -0.02 + k * 0.01, 0.009), tint(WHITE, 0.9), collide=False)
         a.mesh("bar", puffy(0.085, 0.055, 0.026, 2.6, 0.4, 0.3, 0.01), ROSE, collide=False)
         mass = 0.25
     elif v == 1:
@@ -769,7 +769,7 @@ def soap(v: int) -> AssetSpec:
     return a.spec("Soap", v, Placement.SURFACE, mass=mass, tags=(BATHROOM, KITCHEN))
 
 
-def _toothbrush(a: _Asset, base: Vec3, lean: float, turn: float, colour: RGBA) -> None:
+def _toothbrush(a: Asset, base: Vec3, lean: float, turn: float, colour: RGBA) -> None:
     """Add a toothbrush standing head up from ``base``, leaning ``lean`` towards the direction ``turn``."""
     d = (math.sin(lean) * math.cos(turn), math.sin(lean) * math.sin(turn), math.cos(lean))
     tip = tuple(base[k] + 0.19 * d[k] for k in range(3))
@@ -782,7 +782,7 @@ def _toothbrush(a: _Asset, base: Vec3, lean: float, turn: float, colour: RGBA) -
 @register("ToothbrushCup", 3)
 def toothbrush_cup(v: int) -> AssetSpec:
     """Build a ceramic tumbler with two brushes, a glass with a brush and toothpaste, a stone holder with three."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, h = 0.036, 0.1
         a.lathe("cup", _hollow([(0.0, 0.0), (0.032, 0.0), (r, 0.01), (r, h)], 0.004, 0.012), WHITE)
@@ -794,7 +794,7 @@ def toothbrush_cup(v: int) -> AssetSpec:
         a.lathe("cup", _hollow([(0.0, 0.0), (r, 0.0), (r, h)], 0.003, 0.015), GLASS_LIGHT)
         _toothbrush(a, (0.0, 0.0, 0.015), 0.22, 0.0, GREEN)
         tube = loft([(0.0, 0.0), (1.0, 0.0), (1.0, 0.1), (0.0, 0.16)], 0.014, 0.014, 2.0, 20)
-        a.mesh("tube", _moved(tube, rpy=(0.0, -0.3, 0.0), xyz=(-0.01, 0.012, 0.02)), WHITE, collide=False)
+        a.mesh("tube", moved(tube, rpy=(0.0, -0.3, 0.0), xyz=(-0.01, 0.012, 0.02)), WHITE, collide=False)
         a.cyl(0.009, 0.016, (-0.01 - 0.16 * math.sin(0.3), 0.012, 0.02 + 0.16 * math.cos(0.3)), RED, collide=False,
               rpy=(0.0, -0.3, 0.0))
         mass = 0.3
@@ -807,7 +807,7 @@ def toothbrush_cup(v: int) -> AssetSpec:
     return a.spec("ToothbrushCup", v, Placement.SURFACE, mass=mass, tags=(BATHROOM,))
 
 
-def _roll(a: _Asset, name: str, xyz: Vec3, collide: bool = True, r: float = 0.055, h: float = 0.1) -> None:
+def _roll(a: Asset, name: str, xyz: Vec3, collide: bool = True, r: float = 0.055, h: float = 0.1) -> None:
     """Add a toilet-paper roll standing on end, bottom centre at ``xyz``, with its cardboard core."""
     core = 0.021
     a.lathe(name, [(core, 0.0), (r - 0.003, 0.0), (r, 0.003), (r, h - 0.003), (r - 0.003, h), (core, h),
@@ -819,7 +819,7 @@ def _roll(a: _Asset, name: str, xyz: Vec3, collide: bool = True, r: float = 0.05
 @register("ToiletPaper", 3)
 def toilet_paper(v: int) -> AssetSpec:
     """Build a single roll, two rolls stacked, a wrapped pack of four."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         _roll(a, "roll", ZERO)
         a.box((0.05, 0.002, 0.1), (0.0, 0.055, 0.05), PAPER, collide=False)  # the loose end
@@ -841,7 +841,7 @@ def toilet_paper(v: int) -> AssetSpec:
 @register("ShampooBottle", 3)
 def shampoo_bottle(v: int) -> AssetSpec:
     """Build a round bottle with a flip cap, an oval bottle standing on its cap, a rounded-square pump bottle."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r = 0.032
         a.lathe("bottle", [(0.0, 0.0), (r - 0.004, 0.0), (r, 0.006), (r, 0.16), (0.02, 0.18), (0.0, 0.18)], TEAL)
@@ -850,7 +850,7 @@ def shampoo_bottle(v: int) -> AssetSpec:
         mass = 0.4
     elif v == 1:
         cap = lathe([(0.0, 0.0), (0.03, 0.0), (0.03, 0.03), (0.0, 0.03)], 28)
-        a.mesh("cap", _moved(cap, scale=(1.35, 0.8, 1.0)), WHITE)
+        a.mesh("cap", moved(cap, scale=(1.35, 0.8, 1.0)), WHITE)
         a.mesh("bottle", loft([(0.75, 0.029), (0.95, 0.045), (1.0, 0.1), (0.95, 0.17), (0.75, 0.2), (0.0, 0.205)],
                               0.046, 0.026, 2.4, 36), ORANGE)
         mass = 0.45
@@ -868,7 +868,7 @@ def shampoo_bottle(v: int) -> AssetSpec:
 # --- on the floor ---------------------------------------------------------------------------------
 
 
-def _weave(a: _Asset, name: str, prof: list[tuple[float, float]], colour: RGBA, n: int, hx: float = 1.0,
+def _weave(a: Asset, name: str, prof: list[tuple[float, float]], colour: RGBA, n: int, hx: float = 1.0,
            hy: float = 1.0, power: float = 2.0) -> None:
     """Add ``n`` darker woven bands around the outside of a basket whose outer profile is ``prof``."""
     (r0, z0), (r1, z1) = prof[1], prof[-1]
@@ -876,18 +876,18 @@ def _weave(a: _Asset, name: str, prof: list[tuple[float, float]], colour: RGBA, 
         z = z0 + (z1 - z0) * (k + 0.5) / n
         r = r0 + (r1 - r0) * (k + 0.5) / n + 0.002
         a.mesh(f"{name}{k}", band(r, z - 0.006, z + 0.006, 0.002, hx, hy, power, 32),
-               _tint(colour, 0.82 if k % 2 else 0.9), collide=False)
+               tint(colour, 0.82 if k % 2 else 0.9), collide=False)
 
 
 @register("Basket", 3)
 def basket(v: int) -> AssetSpec:
     """Build a round seagrass basket with rope handles, a fabric storage bin, a tall basket holding a throw."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         prof = [(0.0, 0.0), (0.17, 0.0), (0.2, 0.3)]
         a.lathe("body", _hollow(prof, 0.012, 0.015), WICKER, segments=36)
         _weave(a, "weave", prof, WICKER, 8)
-        a.ring("rim", 0.195, 0.008, 0.3, _tint(WICKER, 0.75))
+        a.ring("rim", 0.195, 0.008, 0.3, tint(WICKER, 0.75))
         for sx in (-1, 1):
             a.mesh(f"handle{sx + 1}", _loop(0.035, 0.006, (sx * 0.198, 0.0, 0.255), 1.0, math.pi / 2), SAND,
                    collide=False)
@@ -904,11 +904,11 @@ def basket(v: int) -> AssetSpec:
         prof = [(0.0, 0.0), (0.15, 0.0), (0.17, 0.42)]
         a.lathe("body", _hollow(prof, 0.012, 0.015), SAND, segments=36)
         _weave(a, "weave", prof, SAND, 10)
-        a.ring("rim", 0.166, 0.008, 0.42, _tint(SAND, 0.7))
-        a.mesh("throw", _moved(puffy(0.24, 0.07, 0.22, 4.0, 0.5), rpy=(0.0, 0.0, 0.3), xyz=(0.0, 0.0, 0.33)), RED,
+        a.ring("rim", 0.166, 0.008, 0.42, tint(SAND, 0.7))
+        a.mesh("throw", moved(puffy(0.24, 0.07, 0.22, 4.0, 0.5), rpy=(0.0, 0.0, 0.3), xyz=(0.0, 0.0, 0.33)), RED,
                collide=False)
-        a.mesh("fold", _moved(puffy(0.2, 0.08, 0.16, 4.0, 0.5), rpy=(0.25, 0.0, -0.4), xyz=(0.02, 0.04, 0.33)),
-               _tint(RED, 1.2), collide=False)
+        a.mesh("fold", moved(puffy(0.2, 0.08, 0.16, 4.0, 0.5), rpy=(0.25, 0.0, -0.4), xyz=(0.02, 0.04, 0.33)),
+               tint(RED, 1.2), collide=False)
         mass = 2.5
     return a.spec("Basket", v, Placement.FLOOR_FREE, mass=mass, tags=(LIVING, BEDROOM))
 
@@ -916,13 +916,13 @@ def basket(v: int) -> AssetSpec:
 @register("LaundryBasket", 3)
 def laundry_basket(v: int) -> AssetSpec:
     """Build a slotted plastic basket full of clothes, a lidded wicker hamper, a fabric hamper on a frame."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         w, d, h, colour = 0.56, 0.4, 0.28, BLUE
         prof = [(0.0, 0.0), (0.88, 0.0), (1.0, h)]
         a.mesh("body", loft(_hollow(prof, 0.02, 0.012), w / 2, d / 2, 6.0, 40), colour)
         a.mesh("rim", loft([(1.02, h - 0.03), (1.03, h - 0.01), (1.0, h)], w / 2, d / 2, 6.0, 40, caps=False),
-               _tint(colour, 0.8), collide=False)
+               tint(colour, 0.8), collide=False)
         for i in range(5):
             for z in (0.08, 0.15):
                 x = -0.18 + i * 0.09
@@ -941,7 +941,7 @@ def laundry_basket(v: int) -> AssetSpec:
         a.lathe("body", prof + [(0.0, h)], WICKER, segments=36)
         _weave(a, "weave", prof, WICKER, 12)
         a.lathe("lid", [(0.0, h), (r + 0.012, h), (r + 0.012, h + 0.025), (0.15, h + 0.04), (0.0, h + 0.045)],
-                _tint(WICKER, 0.85), segments=36)
+                tint(WICKER, 0.85), segments=36)
         a.lathe("knob", [(0.0, h + 0.04), (0.018, h + 0.04), (0.02, h + 0.06), (0.0, h + 0.065)], WOOD_DARK,
                 collide=False)
         mass = 3.0
@@ -963,7 +963,7 @@ def laundry_basket(v: int) -> AssetSpec:
     return a.spec("LaundryBasket", v, Placement.FLOOR_FREE, mass=mass, tags=(BATHROOM, BEDROOM))
 
 
-def _shoe(a: _Asset, name: str, x: float, yaw: float, length: float, width: float, height: float, shaft: float,
+def _shoe(a: Asset, name: str, x: float, yaw: float, length: float, width: float, height: float, shaft: float,
           upper: RGBA, sole: RGBA, lace: RGBA | None) -> None:
     """Add one shoe (toe towards +y) centred at ``x``: a sole and an upper rising from the toe to the ankle."""
     c, s = math.cos(yaw), math.sin(yaw)
@@ -998,7 +998,7 @@ def _shoe(a: _Asset, name: str, x: float, yaw: float, length: float, width: floa
 @register("Shoes", 3)
 def shoes(v: int) -> AssetSpec:
     """Build a pair of white trainers, a pair of leather shoes, a pair of ankle boots."""
-    a = _Asset()
+    a = Asset()
     length, width, height, shaft, upper, sole, lace = [
         (0.28, 0.1, 0.09, 0.0, WHITE, GREY, NAVY),
         (0.29, 0.095, 0.075, 0.0, WOOD_DARK, BLACK, None),
@@ -1018,7 +1018,7 @@ BATHMAT_T = 0.012  # thicker than a rug: a pile mat
 @register("BathMat", 3)
 def bath_mat(v: int) -> AssetSpec:
     """Build a white mat with a teal border, a rose mat with rounded ends, a striped navy mat."""
-    a = _Asset()
+    a = Asset()
     t = BATHMAT_T
     if v == 0:
         w, d = 0.8, 0.5
@@ -1032,9 +1032,9 @@ def bath_mat(v: int) -> AssetSpec:
         a.box((w - d, d, t), (0, 0, t / 2), ROSE)
         for sx in (-1, 1):
             a.cyl(d / 2, t, (sx * (w - d) / 2, 0, t / 2), ROSE)
-        a.box((w - d, d - 0.08, 0.001), (0, 0, t + 0.0005), _tint(ROSE, 1.15), collide=False)
+        a.box((w - d, d - 0.08, 0.001), (0, 0, t + 0.0005), tint(ROSE, 1.15), collide=False)
         for sx in (-1, 1):
-            a.cyl(d / 2 - 0.04, 0.001, (sx * (w - d) / 2, 0, t + 0.0005), _tint(ROSE, 1.15), collide=False)
+            a.cyl(d / 2 - 0.04, 0.001, (sx * (w - d) / 2, 0, t + 0.0005), tint(ROSE, 1.15), collide=False)
     else:
         w, d = 0.9, 0.55
         a.box((w, d, t), (0, 0, t / 2), NAVY)

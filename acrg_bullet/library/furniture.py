@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 
+from acrg_bullet.library.kit import bar_handle, box, cylinder, knob, shade, surface
 from acrg_bullet.library.palettes import (  # the same colours recur across kinds: colour never gives a kind away
     BLACK,
     BLUE,
@@ -45,7 +46,6 @@ from acrg_bullet.library.parts import (
     Part,
     Placement,
     Vec3,
-    extent_box,
     lathe,
     torus,
     variant_rng,
@@ -54,27 +54,7 @@ from acrg_bullet.library.registry import register
 from acrg_bullet.library.textures import FABRIC, MARBLE, METAL, WOOD
 from acrg_bullet.roomspec.catalog import SurfaceInfo
 
-INSET = 0.03  # surfaces are inset this far from the edges
-
-
-# --- small geometry helpers ------------------------------------------------------------------
-
-
-def _shade(c: RGBA, f: float) -> RGBA:
-    """``c`` darkened (f < 1) or lightened (f > 1), clipped to [0, 1]."""
-    return (min(1.0, c[0] * f), min(1.0, c[1] * f), min(1.0, c[2] * f), c[3])
-
-
-def _bx(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA, collide: bool = True,
-        rpy: tuple[float, float, float] = (0.0, 0.0, 0.0), tex: str | None = None) -> Part:
-    """Make a box given by its extents (``tex``: its texture, see :mod:`.textures`)."""
-    return extent_box(x0, x1, y0, y1, z0, z1, rgba, collide, rpy, texture=tex)
-
-
-def _cyl(r: float, z0: float, z1: float, x: float, y: float, rgba: RGBA, collide: bool = True,
-         tex: str | None = None) -> Part:
-    """Make a vertical cylinder from ``z0`` to ``z1``."""
-    return Part("cylinder", (r, z1 - z0), (x, y, (z0 + z1) / 2), rgba, collide=collide, texture=tex)
+# --- small geometry helpers of furniture (the shared ones are in .kit) --------------------------
 
 
 # the texture of the big surfaces (carcasses, tops, fronts) of a given body colour; other colours
@@ -85,31 +65,6 @@ _TEXTURE_OF = {OAK: WOOD, WALNUT: WOOD, PINE: WOOD, STONE: MARBLE, GRANITE: MARB
 def _tex(c: RGBA) -> str | None:
     """The texture of a big surface of colour ``c`` (None: flat)."""
     return _TEXTURE_OF.get(c)
-
-
-def _knob(x: float, y: float, z: float, rgba: RGBA, r: float = 0.014, length: float = 0.02) -> Part:
-    """Make a round knob sticking out of a +y face at ``y``."""
-    return Part("cylinder", (r, length), (x, y + length / 2, z), rgba, rpy=(math.pi / 2, 0, 0), collide=False)
-
-
-def _bar(
-    xc: float, zc: float, y: float, length: float, rgba: RGBA, vertical: bool = False, out: float = 0.022
-) -> list[Part]:
-    """Make a bar handle on two stand-offs, on a +y face at ``y``, sticking out ``out``."""
-    t = 0.011
-    if vertical:
-        parts = [
-            _bx(xc - t / 2, xc + t / 2, y + out - t, y + out, zc - length / 2, zc + length / 2, rgba, False)
-        ]
-        ends = [(xc, zc - length / 2 + 0.015), (xc, zc + length / 2 - 0.015)]
-    else:
-        parts = [
-            _bx(xc - length / 2, xc + length / 2, y + out - t, y + out, zc - t / 2, zc + t / 2, rgba, False)
-        ]
-        ends = [(xc - length / 2 + 0.015, zc), (xc + length / 2 - 0.015, zc)]
-    for ex, ez in ends:
-        parts.append(_bx(ex - 0.004, ex + 0.004, y, y + out - t, ez - 0.004, ez + 0.004, rgba, False))
-    return parts
 
 
 def _front(
@@ -127,21 +82,21 @@ def _front(
     t: float = 0.018,
 ) -> list[Part]:
     """One door or drawer front on the +y face at ``y`` covering ``[a, b] x [zb, zt]``."""
-    parts = [_bx(a + gap, b - gap, y, y + t, zb + gap, zt - gap, face, False, tex=_tex(face))]
+    parts = [box(a + gap, b - gap, y, y + t, zb + gap, zt - gap, face, False, tex=_tex(face))]
     yf = y + t
     if kind == "drawer":
         zc = (zb + zt) / 2 if zt - zb < 0.22 else zt - 0.07
         if knobs:
-            parts.append(_knob((a + b) / 2, yf, zc, handle))
+            parts.append(knob((a + b) / 2, yf, zc, handle))
         else:
-            parts += _bar((a + b) / 2, zc, yf, min(0.32, 0.45 * (b - a)), handle)
+            parts += bar_handle((a + b) / 2, zc, yf, min(0.32, 0.45 * (b - a)), handle)
     else:
         xc = b - 0.045 if side > 0 else a + 0.045
         zc = max(zb + 0.12, min(zt - 0.1, 1.05))
         if knobs:
-            parts.append(_knob(xc, yf, zc, handle))
+            parts.append(knob(xc, yf, zc, handle))
         else:
-            parts += _bar(xc, zc, yf, min(0.2, 0.5 * (zt - zb)), handle, vertical=True)
+            parts += bar_handle(xc, zc, yf, min(0.2, 0.5 * (zt - zb)), handle, vertical=True)
     return parts
 
 
@@ -184,24 +139,10 @@ def _legs(
         for sy in (-1, 1):
             x, y = sx * hx, sy * hy
             if round_:
-                out.append(_cyl(s / 2, z0, z1, x, y, rgba))
+                out.append(cylinder(s / 2, z0, z1, x, y, rgba))
             else:
-                out.append(_bx(x - s / 2, x + s / 2, y - s / 2, y + s / 2, z0, z1, rgba))
+                out.append(box(x - s / 2, x + s / 2, y - s / 2, y + s / 2, z0, z1, rgba))
     return out
-
-
-def _surf(
-    name: str,
-    z: float,
-    x0: float,
-    x1: float,
-    y0: float,
-    y1: float,
-    clearance: float | None = None,
-    inset: float = INSET,
-) -> SurfaceInfo:
-    """Make a surface over ``[x0, x1] x [y0, y1]`` inset ``inset`` from its edges."""
-    return SurfaceInfo(name, z, x0 + inset, x1 - inset, y0 + inset, y1 - inset, clearance)
 
 
 def _xform(
@@ -245,9 +186,9 @@ def counter_cabinet(v: int) -> AssetSpec:
     face, handle, top = [(WHITE, STEEL, STONE), (OAK, BLACK, GRANITE)][style]
     hw = w / 2
     parts = [
-        _bx(-hw, hw, -0.30, 0.28, 0.10, 0.86, _shade(face, 0.8), tex=_tex(face)),  # carcass
-        _bx(-hw, hw, -0.30, 0.22, 0.0, 0.10, CHARCOAL),  # recessed toe kick
-        _bx(-hw, hw, -0.30, 0.32, 0.86, COUNTER_H, top, tex=_tex(top)),  # countertop, 2 cm front overhang
+        box(-hw, hw, -0.30, 0.28, 0.10, 0.86, shade(face, 0.8), tex=_tex(face)),  # carcass
+        box(-hw, hw, -0.30, 0.22, 0.0, 0.10, CHARCOAL),  # recessed toe kick
+        box(-hw, hw, -0.30, 0.32, 0.86, COUNTER_H, top, tex=_tex(top)),  # countertop, 2 cm front overhang
     ]
     cols = 1 if w < 0.7 else 2
     if style == 0:
@@ -264,7 +205,7 @@ def counter_cabinet(v: int) -> AssetSpec:
         Placement.FLOOR_WALL,
         parts,
         40.0 + 30 * w,
-        surfaces=[_surf("top", COUNTER_H, -hw, hw, -0.30, 0.32)],
+        surfaces=[surface("top", COUNTER_H, -hw, hw, -0.30, 0.32)],
         anchors=anchors,
     )
 
@@ -276,33 +217,33 @@ def stove(v: int) -> AssetSpec:
     body, trim = [(STEEL, BLACK), (WHITE, CHARCOAL), (BLACK, STEEL)][v]
     hw = w / 2
     parts = [
-        _bx(-hw, hw, -0.30, 0.28, 0.0, 0.87, body, tex=_tex(body)),
-        _bx(-hw, hw, -0.30, 0.30, 0.87, COUNTER_H, GLASS_DARK),  # cooktop slab
-        _bx(-hw + 0.02, hw - 0.02, 0.28, 0.30, 0.14, 0.70, _shade(body, 0.93), False, tex=_tex(body)),  # oven door
-        _bx(-hw + 0.09, hw - 0.09, 0.30, 0.303, 0.27, 0.56, GLASS_DARK, False),  # door window
-        _bx(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.025, 0.125, _shade(body, 0.88), False),  # drawer
+        box(-hw, hw, -0.30, 0.28, 0.0, 0.87, body, tex=_tex(body)),
+        box(-hw, hw, -0.30, 0.30, 0.87, COUNTER_H, GLASS_DARK),  # cooktop slab
+        box(-hw + 0.02, hw - 0.02, 0.28, 0.30, 0.14, 0.70, shade(body, 0.93), False, tex=_tex(body)),  # oven door
+        box(-hw + 0.09, hw - 0.09, 0.30, 0.303, 0.27, 0.56, GLASS_DARK, False),  # door window
+        box(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.025, 0.125, shade(body, 0.88), False),  # drawer
     ]
-    parts += _bar(0.0, 0.65, 0.30, w - 0.16, trim)
-    parts += _bar(0.0, 0.10, 0.295, 0.3, trim, out=0.015)
+    parts += bar_handle(0.0, 0.65, 0.30, w - 0.16, trim)
+    parts += bar_handle(0.0, 0.10, 0.295, 0.3, trim, out=0.015)
     n_knobs = 4 if w < 0.7 else 5
     xs = [(-hw + 0.08) + i * (w - 0.16) / (n_knobs - 1) for i in range(n_knobs)]
     anchors_y = (-0.13, 0.13)
     top_y0 = -0.30
     if v == 1:  # back guard with the knobs on it
-        parts.append(_bx(-hw, hw, -0.30, -0.24, COUNTER_H, 1.02, body))
-        parts += [_knob(x, -0.24, 0.96, trim, r=0.016) for x in xs if abs(x) > 0.05]
-        parts.append(_bx(-0.05, 0.05, -0.24, -0.238, 0.94, 0.98, GLASS_DARK, False))  # clock
-        parts.append(_bx(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.73, 0.85, _shade(body, 0.9), False))
+        parts.append(box(-hw, hw, -0.30, -0.24, COUNTER_H, 1.02, body))
+        parts += [knob(x, -0.24, 0.96, trim, r=0.016) for x in xs if abs(x) > 0.05]
+        parts.append(box(-0.05, 0.05, -0.24, -0.238, 0.94, 0.98, GLASS_DARK, False))  # clock
+        parts.append(box(-hw + 0.02, hw - 0.02, 0.28, 0.295, 0.73, 0.85, shade(body, 0.9), False))
         anchors_y = (-0.11, 0.14)
         top_y0 = -0.24
     else:  # control strip on the front
-        parts.append(_bx(-hw + 0.01, hw - 0.01, 0.28, 0.29, 0.73, 0.86, trim, False))
+        parts.append(box(-hw + 0.01, hw - 0.01, 0.28, 0.29, 0.73, 0.86, trim, False))
         parts += [
-            _knob(x, 0.29, 0.795, body if v == 2 else STEEL, r=0.018, length=0.025)
+            knob(x, 0.29, 0.795, body if v == 2 else STEEL, r=0.018, length=0.025)
             for x in xs
             if abs(x) > 0.05
         ]
-        parts.append(_bx(-0.06, 0.06, 0.29, 0.292, 0.775, 0.815, (0.2, 0.5, 0.55, 1.0), False))  # display
+        parts.append(box(-0.06, 0.06, 0.29, 0.292, 0.775, 0.815, (0.2, 0.5, 0.55, 1.0), False))  # display
     ax = 0.18 * w / 0.76
     anchors = {"StoveBurner": [(sx * ax, sy, COUNTER_H) for sy in anchors_y for sx in (-1, 1)]}
     return _spec(
@@ -311,7 +252,7 @@ def stove(v: int) -> AssetSpec:
         Placement.FLOOR_WALL,
         parts,
         60.0,
-        surfaces=[_surf("top", COUNTER_H, -hw, hw, top_y0, 0.30)],
+        surfaces=[surface("top", COUNTER_H, -hw, hw, top_y0, 0.30)],
         anchors=anchors,
     )
 
@@ -325,9 +266,9 @@ def kitchen_island(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     y0, y1 = -hd + overhang, hd - 0.03
     parts = [
-        _bx(-hw + 0.03, hw - 0.03, y0, y1 - 0.018, 0.10, 0.86, _shade(face, 0.8), tex=_tex(face)),
-        _bx(-hw + 0.06, hw - 0.06, y0 + 0.03, y1 - 0.08, 0.0, 0.10, CHARCOAL),
-        _bx(-hw, hw, -hd, hd, 0.86, COUNTER_H, top, tex=_tex(top)),
+        box(-hw + 0.03, hw - 0.03, y0, y1 - 0.018, 0.10, 0.86, shade(face, 0.8), tex=_tex(face)),
+        box(-hw + 0.06, hw - 0.06, y0 + 0.03, y1 - 0.08, 0.0, 0.10, CHARCOAL),
+        box(-hw, hw, -hd, hd, 0.86, COUNTER_H, top, tex=_tex(top)),
     ]
     cols = 2 * round((w - 0.06) / 0.9)
     parts += _fronts(
@@ -338,7 +279,7 @@ def kitchen_island(v: int) -> AssetSpec:
     for i in range(n):
         a = -hw + 0.03 + i * (w - 0.06) / n
         parts.append(
-            _bx(a + 0.02, a + (w - 0.06) / n - 0.02, y0 - 0.01, y0, 0.16, 0.80, _shade(face, 0.95), False)
+            box(a + 0.02, a + (w - 0.06) / n - 0.02, y0 - 0.01, y0, 0.16, 0.80, shade(face, 0.95), False)
         )
     return _spec(
         "KitchenIsland",
@@ -346,7 +287,7 @@ def kitchen_island(v: int) -> AssetSpec:
         Placement.FLOOR_FREE,
         parts,
         80.0 + 40 * w,
-        surfaces=[_surf("top", COUNTER_H, -hw, hw, -hd, hd)],
+        surfaces=[surface("top", COUNTER_H, -hw, hw, -hd, hd)],
     )
 
 
@@ -360,11 +301,11 @@ def dining_table(v: int) -> AssetSpec:
     if v == 2:  # round pedestal
         r = 0.5
         parts = [
-            _cyl(r, h - t, h, 0, 0, WALNUT, tex=WOOD),
-            _cyl(0.42, h - t - 0.05, h - t, 0, 0, _shade(WALNUT, 0.85), False),
-            _cyl(0.06, 0.06, h - t - 0.05, 0, 0, WALNUT),
-            _cyl(0.26, 0.0, 0.03, 0, 0, _shade(WALNUT, 0.8)),
-            _cyl(0.12, 0.03, 0.08, 0, 0, _shade(WALNUT, 0.8), False),
+            cylinder(r, h - t, h, 0, 0, WALNUT, tex=WOOD),
+            cylinder(0.42, h - t - 0.05, h - t, 0, 0, shade(WALNUT, 0.85), False),
+            cylinder(0.06, 0.06, h - t - 0.05, 0, 0, WALNUT),
+            cylinder(0.26, 0.0, 0.03, 0, 0, shade(WALNUT, 0.8)),
+            cylinder(0.12, 0.03, 0.08, 0, 0, shade(WALNUT, 0.8), False),
         ]
         half = r / math.sqrt(2)
         return _spec(
@@ -373,7 +314,7 @@ def dining_table(v: int) -> AssetSpec:
             Placement.FLOOR_FREE,
             parts,
             35.0,
-            surfaces=[_surf("top", h, -half, half, -half, half)],
+            surfaces=[surface("top", h, -half, half, -half, half)],
         )
     w, d = [(1.2, 0.8), (1.6, 0.9), None, (1.4, 0.85)][v]
     top_c, leg_c, leg_s, round_legs = [
@@ -384,17 +325,17 @@ def dining_table(v: int) -> AssetSpec:
     ][v]
     hw, hd = w / 2, d / 2
     inset = 0.07
-    parts = [_bx(-hw, hw, -hd, hd, h - t, h, top_c, tex=_tex(top_c))]
+    parts = [box(-hw, hw, -hd, hd, h - t, h, top_c, tex=_tex(top_c))]
     parts += _legs(hw - inset, hd - inset, 0.0, h - t, leg_s, leg_c, round_legs)
     ap = 0.08 if v != 1 else 0.04
     a = leg_s / 2
     parts += [  # apron
-        _bx(-hw + inset, hw - inset, hd - inset - a, hd - inset + a - 0.01, h - t - ap, h - t, leg_c, False),
-        _bx(
+        box(-hw + inset, hw - inset, hd - inset - a, hd - inset + a - 0.01, h - t - ap, h - t, leg_c, False),
+        box(
             -hw + inset, hw - inset, -hd + inset - a + 0.01, -hd + inset + a, h - t - ap, h - t, leg_c, False
         ),
-        _bx(hw - inset - a, hw - inset + a - 0.01, -hd + inset, hd - inset, h - t - ap, h - t, leg_c, False),
-        _bx(
+        box(hw - inset - a, hw - inset + a - 0.01, -hd + inset, hd - inset, h - t - ap, h - t, leg_c, False),
+        box(
             -hw + inset - a + 0.01, -hw + inset + a, -hd + inset, hd - inset, h - t - ap, h - t, leg_c, False
         ),
     ]
@@ -404,7 +345,7 @@ def dining_table(v: int) -> AssetSpec:
         Placement.FLOOR_FREE,
         parts,
         30.0 + 10 * w,
-        surfaces=[_surf("top", h, -hw, hw, -hd, hd)],
+        surfaces=[surface("top", h, -hw, hw, -hd, hd)],
     )
 
 
@@ -413,13 +354,13 @@ def coffee_table(v: int) -> AssetSpec:
     """Low table: wood with a lower shelf, glass top on a steel frame, or a white block."""
     w, d, h = [(1.0, 0.55, 0.42), (1.1, 0.6, 0.40), (1.2, 0.6, 0.45)][v]
     hw, hd = w / 2, d / 2
-    surfaces = [_surf("top", h, -hw, hw, -hd, hd)]
+    surfaces = [surface("top", h, -hw, hw, -hd, hd)]
     if v == 0:
-        parts = [_bx(-hw, hw, -hd, hd, h - 0.035, h, OAK, tex=WOOD)]
-        parts += _legs(hw - 0.05, hd - 0.05, 0.0, h - 0.035, 0.05, _shade(OAK, 0.85))
-        parts.append(_bx(-hw + 0.075, hw - 0.075, -hd + 0.04, hd - 0.04, 0.10, 0.12, _shade(OAK, 0.92), tex=WOOD))
+        parts = [box(-hw, hw, -hd, hd, h - 0.035, h, OAK, tex=WOOD)]
+        parts += _legs(hw - 0.05, hd - 0.05, 0.0, h - 0.035, 0.05, shade(OAK, 0.85))
+        parts.append(box(-hw + 0.075, hw - 0.075, -hd + 0.04, hd - 0.04, 0.10, 0.12, shade(OAK, 0.92), tex=WOOD))
         surfaces.append(
-            _surf(
+            surface(
                 "shelf",
                 0.12,
                 -hw + 0.075,
@@ -432,18 +373,18 @@ def coffee_table(v: int) -> AssetSpec:
         )
     elif v == 1:
         ft = 0.025
-        parts = [_bx(-hw, hw, -hd, hd, h - 0.012, h, GLASS_LIGHT)]
+        parts = [box(-hw, hw, -hd, hd, h - 0.012, h, GLASS_LIGHT)]
         parts += _legs(hw - ft / 2, hd - ft / 2, 0.0, h - 0.012, ft, STEEL)
         for z in (h - 0.012 - ft, 0.08):
             parts += [
-                _bx(-hw, hw, hd - ft, hd, z, z + ft, STEEL, False),
-                _bx(-hw, hw, -hd, -hd + ft, z, z + ft, STEEL, False),
-                _bx(hw - ft, hw, -hd, hd, z, z + ft, STEEL, False),
-                _bx(-hw, -hw + ft, -hd, hd, z, z + ft, STEEL, False),
+                box(-hw, hw, hd - ft, hd, z, z + ft, STEEL, False),
+                box(-hw, hw, -hd, -hd + ft, z, z + ft, STEEL, False),
+                box(hw - ft, hw, -hd, hd, z, z + ft, STEEL, False),
+                box(-hw, -hw + ft, -hd, hd, z, z + ft, STEEL, False),
             ]
-        parts.append(_bx(-hw + ft, hw - ft, -hd + ft, hd - ft, 0.08 + ft - 0.015, 0.08 + ft, WALNUT, tex=WOOD))
+        parts.append(box(-hw + ft, hw - ft, -hd + ft, hd - ft, 0.08 + ft - 0.015, 0.08 + ft, WALNUT, tex=WOOD))
         surfaces.append(
-            _surf(
+            surface(
                 "shelf",
                 0.08 + ft,
                 -hw + ft,
@@ -456,9 +397,9 @@ def coffee_table(v: int) -> AssetSpec:
         )
     else:
         parts = [
-            _bx(-hw, hw, -hd, hd, h - 0.04, h, WHITE),
-            _bx(-hw + 0.04, hw - 0.04, -hd + 0.04, hd - 0.04, 0.05, h - 0.04, _shade(WHITE, 0.85)),
-            _bx(-hw + 0.08, hw - 0.08, -hd + 0.08, hd - 0.08, 0.0, 0.05, CHARCOAL),
+            box(-hw, hw, -hd, hd, h - 0.04, h, WHITE),
+            box(-hw + 0.04, hw - 0.04, -hd + 0.04, hd - 0.04, 0.05, h - 0.04, shade(WHITE, 0.85)),
+            box(-hw + 0.08, hw - 0.08, -hd + 0.08, hd - 0.08, 0.0, 0.05, CHARCOAL),
         ]
         parts += _fronts(
             -hw + 0.06, hw - 0.06, 0.12, h - 0.06, hd - 0.04, 2, [(1, "drawer")], WALNUT, BLACK, knobs=True
@@ -471,35 +412,35 @@ def side_table(v: int) -> AssetSpec:
     """Small table: square on legs, round pedestal, or a cube with a drawer and open shelf."""
     if v == 0:
         s, h = 0.45, 0.55
-        parts = [_bx(-s / 2, s / 2, -s / 2, s / 2, h - 0.03, h, PINE, tex=WOOD)]
-        parts += _legs(s / 2 - 0.035, s / 2 - 0.035, 0.0, h - 0.03, 0.04, _shade(PINE, 0.85))
+        parts = [box(-s / 2, s / 2, -s / 2, s / 2, h - 0.03, h, PINE, tex=WOOD)]
+        parts += _legs(s / 2 - 0.035, s / 2 - 0.035, 0.0, h - 0.03, 0.04, shade(PINE, 0.85))
         parts.append(
-            _bx(-s / 2 + 0.05, s / 2 - 0.05, -s / 2 + 0.05, s / 2 - 0.05, 0.14, 0.16, _shade(PINE, 0.92))
+            box(-s / 2 + 0.05, s / 2 - 0.05, -s / 2 + 0.05, s / 2 - 0.05, 0.14, 0.16, shade(PINE, 0.92))
         )
         half = s / 2
     elif v == 1:
         r, h = 0.23, 0.6
         parts = [
-            _cyl(r, h - 0.025, h, 0, 0, STONE, tex=MARBLE),
-            _cyl(0.02, 0.02, h - 0.025, 0, 0, BLACK),
-            _cyl(0.17, 0.0, 0.02, 0, 0, BLACK),
+            cylinder(r, h - 0.025, h, 0, 0, STONE, tex=MARBLE),
+            cylinder(0.02, 0.02, h - 0.025, 0, 0, BLACK),
+            cylinder(0.17, 0.0, 0.02, 0, 0, BLACK),
         ]
         half = r / math.sqrt(2)
     else:
         s, h = 0.42, 0.5
         parts = [
-            _bx(-s / 2, s / 2, -s / 2, s / 2, 0.0, h - 0.025, _shade(WHITE, 0.85)),
-            _bx(-s / 2, s / 2, -s / 2, s / 2, h - 0.025, h, WHITE),
+            box(-s / 2, s / 2, -s / 2, s / 2, 0.0, h - 0.025, shade(WHITE, 0.85)),
+            box(-s / 2, s / 2, -s / 2, s / 2, h - 0.025, h, WHITE),
         ]
         parts.append(
-            _bx(-s / 2 + 0.03, s / 2 - 0.03, s / 2, s / 2 + 0.002, 0.05, 0.27, CHARCOAL, False)
+            box(-s / 2 + 0.03, s / 2 - 0.03, s / 2, s / 2 + 0.002, 0.05, 0.27, CHARCOAL, False)
         )  # niche
         parts += _fronts(
             -s / 2 + 0.02, s / 2 - 0.02, 0.30, h - 0.03, s / 2, 1, [(1, "drawer")], WHITE, OAK, knobs=True
         )
         half = s / 2
     return _spec(
-        "SideTable", v, Placement.FLOOR_FREE, parts, 8.0, surfaces=[_surf("top", h, -half, half, -half, half)]
+        "SideTable", v, Placement.FLOOR_FREE, parts, 8.0, surfaces=[surface("top", h, -half, half, -half, half)]
     )
 
 
@@ -510,39 +451,39 @@ def desk(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     t = 0.03
     if v == 0:
-        parts = [_bx(-hw, hw, -hd, hd, h - t, h, OAK, tex=WOOD)]
+        parts = [box(-hw, hw, -hd, hd, h - t, h, OAK, tex=WOOD)]
         parts += _legs(hw - 0.04, hd - 0.04, 0.0, h - t, 0.05, OAK)
         parts.append(
-            _bx(-hw + 0.065, hw - 0.065, -hd + 0.02, -hd + 0.04, h - t - 0.25, h - t, _shade(OAK, 0.9), tex=WOOD)
+            box(-hw + 0.065, hw - 0.065, -hd + 0.02, -hd + 0.04, h - t - 0.25, h - t, shade(OAK, 0.9), tex=WOOD)
         )
         parts += _fronts(
             -0.25, 0.25, h - t - 0.08, h - t, hd - 0.06, 1, [(1, "drawer")], OAK, BLACK, knobs=True
         )
-        parts.append(_bx(-0.25, 0.25, -hd + 0.04, hd - 0.06, h - t - 0.08, h - t, _shade(OAK, 0.8), False))
+        parts.append(box(-0.25, 0.25, -hd + 0.04, hd - 0.06, h - t - 0.08, h - t, shade(OAK, 0.8), False))
     elif v == 1:
         pw = 0.42
         parts = [
-            _bx(-hw, hw, -hd, hd, h - t, h, WHITE),
-            _bx(hw - pw, hw - 0.01, -hd + 0.01, hd - 0.04, 0.0, h - t, _shade(WHITE, 0.85)),  # pedestal
-            _bx(-hw + 0.01, -hw + 0.04, -hd + 0.01, hd - 0.02, 0.0, h - t, WHITE),  # panel leg
-            _bx(-hw + 0.04, hw - pw, -hd + 0.01, -hd + 0.03, 0.35, h - t, _shade(WHITE, 0.9)),
+            box(-hw, hw, -hd, hd, h - t, h, WHITE),
+            box(hw - pw, hw - 0.01, -hd + 0.01, hd - 0.04, 0.0, h - t, shade(WHITE, 0.85)),  # pedestal
+            box(-hw + 0.01, -hw + 0.04, -hd + 0.01, hd - 0.02, 0.0, h - t, WHITE),  # panel leg
+            box(-hw + 0.04, hw - pw, -hd + 0.01, -hd + 0.03, 0.35, h - t, shade(WHITE, 0.9)),
         ]  # modesty
         parts += _fronts(hw - pw, hw - 0.01, 0.02, h - t, hd - 0.04, 1, [(1, "drawer")] * 3, WHITE, STEEL)
     else:
-        parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, WALNUT, tex=WOOD)]
+        parts = [box(-hw, hw, -hd, hd, h - 0.025, h, WALNUT, tex=WOOD)]
         ft = 0.03
         for sx in (-1, 1):  # sled frame legs
             x = sx * (hw - 0.05)
             parts += [
-                _bx(x - ft / 2, x + ft / 2, -hd + 0.04, -hd + 0.04 + ft, 0.0, h - 0.025, BLACK),
-                _bx(x - ft / 2, x + ft / 2, hd - 0.04 - ft, hd - 0.04, 0.0, h - 0.025, BLACK),
-                _bx(x - ft / 2, x + ft / 2, -hd + 0.04, hd - 0.04, 0.0, 0.02, BLACK),
-                _bx(x - ft / 2, x + ft / 2, -hd + 0.04, hd - 0.04, h - 0.025 - ft, h - 0.025, BLACK, False),
+                box(x - ft / 2, x + ft / 2, -hd + 0.04, -hd + 0.04 + ft, 0.0, h - 0.025, BLACK),
+                box(x - ft / 2, x + ft / 2, hd - 0.04 - ft, hd - 0.04, 0.0, h - 0.025, BLACK),
+                box(x - ft / 2, x + ft / 2, -hd + 0.04, hd - 0.04, 0.0, 0.02, BLACK),
+                box(x - ft / 2, x + ft / 2, -hd + 0.04, hd - 0.04, h - 0.025 - ft, h - 0.025, BLACK, False),
             ]
         parts.append(
-            _bx(-hw + 0.05, hw - 0.05, -hd + 0.04, -hd + 0.04 + ft, h - 0.025 - 0.06, h - 0.025, BLACK, False)
+            box(-hw + 0.05, hw - 0.05, -hd + 0.04, -hd + 0.04 + ft, h - 0.025 - 0.06, h - 0.025, BLACK, False)
         )
-    return _spec("Desk", v, Placement.FLOOR_WALL, parts, 30.0, surfaces=[_surf("top", h, -hw, hw, -hd, hd)])
+    return _spec("Desk", v, Placement.FLOOR_WALL, parts, 30.0, surfaces=[surface("top", h, -hw, hw, -hd, hd)])
 
 
 # --- seating ---------------------------------------------------------------------------------
@@ -566,22 +507,22 @@ def _seating(
     back_t, cush_d = 0.16, 0.17
     seat_z0 = SEAT_Z - 0.14
     arm_top = SEAT_Z + 0.18
-    frame = _shade(fabric, 0.85)
-    cushion = _shade(fabric, 1.08)
+    frame = shade(fabric, 0.85)
+    cushion = shade(fabric, 1.08)
     parts: list[Part] = []
     foot = 0.045
     for sx in (-1, 1):
         for sy in (-1, 1):
             x, y = sx * (hw - 0.07), sy * (hd - 0.07)
-            parts.append(_bx(x - foot / 2, x + foot / 2, y - foot / 2, y + foot / 2, 0.0, leg_h, feet))
+            parts.append(box(x - foot / 2, x + foot / 2, y - foot / 2, y + foot / 2, 0.0, leg_h, feet))
     parts += [
-        _bx(-hw + arm_w, hw - arm_w, -hd, hd - 0.02, leg_h, seat_z0, frame, tex=FABRIC),  # base
-        _bx(-hw, hw, -hd, -hd + back_t, leg_h, h, frame, tex=FABRIC),  # back frame
+        box(-hw + arm_w, hw - arm_w, -hd, hd - 0.02, leg_h, seat_z0, frame, tex=FABRIC),  # base
+        box(-hw, hw, -hd, -hd + back_t, leg_h, h, frame, tex=FABRIC),  # back frame
     ]
     atop = arm_top - (arm_w / 2 if round_arms else 0.0)
     for sx in (-1, 1):
         x0, x1 = (hw - arm_w, hw) if sx > 0 else (-hw, -hw + arm_w)
-        parts.append(_bx(x0, x1, -hd, hd, leg_h, atop, frame, tex=FABRIC))
+        parts.append(box(x0, x1, -hd, hd, leg_h, atop, frame, tex=FABRIC))
         if round_arms:
             parts.append(
                 Part("cylinder", (arm_w / 2, d), ((x0 + x1) / 2, 0.0, atop), frame, rpy=(math.pi / 2, 0, 0),
@@ -592,9 +533,9 @@ def _seating(
     gap = 0.008
     for i in range(seats):
         a = -hw + arm_w + i * cw
-        parts.append(_bx(a + gap / 2, a + cw - gap / 2, -hd + back_t, hd, seat_z0, SEAT_Z, cushion, tex=FABRIC))
+        parts.append(box(a + gap / 2, a + cw - gap / 2, -hd + back_t, hd, seat_z0, SEAT_Z, cushion, tex=FABRIC))
         parts.append(
-            _bx(
+            box(
                 a + gap / 2,
                 a + cw - gap / 2,
                 -hd + back_t,
@@ -606,7 +547,7 @@ def _seating(
                 tex=FABRIC,
             )
         )
-    seat = _surf("seat", SEAT_Z, -hw + arm_w, hw - arm_w, -hd + back_t + cush_d + 0.03, hd)
+    seat = surface("seat", SEAT_Z, -hw + arm_w, hw - arm_w, -hd + back_t + cush_d + 0.03, hd)
     return parts, seat
 
 
@@ -650,17 +591,17 @@ def tv_stand(v: int) -> AssetSpec:
     base = 0.12 if v == 1 else 0.04
     t = 0.022
     parts = [
-        _bx(-hw, hw, -hd, hd, h - t, h, body, tex=_tex(body)),  # top
-        _bx(-hw, hw, -hd, -hd + 0.02, base, h - t, _shade(body, 0.7), tex=_tex(body)),  # back
-        _bx(-hw, -hw + t, -hd, yf, base, h - t, body, tex=_tex(body)),  # sides
-        _bx(hw - t, hw, -hd, yf, base, h - t, body, tex=_tex(body)),
-        _bx(-hw, hw, -hd, yf, base, base + t, body),  # bottom
+        box(-hw, hw, -hd, hd, h - t, h, body, tex=_tex(body)),  # top
+        box(-hw, hw, -hd, -hd + 0.02, base, h - t, shade(body, 0.7), tex=_tex(body)),  # back
+        box(-hw, -hw + t, -hd, yf, base, h - t, body, tex=_tex(body)),  # sides
+        box(hw - t, hw, -hd, yf, base, h - t, body, tex=_tex(body)),
+        box(-hw, hw, -hd, yf, base, base + t, body),  # bottom
     ]
-    surfaces = [_surf("top", h, -hw, hw, -hd, hd)]
+    surfaces = [surface("top", h, -hw, hw, -hd, hd)]
     if v == 1:
         parts += _legs(hw - 0.06, hd - 0.06, 0.0, base, 0.035, OAK, round_=True)
     else:
-        parts.append(_bx(-hw + 0.04, hw - 0.04, -hd + 0.04, hd - 0.06, 0.0, base, CHARCOAL))
+        parts.append(box(-hw + 0.04, hw - 0.04, -hd + 0.04, hd - 0.06, 0.0, base, CHARCOAL))
     inner_w = w - 2 * t
     if v == 0:  # door | open shelf | door
         third = inner_w / 3
@@ -668,12 +609,12 @@ def tv_stand(v: int) -> AssetSpec:
         parts += _fronts(-hw + t, -hw + t + third, zb, h - t, yf, 1, [(1, "door")], face, handle)
         parts += _fronts(hw - t - third, hw - t, zb, h - t, yf, 1, [(1, "door")], face, handle)
         for x in (-hw + t + third, hw - t - third):
-            parts.append(_bx(x - 0.01, x + 0.01, -hd + 0.02, yf, zb, h - t, body))
+            parts.append(box(x - 0.01, x + 0.01, -hd + 0.02, yf, zb, h - t, body))
         mid = (zb + h - t) / 2
-        parts.append(_bx(-third / 2 + 0.01, third / 2 - 0.01, -hd + 0.02, yf, mid - 0.01, mid + 0.01, body))
+        parts.append(box(-third / 2 + 0.01, third / 2 - 0.01, -hd + 0.02, yf, mid - 0.01, mid + 0.01, body))
         for z0, z1 in ((zb, mid - 0.01), (mid + 0.01, h - t)):
             surfaces.append(
-                _surf(
+                surface(
                     "shelf",
                     z0,
                     -third / 2 + 0.01,
@@ -690,12 +631,12 @@ def tv_stand(v: int) -> AssetSpec:
         zb = base + t
         for i in (1, 2):
             x = -hw + t + i * inner_w / 3
-            parts.append(_bx(x - 0.01, x + 0.01, -hd + 0.02, yf, zb, h - t, body))
+            parts.append(box(x - 0.01, x + 0.01, -hd + 0.02, yf, zb, h - t, body))
         for i in range(3):
             a = -hw + t + i * inner_w / 3 + (0.01 if i else 0.0)
             b = -hw + t + (i + 1) * inner_w / 3 - (0.01 if i < 2 else 0.0)
-            surfaces.append(_surf("shelf", zb, a, b, -hd + 0.02, yf, clearance=h - t - zb, inset=0.02))
-        parts.append(_bx(-hw + t, hw - t, yf, yf + 0.004, zb - 0.02, zb, STEEL, False))  # lip
+            surfaces.append(surface("shelf", zb, a, b, -hd + 0.02, yf, clearance=h - t - zb, inset=0.02))
+        parts.append(box(-hw + t, hw - t, yf, yf + 0.004, zb - 0.02, zb, STEEL, False))  # lip
     return _spec("TVStand", v, Placement.FLOOR_WALL, parts, 35.0, surfaces=surfaces)
 
 
@@ -707,21 +648,21 @@ def bookshelf(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     side, board, plinth = 0.02, 0.022, 0.07
     parts = [
-        _bx(-hw, -hw + side, -hd, hd, 0.0, h, wood, tex=_tex(wood)),
-        _bx(hw - side, hw, -hd, hd, 0.0, h, wood, tex=_tex(wood)),
-        _bx(-hw + side, hw - side, -hd, -hd + 0.012, 0.0, h - board, _shade(wood, 0.75), tex=_tex(wood)),  # back
-        _bx(-hw + side, hw - side, -hd + 0.012, hd - 0.02, 0.0, plinth, _shade(wood, 0.9)),  # plinth
-        _bx(-hw, hw, -hd, hd, h - board, h, wood, tex=_tex(wood)),  # top
+        box(-hw, -hw + side, -hd, hd, 0.0, h, wood, tex=_tex(wood)),
+        box(hw - side, hw, -hd, hd, 0.0, h, wood, tex=_tex(wood)),
+        box(-hw + side, hw - side, -hd, -hd + 0.012, 0.0, h - board, shade(wood, 0.75), tex=_tex(wood)),  # back
+        box(-hw + side, hw - side, -hd + 0.012, hd - 0.02, 0.0, plinth, shade(wood, 0.9)),  # plinth
+        box(-hw, hw, -hd, hd, h - board, h, wood, tex=_tex(wood)),  # top
     ]
     x0, x1 = -hw + side, hw - side
     y0, y1 = -hd + 0.012, hd
     tops = [plinth + board + i * (h - board - plinth - board) / n for i in range(n)]
     surfaces = []
     for i, z in enumerate(tops):
-        parts.append(_bx(x0, x1, y0, y1 - 0.005, z - board, z, wood, tex=_tex(wood)))
+        parts.append(box(x0, x1, y0, y1 - 0.005, z - board, z, wood, tex=_tex(wood)))
         nxt = tops[i + 1] - board if i + 1 < n else h - board
-        surfaces.append(_surf(f"shelf{i}", z, x0, x1, y0, y1, clearance=nxt - z, inset=0.02))
-    surfaces.append(_surf("top", h, -hw, hw, -hd, hd))
+        surfaces.append(surface(f"shelf{i}", z, x0, x1, y0, y1, clearance=nxt - z, inset=0.02))
+    surfaces.append(surface("top", h, -hw, hw, -hd, hd))
     return _spec("Bookshelf", v, Placement.FLOOR_WALL, parts, 45.0, surfaces=surfaces)
 
 
@@ -729,24 +670,24 @@ def bookshelf(v: int) -> AssetSpec:
 def nightstand(v: int) -> AssetSpec:
     """Bedside cabinet with a drawer and knob."""
     w, d, h = [(0.45, 0.38, 0.55), (0.4, 0.35, 0.5), (0.5, 0.4, 0.6)][v]
-    body, knob = [(OAK, BLACK), (WHITE, STEEL), (WALNUT, STEEL)][v]
+    body, knob_c = [(OAK, BLACK), (WHITE, STEEL), (WALNUT, STEEL)][v]
     hw, hd = w / 2, d / 2
     yf = hd - 0.018
-    parts = [_bx(-hw, hw, -hd, hd, h - 0.025, h, body, tex=_tex(body))]
+    parts = [box(-hw, hw, -hd, hd, h - 0.025, h, body, tex=_tex(body))]
     if v == 0:  # drawer over an open shelf, on legs
         parts += _legs(hw - 0.02, hd - 0.02, 0.0, h - 0.025, 0.035, body)
-        parts.append(_bx(-hw + 0.035, hw - 0.035, -hd + 0.035, yf, h - 0.2, h - 0.025, _shade(body, 0.8)))
+        parts.append(box(-hw + 0.035, hw - 0.035, -hd + 0.035, yf, h - 0.2, h - 0.025, shade(body, 0.8)))
         parts += _fronts(
-            -hw + 0.035, hw - 0.035, h - 0.2, h - 0.025, yf, 1, [(1, "drawer")], body, knob, knobs=True
+            -hw + 0.035, hw - 0.035, h - 0.2, h - 0.025, yf, 1, [(1, "drawer")], body, knob_c, knobs=True
         )
-        parts.append(_bx(-hw + 0.035, hw - 0.035, -hd + 0.035, hd - 0.035, 0.12, 0.14, body))
+        parts.append(box(-hw + 0.035, hw - 0.035, -hd + 0.035, hd - 0.035, 0.12, 0.14, body))
     else:
-        parts.append(_bx(-hw, hw, -hd, yf, 0.0, h - 0.025, _shade(body, 0.82), tex=_tex(body)))
+        parts.append(box(-hw, hw, -hd, yf, 0.0, h - 0.025, shade(body, 0.82), tex=_tex(body)))
         rows = [(1, "drawer"), (1, "drawer")] if v == 1 else [(0.35, "drawer"), (0.65, "door")]
-        parts += _fronts(-hw + 0.01, hw - 0.01, 0.05, h - 0.03, yf, 1, rows, body, knob, knobs=True)
-        parts.append(_bx(-hw + 0.01, hw - 0.01, yf, yf + 0.01, 0.0, 0.05, _shade(body, 0.6), False))
+        parts += _fronts(-hw + 0.01, hw - 0.01, 0.05, h - 0.03, yf, 1, rows, body, knob_c, knobs=True)
+        parts.append(box(-hw + 0.01, hw - 0.01, yf, yf + 0.01, 0.0, 0.05, shade(body, 0.6), False))
     return _spec(
-        "Nightstand", v, Placement.FLOOR_WALL, parts, 12.0, surfaces=[_surf("top", h, -hw, hw, -hd, hd)]
+        "Nightstand", v, Placement.FLOOR_WALL, parts, 12.0, surfaces=[surface("top", h, -hw, hw, -hd, hd)]
     )
 
 
@@ -762,18 +703,18 @@ def dresser(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     yf = hd - 0.018
     parts = [
-        _bx(-hw, hw, -hd, hd, h - 0.03, h, body, tex=_tex(body)),
-        _bx(-hw, hw, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8), tex=_tex(body)),
+        box(-hw, hw, -hd, hd, h - 0.03, h, body, tex=_tex(body)),
+        box(-hw, hw, -hd, yf, leg_h, h - 0.03, shade(body, 0.8), tex=_tex(body)),
     ]
     if v == 2:
         parts += _legs(hw - 0.05, hd - 0.05, 0.0, leg_h, 0.04, BLACK, round_=True)
     else:
-        parts.append(_bx(-hw + 0.03, hw - 0.03, -hd + 0.03, yf - 0.02, 0.0, leg_h, _shade(body, 0.6)))
+        parts.append(box(-hw + 0.03, hw - 0.03, -hd + 0.03, yf - 0.02, 0.0, leg_h, shade(body, 0.6)))
     parts += _fronts(
         -hw + 0.01, hw - 0.01, leg_h + 0.01, h - 0.035, yf, cols, [(1, "drawer")] * rows, body, handle
     )
     return _spec(
-        "Dresser", v, Placement.FLOOR_WALL, parts, 50.0, surfaces=[_surf("top", h, -hw, hw, -hd, hd)]
+        "Dresser", v, Placement.FLOOR_WALL, parts, 50.0, surfaces=[surface("top", h, -hw, hw, -hd, hd)]
     )
 
 
@@ -785,16 +726,16 @@ def wardrobe(v: int) -> AssetSpec:
     hw, hd = w / 2, d / 2
     yf = hd - 0.02
     parts = [
-        _bx(-hw, hw, -hd, yf, 0.08, h - 0.04, _shade(body, 0.8), tex=_tex(body)),
-        _bx(-hw + 0.02, hw - 0.02, -hd, yf - 0.03, 0.0, 0.08, _shade(body, 0.6)),
-        _bx(-hw - 0.015, hw + 0.015, -hd, hd + 0.015, h - 0.04, h, body, tex=_tex(body)),  # crown
+        box(-hw, hw, -hd, yf, 0.08, h - 0.04, shade(body, 0.8), tex=_tex(body)),
+        box(-hw + 0.02, hw - 0.02, -hd, yf - 0.03, 0.0, 0.08, shade(body, 0.6)),
+        box(-hw - 0.015, hw + 0.015, -hd, hd + 0.015, h - 0.04, h, body, tex=_tex(body)),  # crown
     ]
     if v == 2:
         parts += _fronts(-hw, hw, 0.08, h - 0.04, yf, 2, [(0.78, "door"), (0.22, "drawer")], body, handle)
     else:
         parts += _fronts(-hw, hw, 0.08, h - 0.04, yf, 2, [(1, "door")], body, handle)
     if v == 1:  # mirror on the left door
-        parts.append(_bx(-hw + 0.06, -0.06, yf + 0.018, yf + 0.021, 0.25, h - 0.2, MIRROR, False))
+        parts.append(box(-hw + 0.06, -0.06, yf + 0.018, yf + 0.021, 0.25, h - 0.2, MIRROR, False))
     return _spec("Wardrobe", v, Placement.FLOOR_WALL, parts, 90.0)
 
 
@@ -810,27 +751,27 @@ def bed(v: int) -> AssetSpec:
     rail_z, mat_z = 0.32, 0.54
     head_t = 0.06
     parts = [
-        _bx(-hw, hw, -hl + head_t, hl, 0.10, rail_z, frame, tex=_tex(frame)),  # frame box
-        _bx(-hw, hw, -hl, -hl + head_t, 0.0, head_h, frame, tex=_tex(frame)),  # headboard
-        _bx(-hw + 0.03, hw - 0.03, -hl + head_t, hl - 0.02, rail_z, mat_z, _shade(STONE, 0.95),
+        box(-hw, hw, -hl + head_t, hl, 0.10, rail_z, frame, tex=_tex(frame)),  # frame box
+        box(-hw, hw, -hl, -hl + head_t, 0.0, head_h, frame, tex=_tex(frame)),  # headboard
+        box(-hw + 0.03, hw - 0.03, -hl + head_t, hl - 0.02, rail_z, mat_z, shade(STONE, 0.95),
             tex=FABRIC),  # mattress
     ]
-    parts += _legs(hw - 0.04, hl - 0.04, 0.0, 0.10, 0.06, _shade(frame, 0.7))
+    parts += _legs(hw - 0.04, hl - 0.04, 0.0, 0.10, 0.06, shade(frame, 0.7))
     if v == 1:  # upholstered headboard panel
         parts.append(
-            _bx(
+            box(
                 -hw + 0.06,
                 hw - 0.06,
                 -hl + head_t,
                 -hl + head_t + 0.01,
                 0.62,
                 head_h - 0.06,
-                _shade(frame, 0.9),
+                shade(frame, 0.9),
                 False,
             )
         )
     if v == 2:  # footboard
-        parts.append(_bx(-hw, hw, hl - 0.04, hl, 0.0, 0.62, frame))
+        parts.append(box(-hw, hw, hl - 0.04, hl, 0.0, 0.62, frame))
         hl_in = hl - 0.04
     else:
         hl_in = hl
@@ -839,7 +780,7 @@ def bed(v: int) -> AssetSpec:
     for sx in (-1, 1):
         xc = sx * (pw / 2 + 0.04)
         parts.append(
-            _bx(
+            box(
                 xc - pw / 2,
                 xc + pw / 2,
                 pillow_y0,
@@ -855,25 +796,25 @@ def bed(v: int) -> AssetSpec:
     d_top = mat_z + 0.04
     drape = 0.015
     parts += [
-        _bx(-hw + 0.03 - drape, hw - 0.03 + drape, d_y0, hl_in - 0.02 + drape, mat_z, d_top, duvet, tex=FABRIC),
-        _bx(-hw + 0.03 - drape, -hw + 0.03, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
-        _bx(hw - 0.03, hw - 0.03 + drape, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
-        _bx(
+        box(-hw + 0.03 - drape, hw - 0.03 + drape, d_y0, hl_in - 0.02 + drape, mat_z, d_top, duvet, tex=FABRIC),
+        box(-hw + 0.03 - drape, -hw + 0.03, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
+        box(hw - 0.03, hw - 0.03 + drape, d_y0, hl_in - 0.02, 0.36, mat_z, duvet, False),
+        box(
             -hw + 0.03 - drape,
             hw - 0.03 + drape,
             d_y0 + 0.05,
             d_y0 + 0.3,
             d_top,
             d_top + 0.008,
-            _shade(duvet, 1.15),
+            shade(duvet, 1.15),
             False,
         ),  # folded-back band
     ]
     if v != 2:
         parts.append(
-            _bx(-hw + 0.03, hw - 0.03, hl_in - 0.02, hl_in - 0.02 + drape, 0.38, mat_z, duvet, False)
+            box(-hw + 0.03, hw - 0.03, hl_in - 0.02, hl_in - 0.02 + drape, 0.38, mat_z, duvet, False)
         )
-    surf = _surf("mattress", d_top, -hw + 0.03, hw - 0.03, d_y0, hl_in - 0.02)
+    surf = surface("mattress", d_top, -hw + 0.03, hw - 0.03, d_y0, hl_in - 0.02)
     return _spec("Bed", v, Placement.FLOOR_WALL, parts, 70.0, surfaces=[surf])
 
 
@@ -885,7 +826,7 @@ def toilet(v: int) -> AssetSpec:
     """Toilet: tank at -y, pedestal bowl with seat ring and lid at +y (lid up on variant 1)."""
     w, d, h = [(0.38, 0.68, 0.78), (0.40, 0.70, 0.76), (0.42, 0.72, 0.80)][v]
     china = [WHITE, WHITE, CREAM][v]
-    seat_c = [WHITE, _shade(WHITE, 0.97), BLACK][v]
+    seat_c = [WHITE, shade(WHITE, 0.97), BLACK][v]
     hw, hd = w / 2, d / 2
     tank_d = 0.19
     ax, ay = hw - 0.01, 0.25
@@ -907,15 +848,15 @@ def toilet(v: int) -> AssetSpec:
         Part("mesh", (), (0, 0, 0), seat_c, mesh="ring", collide=False),
         Part("mesh", (), (0, 0, 0), (0.78, 0.84, 0.86, 1.0), mesh="water", collide=False),
         Part("mesh", (), (0, 0, 0), seat_c, mesh="lid", collide=v != 1),
-        _bx(-hw, hw, -hd, -hd + tank_d, bowl_top - 0.02, h - 0.03, china),  # tank
-        _bx(-hw - 0.005, hw + 0.005, -hd, -hd + tank_d + 0.01, h - 0.03, h, _shade(china, 0.97)),  # tank lid
-        _bx(-0.1, 0.1, -hd + 0.05, yc - ay + 0.1, 0.0, bowl_top, _shade(china, 0.97)),  # base under the tank
+        box(-hw, hw, -hd, -hd + tank_d, bowl_top - 0.02, h - 0.03, china),  # tank
+        box(-hw - 0.005, hw + 0.005, -hd, -hd + tank_d + 0.01, h - 0.03, h, shade(china, 0.97)),  # tank lid
+        box(-0.1, 0.1, -hd + 0.05, yc - ay + 0.1, 0.0, bowl_top, shade(china, 0.97)),  # base under the tank
     ]
     if v == 0:
-        parts.append(_cyl(0.025, h, h + 0.006, 0, -hd + tank_d / 2, STEEL, False))  # push button
+        parts.append(cylinder(0.025, h, h + 0.006, 0, -hd + tank_d / 2, STEEL, False))  # push button
     else:
         parts.append(
-            _bx(
+            box(
                 -hw + 0.02,
                 -hw + 0.09,
                 -hd + tank_d + 0.0,
@@ -940,28 +881,28 @@ def bathtub(v: int) -> AssetSpec:
     z0 = 0.1 if v == 2 else 0.0  # claw-foot tub stands on feet
     t = 0.08
     parts = [
-        _bx(-hl, hl, -hw, hw, z0, z0 + 0.07, shell),  # bottom
-        _bx(-hl + t, hl - t, -hw + t, hw - t, z0 + 0.07, z0 + 0.09, basin),  # basin floor
-        _bx(-hl, hl, hw - t, hw, z0, h, shell),  # walls
-        _bx(-hl, hl, -hw, -hw + t, z0, h, shell),
-        _bx(-hl, -hl + t, -hw + t, hw - t, z0, h, shell),
-        _bx(hl - t, hl, -hw + t, hw - t, z0, h, shell),
-        _bx(-hl + t, hl - t, hw - t - 0.004, hw - t, z0 + 0.09, h - 0.015, basin, False),  # inner liners
-        _bx(-hl + t, hl - t, -hw + t, -hw + t + 0.004, z0 + 0.09, h - 0.015, basin, False),
-        _bx(hl - t - 0.004, hl - t, -hw + t, hw - t, z0 + 0.09, h - 0.015, basin, False),
-        _bx(-hl + t, -hl + t + 0.004, -hw + t, hw - t, z0 + 0.09, h - 0.015, basin, False),
-        _bx(-hl + 0.01, hl - 0.01, hw, hw + 0.004, z0 + 0.01, h - 0.03, apron, False),  # front apron
-        _cyl(0.025, z0 + 0.09, z0 + 0.093, -hl + t + 0.12, 0, CHARCOAL, False),  # drain
+        box(-hl, hl, -hw, hw, z0, z0 + 0.07, shell),  # bottom
+        box(-hl + t, hl - t, -hw + t, hw - t, z0 + 0.07, z0 + 0.09, basin),  # basin floor
+        box(-hl, hl, hw - t, hw, z0, h, shell),  # walls
+        box(-hl, hl, -hw, -hw + t, z0, h, shell),
+        box(-hl, -hl + t, -hw + t, hw - t, z0, h, shell),
+        box(hl - t, hl, -hw + t, hw - t, z0, h, shell),
+        box(-hl + t, hl - t, hw - t - 0.004, hw - t, z0 + 0.09, h - 0.015, basin, False),  # inner liners
+        box(-hl + t, hl - t, -hw + t, -hw + t + 0.004, z0 + 0.09, h - 0.015, basin, False),
+        box(hl - t - 0.004, hl - t, -hw + t, hw - t, z0 + 0.09, h - 0.015, basin, False),
+        box(-hl + t, -hl + t + 0.004, -hw + t, hw - t, z0 + 0.09, h - 0.015, basin, False),
+        box(-hl + 0.01, hl - 0.01, hw, hw + 0.004, z0 + 0.01, h - 0.03, apron, False),  # front apron
+        cylinder(0.025, z0 + 0.09, z0 + 0.093, -hl + t + 0.12, 0, CHARCOAL, False),  # drain
     ]
     if v == 2:
         for sx in (-1, 1):
             for sy in (-1, 1):
                 x, y = sx * (hl - 0.15), sy * (hw - 0.1)
-                parts.append(_cyl(0.035, 0.0, z0, x, y, STEEL))
+                parts.append(cylinder(0.035, 0.0, z0, x, y, STEEL))
                 parts.append(Part("sphere", (0.04,), (x, y, 0.04), STEEL, collide=False))
     fx = -hl + t / 2
     parts += [
-        _cyl(0.02, h, h + 0.11, fx, 0.0, STEEL, False),
+        cylinder(0.02, h, h + 0.11, fx, 0.0, STEEL, False),
         Part(
             "cylinder",
             (0.017, 0.15),
@@ -970,10 +911,10 @@ def bathtub(v: int) -> AssetSpec:
             rpy=(0, math.pi / 2, 0),
             collide=False,
         ),
-        _cyl(0.02, h, h + 0.05, fx, -0.1, STEEL, False),
-        _cyl(0.02, h, h + 0.05, fx, 0.1, STEEL, False),
-        _bx(fx - 0.005, fx + 0.005, -0.13, -0.07, h + 0.045, h + 0.055, STEEL, False),
-        _bx(fx - 0.005, fx + 0.005, 0.07, 0.13, h + 0.045, h + 0.055, STEEL, False),
+        cylinder(0.02, h, h + 0.05, fx, -0.1, STEEL, False),
+        cylinder(0.02, h, h + 0.05, fx, 0.1, STEEL, False),
+        box(fx - 0.005, fx + 0.005, -0.13, -0.07, h + 0.045, h + 0.055, STEEL, False),
+        box(fx - 0.005, fx + 0.005, 0.07, 0.13, h + 0.045, h + 0.055, STEEL, False),
     ]
     return _spec("Bathtub", v, Placement.FLOOR_WALL, parts, 60.0)
 
@@ -987,14 +928,14 @@ def vanity(v: int) -> AssetSpec:
     yf = hd - 0.04
     leg_h = 0.2 if v == 2 else 0.08
     parts = [
-        _bx(-hw + 0.01, hw - 0.01, -hd, yf, leg_h, h - 0.03, _shade(body, 0.8), tex=_tex(body)),
-        _bx(-hw, hw, -hd, hd, h - 0.03, h, top, tex=_tex(top)),
+        box(-hw + 0.01, hw - 0.01, -hd, yf, leg_h, h - 0.03, shade(body, 0.8), tex=_tex(body)),
+        box(-hw, hw, -hd, hd, h - 0.03, h, top, tex=_tex(top)),
     ]
     if v == 2:
         parts += _legs(hw - 0.04, hd - 0.06, 0.0, leg_h, 0.04, BLACK)
-        parts.append(_bx(-hw + 0.04, hw - 0.04, -hd + 0.06, yf - 0.04, 0.30, 0.32, body))
+        parts.append(box(-hw + 0.04, hw - 0.04, -hd + 0.06, yf - 0.04, 0.30, 0.32, body))
     else:
-        parts.append(_bx(-hw + 0.04, hw - 0.04, -hd + 0.02, yf - 0.05, 0.0, leg_h, CHARCOAL))
+        parts.append(box(-hw + 0.04, hw - 0.04, -hd + 0.02, yf - 0.05, 0.0, leg_h, CHARCOAL))
     if v == 0:
         parts += _fronts(-hw + 0.01, hw - 0.01, leg_h, h - 0.03, yf, 1, [(1, "door")], body, handle)
     elif v == 1:
@@ -1009,7 +950,7 @@ def vanity(v: int) -> AssetSpec:
         Placement.FLOOR_WALL,
         parts,
         35.0,
-        surfaces=[_surf("top", h, -hw, hw, -hd, hd)],
+        surfaces=[surface("top", h, -hw, hw, -hd, hd)],
         anchors={"Sink": [(0.0, 0.0, h)]},
     )
 
@@ -1028,7 +969,7 @@ def _pot(r: float, ph: float, rgba: RGBA, tapered: bool) -> tuple[dict[str, Mesh
     meshes = {"pot": lathe(prof, 24)}
     parts = [
         Part("mesh", (), (0, 0, 0), rgba, mesh="pot"),
-        _cyl(r * 0.95, ph - 0.03, ph - 0.015, 0, 0, SOIL, False),
+        cylinder(r * 0.95, ph - 0.03, ph - 0.015, 0, 0, SOIL, False),
     ]
     return meshes, parts
 
@@ -1067,7 +1008,7 @@ def house_plant(v: int) -> AssetSpec:
             )
     elif v == 2:  # small tree
         meshes, parts = _pot(0.17, 0.36, CHARCOAL, True)
-        parts.append(_cyl(0.022, 0.33, 0.9, 0, 0, WALNUT, False))
+        parts.append(cylinder(0.022, 0.33, 0.9, 0, 0, WALNUT, False))
         for i in range(12):
             a = rng.uniform(0, 2 * math.pi)
             rr = rng.uniform(0.0, 0.1)
@@ -1100,7 +1041,7 @@ def house_plant(v: int) -> AssetSpec:
             )
     else:  # fiddle-leaf fig, about 1.6 m: a bare trunk and big leathery leaves spiralling up it
         meshes, parts = _pot(0.19, 0.42, STONE, True)
-        parts.append(_cyl(0.024, 0.39, 1.2, 0, 0, WALNUT, False))
+        parts.append(cylinder(0.024, 0.39, 1.2, 0, 0, WALNUT, False))
         parts.append(Part("cylinder", (0.014, 0.4), (0.06, 0.0, 1.12), WALNUT, rpy=(0.0, 0.3, 0.0), collide=False))
         for i in range(26):
             z = 0.66 + i * 0.036 + rng.uniform(-0.02, 0.02)
@@ -1129,7 +1070,7 @@ def _carton(sx: float, sy: float, sz: float, z0: float, yaw: float = 0.0) -> lis
 
     rpy = (0.0, 0.0, yaw)
     tape = (0.80, 0.70, 0.52, 1.0)
-    line = _shade(CARDBOARD, 0.7)
+    line = shade(CARDBOARD, 0.7)
     return [
         Part("box", (sx, sy, sz), at(0, 0, sz / 2), CARDBOARD, rpy=rpy),
         Part(
@@ -1165,7 +1106,7 @@ def _carton(sx: float, sy: float, sz: float, z0: float, yaw: float = 0.0) -> lis
 
 
 @register("Box", 3)
-def box(v: int) -> AssetSpec:
+def cardboard_box(v: int) -> AssetSpec:
     """Build cardboard moving boxes with tape and flap lines; variant 2 is a stack of two."""
     if v == 0:
         parts = _carton(0.5, 0.4, 0.36, 0.0)

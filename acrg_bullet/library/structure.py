@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 
+from acrg_bullet.library.kit import box
 from acrg_bullet.library.palettes import (
     BLACK,
     BLUE,
@@ -26,18 +27,12 @@ from acrg_bullet.library.palettes import (
     WHITE,
     WINDOW_GLASS,
 )
-from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement, extent_box, variant_rng
+from acrg_bullet.library.parts import RGBA, AssetSpec, Part, Placement, variant_rng
 from acrg_bullet.library.registry import register
 from acrg_bullet.library.textures import WOOD
 
 RUG_T = 0.005  # rug slab thickness
 LAYER = 0.001  # thickness of one pattern layer lying on a rug
-
-
-def _bx(x0: float, x1: float, y0: float, y1: float, z0: float, z1: float, rgba: RGBA, collide: bool = True,
-        yaw: float = 0.0) -> Part:
-    """Make a box given by its extents (rotated ``yaw`` about its centre)."""
-    return extent_box(x0, x1, y0, y1, z0, z1, rgba, collide, (0.0, 0.0, yaw))
 
 
 def _disc_y(r: float, y0: float, y1: float, x: float, z: float, rgba: RGBA, collide: bool = False) -> Part:
@@ -51,10 +46,10 @@ def _frame(w: float, h: float, bar: float, y0: float, y1: float, rgba: RGBA, z0:
     """Four bars framing a ``w`` x ``h`` rectangle centred on x = 0, bottom at ``z0``."""
     hw = w / 2
     return [
-        _bx(-hw, hw, y0, y1, z0, z0 + bar, rgba),
-        _bx(-hw, hw, y0, y1, z0 + h - bar, z0 + h, rgba),
-        _bx(-hw, -hw + bar, y0, y1, z0 + bar, z0 + h - bar, rgba),
-        _bx(hw - bar, hw, y0, y1, z0 + bar, z0 + h - bar, rgba),
+        box(-hw, hw, y0, y1, z0, z0 + bar, rgba),
+        box(-hw, hw, y0, y1, z0 + h - bar, z0 + h, rgba),
+        box(-hw, -hw + bar, y0, y1, z0 + bar, z0 + h - bar, rgba),
+        box(hw - bar, hw, y0, y1, z0 + bar, z0 + h - bar, rgba),
     ]
 
 
@@ -64,7 +59,7 @@ def _frame(w: float, h: float, bar: float, y0: float, y1: float, rgba: RGBA, z0:
 def _layer(x0: float, x1: float, y0: float, y1: float, k: int, rgba: RGBA, yaw: float = 0.0) -> Part:
     """Make a pattern patch on pattern layer ``k`` (1 or 2) of a rug."""
     z0 = RUG_T + (k - 1) * LAYER
-    return _bx(x0, x1, y0, y1, z0, z0 + LAYER, rgba, collide=False, yaw=yaw)
+    return box(x0, x1, y0, y1, z0, z0 + LAYER, rgba, collide=False, rpy=(0.0, 0.0, yaw))
 
 
 def _border(hx: float, hy: float, b: float, k: int, rgba: RGBA) -> list[Part]:
@@ -88,7 +83,7 @@ def rug(v: int) -> AssetSpec:
         (GREEN, CREAM, SAND),
     ][v]
     hx, hy = w / 2, d / 2
-    parts = [_bx(-hx, hx, -hy, hy, 0.0, RUG_T, base)]
+    parts = [box(-hx, hx, -hy, hy, 0.0, RUG_T, base)]
     if v == 0:  # double border and a medallion
         parts += _border(hx - 0.06, hy - 0.06, 0.08, 1, accent)
         parts += _border(hx - 0.2, hy - 0.2, 0.03, 1, second)
@@ -130,12 +125,12 @@ def painting(v: int) -> AssetSpec:
     rng = variant_rng("Painting", v)
     palette = [RED, BLUE, GREEN, OCHRE, CHARCOAL, WALNUT, (0.85, 0.55, 0.45, 1.0)]
     parts = _frame(w, h, bar, y0, d / 2, frame)
-    parts.append(_bx(-w / 2 + bar, w / 2 - bar, y0, 0.0, bar, h - bar, canvas))
+    parts.append(box(-w / 2 + bar, w / 2 - bar, y0, 0.0, bar, h - bar, canvas))
     iw, ih = w - 2 * bar, h - 2 * bar
     ys = 0.0
     if v % 2 == 0:  # blocks of colour
         parts.append(
-            _bx(
+            box(
                 -iw / 2 + 0.02,
                 iw / 2 - 0.02,
                 ys,
@@ -156,7 +151,7 @@ def painting(v: int) -> AssetSpec:
             parts.append(_disc_y(s, yy - 0.001, yy, x, z, c))
         else:
             parts.append(
-                _bx(x - s, x + s * rng.uniform(0.5, 1.0), yy - 0.001, yy, z - s * 0.8, z + s * 0.6, c, False)
+                box(x - s, x + s * rng.uniform(0.5, 1.0), yy - 0.001, yy, z - s * 0.8, z + s * 0.6, c, False)
             )
     return AssetSpec("Painting", v, Placement.WALL, parts, mount_height=mount, mass=2.0 + 3 * w * h)
 
@@ -169,27 +164,27 @@ def window(v: int) -> AssetSpec:
     hw, y0 = w / 2, -d / 2
     sill_h, bar = 0.035, 0.06
     fy1 = y0 + d * 0.6
-    parts = [_bx(-hw - 0.04, hw + 0.04, y0, d / 2, 0.0, sill_h, frame_c)]  # sill
+    parts = [box(-hw - 0.04, hw + 0.04, y0, d / 2, 0.0, sill_h, frame_c)]  # sill
     parts += _frame(w, h - sill_h, bar, y0, fy1, frame_c, z0=sill_h)
     gz0, gz1 = sill_h + bar, h - bar
-    parts.append(_bx(-hw + bar, hw - bar, y0, y0 + d * 0.35, gz0, gz1, WINDOW_GLASS))
+    parts.append(box(-hw + bar, hw - bar, y0, y0 + d * 0.35, gz0, gz1, WINDOW_GLASS))
     mb = 0.035
     my0, my1 = y0 + d * 0.3, fy1 - 0.005
     if v == 0:  # two casements, each with a transom bar
-        parts.append(_bx(-mb / 2, mb / 2, my0, my1, gz0, gz1, frame_c, False))
+        parts.append(box(-mb / 2, mb / 2, my0, my1, gz0, gz1, frame_c, False))
         zt = gz0 + (gz1 - gz0) * 0.7
-        parts.append(_bx(-hw + bar, hw - bar, my0, my1, zt - mb / 2, zt + mb / 2, frame_c, False))
+        parts.append(box(-hw + bar, hw - bar, my0, my1, zt - mb / 2, zt + mb / 2, frame_c, False))
     elif v == 1:  # three lights, fixed top strip
         for x in (-w / 6 + bar / 3, w / 6 - bar / 3):
-            parts.append(_bx(x - mb / 2, x + mb / 2, my0, my1, gz0, gz1, frame_c, False))
+            parts.append(box(x - mb / 2, x + mb / 2, my0, my1, gz0, gz1, frame_c, False))
         zt = gz1 - 0.3
-        parts.append(_bx(-hw + bar, hw - bar, my0, my1, zt - mb / 2, zt + mb / 2, frame_c, False))
+        parts.append(box(-hw + bar, hw - bar, my0, my1, zt - mb / 2, zt + mb / 2, frame_c, False))
     else:  # sash window: a 2 x 2 grid of panes per sash
         zm = (gz0 + gz1) / 2
-        parts.append(_bx(-hw + bar, hw - bar, my0, my1, zm - 0.025, zm + 0.025, frame_c, False))
-        parts.append(_bx(-0.012, 0.012, my0, my1, gz0, gz1, frame_c, False))
+        parts.append(box(-hw + bar, hw - bar, my0, my1, zm - 0.025, zm + 0.025, frame_c, False))
+        parts.append(box(-0.012, 0.012, my0, my1, gz0, gz1, frame_c, False))
         for zz in ((gz0 + zm) / 2, (zm + gz1) / 2):
-            parts.append(_bx(-hw + bar, hw - bar, my0, my1, zz - 0.012, zz + 0.012, frame_c, False))
+            parts.append(box(-hw + bar, hw - bar, my0, my1, zz - 0.012, zz + 0.012, frame_c, False))
     return AssetSpec("Window", v, Placement.WALL, parts, mount_height=0.9, mass=15.0 + 10 * w * h)
 
 
@@ -207,21 +202,21 @@ def door(v: int) -> AssetSpec:
     hw = lw / 2
     leaf_y1 = 0.01
     parts = [
-        extent_box(-hw, hw, y0, leaf_y1, 0.0, lh, leaf_c, texture=WOOD if leaf_c == OAK else None),  # leaf
-        _bx(-hw - cw, -hw, y0, 0.015, 0.0, lh + cw, casing_c),  # casing
-        _bx(hw, hw + cw, y0, 0.015, 0.0, lh + cw, casing_c),
-        _bx(-hw, hw, y0, 0.015, lh, lh + cw, casing_c),
+        box(-hw, hw, y0, leaf_y1, 0.0, lh, leaf_c, tex=WOOD if leaf_c == OAK else None),  # leaf
+        box(-hw - cw, -hw, y0, 0.015, 0.0, lh + cw, casing_c),  # casing
+        box(hw, hw + cw, y0, 0.015, 0.0, lh + cw, casing_c),
+        box(-hw, hw, y0, 0.015, lh, lh + cw, casing_c),
     ]
     py0, py1 = leaf_y1, leaf_y1 + 0.004
     panel = tuple(min(1.0, c * 0.9) for c in leaf_c[:3]) + (1.0,)
     if v == 0:  # four raised panels
         for x0, x1 in ((-hw + 0.1, -0.04), (0.04, hw - 0.1)):
-            parts.append(_bx(x0, x1, py0, py1, 0.15, 0.85, panel, False))
-            parts.append(_bx(x0, x1, py0, py1, 1.15, lh - 0.15, panel, False))
+            parts.append(box(x0, x1, py0, py1, 0.15, 0.85, panel, False))
+            parts.append(box(x0, x1, py0, py1, 1.15, lh - 0.15, panel, False))
     elif v == 1:  # horizontal grooves
         for z in (0.4, 0.8, 1.2, 1.6):
             parts.append(
-                _bx(
+                box(
                     -hw + 0.08,
                     hw - 0.08,
                     py0,
@@ -233,13 +228,13 @@ def door(v: int) -> AssetSpec:
                 )
             )
     else:  # glass light over a low panel
-        parts.append(_bx(-hw + 0.14, hw - 0.14, py0, py1, 1.1, lh - 0.15, WINDOW_GLASS, False))
-        parts.append(_bx(-hw + 0.14, hw - 0.14, py0, py1, 0.2, 0.9, panel, False))
+        parts.append(box(-hw + 0.14, hw - 0.14, py0, py1, 1.1, lh - 0.15, WINDOW_GLASS, False))
+        parts.append(box(-hw + 0.14, hw - 0.14, py0, py1, 0.2, 0.9, panel, False))
     hx = hw - 0.07
     parts += [
         _disc_y(0.025, leaf_y1, leaf_y1 + 0.008, hx, 1.0, handle_c),
-        _bx(hx - 0.012, hx + 0.012, leaf_y1 + 0.008, leaf_y1 + 0.02, 0.988, 1.012, handle_c, False),
-        _bx(hx - 0.12, hx, leaf_y1 + 0.012, 0.03, 0.99, 1.01, handle_c, False),  # lever
+        box(hx - 0.012, hx + 0.012, leaf_y1 + 0.008, leaf_y1 + 0.02, 0.988, 1.012, handle_c, False),
+        box(hx - 0.12, hx, leaf_y1 + 0.012, 0.03, 0.99, 1.01, handle_c, False),  # lever
         _disc_y(0.008, leaf_y1, leaf_y1 + 0.004, hx, 0.93, handle_c),  # keyhole rose
     ]
     return AssetSpec("Door", v, Placement.WALL, parts, mount_height=0.0, mass=25.0)
@@ -259,9 +254,9 @@ def mirror(v: int) -> AssetSpec:
         return AssetSpec("Mirror", v, Placement.WALL, parts, mount_height=1.1, mass=6.0)
     w, h, bar, frame_c = [(0.6, 0.8, 0.03, STEEL), (0.5, 0.7, 0.05, WALNUT)][v]
     parts = _frame(w, h, bar, y0, d / 2, frame_c)
-    parts.append(_bx(-w / 2 + bar, w / 2 - bar, y0, d / 2 - 0.006, bar, h - bar, MIRROR))
+    parts.append(box(-w / 2 + bar, w / 2 - bar, y0, d / 2 - 0.006, bar, h - bar, MIRROR))
     parts.append(
-        _bx(
+        box(
             -w / 2 + bar + 0.04,
             -w / 2 + bar + 0.07,
             d / 2 - 0.006,

@@ -1,16 +1,17 @@
 """Asset builders of the 22 target categories (:data:`acrg_bullet.config.TARGET_CATEGORIES`).
 
 Every builder follows the frame convention of :mod:`acrg_bullet.library.parts` (front at +y,
-lowest point at z = 0). The small :class:`_Asset` collector gathers parts and meshes and, when
-the spec is made, moves everything so that the footprint is centred on the origin and the lowest
-point lies at z = 0. Colours come from palettes shared with other kinds so that colour alone
-never gives a category away.
+lowest point at z = 0). The collector :class:`~acrg_bullet.library.kit.Asset` gathers parts and
+meshes and, when the spec is made, moves everything so that the footprint is centred on the origin
+and the lowest point lies at z = 0. Colours come from palettes shared with other kinds so that
+colour alone never gives a category away.
 """
 
 from __future__ import annotations
 
 import math
 
+from acrg_bullet.library.kit import ALONG_X, ALONG_Y, ZERO, Asset, moved, tint
 from acrg_bullet.library.palettes import (
     COPPER,
     GREY,
@@ -39,8 +40,6 @@ from acrg_bullet.library.palettes import OBJECT_STEEL as STEEL
 from acrg_bullet.library.parts import (
     RGBA,
     AssetSpec,
-    Mesh,
-    Part,
     Placement,
     Vec3,
     add,
@@ -50,27 +49,6 @@ from acrg_bullet.library.parts import (
 )
 from acrg_bullet.library.registry import register
 from acrg_bullet.library.textures import METAL
-
-ZERO: Vec3 = (0.0, 0.0, 0.0)
-ALONG_X: Vec3 = (0.0, math.pi / 2, 0.0)  # rpy that turns a cylinder's axis onto x
-ALONG_Y: Vec3 = (math.pi / 2, 0.0, 0.0)  # rpy that turns a cylinder's axis onto y
-
-
-def _tint(c: RGBA, f: float) -> RGBA:
-    """Return ``c`` darkened (f < 1) or lightened towards white (f > 1)."""
-    if f <= 1:
-        return (c[0] * f, c[1] * f, c[2] * f, c[3])
-    t = min(f - 1, 1.0)
-    return tuple(v + (1 - v) * t for v in c[:3]) + (c[3],)  # type: ignore[return-value]
-
-
-def _moved(mesh: Mesh, rpy: Vec3 = ZERO, xyz: Vec3 = ZERO, scale: Vec3 = (1.0, 1.0, 1.0)) -> Mesh:
-    """Return ``mesh`` scaled, then rotated by ``rpy``, then translated by ``xyz``."""
-    def move(v: Vec3) -> Vec3:
-        q = rotate_rpy((v[0] * scale[0], v[1] * scale[1], v[2] * scale[2]), rpy)
-        return (q[0] + xyz[0], q[1] + xyz[1], q[2] + xyz[2])
-
-    return mesh.transformed(move)
 
 
 def _profile(r0: float, r1: float, z0: float, z1: float, power: float,
@@ -94,88 +72,13 @@ def _vessel(r_base: float, r_rim: float, height: float, wall: float, power: floa
     return outer + inner + [(0.0, foot + wall)]
 
 
-class _Asset:
-    """Collects the parts and meshes of one asset (lengths in metres)."""
-
-    def __init__(self) -> None:
-        self.parts: list[Part] = []
-        self.meshes: dict[str, Mesh] = {}
-
-    def box(self, size: Vec3, xyz: Vec3, rgba: RGBA, collide: bool = True, rpy: Vec3 = ZERO,
-            texture: str | None = None) -> None:
-        self.parts.append(Part("box", tuple(size), tuple(xyz), rgba, tuple(rpy), collide=collide, texture=texture))
-
-    def cyl(self, r: float, length: float, xyz: Vec3, rgba: RGBA, collide: bool = True,
-            rpy: Vec3 = ZERO) -> None:
-        self.parts.append(Part("cylinder", (r, length), tuple(xyz), rgba, tuple(rpy), collide=collide))
-
-    def sphere(self, r: float, xyz: Vec3, rgba: RGBA, collide: bool = True) -> None:
-        self.parts.append(Part("sphere", (r,), tuple(xyz), rgba, collide=collide))
-
-    def rod(self, a: Vec3, b: Vec3, r: float, rgba: RGBA, collide: bool = False) -> None:
-        """Add a cylinder from point ``a`` to point ``b``."""
-        d = (b[0] - a[0], b[1] - a[1], b[2] - a[2])
-        length = math.sqrt(sum(c * c for c in d))
-        rpy = (0.0, math.acos(max(-1.0, min(1.0, d[2] / length))), math.atan2(d[1], d[0]))
-        mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2)
-        self.cyl(r, length, mid, rgba, collide, rpy)
-
-    def bar(self, a: Vec3, b: Vec3, w: float, h: float, rgba: RGBA, collide: bool = False) -> None:
-        """Add a box from point ``a`` to point ``b``, ``w`` wide and ``h`` high across its length."""
-        d = (b[0] - a[0], b[1] - a[1], b[2] - a[2])
-        length = math.sqrt(sum(c * c for c in d))
-        rpy = (0.0, math.atan2(-d[2], math.hypot(d[0], d[1])), math.atan2(d[1], d[0]))
-        mid = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2)
-        self.box((length, w, h), mid, rgba, collide, rpy)
-
-    def path(self, pts: list[Vec3], r: float, rgba: RGBA, joints: bool = True) -> None:
-        """Add a bent tube (faucet, lamp arc) through ``pts``; never a collision part."""
-        for a, b in zip(pts, pts[1:]):
-            self.rod(a, b, r, rgba)
-        if joints:
-            for q in pts[1:-1]:
-                self.sphere(r, q, rgba, collide=False)
-
-    def mesh(self, name: str, mesh: Mesh, rgba: RGBA, collide: bool = True) -> None:
-        self.meshes[name] = mesh
-        self.parts.append(Part("mesh", (), ZERO, rgba, mesh=name, collide=collide))
-
-    def lathe(self, name: str, profile: list[tuple[float, float]], rgba: RGBA, collide: bool = True,
-              xy: tuple[float, float] = (0.0, 0.0), z0: float = 0.0, segments: int = 32) -> None:
-        self.mesh(name, lathe(profile, segments, z0, xy), rgba, collide)
-
-    def ring(self, name: str, major: float, minor: float, z: float, rgba: RGBA, collide: bool = False,
-             xy: tuple[float, float] = (0.0, 0.0), segments: int = 32) -> None:
-        self.mesh(name, torus(major, minor, z, segments, 8, xy), rgba, collide)
-
-    def rounded_box(self, size: Vec3, xyz: Vec3, r: float, rgba: RGBA) -> None:
-        """Add a box of full ``size``, bottom centre at ``xyz``, with its top long edges rounded."""
-        sx, sy, sz = size
-        x, y, z = xyz
-        self.box((sx, sy, sz - r), (x, y, z + (sz - r) / 2), rgba)
-        self.box((sx, sy - 2 * r, r), (x, y, z + sz - r / 2), rgba)
-        for s in (-1, 1):
-            self.cyl(r, sx, (x, y + s * (sy / 2 - r), z + sz - r), rgba, rpy=ALONG_X)
-
-    def spec(self, kind: str, variant: int, placement: Placement, mass: float,
-             **kw) -> AssetSpec:
-        """Return the asset, moved so that its footprint is centred and its lowest point is at z = 0."""
-        raw = AssetSpec(kind, variant, placement, self.parts, self.meshes)
-        lo, hi = raw.bounds()
-        off = (-(lo[0] + hi[0]) / 2, -(lo[1] + hi[1]) / 2, -lo[2])
-        parts = [p if p.shape == "mesh" else Part(p.shape, p.size, add(p.xyz, off), p.rgba, p.rpy, p.mesh,
-                                                  p.collide, p.texture) for p in self.parts]
-        meshes = {k: _moved(m, xyz=off) for k, m in self.meshes.items()}
-        return AssetSpec(kind, variant, placement, parts, meshes, mass=mass, **kw)
-
-
 # --- shared details -----------------------------------------------------------------------------
 
 _SEGMENTS = {"0": "abcdef", "1": "bc", "2": "abdeg", "3": "abcdg", "4": "bcfg", "5": "acdfg",
              "6": "acdefg", "7": "abc", "8": "abcdefg", "9": "abcdfg"}
 
 
-def _digits(a: _Asset, text: str, cx: float, y: float, cz: float, h: float, rgba: RGBA) -> None:
+def _digits(a: Asset, text: str, cx: float, y: float, cz: float, h: float, rgba: RGBA) -> None:
     """Add seven-segment ``text`` (digits and ':') on a face at depth ``y`` facing +y."""
     w, t = 0.5 * h, 0.14 * h
     step = 0.75 * h
@@ -193,7 +96,7 @@ def _digits(a: _Asset, text: str, cx: float, y: float, cz: float, h: float, rgba
         x -= step
 
 
-def _dial(a: _Asset, name: str, centre: Vec3, r: float, face: RGBA, ink: RGBA, bezel: RGBA,
+def _dial(a: Asset, name: str, centre: Vec3, r: float, face: RGBA, ink: RGBA, bezel: RGBA,
           time: tuple[float, float] = (10.1, 2.0)) -> None:
     """Add a round clock dial facing +y: face disc, bezel ring, hour marks and two hands.
 
@@ -201,7 +104,7 @@ def _dial(a: _Asset, name: str, centre: Vec3, r: float, face: RGBA, ink: RGBA, b
     """
     x, y, z = centre
     a.cyl(r, 0.002, (x, y + 0.001, z), face, collide=False, rpy=ALONG_Y)
-    a.mesh(name, _moved(torus(r, 0.004, 0.0, 32, 8), rpy=ALONG_Y, xyz=(x, y + 0.002, z)), bezel, False)
+    a.mesh(name, moved(torus(r, 0.004, 0.0, 32, 8), rpy=ALONG_Y, xyz=(x, y + 0.002, z)), bezel, False)
     for k in range(12):
         ang = 2 * math.pi * k / 12
         a.box((0.0025, 0.001, 0.008 if k % 3 == 0 else 0.004),
@@ -215,7 +118,7 @@ def _dial(a: _Asset, name: str, centre: Vec3, r: float, face: RGBA, ink: RGBA, b
     a.cyl(0.003, 0.003, (x, y + 0.003, z), ink, collide=False, rpy=ALONG_Y)
 
 
-def _buttons(a: _Asset, x0: float, y0: float, z: float, nx: int, ny: int, dx: float, dy: float,
+def _buttons(a: Asset, x0: float, y0: float, z: float, nx: int, ny: int, dx: float, dy: float,
              r: float, rgba: RGBA) -> None:
     """Add a grid of round buttons on a horizontal face at height ``z``."""
     for i in range(nx):
@@ -223,7 +126,7 @@ def _buttons(a: _Asset, x0: float, y0: float, z: float, nx: int, ny: int, dx: fl
             a.cyl(r, 0.002, (x0 + i * dx, y0 - j * dy, z + 0.001), rgba, collide=False)
 
 
-def _front_buttons(a: _Asset, xs: list[float], zs: list[float], y: float, size: float, rgba: RGBA) -> None:
+def _front_buttons(a: Asset, xs: list[float], zs: list[float], y: float, size: float, rgba: RGBA) -> None:
     """Add square push buttons on a face at depth ``y`` facing +y."""
     for x in xs:
         for z in zs:
@@ -236,7 +139,7 @@ def _front_buttons(a: _Asset, xs: list[float], zs: list[float], y: float, size: 
 @register("AlarmClock", 4)
 def alarm_clock(v: int) -> AssetSpec:
     """Build digital clocks (lit seven-segment digits), a twin-bell clock and an arched mantel clock."""
-    a = _Asset()
+    a = Asset()
     if v in (0, 3):
         w, d, h, body, lit = ((0.15, 0.07, 0.10, WHITE, LIT_RED),
                               (0.13, 0.08, 0.11, WOOD_MID, LIT_GREEN))[v // 3]
@@ -244,7 +147,7 @@ def alarm_clock(v: int) -> AssetSpec:
         fw, fh = w - 0.022, h * 0.58
         a.box((fw, 0.002, fh), (0, d / 2 + 0.001, h * 0.47), BLACK, collide=False)
         _digits(a, "12:30", 0, d / 2 + 0.0025, h * 0.47, fh * 0.6, lit)
-        a.box((w * 0.45, 0.025, 0.006), (0, -0.005, h + 0.003), _tint(body, 0.8), collide=False)  # snooze
+        a.box((w * 0.45, 0.025, 0.006), (0, -0.005, h + 0.003), tint(body, 0.8), collide=False)  # snooze
         a.cyl(0.005, 0.004, (w * 0.35, -0.01, h + 0.002), CHARCOAL, collide=False)
     elif v == 1:
         r, foot = 0.04, 0.012
@@ -253,7 +156,7 @@ def alarm_clock(v: int) -> AssetSpec:
             a.box((0.02, 0.065, foot), (s * 0.03, 0, foot / 2), CHARCOAL)
             a.rod((s * 0.022, 0, cz - r * 0.8), (s * 0.03, 0, foot), 0.004, STEEL)
             bell = lathe([(0.0, 0.026), (0.012, 0.024), (0.02, 0.016), (0.024, 0.006), (0.025, 0.0)], 20)
-            a.mesh(f"bell{s + 1}", _moved(bell, rpy=(0.0, s * 0.5, 0.0), xyz=(s * 0.032, 0, cz + r * 0.82)),
+            a.mesh(f"bell{s + 1}", moved(bell, rpy=(0.0, s * 0.5, 0.0), xyz=(s * 0.032, 0, cz + r * 0.82)),
                    STEEL, collide=False)
         a.cyl(r, 0.04, (0, 0, cz), RED, rpy=ALONG_Y)
         a.rod((-0.034, 0, cz + r + 0.018), (0.034, 0, cz + r + 0.018), 0.0025, STEEL)  # bell bridge
@@ -274,11 +177,11 @@ def book(v: int) -> AssetSpec:
     """Build a closed book lying flat: cover slabs, spine at -x, off-white page block on three sides."""
     w, d, t, cover, band = ((0.16, 0.24, 0.032, RED, MUSTARD), (0.19, 0.27, 0.045, BLUE, OFF_WHITE),
                             (0.15, 0.23, 0.02, GREEN, CREAM), (0.175, 0.25, 0.036, CHARCOAL, RED))[v]
-    a = _Asset()
+    a = Asset()
     c, lip = 0.003, 0.004
     for z in (c / 2, t - c / 2):
         a.box((w, d, c), (0, 0, z), cover)
-    a.box((0.006, d, t), (-w / 2 + 0.003, 0, t / 2), _tint(cover, 0.85))  # spine
+    a.box((0.006, d, t), (-w / 2 + 0.003, 0, t / 2), tint(cover, 0.85))  # spine
     a.box((w - 0.006 - lip, d - 2 * lip, t - 2 * c), (-lip / 2 + 0.003, 0, t / 2), OFF_WHITE)
     for dy in (-d * 0.35, d * 0.35):  # bands on the spine and a label on the cover
         a.box((0.001, 0.008, t * 0.8), (-w / 2 - 0.0005, dy, t / 2), band, collide=False)
@@ -291,7 +194,7 @@ def bowl(v: int) -> AssetSpec:
     """Build a lathed bowl with a foot ring, a hollow inside and a rounded rim."""
     r, h, power, colour, inside = ((0.08, 0.075, 2.2, WHITE, WHITE), (0.10, 0.065, 1.5, BLUE, OFF_WHITE),
                                    (0.07, 0.085, 2.8, CREAM, CREAM), (0.09, 0.07, 1.8, GREEN, WHITE))[v]
-    a = _Asset()
+    a = Asset()
     base, wall, foot = r * 0.42, 0.005, 0.008
     a.lathe("body", _vessel(base, r, h, wall, power, foot), colour)
     if inside != colour:  # a differently glazed inside
@@ -310,16 +213,16 @@ def cell_phone(v: int) -> AssetSpec:
                                    (0.067, 0.138, 0.009, WHITE, 0.006, "home"),
                                    (0.072, 0.152, 0.008, DARK_STEEL, 0.0025, "down"),
                                    (0.078, 0.162, 0.0085, BLUE, 0.003, "up"))[v]
-    a = _Asset()
+    a = Asset()
     a.box((w, d, t), (0, 0, t / 2), body)
-    a.box((0.0008, 0.022, 0.003), (w / 2 + 0.0004, 0.03, t / 2), _tint(body, 0.7), collide=False)
+    a.box((0.0008, 0.022, 0.003), (w / 2 + 0.0004, 0.03, t / 2), tint(body, 0.7), collide=False)
     if style == "down":  # the back: a camera island on the top corner, lenses and a logo
         cx, cy = -w / 2 + 0.017, d / 2 - 0.019
-        a.box((0.026, 0.028, 0.0012), (cx, cy, t + 0.0006), _tint(body, 0.6), collide=False)
+        a.box((0.026, 0.028, 0.0012), (cx, cy, t + 0.0006), tint(body, 0.6), collide=False)
         for dx, dy in ((-0.005, 0.006), (-0.005, -0.006), (0.006, 0.0)):
             a.cyl(0.0042, 0.001, (cx + dx, cy + dy, t + 0.0015), BLACK, collide=False)
             a.cyl(0.002, 0.0012, (cx + dx, cy + dy, t + 0.0018), GLASS, collide=False)
-        a.cyl(0.006, 0.0004, (0, 0.0, t + 0.0002), _tint(body, 1.3), collide=False)
+        a.cyl(0.006, 0.0004, (0, 0.0, t + 0.0002), tint(body, 1.3), collide=False)
     else:
         ends = 0.018 if style == "home" else bezel  # bezel above and below the screen
         a.box((w - 2 * bezel, d - 2 * ends, 0.0006), (0, 0, t + 0.0003), SCREEN, collide=False)
@@ -328,14 +231,14 @@ def cell_phone(v: int) -> AssetSpec:
         a.cyl(0.0018, 0.001, cam, CHARCOAL, collide=False)
         if style == "home":
             a.box((0.012, 0.0015, 0.0006), (0, d / 2 - 0.009, t + 0.0003), CHARCOAL, collide=False)
-            a.cyl(0.0055, 0.0008, (0, -d / 2 + 0.009, t + 0.0004), _tint(body, 0.85), collide=False)
+            a.cyl(0.0055, 0.0008, (0, -d / 2 + 0.009, t + 0.0004), tint(body, 0.85), collide=False)
     return a.spec("CellPhone", v, Placement.SURFACE, mass=0.2)
 
 
 # --- furniture-sized targets ------------------------------------------------------------------
 
 
-def _chair_legs(a: _Asset, sw: float, sd: float, h_front: float, h_back: float, t: float, rgba: RGBA) -> None:
+def _chair_legs(a: Asset, sw: float, sd: float, h_front: float, h_back: float, t: float, rgba: RGBA) -> None:
     """Add four square legs; the back pair rises to ``h_back`` to carry the backrest (back at -y)."""
     for sx in (-1, 1):
         x = sx * (sw / 2 - t / 2)
@@ -343,7 +246,7 @@ def _chair_legs(a: _Asset, sw: float, sd: float, h_front: float, h_back: float, 
         a.box((t, t, h_back), (x, -sd / 2 + t / 2, h_back / 2), rgba)
 
 
-def _star_base(a: _Asset, r: float, hub: float, frame: RGBA, castor: RGBA) -> None:
+def _star_base(a: Asset, r: float, hub: float, frame: RGBA, castor: RGBA) -> None:
     """Add a five-star swivel base of reach ``r`` on castors, its hub at height ``hub``."""
     for k in range(5):
         ang = 2 * math.pi * k / 5 + math.pi / 2
@@ -351,10 +254,10 @@ def _star_base(a: _Asset, r: float, hub: float, frame: RGBA, castor: RGBA) -> No
         a.bar((0, 0, hub), (end[0], end[1], 0.06), 0.036, 0.022, frame, collide=True)
         a.box((0.028, 0.02, 0.02), (end[0], end[1], 0.05), frame, collide=False)
         a.sphere(0.024, (end[0], end[1], 0.024), castor)
-        a.cyl(0.025, 0.014, (end[0], end[1], 0.024), _tint(castor, 1.3), collide=False, rpy=(0.0, math.pi / 2, ang))
+        a.cyl(0.025, 0.014, (end[0], end[1], 0.024), tint(castor, 1.3), collide=False, rpy=(0.0, math.pi / 2, ang))
 
 
-def _desk_chair(a: _Asset, v: int) -> None:
+def _desk_chair(a: Asset, v: int) -> None:
     """Add a desk chair: five-star base, gas column, swivel seat and a backrest (variants 4-6 of Chair)."""
     if v == 4:  # task chair: mesh back in a frame, T armrests
         frame, seat_c, mesh = WHITE, CHARCOAL, GREY
@@ -385,7 +288,7 @@ def _desk_chair(a: _Asset, v: int) -> None:
         a.path([(0, -0.08, 0.43), (0, -0.22, 0.44), (0, -0.265, 0.5), (0, -0.27, 0.62)], 0.016, BLACK)
         a.box((0.04, 0.02, 0.2), (0, -0.27, 0.6), BLACK)  # the spine's collision
         a.box((0.42, 0.07, 0.3), (0, -0.245, 0.74), fabric, rpy=(0.1, 0, 0))
-        a.box((0.38, 0.01, 0.26), (0, -0.208, 0.74), _tint(fabric, 1.1), collide=False, rpy=(0.1, 0, 0))
+        a.box((0.38, 0.01, 0.26), (0, -0.208, 0.74), tint(fabric, 1.1), collide=False, rpy=(0.1, 0, 0))
     else:  # high-back executive chair: chrome base, padded leather, headrest, padded arms
         frame, leather = STEEL, WOOD_MID
         _star_base(a, 0.33, 0.09, frame, BLACK)
@@ -400,9 +303,9 @@ def _desk_chair(a: _Asset, v: int) -> None:
         for k in range(4):  # the padded ribs of the back
             z = 0.55 + k * 0.11
             a.box((0.44, 0.012, 0.085), (0, cy + 0.05 * math.cos(tilt) - (z - cz) * math.sin(tilt), z),
-                  _tint(leather, 1.12), collide=False, rpy=(tilt, 0, 0))
+                  tint(leather, 1.12), collide=False, rpy=(tilt, 0, 0))
         a.rounded_box((0.34, 0.1, 0.08), (0, cy - (0.9 - cz) * math.sin(tilt) + 0.012, 0.89), 0.035,
-                      _tint(leather, 0.9))  # headrest
+                      tint(leather, 0.9))  # headrest
         for sx in (-1, 1):
             a.box((0.035, 0.035, 0.18), (sx * 0.27, -0.05, 0.58), frame, collide=False)
             a.rounded_box((0.09, 0.34, 0.05), (sx * 0.27, -0.04, 0.66), 0.02, leather)
@@ -416,13 +319,13 @@ def chair(v: int) -> AssetSpec:
     A person sitting faces +y, so the backrest is at -y. Variants are tagged ``dining`` (for
     tables) or ``desk`` (five-star swivel base: for desks).
     """
-    a = _Asset()
+    a = Asset()
     if v >= 4:
         _desk_chair(a, v)
     elif v == 0:  # wooden dining chair with vertical slats
         sw, sd, seat, top, t, wood = 0.44, 0.42, 0.45, 0.90, 0.036, WOOD_MID
         _chair_legs(a, sw, sd, seat - 0.03, top, t, wood)
-        a.box((sw, sd, 0.03), (0, 0, seat - 0.015), _tint(wood, 1.15))
+        a.box((sw, sd, 0.03), (0, 0, seat - 0.015), tint(wood, 1.15))
         for z in (seat - 0.06, 0.16):  # apron and stretchers
             a.box((sw - 2 * t, 0.02, 0.05 if z > 0.3 else 0.02), (0, sd / 2 - t / 2, z), wood, collide=False)
             for sx in (-1, 1):
@@ -441,14 +344,14 @@ def chair(v: int) -> AssetSpec:
                 a.rod((sx * 0.19, sy * 0.18, 0.0), (sx * 0.2, sy * 0.19, seat - 0.08), 0.016, wood, True)
         a.box((sw - 0.02, sd - 0.02, 0.04), (0, 0, seat - 0.1), wood, collide=False)
         a.box((sw, sd, 0.08), (0, 0, seat - 0.04), fabric)
-        a.box((sw - 0.02, sd - 0.02, 0.008), (0, 0, seat + 0.002), _tint(fabric, 1.1), collide=False)
+        a.box((sw - 0.02, sd - 0.02, 0.008), (0, 0, seat + 0.002), tint(fabric, 1.1), collide=False)
         tilt = 0.12
         back_h = 0.47
         y0, z0 = -sd / 2 + 0.03, seat - 0.02
         centre = (0.0, y0 - math.sin(tilt) * back_h / 2, z0 + math.cos(tilt) * back_h / 2)
         a.box((sw - 0.02, 0.06, back_h), centre, fabric, rpy=(tilt, 0, 0))
         a.box((sw - 0.06, 0.005, back_h - 0.06), (0, centre[1] + 0.03 * math.cos(tilt),
-                                                  centre[2] + 0.03 * math.sin(tilt)), _tint(fabric, 1.1),
+                                                  centre[2] + 0.03 * math.sin(tilt)), tint(fabric, 1.1),
               collide=False, rpy=(tilt, 0, 0))
     elif v == 2:  # office chair: five-star base, gas column, cushioned seat and back, armrests
         frame, cushion = BLACK, CHARCOAL
@@ -489,7 +392,7 @@ def coffee_machine(v: int) -> AssetSpec:
     """
     w, d, h, body, trim = ((0.24, 0.32, 0.38, BLACK, STEEL), (0.28, 0.30, 0.36, STEEL, BLACK),
                            (0.20, 0.33, 0.35, WHITE, RED))[v]
-    a = _Asset()
+    a = Asset()
     tower_d, base_h, head_h = 0.14, 0.035, 0.085
     a.box((w, d, base_h), (0, 0, base_h / 2), body)
     a.box((w, tower_d, h - base_h), (0, -d / 2 + tower_d / 2, (h + base_h) / 2), body)
@@ -540,7 +443,7 @@ def coffee_machine(v: int) -> AssetSpec:
     return a.spec("CoffeeMachine", v, Placement.SURFACE, mass=3.0)
 
 
-def _shade(name: str, a: _Asset, tip: Vec3, tilt: float, r_mouth: float, length: float, rgba: RGBA,
+def _lampshade(name: str, a: Asset, tip: Vec3, tilt: float, r_mouth: float, length: float, rgba: RGBA,
            dome: bool = False) -> None:
     """Add a hollow lamp shade hanging from ``tip``, its mouth tilted ``tilt`` rad towards +y."""
     if dome:
@@ -551,7 +454,7 @@ def _shade(name: str, a: _Asset, tip: Vec3, tilt: float, r_mouth: float, length:
     else:
         prof = [(0.0, -0.012), (r_mouth - 0.003, -length), (r_mouth, -length), (r_mouth * 0.35, 0.0),
                 (0.0, 0.0)]
-    a.mesh(name, _moved(lathe(prof, 32), rpy=(tilt, 0.0, 0.0), xyz=tip), rgba, collide=False)
+    a.mesh(name, moved(lathe(prof, 32), rpy=(tilt, 0.0, 0.0), xyz=tip), rgba, collide=False)
     axis = rotate_rpy((0.0, 0.0, -length * 0.6), (tilt, 0.0, 0.0))
     a.sphere(r_mouth * 0.35, add(tip, axis), WARM_LIGHT, collide=False)
 
@@ -564,30 +467,30 @@ def desk_lamp(v: int) -> AssetSpec:
     """
     base_r, base_h, colour, shade_c = ((0.08, 0.025, BLACK, BLACK), (0.085, 0.03, DARK_STEEL, GREEN),
                                        (0.075, 0.022, WHITE, RED))[v]
-    a = _Asset()
+    a = Asset()
     a.cyl(base_r, base_h, (0, 0, base_h / 2), colour)
     a.cyl(0.014, 0.05, (0, -0.02, base_h + 0.025), colour)
-    a.cyl(base_r * 0.98, 0.003, (0, 0, base_h + 0.0015), _tint(colour, 1.3), collide=False)
+    a.cyl(base_r * 0.98, 0.003, (0, 0, base_h + 0.0015), tint(colour, 1.3), collide=False)
     a.box((0.015, 0.008, 0.006), (0.04, 0.04, base_h + 0.003), STEEL, collide=False)  # switch
     if v == 0:
         j1, j2 = (0, -0.09, 0.30), (0, 0.10, 0.40)
         a.path([(0, -0.02, base_h + 0.04), j1, j2], 0.008, colour)
         a.path([(0.015, -0.02, base_h + 0.04), (0.015, -0.09, 0.30)], 0.003, STEEL, joints=False)
-        _shade("shade", a, (0, 0.11, 0.40), 0.65, 0.065, 0.11, shade_c)
+        _lampshade("shade", a, (0, 0.11, 0.40), 0.65, 0.065, 0.11, shade_c)
     elif v == 1:
         top = (0, 0.05, 0.42)
         a.path([(0, -0.02, base_h + 0.04), (0, 0.0, 0.36), top, (0, 0.13, 0.42)], 0.007, colour)
-        _shade("shade", a, (0, 0.13, 0.42), 0.15, 0.075, 0.08, shade_c, dome=True)
+        _lampshade("shade", a, (0, 0.13, 0.42), 0.15, 0.075, 0.08, shade_c, dome=True)
     else:
         a.path([(0, -0.02, base_h + 0.04), (0, -0.05, 0.26), (0, 0.05, 0.36)], 0.009, colour)
-        _shade("shade", a, (0, 0.06, 0.36), 0.45, 0.06, 0.12, shade_c)
+        _lampshade("shade", a, (0, 0.06, 0.36), 0.45, 0.06, 0.12, shade_c)
     return a.spec("DeskLamp", v, Placement.SURFACE, mass=1.5)
 
 
 @register("FloorLamp", 3)
 def floor_lamp(v: int) -> AssetSpec:
     """Build a pole lamp with a drum shade, wooden tripod lamp, arc lamp with a dome shade."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         a.cyl(0.15, 0.03, (0, 0, 0.015), BLACK)
         a.cyl(0.012, 1.45, (0, 0, 0.03 + 0.725), BLACK)
@@ -610,11 +513,11 @@ def floor_lamp(v: int) -> AssetSpec:
         a.path(arc[1:], 0.012, STEEL)
         tip = arc[-1]
         a.rod(tip, (tip[0] + 0.03, 0, tip[2] - 0.08), 0.01, STEEL)
-        _shade("shade", a, (tip[0] + 0.03, 0, tip[2] - 0.08), 0.0, 0.2, 0.16, STEEL, dome=True)
+        _lampshade("shade", a, (tip[0] + 0.03, 0, tip[2] - 0.08), 0.0, 0.2, 0.16, STEEL, dome=True)
     return a.spec("FloorLamp", v, Placement.FLOOR_FREE, mass=5.0)
 
 
-def _handle(a: _Asset, x: float, y: float, z0: float, z1: float, rgba: RGBA,
+def _handle(a: Asset, x: float, y: float, z0: float, z1: float, rgba: RGBA,
             horizontal: bool = False) -> None:
     """Add a bar handle on two stand-offs, in front of a face at depth ``y``."""
     if horizontal:
@@ -633,8 +536,8 @@ def fridge(v: int) -> AssetSpec:
     w, d, h, body, handle, layout = ((0.70, 0.70, 1.80, WHITE, STEEL, "top"),
                                      (0.75, 0.72, 1.85, STEEL, DARK_STEEL, "bottom"),
                                      (0.90, 0.74, 1.78, DARK_STEEL, STEEL, "side"),
-                                     (0.62, 0.66, 1.70, _tint(GREEN, 1.35), STEEL, "top"))[v]
-    a = _Asset()
+                                     (0.62, 0.66, 1.70, tint(GREEN, 1.35), STEEL, "top"))[v]
+    a = Asset()
     door_t, toe = 0.05, 0.09
     metal = METAL if body in (STEEL, DARK_STEEL) else None  # brushed steel fronts; enamel stays flat
     if v == 3:  # retro: rounded top
@@ -682,7 +585,7 @@ def fridge(v: int) -> AssetSpec:
 @register("GarbageCan", 4)
 def garbage_can(v: int) -> AssetSpec:
     """Build a round pedal bin, square swing-lid bin, open wire basket, tall rectangular step bin."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         r, h, body = 0.14, 0.40, STEEL
         a.cyl(r + 0.004, 0.025, (0, 0, 0.0125), BLACK)
@@ -700,7 +603,7 @@ def garbage_can(v: int) -> AssetSpec:
         a.box((s - 0.08, 0.006, 0.04), (0, s * 0.075 + 0.004, h + 0.055), CHARCOAL, collide=False,
               rpy=(0.15, 0, 0))  # the swing flap
         for z in (0.05, h - 0.06):
-            a.box((s + 0.002, s + 0.002, 0.012), (0, 0, z), _tint(body, 0.9), collide=False)
+            a.box((s + 0.002, s + 0.002, 0.012), (0, 0, z), tint(body, 0.9), collide=False)
     elif v == 2:
         r0, r1, h, wire = 0.12, 0.15, 0.36, BLACK
         a.cyl(r0, 0.01, (0, 0, 0.005), wire)
@@ -724,7 +627,7 @@ def garbage_can(v: int) -> AssetSpec:
 @register("Kettle", 3)
 def kettle(v: int) -> AssetSpec:
     """Build an electric jug kettle on a base, a stove-top whistling kettle, a gooseneck kettle."""
-    a = _Asset()
+    a = Asset()
     if v == 0:
         body, trim = WHITE, CHARCOAL
         a.lathe("plate", [(0.0, 0.0), (0.095, 0.0), (0.09, 0.02), (0.0, 0.02)], trim)
@@ -767,14 +670,14 @@ def laptop(v: int) -> AssetSpec:
     """Build an open laptop: base with keyboard and touchpad, screen hinged at the back edge (-y)."""
     w, d, angle, shell, keys = ((0.33, 0.23, 110, STEEL, CHARCOAL), (0.36, 0.25, 105, BLACK, CHARCOAL),
                                 (0.30, 0.21, 115, WHITE, GREY))[v]
-    a = _Asset()
+    a = Asset()
     t, st = 0.018, 0.007
     a.box((w, d, t), (0, 0, t / 2), shell)
     a.box((w - 0.04, d * 0.42, 0.001), (0, -d * 0.1, t + 0.0005), keys, collide=False)
     for i in range(5):  # key rows
         a.box((w - 0.05, d * 0.055, 0.0012), (0, -d * 0.1 - d * 0.16 + i * d * 0.08, t + 0.0008),
-              _tint(keys, 0.6), collide=False)
-    a.box((w * 0.3, d * 0.24, 0.0008), (0, d * 0.3, t + 0.0004), _tint(shell, 0.9), collide=False)
+              tint(keys, 0.6), collide=False)
+    a.box((w * 0.3, d * 0.24, 0.0008), (0, d * 0.3, t + 0.0004), tint(shell, 0.9), collide=False)
     roll = math.radians(angle - 90)
     sh = d - 0.01
     up = (0.0, -math.sin(roll), math.cos(roll))
@@ -785,21 +688,21 @@ def laptop(v: int) -> AssetSpec:
     disp = tuple(centre[k] + normal[k] * (st / 2 + 0.0005) + up[k] * 0.004 for k in range(3))
     a.box((w - 0.02, 0.001, sh - 0.03), disp, SCREEN, collide=False, rpy=(roll, 0, 0))
     logo = tuple(centre[k] - normal[k] * (st / 2 + 0.0005) for k in range(3))
-    a.cyl(0.012, 0.001, logo, _tint(shell, 1.25), collide=False, rpy=(roll + math.pi / 2, 0, 0))
-    a.cyl(0.006, w * 0.7, (0, -d / 2 + 0.004, t), _tint(shell, 0.8), collide=False, rpy=ALONG_X)
+    a.cyl(0.012, 0.001, logo, tint(shell, 1.25), collide=False, rpy=(roll + math.pi / 2, 0, 0))
+    a.cyl(0.006, w * 0.7, (0, -d / 2 + 0.004, t), tint(shell, 0.8), collide=False, rpy=ALONG_X)
     return a.spec("Laptop", v, Placement.SURFACE, mass=1.5)
 
 
 @register("LightSwitch", 3)
 def light_switch(v: int) -> AssetSpec:
     """Build a wall plate with one rocker, two rockers or a round toggle; back face at -y."""
-    plate, rocker, style = ((WHITE, OFF_WHITE, 1), (CREAM, _tint(CREAM, 0.95), 2), (STEEL, DARK_STEEL, 0))[v]
-    a = _Asset()
+    plate, rocker, style = ((WHITE, OFF_WHITE, 1), (CREAM, tint(CREAM, 0.95), 2), (STEEL, DARK_STEEL, 0))[v]
+    a = Asset()
     pw, pd, ph = 0.08, 0.008, 0.12
     a.box((pw, pd, ph), (0, 0, ph / 2), plate)
-    a.box((pw - 0.006, 0.001, ph - 0.006), (0, pd / 2 + 0.0005, ph / 2), _tint(plate, 1.1), collide=False)
+    a.box((pw - 0.006, 0.001, ph - 0.006), (0, pd / 2 + 0.0005, ph / 2), tint(plate, 1.1), collide=False)
     if style == 0:
-        a.box((0.022, 0.002, 0.04), (0, pd / 2 + 0.001, ph / 2), _tint(rocker, 0.8), collide=False)
+        a.box((0.022, 0.002, 0.04), (0, pd / 2 + 0.001, ph / 2), tint(rocker, 0.8), collide=False)
         a.rod((0, pd / 2 + 0.001, ph / 2), (0, pd / 2 + 0.0055, ph / 2 + 0.006), 0.003, rocker)
     else:
         rw = 0.03 if style == 1 else 0.024
@@ -808,7 +711,7 @@ def light_switch(v: int) -> AssetSpec:
             a.box((rw, 0.005, 0.052), (x, pd / 2 + 0.0025, ph / 2), rocker, collide=False,
                   rpy=(0.08 if k == 0 else -0.08, 0, 0))
     for z in (0.012, ph - 0.012):
-        a.cyl(0.0025, 0.001, (0, pd / 2 + 0.0012, z), _tint(plate, 0.75), collide=False, rpy=ALONG_Y)
+        a.cyl(0.0025, 0.001, (0, pd / 2 + 0.0012, z), tint(plate, 0.75), collide=False, rpy=ALONG_Y)
     return a.spec("LightSwitch", v, Placement.WALL, mass=0.1, mount_height=1.14)
 
 
@@ -817,7 +720,7 @@ def microwave(v: int) -> AssetSpec:
     """Build a microwave oven: door with a dark window on the left, control panel on the right."""
     w, d, h, body, door = ((0.50, 0.38, 0.30, WHITE, WHITE), (0.52, 0.40, 0.31, BLACK, STEEL),
                            (0.46, 0.36, 0.28, STEEL, DARK_STEEL))[v]
-    a = _Asset()
+    a = Asset()
     feet = 0.01
     for sx in (-1, 1):
         for sy in (-1, 1):
@@ -829,16 +732,16 @@ def microwave(v: int) -> AssetSpec:
     # seen from the front the door is on the left (+x) and the panel on the right (-x)
     a.box((dw - 0.006, 0.02, h - feet - 0.012), (w / 2 - dw / 2, yf, zc), door, collide=False)
     a.box((dw - 0.1, 0.003, h - feet - 0.08), (w / 2 - dw / 2 + 0.015, yf + 0.011, zc), SCREEN, collide=False)
-    a.box((0.018, 0.025, h - feet - 0.08), (w / 2 - dw + 0.03, yf + 0.02, zc), _tint(door, 0.8),
+    a.box((0.018, 0.025, h - feet - 0.08), (w / 2 - dw + 0.03, yf + 0.02, zc), tint(door, 0.8),
           collide=False)  # handle
     px = -w / 2 + (w - dw) / 2
     pw = w - dw - 0.01
-    a.box((pw, 0.012, h - feet - 0.012), (px, yf - 0.004, zc), _tint(body, 0.85 if v != 1 else 1.6),
+    a.box((pw, 0.012, h - feet - 0.012), (px, yf - 0.004, zc), tint(body, 0.85 if v != 1 else 1.6),
           collide=False)
     a.box((pw - 0.02, 0.003, 0.035), (px, yf + 0.003, h - 0.045), SCREEN, collide=False)
     _digits(a, "12:00", px, yf + 0.0048, h - 0.045, 0.015, LIT_GREEN)
     bx = [px - pw / 4, px, px + pw / 4]
-    _front_buttons(a, bx, [h - 0.1, h - 0.13, h - 0.16, h - 0.19], yf + 0.001, 0.02, _tint(body, 0.6))
+    _front_buttons(a, bx, [h - 0.1, h - 0.13, h - 0.16, h - 0.19], yf + 0.001, 0.02, tint(body, 0.6))
     if v == 2:
         a.cyl(0.022, 0.015, (px, yf + 0.008, feet + 0.05), BLACK, collide=False, rpy=ALONG_Y)
     else:
@@ -854,10 +757,10 @@ def microwave(v: int) -> AssetSpec:
 def pan(v: int) -> AssetSpec:
     """Build a frying pan with a long horizontal handle (+x); the light handle does not collide."""
     r, h, handle_l, body, inside, grip = ((0.13, 0.045, 0.2, CHARCOAL, BLACK, BLACK),
-                                          (0.14, 0.05, 0.21, STEEL, _tint(STEEL, 0.85), STEEL),
-                                          (0.12, 0.04, 0.18, BLACK, _tint(BLACK, 1.15), BLACK),
+                                          (0.14, 0.05, 0.21, STEEL, tint(STEEL, 0.85), STEEL),
+                                          (0.12, 0.04, 0.18, BLACK, tint(BLACK, 1.15), BLACK),
                                           (0.15, 0.055, 0.22, COPPER, STEEL, WOOD_MID))[v]
-    a = _Asset()
+    a = Asset()
     base, wall = r * 0.78, 0.004
     a.lathe("body", _vessel(base, r, h, wall, 1.4), body)
     a.cyl(base - 0.004, 0.001, (0, 0, wall + 0.0006), inside, collide=False)
@@ -866,7 +769,7 @@ def pan(v: int) -> AssetSpec:
     for dy in (-0.006, 0.006):
         a.sphere(0.003, (r - 0.012, dy, hz - 0.004), body, collide=False)
     a.bar((r + 0.045, 0, hz + 0.003), (r + handle_l, 0, hz + 0.012), 0.026, 0.016, grip)
-    a.ring("hole", 0.007, 0.002, hz + 0.0125, _tint(grip, 0.5), xy=(r + handle_l - 0.016, 0))
+    a.ring("hole", 0.007, 0.002, hz + 0.0125, tint(grip, 0.5), xy=(r + handle_l - 0.016, 0))
     if v == 2:  # cast iron: helper lug opposite the handle
         a.bar((-r + 0.01, 0, hz), (-r - 0.035, 0, hz), 0.04, 0.01, body)
     return a.spec("Pan", v, Placement.SURFACE, mass=1.0)
@@ -877,7 +780,7 @@ def plate(v: int) -> AssetSpec:
     """Build a dinner plate: foot ring, raised rim and a recessed centre, some with a coloured band."""
     r, h, colour, band = ((0.13, 0.022, WHITE, None), (0.12, 0.02, CREAM, GREEN), (0.135, 0.025, BLUE, WHITE),
                           (0.115, 0.02, WHITE, BLUE))[v]
-    a = _Asset()
+    a = Asset()
     rf, well = r * 0.45, r * 0.62
     prof = [(0.0, 0.003), (rf - 0.005, 0.003), (rf, 0.0), (rf + 0.004, 0.0), (well, 0.004),
             (r * 0.92, h - 0.006), (r, h - 0.002), (r - 0.002, h), (r - 0.008, h - 0.001), (well, 0.008),
@@ -893,13 +796,13 @@ def pot(v: int) -> AssetSpec:
     """Build a cooking pot with a lid and knob and two side handles (loops or lugs at +-x)."""
     r, h, body, lid, knob = ((0.11, 0.15, STEEL, STEEL, BLACK), (0.12, 0.12, RED, RED, BLACK),
                              (0.10, 0.11, BLACK, GLASS, BLACK))[v]
-    a = _Asset()
+    a = Asset()
     if v == 1:  # enamelled cast iron: rounded belly
         prof = [(0.0, 0.0), (r - 0.02, 0.0), (r - 0.004, 0.012), (r, 0.04), (r, h), (0.0, h)]
     else:
         prof = [(0.0, 0.0), (r - 0.006, 0.0), (r, 0.006), (r, h), (0.0, h)]
     a.lathe("body", prof, body)
-    a.ring("rim", r, 0.003, h - 0.002, _tint(body, 0.85) if v != 2 else STEEL)
+    a.ring("rim", r, 0.003, h - 0.002, tint(body, 0.85) if v != 2 else STEEL)
     rl = r + 0.004
     a.lathe("lid", [(0.0, h), (rl, h), (rl, h + 0.006), (r * 0.8, h + 0.02), (r * 0.3, h + 0.03),
                     (0.0, h + 0.031)], lid, collide=False)
@@ -920,13 +823,13 @@ def remote_control(v: int) -> AssetSpec:
     """Build a TV remote lying flat, pointing +y: power button, navigation ring, number grid, rockers."""
     w, d, t, body, keys = ((0.05, 0.19, 0.02, BLACK, GREY), (0.045, 0.17, 0.018, DARK_STEEL, BLACK),
                            (0.055, 0.21, 0.022, WHITE, CHARCOAL))[v]
-    a = _Asset()
+    a = Asset()
     a.box((w, d, t * 0.75), (0, 0, t * 0.375), body)
     a.box((w - 0.01, d - 0.01, t * 0.25), (0, 0, t * 0.875), body)
     a.cyl(0.005, 0.002, (-w / 4, d / 2 - 0.016, t + 0.001), RED, collide=False)
     ny = d / 2 - 0.058
     a.ring("nav", 0.012, 0.0025, t + 0.001, keys, xy=(0, ny))
-    a.cyl(0.0055, 0.002, (0, ny, t + 0.001), _tint(keys, 1.3), collide=False)
+    a.cyl(0.0055, 0.002, (0, ny, t + 0.001), tint(keys, 1.3), collide=False)
     _buttons(a, -0.012, -0.005, t, 3, 4, 0.012, 0.012, 0.0035, keys)
     for sx in (-1, 1):
         a.box((0.008, 0.022, 0.003), (sx * (w / 2 - 0.011), ny - 0.03, t + 0.0015), keys, collide=False)
@@ -936,7 +839,7 @@ def remote_control(v: int) -> AssetSpec:
     return a.spec("RemoteControl", v, Placement.SURFACE, mass=0.15)
 
 
-def _faucet(a: _Asset, y: float, z: float, reach: float, rise: float, rgba: RGBA, goose: bool) -> None:
+def _faucet(a: Asset, y: float, z: float, reach: float, rise: float, rgba: RGBA, goose: bool) -> None:
     """Add a faucet standing at ``(0, y, z)``, spout reaching ``reach`` towards +y, with a lever."""
     a.cyl(0.025, 0.02, (0, y, z + 0.01), rgba, collide=False)
     if goose:
@@ -957,7 +860,7 @@ def sink(v: int) -> AssetSpec:
     The bottom (z = 0) stands on the counter top; the faucet is at the back (-y) edge.
     """
     kitchen = v < 3
-    a = _Asset()
+    a = Asset()
     if v in (0, 1, 2, 3):
         w, d, h, colour, tap, goose, double = ((0.60, 0.48, 0.20, STEEL, STEEL, True, False),
                                                (0.75, 0.50, 0.20, STEEL, DARK_STEEL, False, True),
@@ -969,7 +872,7 @@ def sink(v: int) -> AssetSpec:
         a.box((w, deck, h), (0, -d / 2 + deck / 2, h / 2), colour)
         for s in (-1, 1):
             a.box((t, d - t - deck, h), (s * (w / 2 - t / 2), (deck - t) / 2, h / 2), colour)
-        lip, rim = 0.012, _tint(colour, 0.92)  # a flange around the top edge, open in the middle
+        lip, rim = 0.012, tint(colour, 0.92)  # a flange around the top edge, open in the middle
         for dy, depth in ((d / 2 - t / 2 + lip / 2, t + lip), (-d / 2 + deck / 2 - lip / 2, deck + lip)):
             a.box((w + 2 * lip, depth, 0.006), (0, dy, h - 0.003), rim, collide=False)
         for sx in (-1, 1):
@@ -989,8 +892,8 @@ def sink(v: int) -> AssetSpec:
         r, h, colour, scale = ((0.2, 0.15, WHITE, (1.0, 0.82, 1.0)),
                                (0.215, 0.13, CREAM, (1.0, 0.72, 1.0)))[v - 4]
         bowl = lathe(_vessel(r * 0.55, r, h, 0.012, 2.0), 40)
-        a.mesh("basin", _moved(bowl, scale=scale), colour)
-        a.mesh("rim", _moved(torus(r - 0.006, 0.006, h, 40, 8), scale=scale), colour, collide=False)
+        a.mesh("basin", moved(bowl, scale=scale), colour)
+        a.mesh("rim", moved(torus(r - 0.006, 0.006, h, 40, 8), scale=scale), colour, collide=False)
         a.cyl(0.03, 0.002, (0, 0, 0.0135), STEEL, collide=False)
         y_tap = -r * scale[1] - 0.03
         a.box((0.09, 0.06, 0.006), (0, y_tap, 0.003), STEEL)
@@ -1002,7 +905,7 @@ def sink(v: int) -> AssetSpec:
 @register("StoveBurner", 4)
 def stove_burner(v: int) -> AssetSpec:
     """Build a gas burner with a grate, electric coil on a drip pan, induction zone, two-ring gas burner."""
-    a = _Asset()
+    a = Asset()
     if v in (0, 3):
         r, rings, arms = ((0.1, (0.045,), 4), (0.12, (0.04, 0.075), 6))[v // 3]
         a.cyl(r, 0.008, (0, 0, 0.004), BLACK)
@@ -1026,8 +929,8 @@ def stove_burner(v: int) -> AssetSpec:
     else:
         r = 0.11
         a.cyl(r, 0.015, (0, 0, 0.0075), BLACK)
-        a.ring("outline", r - 0.01, 0.0022, 0.015, _tint(GREY, 1.5), segments=48)
-        a.ring("inner", r * 0.5, 0.0015, 0.015, _tint(GREY, 1.2), segments=40)
+        a.ring("outline", r - 0.01, 0.0022, 0.015, tint(GREY, 1.5), segments=48)
+        a.ring("inner", r * 0.5, 0.0015, 0.015, tint(GREY, 1.2), segments=40)
         for dx, dy in ((0.01, 0), (0, 0.01)):
             a.box((0.002 + dx, 0.002 + dy, 0.0008), (0, -r + 0.02, 0.0152), GREY, collide=False)
     return a.spec("StoveBurner", v, Placement.SURFACE, mass=0.5)
@@ -1040,7 +943,7 @@ def television(v: int) -> AssetSpec:
                                    (1.25, 0.045, 0.73, 0.07, CHARCOAL, "feet"),
                                    (1.10, 0.06, 0.65, 0.09, STEEL, "bar"),
                                    (0.92, 0.07, 0.56, 0.06, BLACK, "feet"))[v]
-    a = _Asset()
+    a = Asset()
     zc = lift + h / 2
     a.box((w, d, h), (0, 0, zc), bezel)
     border, chin = 0.012, (0.03 if v == 3 else 0.012)
@@ -1068,12 +971,12 @@ def toaster(v: int) -> AssetSpec:
     """Build a two-slot toaster: rounded body, two dark slots on top, a lever and a browning knob."""
     w, d, h, r, body, trim = ((0.27, 0.16, 0.19, 0.035, STEEL, BLACK), (0.26, 0.17, 0.20, 0.06, CREAM, STEEL),
                               (0.30, 0.15, 0.18, 0.025, RED, CHARCOAL))[v]
-    a = _Asset()
+    a = Asset()
     a.box((w + 0.008, d + 0.008, 0.015), (0, 0, 0.0075), trim)
     a.rounded_box((w, d, h - 0.015), (0, 0, 0.015), r, body)
     for s in (-1, 1):
         a.box((w * 0.62, 0.022, 0.002), (0, s * d * 0.2, h + 0.0005), BLACK, collide=False)
-        a.box((w * 0.66, 0.03, 0.001), (0, s * d * 0.2, h), _tint(body, 0.8), collide=False)
+        a.box((w * 0.66, 0.03, 0.001), (0, s * d * 0.2, h), tint(body, 0.8), collide=False)
     if v == 1:  # lever on the front
         a.box((0.01, 0.004, h * 0.55), (w * 0.3, d / 2 + 0.002, h * 0.55), BLACK, collide=False)
         a.box((0.035, 0.025, 0.014), (w * 0.3, d / 2 + 0.014, h * 0.6), trim, collide=False)
