@@ -11,8 +11,10 @@ import pytest
 
 import acrg_bullet.library
 from acrg_bullet.config import TARGET_CATEGORIES
-from acrg_bullet.library.registry import build_all
-from acrg_bullet.library.write import library_files
+from acrg_bullet.library import kit
+from acrg_bullet.library.kinds import BUILDER_MODULES, builders
+from acrg_bullet.library.parts import Placement
+from acrg_bullet.library.write import write_library
 from acrg_bullet.roomspec.catalog import WALK_ON_KINDS, assets_dir
 from acrg_bullet.sim.world import connect
 
@@ -25,14 +27,48 @@ def test_every_target_and_enough_furniture(catalog):
         assert len(variants) >= 3, kind
 
 
-def test_committed_library_is_reproduced_byte_for_byte():
-    files = library_files(build_all())
-    root = assets_dir()
-    on_disk = {str(f.relative_to(root)) for f in root.rglob("*") if f.is_file()}
-    assert on_disk == set(files), "assets/ has files the writer does not produce (or misses some)"
-    for rel, content in files.items():
-        on = (root / rel).read_bytes() if isinstance(content, bytes) else (root / rel).read_text()
-        assert on == content, f"assets/{rel} differs: run `acrg-bench build-assets`"
+def _tree(root: Path) -> dict[str, bytes]:
+    return {str(f.relative_to(root)): f.read_bytes() for f in sorted(root.rglob("*")) if f.is_file()}
+
+
+def test_committed_library_is_reproduced_byte_for_byte(tmp_path):
+    """``acrg-bench build-assets`` (write_library) regenerates assets/ exactly: same files, same bytes."""
+    written = write_library(tmp_path / "assets")
+    fresh, committed = _tree(tmp_path / "assets"), _tree(assets_dir())
+    assert set(fresh) == set(written)
+    assert set(committed) == set(fresh), (f"assets/ lacks {sorted(set(fresh) - set(committed))[:5]}, has extra "
+                                          f"{sorted(set(committed) - set(fresh))[:5]}: run `acrg-bench build-assets`")
+    differ = sorted(rel for rel in fresh if fresh[rel] != committed[rel])
+    assert not differ, f"{len(differ)} files of assets/ differ, e.g. {differ[:5]}: run `acrg-bench build-assets`"
+
+
+def test_every_builder_module_is_read_and_registers_kinds():
+    """kinds.py imports each module that registers a builder, and each one it imports registers some."""
+    registering = {entry.build.__module__ for entry in builders().values()}
+    assert registering == {m.__name__ for m in BUILDER_MODULES}
+    folder = Path(acrg_bullet.library.__file__).parent
+    decorated = {f"acrg_bullet.library.{f.stem}" for f in folder.glob("*.py") if "@register(" in f.read_text()}
+    assert decorated == registering, f"builder modules kinds.py does not import: {sorted(decorated - registering)}"
+
+
+def test_kit_colours_shade_and_tint():
+    c = (0.5, 0.2, 0.8, 0.9)
+    assert kit.shade(c, 0.5) == (0.25, 0.1, 0.4, 0.9) and kit.shade(c, 2.0) == (1.0, 0.4, 1.0, 0.9)
+    assert kit.tint(c, 0.5) == kit.shade(c, 0.5)
+    assert kit.tint(c, 1.5) == pytest.approx((0.75, 0.6, 0.9, 0.9)) and kit.tint(c, 3.0) == (1.0, 1.0, 1.0, 0.9)
+
+
+def test_kit_parts_and_the_collector_centre_the_asset():
+    part = kit.box(0.0, 0.4, -0.1, 0.1, 0.5, 0.6, (1.0, 1.0, 1.0, 1.0), tex="wood")
+    assert part.size == pytest.approx((0.4, 0.2, 0.1)) and part.xyz == pytest.approx((0.2, 0.0, 0.55))
+    assert part.texture == "wood" and part.collide
+    handle = kit.bar_handle(0.0, 1.0, 0.3, 0.2, (0.0, 0.0, 0.0, 1.0))
+    assert len(handle) == 3 and not any(p.collide for p in handle)  # the bar and its two stand-offs
+    assert kit.surface("top", 0.7, -0.5, 0.5, -0.2, 0.2).xmin == pytest.approx(-0.5 + kit.INSET)
+    a = kit.Asset()
+    a.box((0.2, 0.2, 0.2), (1.0, 2.0, 3.0), (1.0, 0.0, 0.0, 1.0))
+    spec = a.spec("Thing", 0, Placement.SURFACE, mass=1.0)
+    assert spec.bounds()[0] == pytest.approx((-0.1, -0.1, 0.0)) and spec.mass == 1.0
 
 
 def _colour_literals(path: Path) -> list[str]:

@@ -1,7 +1,9 @@
 """Registry of asset builders: a new kind of furniture or object is added in one place.
 
 A builder is a function ``variant -> AssetSpec`` decorated with :func:`register`; it must be
-deterministic (the written library is reproduced byte for byte).
+deterministic (the written library is reproduced byte for byte). This module imports no builder:
+the builders import it, and :mod:`acrg_bullet.library.kinds` imports them all and reads
+:data:`BUILDERS`, so the imports run one way.
 """
 
 from __future__ import annotations
@@ -36,24 +38,3 @@ def register(kind: str, n_variants: int = 3) -> Callable[[Builder], Builder]:
         return fn
 
     return deco
-
-
-def load_builders() -> dict[str, Entry]:
-    """Import the builder modules (they register on import) and return the registry."""
-    from acrg_bullet.library import clutter, furnishings, furniture, structure, targets  # noqa: F401
-
-    return BUILDERS
-
-
-def build_all() -> list[AssetSpec]:
-    """Every variant of every registered kind, sorted by asset id."""
-    specs = []
-    for kind, entry in sorted(load_builders().items()):
-        for v in range(entry.n_variants):
-            spec = entry.build(v)
-            if spec.kind != kind or spec.variant != v:
-                raise ValueError(
-                    f"builder of {kind!r} variant {v} returned {spec.kind!r} variant {spec.variant}"
-                )
-            specs.append(spec)
-    return specs

@@ -17,8 +17,8 @@ import tempfile
 from pathlib import Path
 
 from acrg_bullet.config import TARGET_CATEGORIES
+from acrg_bullet.library.kinds import build_all
 from acrg_bullet.library.parts import AssetSpec, Mesh, Part, Placement, visual_segments
-from acrg_bullet.library.registry import build_all
 from acrg_bullet.library.textures import (
     TEXTURES,
     mtl_text,
