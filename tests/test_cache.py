@@ -45,6 +45,13 @@ def test_tiny_cache_contents(tiny_data):
     cache.close()
 
 
+def test_a_build_leaves_no_lock_files(tiny_data):
+    """build_dataset (what build-scenes runs) takes a lock per cache; none stays beside the caches."""
+    caches = sorted(p.name for p in (tiny_data / "tiny").glob("*.h5"))
+    assert caches == [f"{r}.h5" for r in get_preset("tiny").rooms]
+    assert sorted(tiny_data.rglob("*.lock")) == []
+
+
 def test_settings_mismatch_is_named(tiny_data):
     path = cache_path(tiny_data / "tiny", "Bathroom_01")
     with pytest.raises(CacheError, match="size: cache 48 vs expected 64"):

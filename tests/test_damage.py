@@ -196,7 +196,7 @@ def test_two_processes_building_one_room_do_not_corrupt_it(tmp_path):
     assert sum(bool(r.get("reused")) for r in results) <= 1  # usually exactly one waited
     with RoomCache(cache_path(tmp_path, "Bathroom_05"), CacheSettings.for_size(32)) as c:
         assert c.check_frames() == [] and c.graph.n_states == results[0]["states"]
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["Bathroom_05.h5", "Bathroom_05.h5.lock"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["Bathroom_05.h5"]  # no .part, no stray .lock
 
 
 # --- a full disk ----------------------------------------------------------------------------------

@@ -139,8 +139,9 @@ def test_round_trip_dense_packed_and_slotted_rows(data):
     assert meta["format"] == 1 and meta["complete"] is True and meta["n_states"] == store.n_states
     assert meta["arrays"]["detr"]["pad"][5] == 23 and meta["arrays"]["detr"]["max_rows"] == 12
     assert sorted(meta["sha256"]) == sorted(p.name for p in folder.glob("*.npy"))
-    assert list_stores(data / "tiny") == [STORE] and sorted(p.name for p in folder.parent.iterdir()) == sorted(
-        [*TINY.rooms, *(f"{r}.lock" for r in TINY.rooms)])
+    # the rooms' folders only: no .part, and no .lock left by the finished writers
+    assert list_stores(data / "tiny") == [STORE]
+    assert sorted(p.name for p in folder.parent.iterdir()) == sorted(TINY.rooms)
     with pytest.raises(IndexError):
         store.get("feat", -1)
     with pytest.raises(KeyError, match="no array 'resnet'"):

@@ -26,7 +26,6 @@ builds of one file take turns (:class:`build_lock`); a full disk keeps the previ
 
 from __future__ import annotations
 
-import fcntl
 import hashlib
 import json
 import logging
@@ -42,6 +41,7 @@ import pybullet as p
 from tqdm import tqdm
 
 from acrg_bullet.config import FOV_DEG, GRID_SIZE, HORIZONS_DEG, TARGET_CATEGORIES, VISIBILITY_DISTANCE
+from acrg_bullet.data.locks import LockFile
 from acrg_bullet.data.parallel import Backend, map_rooms
 from acrg_bullet.roomspec.catalog import library_hash, load_catalog
 from acrg_bullet.roomspec.io import DataFileError, disk_full, is_disk_full
@@ -222,33 +222,31 @@ def _open_part(part: Path, spec: RoomSpec, settings: CacheSettings, graph: State
 
 
 class build_lock:  # noqa: N801 (a context manager, used like a function)
-    """Exclusive ``flock`` on ``<Room>.h5.lock`` while a build writes ``<Room>.h5.part`` and renames it.
+    """Exclusive lock on ``<Room>.h5.lock`` while a build writes ``<Room>.h5.part`` and renames it.
 
     Taken without blocking first; when another build (another process, or another ``build-scenes``)
     holds it, a warning names the file and the build **waits** for the other to finish, then
     :func:`build_room_cache` reuses the cache that build wrote if it is current. Waiting (not
-    skipping) lets both builds end with a complete dataset. The lock file stays (removing it would
-    race with a waiting build); the kernel drops the lock when its holder exits, even when killed.
+    skipping) lets both builds end with a complete dataset. The lock file exists only while held
+    (:class:`~acrg_bullet.data.locks.LockFile`), so a finished build leaves none beside the cache;
+    the kernel drops the lock when its holder exits, even when killed.
     """
 
     def __init__(self, final: Path):
         self.final, self.path = final, final.with_suffix(".h5.lock")
         self.waited = False
+        self._lock = LockFile(self.path)
 
     def __enter__(self) -> build_lock:
-        self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
-        try:
-            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
+        if not self._lock.acquire(wait=False):
             log.warning("%s: another build is writing this cache (it holds %s); waiting for it to finish",
                         self.final, self.path)
             self.waited = True
-            fcntl.flock(self.fd, fcntl.LOCK_EX)
+            self._lock.acquire()
         return self
 
     def __exit__(self, *exc) -> None:
-        fcntl.flock(self.fd, fcntl.LOCK_UN)
-        os.close(self.fd)
+        self._lock.release()
 
 
 def build_room_cache(spec: RoomSpec, out_dir: Path, settings: CacheSettings, renderer: str | None = None,

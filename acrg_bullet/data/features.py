@@ -33,7 +33,6 @@ folder in for the previous store. A full disk raises
 
 from __future__ import annotations
 
-import fcntl
 import hashlib
 import json
 import logging
@@ -47,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from acrg_bullet.data.locks import LockFile
 from acrg_bullet.roomspec.io import DataFileError, DiskFullError, atomic_write, disk_full, is_disk_full
 
 FORMAT = 1
@@ -300,9 +300,9 @@ class FeatureWriter:
     arguments reopens the part and :meth:`pending` lists the states still to write. A part started
     for other stamps, specs or state count is discarded (logged) and restarted. A complete store
     with the same stamps and specs needs nothing (:attr:`complete`; ``force`` rewrites it). The
-    writer holds an exclusive lock on ``<Room>.lock`` until :meth:`finish` or :meth:`close`; a
-    second writer of the same room is refused. Use it as a context manager to release the lock
-    whatever happens.
+    writer holds an exclusive lock on ``<Room>.lock`` until :meth:`finish` or :meth:`close`, which
+    remove it (:class:`~acrg_bullet.data.locks.LockFile`); a second writer of the same room is
+    refused. Use it as a context manager to release the lock whatever happens.
 
     Args:
         folder: the store's room folder, ``store_folder(preset_root, store, room)``.
@@ -318,7 +318,7 @@ class FeatureWriter:
 
     def __init__(self, folder: str | os.PathLike, n_states: int, specs: Sequence[FeatureSpec],
                  stamps: Mapping[str, str], force: bool = False):
-        self._lock_fd: int | None = None  # first: close() (and __del__) need it whatever fails below
+        self._lockfile: LockFile | None = None  # first: close() (and __del__) need it whatever fails below
         self._maps: dict[str, np.memmap] = {}
         self.folder = Path(folder)
         self.part = self.folder.with_name(self.folder.name + ".part")
@@ -356,15 +356,11 @@ class FeatureWriter:
     # --- state of the .part folder ------------------------------------------------------------
     def _lock(self) -> None:
         self.folder.parent.mkdir(parents=True, exist_ok=True)
-        lock = self.folder.with_name(self.folder.name + ".lock")
-        fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            os.close(fd)
-            raise FeatureStoreError(self.folder, f"another writer holds {lock}",
-                                    "wait for it to finish (the kernel drops the lock when it exits)") from None
-        self._lock_fd = fd
+        lock = LockFile(self.folder.with_name(self.folder.name + ".lock"))
+        if not lock.acquire(wait=False):
+            raise FeatureStoreError(self.folder, f"another writer holds {lock.path}",
+                                    "wait for it to finish (the kernel drops the lock when it exits)")
+        self._lockfile = lock
 
     def _recover(self) -> None:
         """Finish or undo a :meth:`finish` killed between its two renames (``<Room>.old`` left behind)."""
@@ -454,7 +450,7 @@ class FeatureWriter:
             ValueError: an array missing, of another shape, with inf or NaN, or slots out of range or repeated.
             DiskFullError: the disk filled up (the previous store and the blocks written are kept).
         """
-        if self._lock_fd is None:
+        if self._lockfile is None:
             raise RuntimeError(f"{self.folder}: the writer is closed")
         idx = np.asarray(states, np.int64).reshape(-1)
         if idx.size and (idx.min() < 0 or idx.max() >= self.n_states or len(np.unique(idx)) != idx.size):
@@ -588,10 +584,9 @@ class FeatureWriter:
     def close(self) -> None:
         """Release the lock; a part not finished stays, and a new writer resumes it."""
         self._release_maps()
-        if self._lock_fd is not None:
-            fcntl.flock(self._lock_fd, fcntl.LOCK_UN)
-            os.close(self._lock_fd)
-            self._lock_fd = None
+        if self._lockfile is not None:
+            self._lockfile.release()  # removes <Room>.lock: a finished or closed writer leaves none
+            self._lockfile = None
 
     def __enter__(self) -> FeatureWriter:
         return self
