@@ -34,7 +34,7 @@ import pytest
 
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim import render as R
-from acrg_bullet.sim.client import register_egl
+from acrg_bullet.sim.client import egl_clients, holds_egl, register_egl
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import (
     FAR,
@@ -512,9 +512,18 @@ def test_close_after_the_user_disconnected_the_client_is_harmless():
     c1, r1 = fresh("egl")
     p.disconnect(c1)  # by the user, not through r1.close()
     r1.close()
+    assert r1.plugin is None and egl_clients() == [] and not holds_egl(c1)
+    r1.close()  # twice: still nothing to do
     c2, r2 = fresh("egl")  # the plugin is free again
-    r2.close()
-    p.disconnect(c2)
+    try:
+        assert egl_clients() == [c2] and r2.plugin is not None
+        wall = box(c2, [0, 2.05, 1.5], [3, 0.05, 3])
+        frame = r2.render(view_matrix(0, 0, 0, 0), 32, expected_uids=[wall])  # EGL draws the new client's body
+        assert wall in np.unique(frame.seg)
+        r2.close()
+        assert r2.plugin is None and egl_clients() == []
+    finally:
+        p.disconnect(c2)
 
 
 def test_a_stale_renderer_leaves_the_client_that_reused_its_id_alone():
@@ -545,9 +554,14 @@ def test_an_id_reused_by_connect_is_not_taken_for_an_egl_client():
     egl_or_skip()
     c1, _ = fresh("egl")
     p.disconnect(c1)
-    tiny, c2 = connect(), connect()  # tiny gets c1's id
+    tiny, c2 = connect(), connect()
     try:
-        Renderer(c2, "egl").close()  # not refused as if c1's plugin were still live
+        assert tiny == c1, "PyBullet no longer reuses client ids: this hazard is gone"
+        assert not holds_egl(tiny) and egl_clients() == []  # connect() cleared the id it handed out
+        r = Renderer(c2, "egl")  # not refused as if c1's plugin were still live
+        assert r.plugin is not None and egl_clients() == [c2]
+        r.close()
+        assert egl_clients() == []
     finally:
         p.disconnect(tiny)
         p.disconnect(c2)
