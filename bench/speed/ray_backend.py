@@ -1,6 +1,7 @@
 """A3C over Ray against the local backend on this machine, and where a Ray driver saturates.
 
-Usage: ``python bench/bench_ray.py [--data-dir D --preset mini --features oracle] [--method org] [--rollouts 12]``.
+Usage: ``python -m bench.speed.ray_backend [--data-dir D --preset mini --features oracle] [--method org]
+[--rollouts 12]``.
 
 Prints, in one run:
 
@@ -25,18 +26,15 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import io
-import sys
 import time
 from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).parent))
-from common import machine, tiny_store  # noqa: E402
-
-from agents.config import TrainArgs  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.a3c import A3CWorker, apply_gradients, make_optimizer, run_a3c  # noqa: E402
+from agents.config import TrainArgs
+from agents.methods.registry import build
+from agents.train.a3c import A3CWorker, apply_gradients, make_optimizer, run_a3c
+from bench.common import machine, tiny_store
 
 
 def fps(args: TrainArgs, rollouts: int, backend: str) -> dict:

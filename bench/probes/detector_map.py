@@ -1,6 +1,6 @@
 """mAP of a trained detector on a fixed sample of the states of each split, train rooms included.
 
-Usage: ``python bench/probe_detector.py --checkpoint <pretrain detector run>/best.pt --features STORE
+Usage: ``python -m bench.probes.detector_map --checkpoint <pretrain detector run>/best.pt --features STORE
 [--preset mini] [--data-dir D] [--states 1024]``.
 
 ``pretrain detector`` reports val (selection) and test; the same count on train-room states tells
@@ -12,18 +12,15 @@ object sizes in the 300 px frame (small < 32^2 <= medium < 96^2 <= large) (pycoc
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
-from agents.perception.data import fixed_sample  # noqa: E402
-from agents.perception.detr_train import DetectionSamples, evaluate_map, load_detector  # noqa: E402
-from agents.perception.learned import map_of  # noqa: E402
+from acrg_bullet.data.presets import data_dir, get_preset
+from agents.perception.data import fixed_sample
+from agents.perception.detr_train import DetectionSamples, evaluate_map, load_detector
+from agents.perception.learned import map_of
+from bench.common import machine
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Env steps per second served from a feature store, and the microseconds of one per-state read.
 
-    python bench/bench_features_env.py [--data-dir DIR --preset tiny] [--room Bathroom_01] [--steps 20000]
+    python -m bench.speed.features_env [--data-dir DIR --preset tiny] [--room Bathroom_01] [--steps 20000]
                                        [--store NAME] [--repeat 3] [--all-cores]
 
 Without ``--store`` a synthetic store of the paper's shapes is written for one room (``resnet``
@@ -18,22 +18,18 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).parent))
-from bench_render import cpu_model  # noqa: E402
-from common import env_steps_per_second  # noqa: E402
-
-from acrg_bullet.data.cache import RoomCache, cache_path  # noqa: E402
-from acrg_bullet.data.dataset import build_dataset  # noqa: E402
-from acrg_bullet.data.features import FeatureSpec, FeatureStore, FeatureWriter, store_folder  # noqa: E402
-from acrg_bullet.data.presets import PRESETS, Preset, get_preset  # noqa: E402
-from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
+from acrg_bullet.data.cache import RoomCache, cache_path
+from acrg_bullet.data.dataset import build_dataset
+from acrg_bullet.data.features import FeatureSpec, FeatureStore, FeatureWriter, store_folder
+from acrg_bullet.data.presets import PRESETS, Preset, get_preset
+from acrg_bullet.task.env import ObjectNavEnv
+from bench.common import env_steps_per_second, machine
 
 DETR_PAD = np.zeros(264, np.float32)
 DETR_PAD[257] = 23  # label 23: no object
@@ -113,7 +109,8 @@ def main() -> None:
     args = ap.parse_args()
     if not args.all_cores:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    print(f"CPU: {cpu_model()}, {os.cpu_count()} cores ({len(os.sched_getaffinity(0))} used); numpy {np.__version__}")
+    print(machine())
+    print(f"{len(os.sched_getaffinity(0))} core(s) used")
     with tempfile.TemporaryDirectory() as tmp:
         data, preset, store_name = prepare(args, Path(tmp))
         store = FeatureStore(store_folder(data / preset, store_name, args.room))

@@ -1,6 +1,6 @@
 """Evaluation with and without the agent's encoder memo (``ModelAgent(memo=...)``, :class:`EncodeMemo`).
 
-Usage: ``python bench/bench_eval_memo.py --run <run folder> [--episodes 48] [--split val] [--features STORE]
+Usage: ``python -m bench.speed.eval_memo --run <run folder> [--episodes 48] [--split val] [--features STORE]
 [--data-dir D] [--preset mini]``.
 
 The run's ``best.pt`` (VTNet or ACRG) acts greedily on ``--episodes`` episodes of the split, spread
@@ -13,20 +13,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 import time
 from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.task.evaluate import evaluate  # noqa: E402
-from agents.methods.agent import ModelAgent  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.checkpoint import load_checkpoint  # noqa: E402
-from agents.train.rollout import LockstepEnvs  # noqa: E402
+from acrg_bullet.task.evaluate import evaluate
+from agents.methods.agent import ModelAgent
+from agents.methods.registry import build
+from agents.train.checkpoint import load_checkpoint
+from agents.train.rollout import LockstepEnvs
+from bench.common import machine
 
 
 def main() -> None:

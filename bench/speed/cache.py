@@ -1,11 +1,11 @@
 """Offline cache build figures: time and disk per room, peak worker memory, projection for the paper preset.
 
-    python bench/bench_cache.py [--size 300] [--rooms Kitchen_01 LivingRoom_01 Bedroom_01 Bathroom_01] [--renderer tiny]
+    python -m bench.speed.cache [--size 300] [--rooms Kitchen_01 LivingRoom_01 Bedroom_01 Bathroom_01] [--renderer tiny]
 
 Builds the rooms' caches in a fresh worker process each (one core), prints the frame codec and
 the bytes per state (RGB and depth frames apart), then counts the states of all 120 rooms (graphs
 only, cheap; ``--no-count`` takes the v3 room set's 360,944) to project the paper preset's build
-time and disk size. Run it pinned to one core for timings: ``taskset -c 1 python bench/...``.
+time and disk size. Run it pinned to one core for timings: ``taskset -c 1 python -m bench.speed.cache``.
 """
 
 from __future__ import annotations
@@ -14,20 +14,18 @@ import argparse
 import json
 import multiprocessing as mp
 import resource
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
-import h5py  # noqa: E402
-from common import machine  # noqa: E402
+import h5py
 
-from acrg_bullet.config import ROOM_TYPES, all_room_names  # noqa: E402
-from acrg_bullet.data.cache import CacheSettings, build_room_cache, cache_path  # noqa: E402
-from acrg_bullet.roomspec.store import load_spec  # noqa: E402
-from acrg_bullet.sim.graph import room_graph  # noqa: E402
-from acrg_bullet.sim.world import connect, load_room  # noqa: E402
+from acrg_bullet.config import ROOM_TYPES, all_room_names
+from acrg_bullet.data.cache import CacheSettings, build_room_cache, cache_path
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.graph import room_graph
+from acrg_bullet.sim.world import connect, load_room
+from bench.common import machine
 
 PAPER_STATES = 360_944  # states of the paper preset's 120 rooms (v3 room set), for --no-count
 FILTER_NAMES = {1: "gzip", 2: "shuffle", 3: "fletcher32", 32001: "blosc", 32004: "lz4", 32015: "zstd"}

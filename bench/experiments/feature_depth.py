@@ -1,6 +1,6 @@
 """Per-row predicted depths from SARPN's 56 x 56 scale against its full 112 x 112 output, and the speed of each.
 
-Usage: ``python bench/bench_feature_depth.py --data-dir D [--preset mini] [--checkpoint P] [--states 256]``.
+Usage: ``python -m bench.experiments.feature_depth --data-dir D [--preset mini] [--checkpoint P] [--states 256]``.
 Over a seeded sample of test-room states, the oracle detector's DETR rows get their mean predicted
 depth from ``depth_scales`` 4 (what ``acrg-bench features`` stores) and 5; the figures are the mean
 and 95th percentile of the relative difference, beside the rows' error against ground truth, and
@@ -15,7 +15,6 @@ import time
 
 import numpy as np
 import torch
-from bench_render import cpu_model
 
 from acrg_bullet.data.presets import data_dir, get_preset
 from agents.perception.backbone import normalise01
@@ -23,6 +22,7 @@ from agents.perception.data import PerceptionSamples, fixed_sample
 from agents.perception.detect import DetectorInputs, OracleDetector, target_labels
 from agents.perception.features import load_perception
 from agents.perception.train import autocast, to_input
+from bench.common import machine
 
 
 def main() -> None:
@@ -68,7 +68,8 @@ def main() -> None:
     p4, p5, g = (np.concatenate(x) for x in (rows[4], rows[5], gt_rows))
     ok = g > 0
     rel = np.abs(p4 - p5)[ok] / p5[ok]
-    print(f"CPU: {cpu_model()}, {os.cpu_count()} cores, torch {torch.__version__}, {args.threads} threads")
+    print(machine())
+    print(f"torch {torch.__version__}, {args.threads} threads")
     print(f"{preset.name} test rooms, {len(ks)} states, {ok.sum()} DETR rows with ground truth")
     print(f"|row depth 56 px - 112 px| / 112 px: mean {rel.mean():.4f}, p95 {np.percentile(rel, 95):.4f}")
     for name, pr in (("56 px", p4), ("112 px", p5)):

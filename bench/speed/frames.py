@@ -1,6 +1,6 @@
 """Compressed size of rendered frames, as the caches store them, and the paper preset's projected disk size.
 
-Usage: ``python bench/bench_frames.py [--rooms Kitchen_01 ...] [--states 96] [--size 300] [--renderer tiny]``.
+Usage: ``python -m bench.speed.frames [--rooms Kitchen_01 ...] [--states 96] [--size 300] [--renderer tiny]``.
 Renders ``--states`` states per room (spread over the walkable cells, all headings, both
 horizons), writes RGB and depth (uint16 mm) one chunk per frame with the caches' filters
 (Zstd-9 + Fletcher-32, :data:`acrg_bullet.data.cache.FRAME_FILTERS`) and with gzip-4 (the format-1
@@ -9,27 +9,25 @@ preset's 360,944 states and adds the measured 0.6 KB per state of visibility and
 
 The design rule it checks (see :mod:`acrg_bullet.library.textures`): textures must be calm enough
 that the projection stays under the 12 GB budget with a margin. Far quicker than
-``bench_cache.py`` (which builds whole caches), so it is the one to run while tuning textures.
+``bench/speed/cache.py`` (which builds whole caches), so it is the one to run while tuning textures.
 """
 
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
-import h5py  # noqa: E402
-import numpy as np  # noqa: E402
-import pybullet as p  # noqa: E402
-from common import machine  # noqa: E402
+import h5py
+import numpy as np
+import pybullet as p
 
-from acrg_bullet.data.cache import DEPTH_SCALE, FRAME_FILTERS  # noqa: E402
-from acrg_bullet.roomspec.store import load_spec  # noqa: E402
-from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells  # noqa: E402
-from acrg_bullet.sim.render import Renderer, view_matrix  # noqa: E402
-from acrg_bullet.sim.world import connect, load_room  # noqa: E402
+from acrg_bullet.data.cache import DEPTH_SCALE, FRAME_FILTERS
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
+from acrg_bullet.sim.render import Renderer, view_matrix
+from acrg_bullet.sim.world import connect, load_room
+from bench.common import machine
 
 PAPER_STATES = 360_944
 BUDGET_GB = 12.0

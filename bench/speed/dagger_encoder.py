@@ -1,6 +1,6 @@
 """A DAgger training pass with the whole agent learning, against one with a frozen encoder and stored ``Z``.
 
-Usage: ``python bench/bench_dagger_encoder.py [--preset mini --features demosarpn-b --data-dir D]
+Usage: ``python -m bench.speed.dagger_encoder [--preset mini --features demosarpn-b --data-dir D]
 [--methods acrg vtnet] [--episodes 64] [--threads 1]``.
 
 For each method, on the same expert episodes of the store's train rooms (as DAgger's round 1 collects
@@ -24,21 +24,17 @@ store are built in a temporary folder (about 30 s).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine, tiny_store  # noqa: E402
-
-from agents.config import TrainArgs  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.encodings import EncodingCache  # noqa: E402
-from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches  # noqa: E402
-from agents.train.rollout import LockstepEnvs  # noqa: E402
+from agents.config import TrainArgs
+from agents.methods.registry import build
+from agents.train.encodings import EncodingCache
+from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches
+from agents.train.rollout import LockstepEnvs
+from bench.common import machine, tiny_store
 
 
 def one_epoch(model, envs, data, args, encodings: EncodingCache | None) -> float:

@@ -1,6 +1,6 @@
 """What a trained agent's visual representation knows: linear probes on its per-step output.
 
-Usage: ``python bench/probe_representation.py --preset mini [--features STORE] RUN_OR_CHECKPOINT... [--states 3000]``.
+Usage: ``python -m bench.probes.representation --preset mini [--features STORE] RUN_OR_CHECKPOINT... [--states 3000]``.
 
 For each checkpoint (a run folder means its ``best.pt``), the visual part runs on states of the
 preset's train rooms (fit) and val rooms (measured), with the previous action MoveAhead and a
@@ -21,22 +21,19 @@ checkpoint at 3,000 states.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES  # noqa: E402
-from acrg_bullet.data.presets import data_dir as default_data_dir  # noqa: E402
-from agents.methods.agent import obs_to_tensors  # noqa: E402
-from agents.methods.reactive import target_summary  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.checkpoint import load_model  # noqa: E402
-from agents.train.rollout import LockstepEnvs  # noqa: E402
+from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES
+from acrg_bullet.data.presets import data_dir as default_data_dir
+from agents.methods.agent import obs_to_tensors
+from agents.methods.reactive import target_summary
+from agents.methods.registry import build
+from agents.train.checkpoint import load_model
+from agents.train.rollout import LockstepEnvs
+from bench.common import machine
 
 MOVE_AHEAD = ACTIONS.index("MoveAhead")
 OBS = ("resnet", "detr", "detr_depth")

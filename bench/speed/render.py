@@ -1,6 +1,6 @@
 """Frames per second of each rendering backend in a committed room, on one CPU core.
 
-Usage: ``python bench/bench_render.py [--room Kitchen_01] [--frames 100] [--sizes 128 224 300]``.
+Usage: ``python -m bench.speed.render [--room Kitchen_01] [--frames 100] [--sizes 128 224 300]``.
 Each backend renders the same ``--frames`` states (spread over the walkable cells, all headings,
 both horizons) after one warm-up frame; the process is pinned to one core first, so the figures
 are what one worker of a parallel cache build gets (llvmpipe's threads included).
@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
 import time
 from importlib.metadata import version
 
@@ -20,14 +19,7 @@ from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import Renderer, RendererError, check_frame, view_matrix
 from acrg_bullet.sim.world import connect, load_room
-
-
-def cpu_model() -> str:
-    with open("/proc/cpuinfo") as f:
-        for line in f:
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    return platform.processor() or "unknown"
+from bench.common import machine
 
 
 def states(room, n: int) -> list[tuple[float, float, int, int]]:
@@ -73,8 +65,8 @@ def main() -> None:
     args = ap.parse_args()
     if not args.all_cores:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    print(f"CPU: {cpu_model()}, {os.cpu_count()} cores ({len(os.sched_getaffinity(0))} used)")
-    print(f"python {platform.python_version()}, pybullet {version('pybullet')}, room {args.room}, "
+    print(machine())
+    print(f"{len(os.sched_getaffinity(0))} core(s) used, pybullet {version('pybullet')}, room {args.room}, "
           f"{args.frames} states per size")
     print(f"{'backend':8s}" + "".join(f"{s:>10d} px" for s in args.sizes) + "   (frames per second)")
     for backend in ("tiny", "egl"):

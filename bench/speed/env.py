@@ -1,6 +1,6 @@
 """Environment steps per second: offline (detections only, with RGB, with RGB + depth) and live.
 
-    python bench/bench_env.py [--sizes 128 300] [--steps 20000] [--observations rgb+depth+detections]
+    python -m bench.speed.env [--sizes 128 300] [--steps 20000] [--observations rgb+depth+detections]
                               [--live-steps 0] [--repeat 3]
 
 Builds one room's cache (Bathroom_01, train split) per size into a temporary data folder, then
@@ -13,18 +13,15 @@ best; ``--live-steps 0`` skips the live backend. Pin it to one core: ``taskset -
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
-import gymnasium as gym  # noqa: E402
-from common import env_steps_per_second, machine  # noqa: E402
+import gymnasium as gym
 
-import acrg_bullet  # noqa: E402,F401
-from acrg_bullet.data.dataset import build_dataset  # noqa: E402
-from acrg_bullet.data.presets import PRESETS, Preset  # noqa: E402
-from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
+import acrg_bullet  # noqa: F401
+from acrg_bullet.data.dataset import build_dataset
+from acrg_bullet.data.presets import PRESETS, Preset
+from acrg_bullet.task.env import ObjectNavEnv
+from bench.common import env_steps_per_second, machine
 
 ROOM = "Bathroom_01"
 OBSERVATIONS = ("detections", "rgb+detections", "rgb+depth+detections")

@@ -1,6 +1,6 @@
 """How far two builds of one store from one zoo backbone differ, and whether a zoo agent notices.
 
-    python bench/bench_store_agreement.py --preset mini --backbone zoo:sarpn-mini --agent zoo:acrg-mini
+    python -m bench.experiments.store_agreement --preset mini --backbone zoo:sarpn-mini --agent zoo:acrg-mini
         [--rooms Kitchen_22 Bathroom_22 ...] [--threads 1 2] [--out docs/results/zoo/agreement.json]
 
 Builds the store of ``--rooms`` (default: the preset's test rooms) from ``--backbone`` once per thread count of
@@ -23,12 +23,10 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.data.features import FeatureStore, store_folder  # noqa: E402
-from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
-from acrg_bullet.roomspec.folders import checkout_commit  # noqa: E402
+from acrg_bullet.data.features import FeatureStore, store_folder
+from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.roomspec.folders import checkout_commit
+from bench.common import machine
 
 
 def ulps(a: np.ndarray, b: np.ndarray) -> int:

@@ -1,6 +1,6 @@
 """mAP of the detections a feature store holds: what the agents read, from the oracle, the noisy oracle or DETR.
 
-Usage: ``python bench/store_map.py --stores s700,s700-noisy,s700-detr [--preset mini] [--data-dir D]
+Usage: ``python -m bench.probes.store_map --stores s700,s700-noisy,s700-detr [--preset mini] [--data-dir D]
 [--splits test] [--states 2048]``.
 
 Each store's ``detr`` rows (score, label, box in the 300 px frame) counted against the caches' ground
@@ -15,17 +15,13 @@ split mAP@0.5:0.95, mAP@0.5, recall@100, and mAP by COCO's object sizes.
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
-from agents.perception.data import fixed_sample  # noqa: E402
-from agents.perception.detr_train import DetectionSamples, coco_map  # noqa: E402
+from acrg_bullet.data.presets import data_dir, get_preset
+from agents.perception.data import fixed_sample
+from agents.perception.detr_train import DetectionSamples, coco_map
+from bench.common import machine
 
 
 def main() -> None:

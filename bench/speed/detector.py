@@ -1,6 +1,6 @@
 """Training and inference speed of the DETR-style detector head, to size ``DETECTOR_SCALE``.
 
-Usage: ``python bench/bench_detector.py [--threads 1] [--steps 6] [--batch 64] [--sizes default,small-q32]
+Usage: ``python -m bench.speed.detector [--threads 1] [--steps 6] [--batch 64] [--sizes default,small-q32]
 [--precisions fp32,bf16] [--maps layer4,layer3]``.
 
 A training step of ``acrg-bench pretrain detector`` is the head's forward, the set loss (Hungarian
@@ -15,19 +15,15 @@ and inference images per second, and the minutes that ``--budget`` steps would t
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from agents.config import DETECTOR_SCALE  # noqa: E402
-from agents.perception.detr.criterion import SetCriterion  # noqa: E402
-from agents.perception.detr.model import DETRHead  # noqa: E402
-from agents.perception.train import autocast  # noqa: E402
+from agents.config import DETECTOR_SCALE
+from agents.perception.detr.criterion import SetCriterion
+from agents.perception.detr.model import DETRHead
+from agents.perception.train import autocast
+from bench.common import machine
 
 # sizes: (encoder layers, decoder layers, feed-forward width, queries); the width stays 256. Fewer queries
 # than the 100 rows are padded to 100 in the store; a mini state has at most 15 objects (train rooms)

@@ -1,6 +1,6 @@
 """VTNet's visual part with the zero detection rows merged into one token, against all 100 rows.
 
-Usage: ``python bench/bench_vtnet_padding.py [--preset demo --features demo --data-dir D] [--states 512]``.
+Usage: ``python -m bench.speed.vtnet_padding [--preset demo --features demo --data-dir D] [--states 512]``.
 
 VTNet runs the zero rows that follow the kept ones as a single token with a ``log m`` logit bias
 (``agents.methods.vtnet.merge_padding``): in eval mode (acting, DAgger collection, validation) the
@@ -14,21 +14,17 @@ forward + backward at the imitation batch 128), measured alternately in one run,
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.config import ACTIONS  # noqa: E402
-from agents.methods.agent import obs_to_tensors  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.methods.vtnet import all_rows, top_per_label  # noqa: E402
-from agents.perception.detect import DETR_LABEL  # noqa: E402
+from acrg_bullet.config import ACTIONS
+from agents.methods.agent import obs_to_tensors
+from agents.methods.registry import build
+from agents.methods.vtnet import all_rows, top_per_label
+from agents.perception.detect import DETR_LABEL
+from bench.common import machine
 
 
 def store_states(preset: str, features: str, data_dir: str | None, n: int, seed: int) -> dict[str, np.ndarray]:
@@ -49,8 +45,7 @@ def store_states(preset: str, features: str, data_dir: str | None, n: int, seed:
 
 def random_states(n: int, seed: int) -> dict[str, np.ndarray]:
     """The test suite's random rows (1-29 detections per state, labels 1..22)."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-    from test_methods import make_obs
+    from tests.test_methods import make_obs  # the repository root, where `python -m bench...` runs, is on the path
 
     return make_obs(n, seed=seed)
 

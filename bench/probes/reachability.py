@@ -1,6 +1,6 @@
 """Every target category of every room reachable? Builds low-resolution caches of the rooms and reports.
 
-    python bench/bench_reachability.py [--size 64] [--workers 2] [--rooms ...]
+    python -m bench.probes.reachability [--size 64] [--workers 2] [--rooms ...]
 
 A category with no reachable state where it is visible (or unreachable from most states) is a
 generator bug. The visibility rule scales its pixel threshold with the frame size, so a low
@@ -10,17 +10,14 @@ resolution is a fast approximation of the paper preset's 300 px, not a substitut
 from __future__ import annotations
 
 import argparse
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.data.cache import CacheSettings, build_caches  # noqa: E402
-from acrg_bullet.roomspec.store import load_spec  # noqa: E402
-from acrg_bullet.scenes.build import resolve_rooms  # noqa: E402
+from acrg_bullet.data.cache import CacheSettings, build_caches
+from acrg_bullet.roomspec.store import load_spec
+from acrg_bullet.scenes.build import resolve_rooms
+from bench.common import machine
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Training speed and memory of A3C: the lockstep, batched layout against the public code's naive one.
 
-Usage: ``python bench/bench_train.py [--data-dir D --preset P] [--methods bc org vtnet acrg] [--seconds 8]``.
+Usage: ``python -m bench.speed.train [--data-dir D --preset P] [--methods bc org vtnet acrg] [--seconds 8]``.
 
 Prints, in one run:
 
@@ -33,7 +33,6 @@ import dataclasses
 import multiprocessing
 import os
 import shutil
-import sys
 import time
 from pathlib import Path
 
@@ -41,17 +40,15 @@ import numpy as np
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
-sys.path.insert(0, str(Path(__file__).parent))
-from common import machine, tiny_store  # noqa: E402
-
-from acrg_bullet.task.metrics import spl  # noqa: E402
-from agents.config import TrainArgs  # noqa: E402
-from agents.evaluate.complexity import lstm_macs, synthetic_observations  # noqa: E402
-from agents.methods.agent import obs_to_tensors  # noqa: E402
-from agents.methods.base import one_hot_actions  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c  # noqa: E402
-from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack  # noqa: E402
+from acrg_bullet.task.metrics import spl
+from agents.config import TrainArgs
+from agents.evaluate.complexity import lstm_macs, synthetic_observations
+from agents.methods.agent import obs_to_tensors
+from agents.methods.base import one_hot_actions
+from agents.methods.registry import build
+from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c
+from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack
+from bench.common import machine, tiny_store
 
 PAPER_EPISODES = 2_000_000
 

@@ -1,6 +1,6 @@
 """Room generation figures: time per room, rejections, and per room type the room contents.
 
-    python bench/bench_generation.py [--rooms Kitchen Bathroom_03 ...] [--workers 2]
+    python -m bench.speed.generation [--rooms Kitchen Bathroom_03 ...] [--workers 2]
 
 Regenerates the chosen rooms (all 120 by default) into a temporary folder, checks they are
 byte-identical to the committed specs, and prints the table.
@@ -11,19 +11,16 @@ from __future__ import annotations
 import argparse
 import collections
 import re
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE  # noqa: E402
-from acrg_bullet.roomspec.store import scenes_dir  # noqa: E402
-from acrg_bullet.scenes.build import build_specs, resolve_rooms  # noqa: E402
+from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE
+from acrg_bullet.roomspec.store import scenes_dir
+from acrg_bullet.scenes.build import build_specs, resolve_rooms
+from bench.common import machine
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Can the detector head fit the states it trains on? N fixed train-room states, mAP on them and on val.
 
-Usage: ``python bench/overfit_detector.py --features STORE [--preset mini] [--data-dir D] [--states 256]
+Usage: ``python -m bench.experiments.overfit_detector --features STORE [--preset mini] [--data-dir D] [--states 256]
 [--steps 1500] [--every 250] [--lr 1e-4] [--grad-clip 0.1] [--dropout 0.1] [--box-prior 0.09] [--dn-groups 5]
 [--map layer4] [--threads 1]``.
 
@@ -15,20 +15,16 @@ mAP@0.5:0.95 and mAP@0.5 on the training states and on 512 val states, and the s
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
-from agents.config import DetectorArgs  # noqa: E402
-from agents.perception.data import fixed_sample  # noqa: E402
-from agents.perception.detr_train import DetectionSamples, build_training, evaluate_map, train_step  # noqa: E402
+from acrg_bullet.data.presets import data_dir, get_preset
+from agents.config import DetectorArgs
+from agents.perception.data import fixed_sample
+from agents.perception.detr_train import DetectionSamples, build_training, evaluate_map, train_step
+from bench.common import machine
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Where a state's time goes in ``acrg-bench features``: the SARPN encoder pass, then each detector.
 
-Usage: ``python bench/bench_features_split.py --checkpoint SARPN.pt [--detr DETR.pt] [--preset mini]
+Usage: ``python -m bench.speed.features_split --checkpoint SARPN.pt [--detr DETR.pt] [--preset mini]
 [--data-dir D] [--room Kitchen_01] [--states 64] [--iters 3] [--threads 1]``.
 
 The steps of :func:`agents.perception.features.extract_room` for one batch of ``--states`` states of
@@ -15,19 +15,16 @@ the first.
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine  # noqa: E402
-
-from acrg_bullet.data.cache import RoomCache, cache_path  # noqa: E402
-from acrg_bullet.data.presets import data_dir, get_preset  # noqa: E402
-from agents.perception.features import encode, load_perception, make_detector  # noqa: E402
+from acrg_bullet.data.cache import RoomCache, cache_path
+from acrg_bullet.data.presets import data_dir, get_preset
+from agents.perception.features import encode, load_perception, make_detector
+from bench.common import machine
 
 
 def best_of(iters: int, fn) -> tuple[float, object]:

@@ -1,6 +1,6 @@
 """Images per second of the perception models at 224 px, fp32 and bf16, on one thread.
 
-Usage: ``python bench/bench_perception.py [--threads 1] [--iters 2] [--configs nchw-fp32 cl-fp32 cl-bf16]``.
+Usage: ``python -m bench.speed.perception [--threads 1] [--iters 2] [--configs nchw-fp32 cl-fp32 cl-bf16]``.
 
 First the float32 and bf16 rates of a 2048 x 2048 matrix product (the denominators: a conv net
 gets a share of them), then for SARPN-ResNet18, the FastDepth-class SmallDepthNet and the ResNet18
@@ -22,13 +22,13 @@ from collections.abc import Callable
 
 import torch
 import torch.nn.functional as F
-from bench_render import cpu_model
 from torch import nn
 
 from agents.perception.backbone import PresenceHead, count_macs, resnet18
 from agents.perception.depth_baselines import SmallDepthNet
 from agents.perception.sarpn import SARPN, sarpn_loss
 from agents.perception.train import native_bf16
+from bench.common import machine
 
 SIDE = 224
 
@@ -107,8 +107,9 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)
-    print(f"CPU: {cpu_model()}, {os.cpu_count()} cores ({len(os.sched_getaffinity(0))} usable); "
-          f"torch {torch.__version__}, {torch.get_num_threads()} thread(s)")
+    print(machine())
+    print(f"{len(os.sched_getaffinity(0))} core(s) usable; torch {torch.__version__}, "
+          f"{torch.get_num_threads()} thread(s)")
     fp32, bf16 = matmul_gflops(torch.float32), matmul_gflops(torch.bfloat16)
     print(f"matmul 2048^2: fp32 {fp32:.0f} GFLOP/s, bf16 {bf16:.0f} GFLOP/s (x{bf16 / fp32:.1f}); "
           f"--bf16 auto picks {'bf16' if native_bf16(torch.device('cpu')) else 'fp32'} here")
