@@ -36,7 +36,7 @@ specs: $(STAMP)
 	$(BIN)/acrg-bench build-scenes --specs-only
 
 bench: $(STAMP)
-	$(BIN)/python bench/bench_generation.py
+	$(BIN)/python -m bench.speed.generation
 
 lint: $(STAMP)
 	$(BIN)/ruff check acrg_bullet agents tests bench

@@ -95,7 +95,7 @@ class PretrainArgs:
 
 
 # `pretrain detector` per preset: optimiser steps, batch, and the transformer's size (frozen layer4 maps
-# from a feature store, so a step runs no CNN; `bench/bench_detector.py` times each size). mini: the
+# from a feature store, so a step runs no CNN; `bench/speed/detector.py` times each size). mini: the
 # issue allows about 90 minutes of training here. The first sizes (2 encoder and 3 decoder layers,
 # feed-forward 1024, 100 queries, batch 64) took 6.6 s a step at one thread on this AVX2 CPU beside two
 # training runs, 11 hours for 6,000 steps (bf16 autocast: 15x slower still without AMX). One encoder
@@ -300,7 +300,7 @@ class TrainArgs:
     value_weight: float = _help("value loss weight (loss = policy + value_weight x value)", 0.5)
     grad_clip: float = _help("gradient norm clip of each A3C update", 100.0)
     bf16: str = _help(BF16_HELP + "; of the learning pass, off by default: its small matrices gain little "
-                      "(bench/bench_train.py measures both)", "off")
+                      "(bench/speed/train.py measures both)", "off")
     learn_chunk: int = _help("frames per checkpointed chunk of the learning pass beyond which the visual part is "
                              "recomputed in the backward: bounds a worker's memory, about 8 MB per ACRG frame and "
                              "15 per VTNet frame (0: no bound)", 32)

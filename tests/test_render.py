@@ -69,7 +69,7 @@ MAX_MEAN_RGB_MAD = 45.0  # over all frames; measured at most 38 per room (10 roo
 # The calm-texture rule (acrg_bullet.library.textures), as the caches store frames: mean Zstd-9 bytes
 # of a 300 px RGB + depth frame. 24 KB per state keeps the paper preset (360,944 states, plus 0.6 KB of
 # tables each) at 8.9 GB, 3/4 of its 12 GB budget. Measured on room set v4 with textures: 16.6 KB
-# (Kitchen_01: 7.9 RGB + 8.7 depth) and 20.3 KB (LivingRoom_05: 10.6 + 9.6); bench/bench_frames.py
+# (Kitchen_01: 7.9 RGB + 8.7 depth) and 20.3 KB (LivingRoom_05: 10.6 + 9.6); bench/speed/frames.py
 # gives 16.0 KB over four rooms x 96 states (12.6 KB with every texture off).
 MAX_FRAME_KB = 24.0
 FRAME_ROOMS = ("Kitchen_01", "LivingRoom_05")

@@ -60,7 +60,7 @@ from acrg_bullet.sim.world import load_room
 CACHE_FORMAT = 2
 # Filters of the frame datasets. HDF5 runs Fletcher-32 last on write, over the compressed chunk, so
 # a flipped or zeroed byte is caught before decompression. Against gzip-4, Zstd-9 took 19 % fewer
-# bytes per state (300 px, TinyRenderer, bench_cache.py's four rooms), built as fast, and read
+# bytes per state (300 px, TinyRenderer, bench/speed/cache.py's four rooms), built as fast, and read
 # frames 3x faster; the checksum costs 2-6 % of a frame read and nothing measurable in a build.
 # Blosc-zstd-5+shuffle was 2 % smaller still but slower to encode and one layer more.
 FRAME_FILTERS = {**hdf5plugin.Zstd(clevel=9), "fletcher32": True}

@@ -13,7 +13,7 @@ preset's caches (360,944 states at 300 px) must stay under 12 GB. So every textu
 flat grey levels (at most :data:`MAX_LEVELS`) in broad, low-contrast shapes: planks, large tiles
 with thin grout, soft veins, gentle mottling, broad streaks, never texel-level speckle or a fine
 weave. ``tests/test_textures.py`` checks the levels, the contrast and how often neighbouring texels
-differ; ``bench/bench_frames.py`` measures what it costs per cached frame (and
+differ; ``bench/speed/frames.py`` measures what it costs per cached frame (and
 ``tests/test_render.py`` bounds that on committed rooms).
 
 **Byte-reproducible.** Randomness comes only from PCG64's raw 64-bit words (bit generator streams

@@ -237,7 +237,7 @@ def load_room(spec: RoomSpec, client: int, catalog: Catalog | None = None,
     # TinyRenderer draws bodies in load order and shades a pixel only when it passes the depth
     # test, so for rendering bodies load smallest first and the structure (behind everything)
     # last: less overdraw, about 8 % more frames per second in a furnished kitchen
-    # (bench/bench_render.py); the picture is the same. room.uids keeps structure-then-spec order.
+    # (bench/speed/render.py); the picture is the same. room.uids keeps structure-then-spec order.
     bodies = [b for b in spec.bodies if b.id not in skip]
     if render_order:
         bodies.sort(key=lambda b: catalog[b.asset].height)

@@ -151,7 +151,7 @@ class VTNetVisual(ActionTokenVisual):
 
     ``merge_padding`` (attribute, on by default; ours, not the release's): the zero rows run as one
     token (:func:`merge_padding`): in eval mode the same output up to rounding, 2.3x (batch 8) to 2.9x
-    (batch 128) faster, and 2.75x faster imitation steps (``bench/bench_vtnet_padding.py``); in train
+    (batch 128) faster, and 2.75x faster imitation steps (``bench/speed/vtnet_padding.py``); in train
     mode the same up to how dropout falls on them.
     Off, all 100 rows run as in the public code.
     """

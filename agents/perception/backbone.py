@@ -190,7 +190,7 @@ def normalise01(rgb01: Tensor, size: int = BACKBONE_INPUT) -> Tensor:
     """:func:`normalise` of float [B,3,H,W] frames already in 0..1 (after augmentation, say).
 
     The result is channels-last: with bf16 autocast that doubles CPU convolution speed
-    (bench/bench_perception.py).
+    (bench/speed/perception.py).
     """
     x = rgb01
     if x.shape[-2:] != (size, size):

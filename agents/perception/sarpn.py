@@ -14,7 +14,7 @@ network, as in Chen et al. (section 3, figure 2):
 Where ours differs from the released code (SENet154, 1280 ADFF channels, tens of GMACs), it is to fit
 a CPU: a 1x1 lateral reduction of each level before the 25 up-projections, and narrower channels.
 SARPN on ResNet18 at 224 px: 3.57 GMAC (ResNet18 1.81, ADFF 1.56, RPD 0.19) and 12.93M parameters
-without the ImageNet fc (encoder 11.18M, ADFF + RPD 1.75M); see ``bench/bench_perception.py``.
+without the ImageNet fc (encoder 11.18M, ADFF + RPD 1.75M); see ``bench/speed/perception.py``.
 
 Depth is in metres and positive: each scale's output is ``softplus(z)``, where ``z`` is the pyramid's
 pre-activation that the residuals add to. Softplus is close to the identity above ~2 m, so the

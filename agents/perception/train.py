@@ -158,7 +158,7 @@ def pick_device(name: str) -> torch.device:
 def native_bf16(device: torch.device) -> bool:
     """Whether bf16 has fast kernels on ``device``: a CUDA GPU that supports it, or a CPU for which oneDNN has
     bf16 kernels (AVX-512 or AMX). An AVX2-only CPU emulates bf16: on an AVX2 EPYC a SARPN step took 54 s
-    under autocast (``bench/bench_perception.py`` measures both)."""
+    under autocast (``bench/speed/perception.py`` measures both)."""
     if device.type == "cuda":
         return torch.cuda.is_bf16_supported()
     return device.type == "cpu" and bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())

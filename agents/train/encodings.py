@@ -8,7 +8,7 @@ gradients, and a training pass over the aggregate costs the LSTM's work instead 
 Each ``Z`` is computed alone (a batch of one): the encoder's float results depend on the batch they
 run in (by up to about 2e-6), so a state encoded with the others that first visited it would differ
 after a resume, whose store starts empty. Per state a batch of one costs about 1.7x (ACRG) to 2.3x
-(VTNet) a batch of 16 on one core (``bench/bench_dagger_encoder.py``), less than encoding every view of
+(VTNet) a batch of 16 on one core (``bench/speed/dagger_encoder.py``), less than encoding every view of
 each visited cell as one batch: on the expert's first DAgger round that was 7.2x the steps taken.
 """
 
