@@ -25,7 +25,7 @@ from acrg_bullet.data.cache import CacheSettings, build_room_cache, cache_path
 from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.graph import room_graph
 from acrg_bullet.sim.world import connect, load_room
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
 
 PAPER_STATES = 360_944  # states of the paper preset's 120 rooms (v3 room set), for --no-count
 FILTER_NAMES = {1: "gzip", 2: "shuffle", 3: "fletcher32", 32001: "blosc", 32004: "lz4", 32015: "zstd"}
@@ -72,7 +72,7 @@ def main() -> None:
     ap.add_argument("--no-count", action="store_true", help=f"take {PAPER_STATES} states instead of counting")
     ap.add_argument("--out", help="build the caches into this folder and keep them (default: a temporary one)")
     ap.add_argument("--json", help="also write the rows and the projection to this file")
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"size": 48, "rooms": ["Bathroom_01"], "no_count": True})
     print(machine())
     print(f"frame size {args.size}, renderer {args.renderer}, one worker process per room (maxtasksperchild=1)")
     rows = []

@@ -34,7 +34,10 @@ from agents.methods.registry import build
 from agents.train.encodings import EncodingCache
 from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches
 from agents.train.rollout import LockstepEnvs
-from bench.common import machine, tiny_store
+from bench.common import machine, parse_with_smoke, tiny_store
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 def one_epoch(model, envs, data, args, encodings: EncodingCache | None) -> float:
@@ -79,7 +82,7 @@ def main() -> None:
     p.add_argument("--methods", nargs="+", default=["acrg", "vtnet"])
     p.add_argument("--episodes", type=int, default=64)
     p.add_argument("--threads", type=int, default=1)
-    a = p.parse_args()
+    a = parse_with_smoke(p, {"preset": "tiny", "episodes": 4})
     torch.set_num_threads(a.threads)
     data_dir, preset = (a.data_dir, a.preset or "mini") if a.data_dir else (str(tiny_store()), a.preset or "tiny")
     print(machine())

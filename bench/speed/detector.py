@@ -23,7 +23,7 @@ from agents.config import DETECTOR_SCALE
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.model import DETRHead
 from agents.perception.train import autocast
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
 
 # sizes: (encoder layers, decoder layers, feed-forward width, queries); the width stays 256. Fewer queries
 # than the 100 rows are padded to 100 in the store; a mini state has at most 15 objects (train rooms)
@@ -83,8 +83,9 @@ def main() -> None:
     p.add_argument("--sizes", default="default,small-q32", help=f"comma-separated, of {', '.join(SIZES)}")
     p.add_argument("--precisions", default="fp32,bf16", help="comma-separated, of fp32, bf16 (bf16 autocast)")
     p.add_argument("--maps", default="layer4", help="comma-separated, of layer4, layer3 (pretrain detector's --map)")
+    p.add_argument("--infer-batch", type=int, default=128, help="states per inference pass")
     p.add_argument("--budget", type=int, default=DETECTOR_SCALE["mini"]["steps"], help="steps to project the time of")
-    a = p.parse_args()
+    a = parse_with_smoke(p, {"steps": 1, "batch": 4, "sizes": "small-q32", "precisions": "fp32", "infer_batch": 8})
     torch.set_num_threads(a.threads)
     print(machine())
     print(f"torch {torch.__version__}, {torch.get_num_threads()} thread(s), batch {a.batch}, {a.steps} timed steps")
@@ -106,7 +107,7 @@ def main() -> None:
             torch.manual_seed(0)
             net = DETRHead(shape[0], queries=queries, enc_layers=enc, dec_layers=dec, ffn=ffn).train()
             s = time_steps(net, criterion, a.batch, a.steps, bf16, shape)
-            infer = time_inference(net, 128, 3, bf16, shape)
+            infer = time_inference(net, a.infer_batch, 3, bf16, shape)
             n = sum(q.numel() for q in net.parameters())
             print(f"| {map_name} | {name} ({enc}, {dec}, {ffn}, {queries}) | {n / 1e6:.1f} M | {precision} | "
                   f"{s:.2f} | {a.batch / s:.1f} | {infer:.0f} | {a.budget * s / 60:.0f} min |", flush=True)

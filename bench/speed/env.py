@@ -21,7 +21,7 @@ import acrg_bullet  # noqa: F401
 from acrg_bullet.data.dataset import build_dataset
 from acrg_bullet.data.presets import PRESETS, Preset
 from acrg_bullet.task.env import ObjectNavEnv
-from bench.common import env_steps_per_second, machine
+from bench.common import env_steps_per_second, machine, parse_with_smoke
 
 ROOM = "Bathroom_01"
 OBSERVATIONS = ("detections", "rgb+detections", "rgb+depth+detections")
@@ -35,7 +35,7 @@ def main() -> None:
     ap.add_argument("--observations", nargs="*", default=list(OBSERVATIONS), choices=OBSERVATIONS)
     ap.add_argument("--repeat", type=int, default=1, help="runs per offline case; the best is printed")
     ap.add_argument("--no-gym", action="store_true", help="skip the gym.make wrapper case")
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"sizes": [48], "steps": 2000, "live_steps": 20})
     print(machine())
     print(f"room {ROOM}; random actions; one process\n")
     print(f"{'size':>5} {'backend':<8} {'observations':<24} {'wrapper':<9} {'steps/s':>10}")

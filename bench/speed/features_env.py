@@ -29,7 +29,7 @@ from acrg_bullet.data.dataset import build_dataset
 from acrg_bullet.data.features import FeatureSpec, FeatureStore, FeatureWriter, store_folder
 from acrg_bullet.data.presets import PRESETS, Preset, get_preset
 from acrg_bullet.task.env import ObjectNavEnv
-from bench.common import env_steps_per_second, machine
+from bench.common import env_steps_per_second, machine, parse_with_smoke
 
 DETR_PAD = np.zeros(264, np.float32)
 DETR_PAD[257] = 23  # label 23: no object
@@ -37,6 +37,9 @@ SPECS = [FeatureSpec("resnet", "dense", "float16", (512, 7, 7)),
          FeatureSpec("detr", "rows", "float32", (264,), max_rows=100, pad=DETR_PAD),
          FeatureSpec("org", "rows", "float32", (518,), max_rows=22)]
 BLOCK = 64
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 def synthetic_store(folder: Path, cache: RoomCache) -> None:
@@ -106,7 +109,7 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--repeat", type=int, default=3, help="runs per figure; the best is printed")
     ap.add_argument("--all-cores", action="store_true", help="do not pin the process to one core")
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"steps": 1000, "repeat": 1})
     if not args.all_cores:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     print(machine())

@@ -1,6 +1,6 @@
 """Where a state's time goes in ``acrg-bench features``: the SARPN encoder pass, then each detector.
 
-Usage: ``python -m bench.speed.features_split --checkpoint SARPN.pt [--detr DETR.pt] [--preset mini]
+Usage: ``python -m bench.speed.features_split [--checkpoint SARPN.pt] [--detr DETR.pt] [--preset mini]
 [--data-dir D] [--room Kitchen_01] [--states 64] [--iters 3] [--threads 1]``.
 
 The steps of :func:`agents.perception.features.extract_room` for one batch of ``--states`` states of
@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import time
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -24,7 +23,10 @@ import torch
 from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.presets import data_dir, get_preset
 from agents.perception.features import encode, load_perception, make_detector
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 def best_of(iters: int, fn) -> tuple[float, object]:
@@ -38,7 +40,7 @@ def best_of(iters: int, fn) -> tuple[float, object]:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--checkpoint", required=True, help="a `pretrain depth` SARPN checkpoint")
+    p.add_argument("--checkpoint", default="zoo:sarpn-mini", help="a `pretrain depth` SARPN checkpoint or zoo entry")
     p.add_argument("--detr", default=None, help="a `pretrain detector` checkpoint (adds the learned detector)")
     p.add_argument("--preset", default="mini")
     p.add_argument("--data-dir", default=None)
@@ -46,10 +48,10 @@ def main() -> None:
     p.add_argument("--states", type=int, default=64)
     p.add_argument("--iters", type=int, default=3)
     p.add_argument("--threads", type=int, default=1)
-    a = p.parse_args()
+    a = parse_with_smoke(p, {"preset": "tiny", "room": "Bathroom_01", "states": 8, "iters": 1})
     torch.set_num_threads(a.threads)
     root = data_dir(a.data_dir) / get_preset(a.preset).name
-    net, _ = load_perception(Path(a.checkpoint))
+    net, _ = load_perception(a.checkpoint)
     net.to(memory_format=torch.channels_last)
     cache = RoomCache(cache_path(root, a.room))
     states = np.arange(min(a.states, cache.graph.n_states))

@@ -27,7 +27,7 @@ from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import Renderer, view_matrix
 from acrg_bullet.sim.world import connect, load_room
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
 
 PAPER_STATES = 360_944
 BUDGET_GB = 12.0
@@ -86,7 +86,7 @@ def main() -> None:
     ap.add_argument("--states", type=int, default=96)
     ap.add_argument("--size", type=int, default=300)
     ap.add_argument("--renderer", default="tiny", choices=["tiny", "egl"])
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"rooms": ["Bathroom_01"], "states": 4, "size": 48})
     print(machine())
     print(f"{args.states} states per room at {args.size} px, renderer {args.renderer}; KB per frame")
     res = measure(args.rooms, args.states, args.size, args.renderer)

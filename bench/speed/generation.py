@@ -20,14 +20,14 @@ import numpy as np
 from acrg_bullet.config import ROOM_TYPES, TARGETS_BY_ROOM_TYPE
 from acrg_bullet.roomspec.store import scenes_dir
 from acrg_bullet.scenes.build import build_specs, resolve_rooms
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rooms", nargs="*", help="room names or types (default: all 120)")
     ap.add_argument("--workers", type=int, default=1, help="parallel processes (timings are per room)")
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"rooms": ["Bathroom_01"]})
     print(machine())
     rooms = resolve_rooms(args.rooms)
     with tempfile.TemporaryDirectory() as tmp:

@@ -34,7 +34,10 @@ import torch
 from agents.config import TrainArgs
 from agents.methods.registry import build
 from agents.train.a3c import A3CWorker, apply_gradients, make_optimizer, run_a3c
-from bench.common import machine, tiny_store
+from bench.common import machine, parse_with_smoke, require, tiny_store
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 def fps(args: TrainArgs, rollouts: int, backend: str) -> dict:
@@ -113,7 +116,8 @@ def main() -> None:
     ap.add_argument("--envs", type=int, default=8)
     ap.add_argument("--rollouts", type=int, default=12, help="timed rollouts per layout, after the warm-up ones")
     ap.add_argument("--cores", type=int, default=16, help="actors per machine in the projection")
-    opts = ap.parse_args()
+    opts = parse_with_smoke(ap, {"envs": 2, "rollouts": 1})
+    require("ray", "pip install 'acrg-bench[ray]'")
     torch.set_num_threads(1)
     print(machine())
     data = Path(opts.data_dir) if opts.data_dir else tiny_store("acrg-bench-ray-")

@@ -19,7 +19,7 @@ from acrg_bullet.roomspec.store import load_spec
 from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import Renderer, RendererError, check_frame, view_matrix
 from acrg_bullet.sim.world import connect, load_room
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
 
 
 def states(room, n: int) -> list[tuple[float, float, int, int]]:
@@ -62,7 +62,7 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=100)
     ap.add_argument("--sizes", type=int, nargs="+", default=[128, 224, 300])
     ap.add_argument("--all-cores", action="store_true", help="do not pin the process to one core")
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"frames": 4, "sizes": [48]})
     if not args.all_cores:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     print(machine())

@@ -48,9 +48,12 @@ from agents.methods.base import one_hot_actions
 from agents.methods.registry import build
 from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c
 from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack
-from bench.common import machine, tiny_store
+from bench.common import machine, parse_with_smoke, tiny_store
 
 PAPER_EPISODES = 2_000_000
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 # --- the machine ------------------------------------------------------------------------------------------
@@ -203,7 +206,7 @@ def main() -> None:
     ap.add_argument("--envs", type=int, default=8, help="lockstep envs per worker")
     ap.add_argument("--seconds", type=float, default=10.0, help="measuring window per layout")
     ap.add_argument("--no-naive", action="store_true", help="skip the naive layout")
-    opts = ap.parse_args()
+    opts = parse_with_smoke(ap, {"methods": ["acrg"], "workers": 1, "envs": 2, "seconds": 1.0})
     torch.set_num_threads(1)
     print(machine())
     total = opts.workers

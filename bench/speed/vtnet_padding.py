@@ -7,8 +7,8 @@ VTNet runs the zero rows that follow the kept ones as a single token with a ``lo
 same output on the kept rows plus one token instead of 100. For states of a feature store's val rooms (or the test
 suite's random rows without ``--data-dir``), this prints the machine, how many rows are kept per
 state, the largest difference between the two outputs, and the forward time of VTNet's visual part
-per batch at 1 thread, merged and not (eval forward at the lockstep batch 8 and at 128; train
-forward + backward at the imitation batch 128), measured alternately in one run, and the ratios.
+per batch at 1 thread, merged and not (eval forward at the lockstep batch 8 and at ``--batch``, 128;
+train forward + backward at the imitation batch, ``--batch``), measured alternately in one run, and the ratios.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from agents.methods.agent import obs_to_tensors
 from agents.methods.registry import build
 from agents.methods.vtnet import all_rows, top_per_label
 from agents.perception.detect import DETR_LABEL
-from bench.common import machine
+from bench.common import machine, parse_with_smoke
 
 
 def store_states(preset: str, features: str, data_dir: str | None, n: int, seed: int) -> dict[str, np.ndarray]:
@@ -69,9 +69,10 @@ def main() -> None:
     p.add_argument("--features", default="demo")
     p.add_argument("--data-dir", default=None, help="without it: the test suite's random rows")
     p.add_argument("--states", type=int, default=512)
+    p.add_argument("--batch", type=int, default=128, help="the larger batch: of the eval forward, and the imitation's")
     p.add_argument("--repeats", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
-    a = p.parse_args()
+    a = parse_with_smoke(p, {"states": 16, "batch": 16, "repeats": 1})
     torch.set_num_threads(1)
     print(machine(), f"torch {torch.__version__}, 1 thread")
     raw = store_states(a.preset, a.features, a.data_dir, a.states, a.seed) if a.data_dir else \
@@ -91,7 +92,7 @@ def main() -> None:
     print(f"largest |merged - all rows| over the outputs: {(merged - full).abs().max():.2e} "
           f"(outputs up to {full.abs().max():.2f})")
     print("| pass | batch | all 100 rows (ms) | merged (ms) | ratio |\n|---|---|---|---|---|")
-    for mode, batches in (("eval forward", (8, 128)), ("train forward + backward", (128,))):
+    for mode, batches in (("eval forward", (8, a.batch)), ("train forward + backward", (a.batch,))):
         visual.train(mode.startswith("train"))
         for b in batches:
             times: dict[bool, list[float]] = {True: [], False: []}
