@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test test-all check-install install assets specs bench lint clean
+.PHONY: demo test test-all check-install install assets specs bench bench-smoke lint clean
 
 $(STAMP): pyproject.toml setup.py
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -37,6 +37,10 @@ specs: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python -m bench.speed.generation
+
+# Every speed benchmark of bench/speed/ for a few seconds on tiny (CI runs it): a benchmark that rots fails.
+bench-smoke: $(STAMP)
+	$(BIN)/python -m bench.smoke
 
 lint: $(STAMP)
 	$(BIN)/ruff check acrg_bullet agents tests bench
