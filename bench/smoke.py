@@ -14,8 +14,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import pkgutil
 import resource
+import signal
 import subprocess
 import sys
 import tempfile
@@ -59,16 +61,22 @@ def children_cpu() -> float:
 
 
 def run_one(name: str, data: Path | None, timeout: float) -> Outcome:
-    """``python -m bench.speed.<name> --smoke`` in a child process, from the repository root."""
+    """``python -m bench.speed.<name> --smoke`` in a child process, from the repository root.
+
+    The child leads a process group of its own, so that a timeout also ends the worker processes it started.
+    """
     cmd = [sys.executable, "-m", f"bench.speed.{name}", "--smoke"] + (["--data-dir", str(data)] if data else [])
     t0, c0 = time.perf_counter(), children_cpu()
+    child = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                             start_new_session=True)
     try:
-        run = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired as e:  # its output comes as bytes, whatever text= says
-        out = b"".join(x or b"" for x in (e.stdout, e.stderr)).decode(errors="replace")
-        return Outcome(name, f"TIMEOUT ({timeout:.0f} s)", time.perf_counter() - t0, children_cpu() - c0, out)
-    status = {0: "ok", SKIP: "skipped"}.get(run.returncode, f"FAILED (rc {run.returncode})")
-    return Outcome(name, status, time.perf_counter() - t0, children_cpu() - c0, run.stdout + run.stderr)
+        out, _ = child.communicate(timeout=timeout)
+        status = {0: "ok", SKIP: "skipped"}.get(child.returncode, f"FAILED (rc {child.returncode})")
+    except subprocess.TimeoutExpired:
+        os.killpg(child.pid, signal.SIGKILL)
+        out, _ = child.communicate()
+        status = f"TIMEOUT ({timeout:.0f} s)"
+    return Outcome(name, status, time.perf_counter() - t0, children_cpu() - c0, out)
 
 
 def report(o: Outcome, verbose: bool) -> None:
