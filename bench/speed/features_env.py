@@ -1,6 +1,6 @@
 """Env steps per second served from a feature store, and the microseconds of one per-state read.
 
-    python bench/bench_features_env.py [--data-dir DIR --preset tiny] [--room Bathroom_01] [--steps 20000]
+    python -m bench.speed.features_env [--data-dir DIR --preset tiny] [--room Bathroom_01] [--steps 20000]
                                        [--store NAME] [--repeat 3] [--all-cores]
 
 Without ``--store`` a synthetic store of the paper's shapes is written for one room (``resnet``
@@ -18,22 +18,18 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).parent))
-from bench_render import cpu_model  # noqa: E402
-from common import env_steps_per_second  # noqa: E402
-
-from acrg_bullet.data.cache import RoomCache, cache_path  # noqa: E402
-from acrg_bullet.data.dataset import build_dataset  # noqa: E402
-from acrg_bullet.data.features import FeatureSpec, FeatureStore, FeatureWriter, store_folder  # noqa: E402
-from acrg_bullet.data.presets import PRESETS, Preset, get_preset  # noqa: E402
-from acrg_bullet.task.env import ObjectNavEnv  # noqa: E402
+from acrg_bullet.data.cache import RoomCache, cache_path
+from acrg_bullet.data.dataset import build_dataset
+from acrg_bullet.data.features import FeatureSpec, FeatureStore, FeatureWriter, store_folder
+from acrg_bullet.data.presets import PRESETS, Preset, get_preset
+from acrg_bullet.task.env import ObjectNavEnv
+from bench.common import env_steps_per_second, machine, parse_with_smoke
 
 DETR_PAD = np.zeros(264, np.float32)
 DETR_PAD[257] = 23  # label 23: no object
@@ -41,6 +37,9 @@ SPECS = [FeatureSpec("resnet", "dense", "float16", (512, 7, 7)),
          FeatureSpec("detr", "rows", "float32", (264,), max_rows=100, pad=DETR_PAD),
          FeatureSpec("org", "rows", "float32", (518,), max_rows=22)]
 BLOCK = 64
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 def synthetic_store(folder: Path, cache: RoomCache) -> None:
@@ -110,10 +109,11 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=20000)
     ap.add_argument("--repeat", type=int, default=3, help="runs per figure; the best is printed")
     ap.add_argument("--all-cores", action="store_true", help="do not pin the process to one core")
-    args = ap.parse_args()
+    args = parse_with_smoke(ap, {"steps": 1000, "repeat": 1})
     if not args.all_cores:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    print(f"CPU: {cpu_model()}, {os.cpu_count()} cores ({len(os.sched_getaffinity(0))} used); numpy {np.__version__}")
+    print(machine())
+    print(f"{len(os.sched_getaffinity(0))} core(s) used")
     with tempfile.TemporaryDirectory() as tmp:
         data, preset, store_name = prepare(args, Path(tmp))
         store = FeatureStore(store_folder(data / preset, store_name, args.room))

@@ -1,6 +1,6 @@
 """Training speed and memory of A3C: the lockstep, batched layout against the public code's naive one.
 
-Usage: ``python bench/bench_train.py [--data-dir D --preset P] [--methods bc org vtnet acrg] [--seconds 8]``.
+Usage: ``python -m bench.speed.train [--data-dir D --preset P] [--methods bc org vtnet acrg] [--seconds 8]``.
 
 Prints, in one run:
 
@@ -33,7 +33,6 @@ import dataclasses
 import multiprocessing
 import os
 import shutil
-import sys
 import time
 from pathlib import Path
 
@@ -41,19 +40,20 @@ import numpy as np
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
-sys.path.insert(0, str(Path(__file__).parent))
-from common import machine, tiny_store  # noqa: E402
-
-from acrg_bullet.task.metrics import spl  # noqa: E402
-from agents.config import TrainArgs  # noqa: E402
-from agents.evaluate.complexity import lstm_macs, synthetic_observations  # noqa: E402
-from agents.methods.agent import obs_to_tensors  # noqa: E402
-from agents.methods.base import one_hot_actions  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c  # noqa: E402
-from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack  # noqa: E402
+from acrg_bullet.task.metrics import spl
+from agents.config import TrainArgs
+from agents.evaluate.complexity import lstm_macs, synthetic_observations
+from agents.methods.agent import obs_to_tensors
+from agents.methods.base import one_hot_actions
+from agents.methods.registry import build
+from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c
+from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack
+from bench.common import machine, parse_with_smoke, tiny_store
 
 PAPER_EPISODES = 2_000_000
+
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 # --- the machine ------------------------------------------------------------------------------------------
@@ -206,7 +206,7 @@ def main() -> None:
     ap.add_argument("--envs", type=int, default=8, help="lockstep envs per worker")
     ap.add_argument("--seconds", type=float, default=10.0, help="measuring window per layout")
     ap.add_argument("--no-naive", action="store_true", help="skip the naive layout")
-    opts = ap.parse_args()
+    opts = parse_with_smoke(ap, {"methods": ["acrg"], "workers": 1, "envs": 2, "seconds": 1.0})
     torch.set_num_threads(1)
     print(machine())
     total = opts.workers

@@ -1,6 +1,6 @@
 """A DAgger training pass with the whole agent learning, against one with a frozen encoder and stored ``Z``.
 
-Usage: ``python bench/bench_dagger_encoder.py [--preset mini --features demosarpn-b --data-dir D]
+Usage: ``python -m bench.speed.dagger_encoder [--preset mini --features demosarpn-b --data-dir D]
 [--methods acrg vtnet] [--episodes 64] [--threads 1]``.
 
 For each method, on the same expert episodes of the store's train rooms (as DAgger's round 1 collects
@@ -24,21 +24,20 @@ store are built in a temporary folder (about 30 s).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import torch
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import machine, tiny_store  # noqa: E402
+from agents.config import TrainArgs
+from agents.methods.registry import build
+from agents.train.encodings import EncodingCache
+from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches
+from agents.train.rollout import LockstepEnvs
+from bench.common import machine, parse_with_smoke, tiny_store
 
-from agents.config import TrainArgs  # noqa: E402
-from agents.methods.registry import build  # noqa: E402
-from agents.train.encodings import EncodingCache  # noqa: E402
-from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches  # noqa: E402
-from agents.train.rollout import LockstepEnvs  # noqa: E402
+# make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir
+SMOKE_READS_STORE = True
 
 
 def one_epoch(model, envs, data, args, encodings: EncodingCache | None) -> float:
@@ -83,7 +82,7 @@ def main() -> None:
     p.add_argument("--methods", nargs="+", default=["acrg", "vtnet"])
     p.add_argument("--episodes", type=int, default=64)
     p.add_argument("--threads", type=int, default=1)
-    a = p.parse_args()
+    a = parse_with_smoke(p, {"preset": "tiny", "episodes": 4})
     torch.set_num_threads(a.threads)
     data_dir, preset = (a.data_dir, a.preset or "mini") if a.data_dir else (str(tiny_store()), a.preset or "tiny")
     print(machine())
