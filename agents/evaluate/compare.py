@@ -14,6 +14,12 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
    plain ``acrg-bench eval`` of the run's ``best.pt`` on test writes the same key, and is reused too);
 3. the repeats aggregated (:func:`agents.evaluate.tables.aggregate`).
 
+In code, :func:`compare` is four parts, each testable alone: :func:`collect_repeats` sources each repeat
+(:func:`source_repeat`: a :class:`Repeat` record from the archive, skipped, or from its run, trained and
+evaluated where needed), :func:`aggregate_repeats` makes the table's :class:`Rows`, :func:`write_report` writes
+``compare.json`` (:func:`compare_record`) and ``compare.md`` under the :func:`caption`, and :func:`draw_figures`
+draws.
+
 Every reused run's ``config.json`` is checked against the recipe compare would train
 (:func:`recipe_differences`): a run made with other flags is reported, per key, in ``compare.json``
 (``recipes``) and named in the tables' caption, and an interrupted one is not resumed with the preset's
@@ -44,7 +50,8 @@ from __future__ import annotations
 
 import json
 import logging
-from dataclasses import asdict, replace
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 from acrg_bullet.data.cache import CacheSettings
@@ -82,7 +89,7 @@ def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
             out += [("acrg", None if v in ("full", "acrg") else v) for v in args.variants]
         else:
             out.append((m, None))
-    return out
+    return list(dict.fromkeys(out))  # once each: a row aggregates every repeat of its name (full == acrg)
 
 
 def _run_folder(args: CompareArgs, method: str, variant: str | None, seed: int) -> Path:
@@ -220,89 +227,196 @@ def _skipped_note(skipped: dict[str, list[int]]) -> str:
             + ", ".join(f"{m} seed(s) {', '.join(map(str, s))}" for m, s in skipped.items()))
 
 
+# --- one repeat ---------------------------------------------------------------------------------------
+SOURCES = ("run", "archive", "skipped")  # where a Repeat's test records came from
+
+
+@dataclass(frozen=True)
+class Repeat:
+    """One repeat of a table row: a training seed of a method (variant), and where its test records came from.
+
+    ``source`` is one of :data:`SOURCES`:
+
+    * ``run``: its run folder here (``folder``; trained, resumed or reused first), or for ``random``, which
+      trains nothing, no folder;
+    * ``archive``: the records an earlier machine archived (``folder``: the archived folder);
+    * ``skipped``: ``--skip-missing`` and no finished run (``folder``: where it would be; no ``summary``).
+
+    ``recipe``: where the run's ``config.json`` departs from the preset's recipe (:func:`recipe_differences`).
+    """
+
+    method: str
+    variant: str | None
+    seed: int
+    source: str
+    folder: Path | None
+    summary: Summary | None = None
+    recipe: dict[str, list] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.source not in SOURCES:
+            raise ValueError(f"repeat source {self.source!r}; expected one of {', '.join(SOURCES)}")
+        if (self.summary is None) != (self.source == "skipped"):
+            raise ValueError(f"a {self.source} repeat {'needs' if self.summary is None else 'has'} test records")
+
+    @property
+    def name(self) -> str:
+        """The row's name: the method, or ``acrg-<variant>``."""
+        return run_name(self.method, self.variant)
+
+
+# --- collecting --------------------------------------------------------------------------------------
+def collect_repeats(args: CompareArgs, repeats: int, progress: bool = True) -> list[Repeat]:
+    """Seeds ``0 .. repeats - 1`` of every :func:`entries` row, in table order (see :func:`source_repeat`)."""
+    return [source_repeat(args, method, variant, seed, progress)
+            for method, variant in entries(args) for seed in range(repeats)]
+
+
+def source_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, progress: bool = True) -> Repeat:
+    """One repeat's test records: archived when its run is not on this machine, skipped (``--skip-missing``,
+    no finished run), or its run's: trained where missing, evaluated where not yet (and archived, with
+    ``--archive``)."""
+    folder = _run_folder(args, method, variant, seed)
+    trains = method != "random"
+    if args.archive and trains and not (folder / "best.pt").exists():
+        if (old := archived_repeat(args, method, variant, seed)) is not None:
+            summary, where = old
+            return Repeat(method, variant, seed, "archive", where, summary,
+                          recipe_differences(args, method, variant, seed, where / "config.json"))
+    if args.skip_missing and trains and not (folder / "result.json").exists():
+        return Repeat(method, variant, seed, "skipped", folder)
+    best = ensure_trained(args, method, variant, seed, progress)
+    summary = evaluate_repeat(args, method, variant, seed, best)
+    if best is None:  # random: no run folder
+        return Repeat(method, variant, seed, "run", None, summary)
+    if args.archive:
+        archive_repeat(Path(args.archive), best.parent, args.split)
+    return Repeat(method, variant, seed, "run", best.parent, summary,
+                  recipe_differences(args, method, variant, seed, best.parent / "config.json"))
+
+
+# --- aggregating -------------------------------------------------------------------------------------
+@dataclass
+class Rows:
+    """The repeats aggregated into the table's rows (keyed by row name, in table order), and what the caption
+    says about them."""
+
+    results: dict[str, dict] = field(default_factory=dict)  # :func:`~agents.evaluate.tables.aggregate`
+    outcomes: dict[str, dict[str, float]] = field(default_factory=dict)  # mean outcome fractions
+    first: dict[str, Repeat] = field(default_factory=dict)  # the figures' repeat: the first one not skipped
+    runs: dict[str, list[str | None]] = field(default_factory=dict)  # each repeat's folder (None: random's)
+    archived: dict[str, list[int]] = field(default_factory=dict)  # seeds taken from the archive
+    skipped: dict[str, list[int]] = field(default_factory=dict)  # seeds left out (--skip-missing)
+    missing: list[str] = field(default_factory=list)  # rows without any repeat, left out
+    recipes: dict[str, dict[int, dict]] = field(default_factory=dict)  # seed -> its recipe_differences
+
+
+def aggregate_repeats(repeats: list[Repeat], outcomes_of: Callable[[Summary], dict[str, float]], seed: int) -> Rows:
+    """The rows of ``repeats`` (grouped by :attr:`Repeat.name`): each one's aggregate over its repeats not
+    skipped (bootstrap ``seed``) and mean ``outcomes_of`` (a Summary's outcome fractions); a row whose every
+    repeat was skipped is left out, named in ``missing``.
+
+    Raises:
+        FileNotFoundError: every row is missing; names each row's run folder.
+    """
+    rows = Rows()
+    groups: dict[str, list[Repeat]] = {}
+    for r in repeats:
+        groups.setdefault(r.name, []).append(r)
+    for name, group in groups.items():
+        done = [r for r in group if r.source != "skipped"]
+        rows.runs[name] = [None if r.folder is None else str(r.folder) for r in done]
+        if not done:
+            log.warning("%s; its row is left out", _no_run(group))
+            rows.missing.append(name)
+            continue
+        _set_if(rows.skipped, name, [r.seed for r in group if r.source == "skipped"])
+        _set_if(rows.archived, name, [r.seed for r in done if r.source == "archive"])
+        _set_if(rows.recipes, name, {r.seed: r.recipe for r in done if r.recipe})
+        rows.results[name] = aggregate([r.summary for r in done], seed=seed)
+        rows.first[name] = done[0]
+        rows.outcomes[name] = mean_outcomes([outcomes_of(r.summary) for r in done])
+    if not rows.results:
+        raise FileNotFoundError("; ".join(_no_run(groups[name]) for name in rows.missing))
+    return rows
+
+
+def _set_if(table: dict, key: str, value: list | dict) -> None:
+    """``table[key] = value`` unless ``value`` is empty: the caption and compare.json list only what happened."""
+    if value:
+        table[key] = value
+
+
+def _no_run(group: list[Repeat]) -> str:
+    """Why a row has no repeat: its seeds and the folder they were looked for in."""
+    return (f"{group[0].name}: no finished run among seeds 0-{len(group) - 1} in {group[0].folder.parent}; "
+            "train one, or leave --skip-missing out to train them")
+
+
+# --- the report --------------------------------------------------------------------------------------
+def caption(args: CompareArgs, preset: str, repeats: int, rows: Rows) -> str:
+    """The tables' and figures' caption: the scale, the subset, the note, and every departure from a plain run
+    (archived, skipped and missing repeats, other recipes)."""
+    return (f"{preset} preset, {args.split} split, {repeats} repeat(s)"
+            + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
+            + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if preset != "paper" else "")
+            + (f"; {args.note}" if args.note else "")
+            + _archived_note(rows.archived) + _skipped_note(rows.skipped) + _recipe_note(rows.recipes)
+            + (f"; MISSING ROWS (no finished run, left out): {', '.join(rows.missing)}" if rows.missing else ""))
+
+
+def compare_record(args: CompareArgs, preset: str, repeats: int, rows: Rows) -> dict:
+    """What ``compare.json`` holds (see the module doc)."""
+    return {"preset": preset, "split": args.split, "repeats": repeats, "reduced_scale": preset != "paper",
+            "episodes": next(iter(rows.results.values()))["all"]["n"] if rows.results else 0,
+            "buckets": list(BUCKET_KEYS), "commit": checkout_commit() or "unknown", "config": asdict(args),
+            "runs": rows.runs, "archived": rows.archived, "skipped": rows.skipped, "missing": rows.missing,
+            "recipes": rows.recipes, "results": rows.results, "outcomes": rows.outcomes,
+            "complexity": complexity_rows([m for m, _ in entries(args)])}
+
+
+def write_report(out: Path, record: dict, text: str) -> None:
+    """``compare.json`` (``record``) and ``compare.md`` (Tables I and II, the outcomes and the complexity table,
+    captioned ``text``) into ``out``."""
+    atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
+    atomic_write(out / "compare.md", markdown(record["results"], text) + "\n"
+                 + outcome_markdown(record["outcomes"], text) + "\n" + complexity_markdown(record["complexity"]))
+
+
+# --- the figures -------------------------------------------------------------------------------------
+def draw_figures(args: CompareArgs, preset: str, out: Path, rows: Rows, text: str) -> None:
+    """The module doc's figures into ``out``, captioned ``text``: the learning curves of each row's first repeat
+    with a training log, buckets, outcomes, trajectories, and attention maps where a first repeat's checkpoint
+    is here (not for an archived one)."""
+    trained = [read_run(r.folder) for r in rows.first.values() if r.folder is not None
+               and (r.folder / "log.csv").exists()]
+    if trained:
+        plot_curves(trained, out / "learning_curves.png",  # the runs' own val curves, not the table's test split
+                    f"learning curves of each method's first repeat (val and training episodes); table: {text}")
+    bucket_figure(rows.results, out / "buckets.png", text)
+    outcome_figure(rows.outcomes, out / "outcomes.png", text)
+    if rows.first:
+        trajectory_figure({name: r.summary for name, r in rows.first.items()}, preset, out / "trajectories.png",
+                          data=args.data_dir, title=f"trajectories (first repeat), {text}")
+    for name, r in rows.first.items():
+        if r.folder is not None and (r.folder / "best.pt").exists():
+            attention_maps(args, r.folder / "best.pt", r.summary, out / f"attention_{name}.png",
+                           f"{name}: region attention to the target (first repeat), {text}")
+
+
+# --- compare -----------------------------------------------------------------------------------------
 def compare(args: CompareArgs, progress: bool = True) -> dict:
-    """Run the comparison (see the module doc); returns what ``compare.json`` holds."""
+    """Run the comparison (see the module doc); returns what ``compare.json`` holds, and ``out``."""
     preset = get_preset(args.preset)
     repeats = args.repeats or DEFAULT_REPEATS[preset.name]
     out = Path(args.out) if args.out else Path("results") / preset.name
-    results: dict[str, dict] = {}
-    runs: dict[str, list[str]] = {}
-    first_repeat: dict[str, Summary] = {}
-    outcomes: dict[str, dict[str, float]] = {}
-    from_archive: dict[str, list[int]] = {}
-    skipped: dict[str, list[int]] = {}  # --skip-missing: seeds without a finished run, per method
-    missing: list[str] = []  # --skip-missing: methods (variants) without any, their rows left out
-    recipes: dict[str, dict[int, dict]] = {}  # repeats trained with another recipe than the preset's
-    caches = RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size))
-    with caches:
-        for method, variant in entries(args):
-            name = run_name(method, variant)
-            summaries, runs[name] = [], []
-            for seed in range(repeats):
-                folder = _run_folder(args, method, variant, seed)
-                here = (folder / "best.pt").exists()
-                old = archived_repeat(args, method, variant, seed) \
-                    if args.archive and method != "random" and not here else None
-                if old is not None:
-                    summaries.append(old[0])
-                    runs[name].append(str(old[1]))
-                    from_archive.setdefault(name, []).append(seed)
-                    if differ := recipe_differences(args, method, variant, seed, old[1] / "config.json"):
-                        recipes.setdefault(name, {})[seed] = differ
-                    continue
-                if args.skip_missing and method != "random" and not (folder / "result.json").exists():
-                    skipped.setdefault(name, []).append(seed)
-                    continue
-                best = ensure_trained(args, method, variant, seed, progress)
-                summaries.append(evaluate_repeat(args, method, variant, seed, best))
-                runs[name].append(None if best is None else str(best.parent))
-                if best is not None and (differ := recipe_differences(args, method, variant, seed,
-                                                                      best.parent / "config.json")):
-                    recipes.setdefault(name, {})[seed] = differ
-                if args.archive and best is not None:
-                    archive_repeat(Path(args.archive), best.parent, args.split)
-            if not summaries:
-                none = (f"{name}: no finished run among seeds 0-{repeats - 1} in "
-                        f"{_run_folder(args, method, variant, 0).parent}; train one, or leave --skip-missing out "
-                        "to train them")
-                log.warning("%s; its row is left out", none)
-                missing.append(name)
-                skipped.pop(name, None)
-                continue
-            results[name] = aggregate(summaries, seed=args.seed)
-            first_repeat[name] = summaries[0]
-            outcomes[name] = mean_outcomes([outcome_fractions(s.results, caches) for s in summaries])
-    if not results:
-        raise FileNotFoundError(none)
-    reduced = preset.name != "paper"
-    caption = (f"{preset.name} preset, {args.split} split, {repeats} repeat(s)"
-               + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
-               + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if reduced else "")
-               + (f"; {args.note}" if args.note else "")
-               + _archived_note(from_archive) + _skipped_note(skipped) + _recipe_note(recipes)
-               + (f"; MISSING ROWS (no finished run, left out): {', '.join(missing)}" if missing else ""))
-    record = {"preset": preset.name, "split": args.split, "repeats": repeats, "reduced_scale": reduced,
-              "episodes": next(iter(results.values()))["all"]["n"] if results else 0, "buckets": list(BUCKET_KEYS),
-              "commit": checkout_commit() or "unknown", "config": asdict(args), "runs": runs, "archived": from_archive,
-              "skipped": skipped, "missing": missing, "recipes": recipes,
-              "results": results, "outcomes": outcomes,
-              "complexity": complexity_rows([m for m, _ in entries(args)])}
-    atomic_write(out / "compare.json", json.dumps(record, indent=1) + "\n")
-    atomic_write(out / "compare.md", markdown(results, caption) + "\n" + outcome_markdown(outcomes, caption)
-                 + "\n" + complexity_markdown(record["complexity"]))
-    trained = [read_run(r[0]) for r in runs.values() if r and r[0] is not None and (Path(r[0]) / "log.csv").exists()]
-    if trained:
-        plot_curves(trained, out / "learning_curves.png",  # the runs' own val curves, not the table's test split
-                    f"learning curves of each method's first repeat (val and training episodes); table: {caption}")
-    bucket_figure(results, out / "buckets.png", caption)
-    outcome_figure(outcomes, out / "outcomes.png", caption)
-    if first_repeat:
-        trajectory_figure(first_repeat, preset.name, out / "trajectories.png", data=args.data_dir,
-                          title=f"trajectories (first repeat), {caption}")
-    for name, run in runs.items():
-        if run and run[0] is not None and (Path(run[0]) / "best.pt").exists():  # not for an archived repeat
-            attention_maps(args, Path(run[0]) / "best.pt", first_repeat[name], out / f"attention_{name}.png",
-                           f"{name}: region attention to the target (first repeat), {caption}")
+    found = collect_repeats(args, repeats, progress)
+    with RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size)) as caches:
+        rows = aggregate_repeats(found, lambda s: outcome_fractions(s.results, caches), args.seed)
+    text = caption(args, preset.name, repeats, rows)
+    record = compare_record(args, preset.name, repeats, rows)
+    write_report(out, record, text)
+    draw_figures(args, preset.name, out, rows, text)
     return {**record, "out": str(out)}
 
 
