@@ -80,7 +80,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     z.add_argument("--name", required=True, help="the zoo name, e.g. sarpn-mini, acrg-mini")
     z.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
     z.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or weights/)")
-    z.add_argument("--allow-dirty", action="store_true", help="accept a run trained from a dirty tree (recorded)")
+    z.add_argument("--allow-dirty", action="store_true", help="accept a dirty tree: a run trained from one, or this "
+                                                                  "checkout with uncommitted changes (recorded)")
     z.add_argument("--threads", type=int, default=1, help="torch CPU threads of the measurement")
     z.set_defaults(fn=_cmd_zoo_add)
 

@@ -398,6 +398,8 @@ class EvalArgs:
     envs: int = _help("environments stepped together (the records do not depend on it)", 8)
     seed: int = _help("random's action stream", 0)
     threads: int = _help("torch CPU threads", 1)
+    allow_dirty: bool = _help("evaluate from a tree with uncommitted changes (refused otherwise: a result comes "
+                              "from a commit); recorded in summary.json", False)
 
 
 @dataclass
@@ -432,6 +434,8 @@ class CompareArgs:
     zoo: bool = _help("evaluate the zoo's agents (weights/: <method>-<preset>) instead of training any: one seed "
                       "each, a table of its own (zoo.md) beside the manifest's numbers, on the store each agent "
                       "records", False)
+    allow_dirty: bool = _help("compare from a tree with uncommitted changes (refused otherwise: a result comes "
+                              "from a commit); recorded in compare.json and the caption", False)
 
 
 @dataclass

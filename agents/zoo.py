@@ -27,7 +27,7 @@ from torch import nn
 from acrg_bullet.data.features import META, store_folder
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_digests, file_sha256
-from acrg_bullet.roomspec.folders import checkout_commit, code_version, machine
+from acrg_bullet.roomspec.folders import code_version, machine, refuse_dirty, result_stamp
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
 from agents.perception.checkpoint import ARCH_VERSIONS, read_checkpoint, weights_hash, zoo_state
@@ -94,7 +94,7 @@ def measure_backbone(net: nn.Module, preset: str, data: str | None, config: dict
 
 
 def measure_agent(ck: dict, state: dict[str, torch.Tensor], data: str | None, features: str,
-                  threads: int = 1) -> dict[str, dict]:
+                  threads: int = 1, allow_dirty: bool = False) -> dict[str, dict]:
     """SR and SPL of the agent with weights ``state`` on every val and test episode (argmax actions)."""
     from agents.config import EvalArgs
     from agents.evaluate.run import eval_agent
@@ -106,7 +106,7 @@ def measure_agent(ck: dict, state: dict[str, torch.Tensor], data: str | None, fe
         for split in ("val", "test"):
             r = eval_agent(EvalArgs(method=ck["arch"]["method"], checkpoint=str(path), split=split,
                                     preset=ck["preset"], data_dir=data, features=features, out=str(Path(tmp) / split),
-                                    threads=threads))
+                                    threads=threads, allow_dirty=allow_dirty))
             records = Summary.from_json((Path(tmp) / split / "records.json").read_text())
             out[split] = {"SR": r["table"]["all"]["SR"], "SPL": r["table"]["all"]["SPL"], "episodes": r["episodes"],
                           "successes": success_bits(records)}
@@ -178,17 +178,18 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
     """Export ``run``'s ``best.pt`` as the next version of ``name``; see the module docstring.
 
     Raises:
-        ZooError: a run from a dirty tree (unless ``allow_dirty``), a candidate worse on val than the current
-            version, a size past the budget, a store not built from a zoo backbone.
+        DirtyTree: a run trained from a dirty tree, or measured from one (unless ``allow_dirty``).
+        ZooError: a candidate worse on val than the current version, a size past the budget, a store not built
+            from a zoo backbone.
     """
+    result_stamp("a zoo entry", allow_dirty)  # it is measured by this checkout's code: refused before any reading
     torch.set_num_threads(threads)
     run = Path(run)
     zoo = Zoo(root)
     ck = read_checkpoint(run / "best.pt", (PERCEPTION, NAVIGATION), "zoo add takes a run folder with its best.pt")
     config = json.loads((run / "config.json").read_text())
-    if config.get("dirty") and not allow_dirty:
-        raise ZooError(run / "config.json", f"trained from a dirty tree ({config.get('commit')}+dirty): not a result",
-                       "retrain from a clean commit, or pass --allow-dirty to record it as dirty")
+    refuse_dirty(run / "config.json", config.get("dirty"), allow_dirty, "a zoo entry",
+                 f"trained from a dirty tree ({config.get('commit')}+dirty)", "retrain it from a clean commit")
     kind, net = _build(ck)
     net.load_state_dict(ck["state"])
     version = zoo.next_version(name)
@@ -199,13 +200,14 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
         net.eval()
         if kind == "agent":
             depends = store_dependencies(zoo, ck, data)
-            metrics = measure_agent(ck, state, data, ck["args"]["features"], threads)
+            metrics = measure_agent(ck, state, data, ck["args"]["features"], threads, allow_dirty)
         else:
             depends = {"entries": {}}
             metrics = measure_backbone(net, ck["preset"], data, config)
         depends["data"] = data_digests(ck["preset"])
         record = _record(name, version, kind, ck, config, run, net, state, sha, metrics, depends)
         record["metrics"]["seconds"] = round(time.perf_counter() - t0, 1)
+        record["measured_with"]["allow_dirty"] = allow_dirty
         current = zoo.manifest["current"].get(name)
         if current is not None:
             old = zoo.entry(f"{name}.{current}").record
@@ -307,12 +309,15 @@ def compare_zoo(args, progress: bool = True) -> dict:
 
     Nothing is trained. The table is labelled ZOO AGENTS, ONE SEED EACH and is not Table I. ``random`` (no
     weights) is evaluated as it is. A store whose stamps differ from the entry's on the split's rooms is an
-    error naming the rooms and the command that builds a compatible one.
+    error naming the rooms and the command that builds a compatible one. Refused from a dirty tree unless
+    ``args.allow_dirty`` (then stamped in zoo.json and the caption).
     """
     from agents.config import EvalArgs
+    from agents.evaluate.compare import dirty_note
     from agents.evaluate.run import eval_agent
     from agents.evaluate.tables import aggregate
 
+    stamp = result_stamp("a zoo comparison", args.allow_dirty)
     preset = get_preset(args.preset)
     owner = preset.frozen_from or preset.name
     root = data_dir(args.data_dir) / preset.name
@@ -337,7 +342,8 @@ def compare_zoo(args, progress: bool = True) -> dict:
         folder = out / (entry.key if entry else "random") / f"eval-{args.split}"
         r = eval_agent(EvalArgs(method=method, checkpoint=entry.ref if entry else None, split=args.split,
                                 preset=preset.name, data_dir=args.data_dir, features=store, out=str(folder),
-                                envs=args.envs, episodes=args.episodes, threads=args.threads))
+                                envs=args.envs, episodes=args.episodes, threads=args.threads,
+                                allow_dirty=args.allow_dirty))
         summary = Summary.from_json((folder / "records.json").read_text())
         row = {"entry": entry.key if entry else None, "store": store, "aggregate": aggregate([summary], args.seed),
                "SR": r["table"]["all"]["SR"], "SPL": r["table"]["all"]["SPL"], "episodes": r["episodes"]}
@@ -351,9 +357,9 @@ def compare_zoo(args, progress: bool = True) -> dict:
                f"split, {next(iter(rows.values()))['episodes'] if rows else 0} episodes"
                + (" (REDUCED SCALE)" if preset.name != "paper" else "")
                + (f"; no zoo agent for {', '.join(missing)}" if missing else "")
-               + (f"; {args.note}" if args.note else ""))
+               + (f"; {args.note}" if args.note else "") + dirty_note(stamp))
     record = {"preset": preset.name, "split": args.split, "caption": caption, "rows": rows, "missing": missing,
-              "tolerance_SR": TOLERANCE_SR, "commit": checkout_commit() or "unknown", "machine": machine()}
+              "tolerance_SR": TOLERANCE_SR, **stamp, "machine": machine()}
     out.mkdir(parents=True, exist_ok=True)
     atomic_write(out / "zoo.json", json.dumps(record, indent=1) + "\n")
     atomic_write(out / "zoo.md", zoo_markdown(record))

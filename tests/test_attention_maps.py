@@ -54,7 +54,7 @@ def test_the_attention_figure_of_a_trained_run(tiny_store, tmp_path):
     run = tmp_path / "acrg"
     train(tiny_args(tiny_store, run, method="acrg", episodes=2), progress=False)
     eval_agent(EvalArgs(method="acrg", checkpoint=str(run / "best.pt"), split="test", data_dir=str(tiny_store),
-                        episodes=3, envs=1))
+                        episodes=3, envs=1, allow_dirty=True))
     records = Summary.from_json((run / "eval-test" / "records.json").read_text()).results
     model, _ = load_model(run / "best.pt")
     envs = LockstepEnvs(1, model.observations, preset="tiny", split="test", data_dir=str(tiny_store))

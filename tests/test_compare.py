@@ -152,12 +152,18 @@ def test_the_caption_names_every_departure_from_a_plain_run(tmp_path):
         assert words in text
     plain = cmp.caption(CompareArgs(preset="paper"), "paper", 5, Rows(results={"random": {}}))
     assert plain == "paper preset, test split, 5 repeat(s)"
+    stamp = {"commit": "0123456789abcdef+dirty", "dirty": True, "dirty_files": ["a.py", "b.py"], "allow_dirty": True}
+    assert cmp.caption(CompareArgs(preset="paper"), "paper", 5, Rows(), stamp) == plain + (
+        "; FROM A DIRTY TREE (--allow-dirty: 0123456789ab+dirty, 2 file(s) changed, listed in the json's dirty_files)")
+    assert cmp.caption(CompareArgs(preset="paper"), "paper", 5, Rows(), {**stamp, "dirty": False}) == plain
 
 
 def test_the_report_writes_the_record_and_the_tables(tmp_path):
     rows = _rows(tmp_path)
     args = CompareArgs(methods=["random", "org", "vtnet"], preset="tiny", repeats=2)
-    record = cmp.compare_record(args, "tiny", 2, rows)
+    stamp = {"commit": "abc", "dirty": False, "dirty_files": [], "allow_dirty": False}
+    record = cmp.compare_record(args, "tiny", 2, rows, stamp)
+    assert record.items() >= stamp.items()
     assert record["episodes"] == 2 and record["reduced_scale"] and record["missing"] == ["vtnet"]
     assert record["config"]["repeats"] == 2 and set(record["complexity"]) == {"org", "vtnet"}
     cmp.write_report(tmp_path / "out", record, "the caption")

@@ -24,7 +24,7 @@ def org_run(tiny_store, tmp_path_factory):
 def test_eval_writes_records_and_the_summary(org_run):
     data, run = org_run
     result = eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="val", data_dir=str(data),
-                                 episodes=3, envs=2))
+                                 episodes=3, envs=2, allow_dirty=True))
     assert result["preset"] == "tiny" and result["episodes"] == 3 and result["features"] == "oracle"
     assert list(result["table"]) == ["all"] + [f"L>={b}" for b in BUCKETS[1:]]
     records = Summary.from_json((run / "eval-val" / "records.json").read_text())
@@ -34,21 +34,22 @@ def test_eval_writes_records_and_the_summary(org_run):
     assert saved["table"] == result["table"] and saved["commit"]
     assert saved["outcomes"]["n"] == 3 and sum(saved["outcomes"][k] for k in OUTCOMES) == pytest.approx(1.0)
     again = eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="val", data_dir=str(data),
-                                episodes=3, envs=1, out=str(run / "again")))
+                                episodes=3, envs=1, out=str(run / "again"), allow_dirty=True))
     assert again["table"] == result["table"]  # argmax: the records do not depend on the envs
 
 
 def test_random_and_bad_input(org_run):
     data, run = org_run
     r = eval_agent(EvalArgs(method="random", preset="tiny", split="test", data_dir=str(data), episodes=4,
-                            out=str(run / "random")))
+                            out=str(run / "random"), allow_dirty=True))
     assert r["episodes"] == 4 and r["variant"] == "random"
     with pytest.raises(ValueError, match="a checkpoint of method 'org', not 'acrg'; pass --method org"):
-        eval_agent(EvalArgs(method="acrg", checkpoint=str(run / "best.pt"), data_dir=str(data)))
+        eval_agent(EvalArgs(method="acrg", checkpoint=str(run / "best.pt"), data_dir=str(data), allow_dirty=True))
     with pytest.raises(ValueError, match="split 'train'; expected one of val, test"):
-        eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="train", data_dir=str(data)))
+        eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="train", data_dir=str(data),
+                            allow_dirty=True))
     with pytest.raises(ValueError, match="pass --checkpoint"):
-        eval_agent(EvalArgs(method="org", data_dir=str(data)))
+        eval_agent(EvalArgs(method="org", data_dir=str(data), allow_dirty=True))
 
 
 def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_path):
@@ -60,7 +61,7 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     ckpts.mkdir()
     (ckpts / "org-s0").symlink_to(run)
     args = CompareArgs(methods=["random", "org"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
-                       out=str(tmp_path / "res"), train=False, envs=2)
+                       out=str(tmp_path / "res"), train=False, envs=2, allow_dirty=True)
     first = compare(args, progress=False)
     assert first["repeats"] == 1 and first["reduced_scale"] and set(first["results"]) == {"random", "org"}
     md = (tmp_path / "res" / "compare.md").read_text()
@@ -80,12 +81,14 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     fresh = compare(args, progress=False)  # the same checkpoint and seed give the same numbers
     assert fresh["results"] == again["results"] == first["results"]
     shutil.rmtree(run / "eval-test")  # a plain `acrg-bench eval` of the run on test is reused as well
-    eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="test", data_dir=str(data), envs=2))
+    eval_agent(EvalArgs(method="org", checkpoint=str(run / "best.pt"), split="test", data_dir=str(data), envs=2,
+                        allow_dirty=True))
     stamp = (run / "eval-test" / "summary.json").stat().st_mtime_ns
     assert compare(args, progress=False)["results"] == first["results"]
     assert (run / "eval-test" / "summary.json").stat().st_mtime_ns == stamp
     partial = compare(CompareArgs(methods=["random", "org"], preset="tiny", data_dir=str(data), repeats=2,
-                                  checkpoints=str(ckpts), out=str(tmp_path / "res3"), skip_missing=True, envs=2),
+                                  checkpoints=str(ckpts), out=str(tmp_path / "res3"), skip_missing=True, envs=2,
+                                  allow_dirty=True),
                       progress=False)  # org has seed 0 only: its row is that one repeat, said so
     assert partial["skipped"] == {"org": [1]} and partial["results"]["org"] == first["results"]["org"]
     assert len(partial["results"]["random"]["all"]["SR"]["per_repeat"]) == 2
@@ -93,22 +96,22 @@ def test_compare_reuses_runs_and_evaluations_and_repeats_exactly(org_run, tmp_pa
     assert "FEWER REPEATS for some methods (no finished run, left out): org seed(s) 1" in md
     assert "| ORG |" in md and md.split("| ORG |")[1].split("\n")[0].endswith("| 1 |")
     rows = compare(CompareArgs(methods=["org", "vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
-                               out=str(tmp_path / "res6"), skip_missing=True, envs=2), progress=False)
+                               out=str(tmp_path / "res6"), skip_missing=True, envs=2, allow_dirty=True), progress=False)
     assert set(rows["results"]) == {"org"} and rows["missing"] == ["vtnet"]  # a row not trained yet: left out
     assert "MISSING ROWS (no finished run, left out): vtnet" in (tmp_path / "res6" / "compare.md").read_text()
     with pytest.raises(FileNotFoundError, match="vtnet: no finished run among seeds 0-1"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts), repeats=2,
-                            out=str(tmp_path / "res4"), skip_missing=True), progress=False)
+                            out=str(tmp_path / "res4"), skip_missing=True, allow_dirty=True), progress=False)
     # an interrupted run of another recipe is not resumed with the preset's
     cut = tmp_path / "cut"
     shutil.copytree(run, cut / "org-s0")
     (cut / "org-s0" / "result.json").unlink()
     with pytest.raises(ValueError, match="interrupted run with another recipe than the preset's .*episodes=2"):
         compare(CompareArgs(methods=["org"], preset="tiny", data_dir=str(data), checkpoints=str(cut),
-                            out=str(tmp_path / "res5")), progress=False)
+                            out=str(tmp_path / "res5"), allow_dirty=True), progress=False)
     with pytest.raises(FileNotFoundError, match="no finished run of vtnet seed 0"):
         compare(CompareArgs(methods=["vtnet"], preset="tiny", data_dir=str(data), checkpoints=str(ckpts),
-                            out=str(tmp_path / "res2"), train=False), progress=False)
+                            out=str(tmp_path / "res2"), train=False, allow_dirty=True), progress=False)
 
 
 def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, tmp_path):
@@ -120,7 +123,8 @@ def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, t
     ckpts.mkdir()
     (ckpts / "org-s0").symlink_to(run)
     archive = tmp_path / "archive"
-    base = dict(methods=["org"], preset="tiny", data_dir=str(data), train=False, envs=2, archive=str(archive))
+    base = dict(methods=["org"], preset="tiny", data_dir=str(data), train=False, envs=2, archive=str(archive),
+                allow_dirty=True)
     live = compare(CompareArgs(**base, checkpoints=str(ckpts), out=str(tmp_path / "a")), progress=False)
     kept = sorted(p.relative_to(archive).as_posix() for p in archive.rglob("*") if p.is_file())
     assert kept == ["org-s0/config.json", "org-s0/eval-test/records.json", "org-s0/eval-test/summary.json",
@@ -165,7 +169,7 @@ def test_compare_over_several_stores_writes_the_side_by_side_table(tmp_path, mon
     monkeypatch.setattr(cmp, "compare", fake)
     out = tmp_path / "res"
     result = cmp.compare_stores(CompareArgs(methods=["random", "org", "acrg"], preset="tiny", out=str(out),
-                                            features="oracle,detr", note="a note"), progress=False)
+                                            features="oracle,detr", note="a note", allow_dirty=True), progress=False)
     assert calls == [("oracle", str(out / "oracle")), ("detr", str(out / "detr"))]
     assert result["stores"] == ["oracle", "detr"] and (out / "perception.json").exists()
     assert (out / "perception.png").stat().st_size > 10_000  # SR and SPL bars, acrg's absent under detr
@@ -175,7 +179,9 @@ def test_compare_over_several_stores_writes_the_side_by_side_table(tmp_path, mon
     assert "| ACRG | 50.0 [45.0, 55.0] | 0.250 [0.225, 0.275] | - | - |" in md  # not run under detr
     assert "REDUCED SCALE" in md and "a note" in md
     calls.clear()
-    cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", out=str(out), features="oracle"), progress=False)
+    cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", out=str(out), features="oracle",
+                                   allow_dirty=True), progress=False)
     assert calls == [("oracle", str(out))]  # one store: compare itself, into --out
     with pytest.raises(ValueError, match="distinct store names"):
-        cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", features="oracle,oracle"), progress=False)
+        cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", features="oracle,oracle",
+                                       allow_dirty=True), progress=False)

@@ -11,6 +11,7 @@ import torch
 from torch import nn
 
 from acrg_bullet.data.zoo import Zoo, ZooError, parse_ref
+from acrg_bullet.roomspec.folders import DirtyTree
 from agents.perception.checkpoint import CheckpointError, load_checkpoint
 from agents.zoo import export_weights, rounded
 from tests.runs import STEPS, pretrain_args
@@ -142,15 +143,17 @@ def test_add_measures_the_rounded_weights_and_refuses_a_worse_candidate(percepti
     assert Zoo().manifest["current"] == {"sarpn-tiny": 1}
 
 
-def test_a_dirty_run_is_refused_unless_allowed(perception_run, zoo_dir, tmp_path):
+def test_a_dirty_run_is_refused_unless_allowed(perception_run, zoo_dir, tmp_path, monkeypatch):
+    from acrg_bullet.roomspec import folders
     from agents.zoo import add
 
+    monkeypatch.setattr(folders, "_tree", lambda: ("abc", []))  # measured from a clean tree: the run is refused
     data, run, _ = perception_run
     dirty = tmp_path / "dirty"
     shutil.copytree(run, dirty)
     config = json.loads((dirty / "config.json").read_text())
     (dirty / "config.json").write_text(json.dumps({**config, "commit": "abc", "dirty": True}))
-    with pytest.raises(ZooError, match="dirty tree"):
+    with pytest.raises(DirtyTree, match="config.json: trained from a dirty tree .*retrain it from a clean commit"):
         add(dirty, "sarpn-tiny", data=str(data))
 
 

@@ -50,12 +50,13 @@ def test_compare_zoo_reproduces_the_manifest(zoo_bc, tmp_path):
     from agents.zoo import compare_zoo
 
     data, _, entry = zoo_bc
-    r = compare_zoo(CompareArgs(methods=["random", "bc"], preset="tiny", data_dir=str(data), out=str(tmp_path / "c")))
+    r = compare_zoo(CompareArgs(methods=["random", "bc"], preset="tiny", data_dir=str(data), out=str(tmp_path / "c"),
+                                allow_dirty=True))
     bc = r["rows"]["bc"]
     assert bc["entry"] == "bc-tiny.1" and bc["outcomes_differ"] == 0 and bc["difference"] == 0
     assert "ZOO AGENTS, ONE SEED EACH" in (tmp_path / "c" / "zoo.md").read_text()
     assert r["rows"]["random"]["entry"] is None
-    one = eval_agent(EvalArgs(method="bc", checkpoint="zoo:bc-tiny", split="val", data_dir=str(data)))
+    one = eval_agent(EvalArgs(method="bc", checkpoint="zoo:bc-tiny", split="val", data_dir=str(data), allow_dirty=True))
     assert one["table"]["all"]["SR"] == entry.record["metrics"]["val"]["SR"]
     assert "zoo" in one["out"] and one["key"]["checkpoint"] == entry.record["sha256"][:16]
 

@@ -4,6 +4,9 @@
 2. the environment variable (``ACRG_ASSETS_DIR``, ``ACRG_SCENES_DIR``, ``ACRG_EPISODES_DIR``);
 3. the repository's own folder, when this code runs from a source checkout or an editable install;
 4. the copy shipped in the wheel, ``acrg_bullet/_data/<name>`` (see ``setup.py``).
+
+It also says which code is running (:func:`code_version`), and is the one place that refuses a result from
+uncommitted code (:func:`result_stamp`, :func:`refuse_dirty`): ``eval``, ``compare`` and ``zoo add`` use it.
 """
 
 from __future__ import annotations
@@ -12,7 +15,10 @@ import os
 import shlex
 import subprocess
 import sys
+from collections.abc import Sequence
 from pathlib import Path
+
+from acrg_bullet.roomspec.io import DataFileError
 
 CHECKOUT = Path(__file__).resolve().parents[2]  # the repository root when not installed from a wheel
 PACKAGED = Path(__file__).resolve().parents[1] / "_data"  # inside the installed package
@@ -30,17 +36,59 @@ def data_folder(name: str, env: str, override: str | os.PathLike | None = None) 
     return PACKAGED / name
 
 
-def checkout_commit() -> str | None:
-    """The checkout's git commit (``+dirty`` with uncommitted changes), or None outside a git checkout."""
+def _tree() -> tuple[str, list[str]] | None:
+    """The checkout's commit and its tracked files with uncommitted changes; None outside a git checkout (an
+    installed wheel) or where git cannot say."""
     if not (CHECKOUT / ".git").exists():
         return None
     try:
         run = dict(cwd=CHECKOUT, capture_output=True, text=True, timeout=10, check=True)
         head = subprocess.run(["git", "rev-parse", "HEAD"], **run).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], **run).stdout.strip()
+        status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], **run).stdout
     except (OSError, subprocess.SubprocessError):
         return None
-    return head + ("+dirty" if dirty else "")
+    return head, [line[3:] for line in status.splitlines() if line.strip()]  # "XY path" (renames: "a -> b")
+
+
+def checkout_commit() -> str | None:
+    """The checkout's git commit (``+dirty`` with uncommitted changes), or None outside a git checkout."""
+    tree = _tree()
+    return None if tree is None else tree[0] + ("+dirty" if tree[1] else "")
+
+
+class DirtyTree(DataFileError):
+    """A result asked of uncommitted code (or of a run trained from it) without ``allow_dirty``."""
+
+
+def refuse_dirty(source: str | os.PathLike, dirty: Sequence[str] | bool | None, allow_dirty: bool, what: str,
+                 tree: str = "a dirty tree", fix: str = "commit (or stash) the changes and run again") -> None:
+    """Raise :class:`DirtyTree` when ``dirty`` (the changed files, or True where only the flag is known) and not
+    ``allow_dirty``. ``source``: the tree, or the file that recorded it; ``tree``: what it is (e.g. ``trained from
+    a dirty tree``); ``what``: the result refused; ``fix``: the way on besides ``--allow-dirty``."""
+    if allow_dirty or not dirty:
+        return
+    changed = "" if dirty is True else f", {len(dirty)} file(s) changed ({', '.join(dirty[:5])}" + (
+        f" and {len(dirty) - 5} more)" if len(dirty) > 5 else ")")
+    raise DirtyTree(source, f"{tree}{changed}; {what} must come from a commit",
+                    f"{fix}, or pass --allow-dirty to record it as dirty")
+
+
+def result_stamp(what: str, allow_dirty: bool = False) -> dict[str, object]:
+    """What a result records of the code that made it, once that code is known to be committed.
+
+    Returns ``commit`` (``<sha>``, ``<sha>+dirty``, or ``unknown`` outside a git checkout: an installed wheel has
+    no tree to be dirty), ``dirty`` (None when unknown), ``dirty_files`` and ``allow_dirty``.
+
+    Raises:
+        DirtyTree: the checkout has uncommitted changes and not ``allow_dirty``: names them and the way on.
+    """
+    tree = _tree()
+    if tree is None:
+        return {"commit": "unknown", "dirty": None, "dirty_files": [], "allow_dirty": allow_dirty}
+    head, files = tree
+    refuse_dirty(f"{CHECKOUT} (commit {head[:12]})", files, allow_dirty, what)
+    return {"commit": head + ("+dirty" if files else ""), "dirty": bool(files), "dirty_files": files,
+            "allow_dirty": allow_dirty}
 
 
 SPEED_FLAGS = ("avx2", "avx512f", "avx512_bf16", "amx_tile", "amx_bf16")  # what sets the matrix-product rate

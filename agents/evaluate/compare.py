@@ -34,6 +34,10 @@ split and feature store (:func:`~acrg_bullet.data.features.store_stamp`: the sam
 detector and caches). Repeats thus accumulate over machines; ``compare.json`` lists which came from
 the archive.
 
+A comparison is a result: it is refused from a tree with uncommitted changes unless ``--allow-dirty``
+(:func:`~acrg_bullet.roomspec.folders.result_stamp`, checked before anything is trained), which ``compare.json``
+records (``dirty``, ``dirty_files``, ``allow_dirty``) and, on a dirty tree, the caption says.
+
 Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
 mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
 the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
@@ -56,7 +60,7 @@ from pathlib import Path
 
 from acrg_bullet.data.cache import CacheSettings
 from acrg_bullet.data.presets import data_dir, get_preset
-from acrg_bullet.roomspec.folders import checkout_commit
+from acrg_bullet.roomspec.folders import result_stamp
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
 from acrg_bullet.task.outcomes import RoomCaches, outcome_fractions
@@ -175,7 +179,8 @@ def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: i
         return Summary.from_json(records.read_text())
     eval_agent(EvalArgs(method=method, checkpoint=None if checkpoint is None else str(checkpoint), split=args.split,
                         preset=args.preset, data_dir=args.data_dir, features=args.features, out=str(out),
-                        envs=args.envs, episodes=args.episodes, seed=seed, threads=args.threads), extra={"key": key})
+                        envs=args.envs, episodes=args.episodes, seed=seed, threads=args.threads,
+                        allow_dirty=args.allow_dirty), extra={"key": key})
     return Summary.from_json(records.read_text())
 
 
@@ -354,22 +359,31 @@ def _no_run(group: list[Repeat]) -> str:
 
 
 # --- the report --------------------------------------------------------------------------------------
-def caption(args: CompareArgs, preset: str, repeats: int, rows: Rows) -> str:
+def caption(args: CompareArgs, preset: str, repeats: int, rows: Rows, stamp: dict | None = None) -> str:
     """The tables' and figures' caption: the scale, the subset, the note, and every departure from a plain run
-    (archived, skipped and missing repeats, other recipes)."""
+    (archived, skipped and missing repeats, other recipes, a dirty tree in ``stamp``: see :func:`dirty_note`)."""
     return (f"{preset} preset, {args.split} split, {repeats} repeat(s)"
             + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
             + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if preset != "paper" else "")
             + (f"; {args.note}" if args.note else "")
             + _archived_note(rows.archived) + _skipped_note(rows.skipped) + _recipe_note(rows.recipes)
-            + (f"; MISSING ROWS (no finished run, left out): {', '.join(rows.missing)}" if rows.missing else ""))
+            + (f"; MISSING ROWS (no finished run, left out): {', '.join(rows.missing)}" if rows.missing else "")
+            + dirty_note(stamp))
 
 
-def compare_record(args: CompareArgs, preset: str, repeats: int, rows: Rows) -> dict:
-    """What ``compare.json`` holds (see the module doc)."""
+def dirty_note(stamp: dict | None) -> str:
+    """The caption's words for a result made from a dirty tree (``--allow-dirty``; :func:`result_stamp`)."""
+    if not stamp or not stamp["dirty"]:
+        return ""
+    return (f"; FROM A DIRTY TREE (--allow-dirty: {stamp['commit'][:12]}+dirty, {len(stamp['dirty_files'])} "
+            "file(s) changed, listed in the json's dirty_files)")
+
+
+def compare_record(args: CompareArgs, preset: str, repeats: int, rows: Rows, stamp: dict) -> dict:
+    """What ``compare.json`` holds (see the module doc); ``stamp``: :func:`result_stamp`'s, the code's commit."""
     return {"preset": preset, "split": args.split, "repeats": repeats, "reduced_scale": preset != "paper",
             "episodes": next(iter(rows.results.values()))["all"]["n"] if rows.results else 0,
-            "buckets": list(BUCKET_KEYS), "commit": checkout_commit() or "unknown", "config": asdict(args),
+            "buckets": list(BUCKET_KEYS), **stamp, "config": asdict(args),
             "runs": rows.runs, "archived": rows.archived, "skipped": rows.skipped, "missing": rows.missing,
             "recipes": rows.recipes, "results": rows.results, "outcomes": rows.outcomes,
             "complexity": complexity_rows([m for m, _ in entries(args)])}
@@ -406,15 +420,20 @@ def draw_figures(args: CompareArgs, preset: str, out: Path, rows: Rows, text: st
 
 # --- compare -----------------------------------------------------------------------------------------
 def compare(args: CompareArgs, progress: bool = True) -> dict:
-    """Run the comparison (see the module doc); returns what ``compare.json`` holds, and ``out``."""
+    """Run the comparison (see the module doc); returns what ``compare.json`` holds, and ``out``.
+
+    Raises:
+        DirtyTree: the code has uncommitted changes and not ``args.allow_dirty`` (before anything runs).
+    """
+    stamp = result_stamp("a comparison", args.allow_dirty)
     preset = get_preset(args.preset)
     repeats = args.repeats or DEFAULT_REPEATS[preset.name]
     out = Path(args.out) if args.out else Path("results") / preset.name
     found = collect_repeats(args, repeats, progress)
     with RoomCaches(data_dir(args.data_dir) / preset.name, CacheSettings.for_size(preset.size)) as caches:
         rows = aggregate_repeats(found, lambda s: outcome_fractions(s.results, caches), args.seed)
-    text = caption(args, preset.name, repeats, rows)
-    record = compare_record(args, preset.name, repeats, rows)
+    text = caption(args, preset.name, repeats, rows, stamp)
+    record = compare_record(args, preset.name, repeats, rows, stamp)
     write_report(out, record, text)
     draw_figures(args, preset.name, out, rows, text)
     return {**record, "out": str(out)}
@@ -431,14 +450,15 @@ def compare_stores(args: CompareArgs, progress: bool = True) -> dict:
         raise ValueError(f"features {args.features!r}: expected distinct store names separated by commas")
     if len(stores) == 1:
         return compare(replace(args, features=stores[0]), progress)
+    stamp = result_stamp("a comparison", args.allow_dirty)  # before the first store's compare
     preset = get_preset(args.preset)
     out = Path(args.out) if args.out else Path("results") / preset.name
     records = {s: compare(replace(args, features=s, out=str(out / s)), progress) for s in stores}
     first = next(iter(records.values()))
     caption = (f"{preset.name} preset, {args.split} split, up to {first['repeats']} repeat(s) per store"
                + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if first["reduced_scale"]
-                  else "") + (f"; {args.note}" if args.note else ""))
-    summary = {"preset": preset.name, "split": args.split, "stores": stores, "commit": first["commit"],
+                  else "") + (f"; {args.note}" if args.note else "") + dirty_note(stamp))
+    summary = {"preset": preset.name, "split": args.split, "stores": stores, **stamp,
                "results": {s: r["results"] for s, r in records.items()},
                "folders": {s: r["out"] for s, r in records.items()}}
     atomic_write(out / "perception.json", json.dumps(summary, indent=1) + "\n")

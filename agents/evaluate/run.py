@@ -11,6 +11,10 @@ in ``--out`` (default ``eval-<split>/`` beside the checkpoint):
   paper's Table II buckets), how the episodes ended (:mod:`acrg_bullet.task.outcomes`: success,
   wrong Done near / far with the target in view / far without it, step limit), with the method,
   variant, checkpoint, split, preset, feature store, git commit and the arguments.
+
+An evaluation is a result: it is refused from a tree with uncommitted changes unless ``--allow-dirty``
+(:func:`~acrg_bullet.roomspec.folders.result_stamp`), which ``summary.json`` records (``dirty``,
+``dirty_files``, ``allow_dirty``).
 """
 
 from __future__ import annotations
@@ -24,7 +28,7 @@ from pathlib import Path
 from acrg_bullet.data.features import file_digest, store_stamp
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import Zoo, is_ref
-from acrg_bullet.roomspec.folders import checkout_commit
+from acrg_bullet.roomspec.folders import result_stamp
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from acrg_bullet.task.metrics import Summary
@@ -72,9 +76,11 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
     Raises:
         ValueError: an unknown method or split, a checkpoint missing or of another method, random
             given a checkpoint, features missing for the preset (the message names the command).
+        DirtyTree: the code has uncommitted changes and not ``args.allow_dirty``.
     """
     if args.split not in SPLITS:
         raise ValueError(f"split {args.split!r}; expected one of {', '.join(SPLITS)}")
+    stamp = result_stamp("an evaluation", args.allow_dirty)
     set_threads(args.threads)
     model, ck, variant = None, None, args.method
     if args.method == "random":
@@ -117,7 +123,7 @@ def eval_agent(args: EvalArgs, extra: dict | None = None) -> dict:
               "features": features, "checkpoint": args.checkpoint, "episodes": len(summary.results),
               "table": summary_table(summary), "outcomes": outcomes, "seconds": seconds,
               "frames_per_s": frames / max(seconds, 1e-9),
-              "episode_check": episode_check, "commit": checkout_commit() or "unknown", "args": asdict(args),
+              "episode_check": episode_check, **stamp, "args": asdict(args),
               "trained": None if ck is None else {"counters": ck["counters"], "best": ck.get("best")},
               **(extra or {})}
     if "key" not in result:  # compare passes the key it looks up; a plain eval writes the same one
