@@ -16,6 +16,10 @@ The ``demo`` preset is 12 of mini's 20 rooms: its val and test rooms and one tra
 ``--from-scratch`` keeps the former path instead: SARPN pretrained for ``pretrain_steps``, features into
 the store ``demo``, every method trained for ``train_minutes`` and compared (a DEMO BUDGET: its agents
 barely learn). Every stage resumes and the stage times are written to ``<out>/stages.json``.
+
+The demo's compare runs with ``allow_dirty``: its tables are a demonstration (labelled DEMO BUDGET or ZOO
+AGENTS, written under ``--out``), not results, and a newcomer's local edits should not stop it; a dirty tree is
+stamped in its ``compare.json`` / ``zoo.json`` and caption all the same.
 """
 
 from __future__ import annotations
@@ -126,7 +130,8 @@ def _zoo_compare(args: DemoArgs, out: Path, threads: int) -> dict:
     from agents.zoo import compare_zoo
 
     return compare_zoo(CompareArgs(methods=args.methods, preset=args.preset, data_dir=args.data_dir, out=str(out),
-                                   threads=threads, note="the demo preset's store, built from the zoo backbone"))
+                                   threads=threads, note="the demo preset's store, built from the zoo backbone",
+                                   allow_dirty=True))  # a demonstration, not a result: see the module doc
 
 
 def _continue(args: DemoArgs, entry: Entry, store: str, runs: Path, threads: int) -> Path:
@@ -206,6 +211,6 @@ def _compare(args: DemoArgs, runs: Path, out: Path, threads: int) -> dict:
 
     return compare(CompareArgs(methods=args.methods, repeats=1, preset=args.preset, data_dir=args.data_dir,
                                out=str(out), checkpoints=str(runs), train=False, features=STORE,
-                               episodes=args.episodes, threads=threads,
+                               episodes=args.episodes, threads=threads, allow_dirty=True,  # see the module doc
                                note=f"DEMO BUDGET ({args.train_minutes:g} min of training per method, SARPN "
                                     f"{args.pretrain_steps} steps): not the mini benchmark's numbers"))

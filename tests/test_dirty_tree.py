@@ -103,3 +103,18 @@ def test_zoo_add_refuses_a_dirty_tree_before_reading_the_run(tmp_path, dirty):
     with pytest.raises(DirtyTree, match="a zoo entry must come from a commit"):
         add(tmp_path / "no-run", "sarpn-tiny")
 
+
+def test_the_demo_compares_with_allow_dirty(monkeypatch, tmp_path):
+    """The demo is a demonstration, not a result: it passes allow_dirty, and a dirty tree is stamped all the same."""
+    import agents.demo as demo_mod
+    import agents.evaluate.compare as cmp
+    import agents.zoo as zoo
+    from agents.config import DemoArgs
+
+    seen = []
+    monkeypatch.setattr(cmp, "compare", lambda args: seen.append(args.allow_dirty))
+    monkeypatch.setattr(zoo, "compare_zoo", lambda args: seen.append(args.allow_dirty))
+    args = DemoArgs(preset="tiny", out=str(tmp_path))
+    demo_mod._compare(args, tmp_path / "runs", tmp_path / "out", 1)
+    demo_mod._zoo_compare(args, tmp_path / "out", 1)
+    assert seen == [True, True]
