@@ -154,7 +154,7 @@ def _cmd_features(args: argparse.Namespace) -> int:
 def _cmd_train(args: argparse.Namespace) -> int:
     import sys
 
-    from agents.perception.train import NonFiniteLoss
+    from agents.runtime.nan_guard import NonFiniteLoss
     from agents.train.run import train
 
     try:

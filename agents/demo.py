@@ -180,18 +180,19 @@ def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str =
     print(f"store {r['stores'][0]}: {r['states']} states, {r['computed']} computed in {r['seconds']} s")
 
 
-def run_folder(runs: Path, method: str) -> Path:
+def method_folder(runs: Path, method: str) -> Path:
     """Where the demo trains ``method``: the folder compare (``--checkpoints runs``) looks in for a finished run."""
     from agents.methods.registry import run_dirname
+    from agents.runtime.folders import run_folder
 
-    return runs / run_dirname(method, None, 0, STORE)
+    return run_folder(None, runs, run_dirname(method, None, 0, STORE))
 
 
 def _train(args: DemoArgs, method: str, runs: Path, threads: int) -> None:
     from agents.config import TrainArgs
     from agents.train.run import train
 
-    run = run_folder(runs, method)
+    run = method_folder(runs, method)
     if (run / "result.json").exists():
         print(f"reusing {run} (finished)")
         return

@@ -30,10 +30,10 @@ from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_dig
 from acrg_bullet.roomspec.folders import checkout_commit, code_version, machine
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
-from agents.perception.checkpoint import ARCH_VERSIONS, read_checkpoint, weights_hash, zoo_state
-from agents.perception.checkpoint import KIND as PERCEPTION
-from agents.train.checkpoint import KIND as NAVIGATION
-from agents.train.checkpoint import features_digest
+from agents.perception.perception_checkpoint import KIND as PERCEPTION
+from agents.runtime.checkpoints import ARCH_VERSIONS, read_checkpoint, weights_hash, zoo_state
+from agents.train.navigation_checkpoint import KIND as NAVIGATION
+from agents.train.navigation_checkpoint import features_digest
 
 DTYPE = torch.float16  # half precision: half the bytes; the measured metrics are the rounded weights'
 

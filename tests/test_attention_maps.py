@@ -18,7 +18,7 @@ from agents.evaluate.run import eval_agent
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import one_hot_actions
 from agents.methods.registry import build
-from agents.train.checkpoint import load_model
+from agents.train.navigation_checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
 from agents.train.run import train
 from tests.runs import tiny_args

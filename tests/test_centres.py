@@ -101,9 +101,10 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     import json
 
     from agents.config import PretrainArgs
-    from agents.perception.checkpoint import CheckpointError, load_checkpoint, save_checkpoint, weights_hash
     from agents.perception.features import load_perception
+    from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint, save_checkpoint
     from agents.perception.train import pretrain
+    from agents.runtime.checkpoints import weights_hash
 
     torch.set_num_threads(1)
     base = dict(preset="tiny", data_dir=str(tiny_data), steps=4, batch_size=2, extra_views=2, views_renderer="tiny",
@@ -136,7 +137,7 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
 
 
 def test_start_weights_may_differ_only_in_the_optional_parts(tmp_path):
-    from agents.perception.checkpoint import CheckpointError, load_start_weights, save_checkpoint
+    from agents.perception.perception_checkpoint import CheckpointError, load_start_weights, save_checkpoint
 
     def net(head: bool, width: int = 3) -> torch.nn.Module:
         m = torch.nn.Module()

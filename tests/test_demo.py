@@ -36,7 +36,7 @@ def test_the_demo_trains_where_compare_looks(tmp_path):
     """The demo's last stage reads its runs with ``--checkpoints``: one folder name for both (it once differed)."""
     args = CompareArgs(preset="demo", checkpoints=str(tmp_path), features=demo_mod.STORE)
     for method in ("bc", "org", "vtnet", "acrg"):
-        assert demo_mod.run_folder(tmp_path, method) == _run_folder(args, method, None, 0)
+        assert demo_mod.method_folder(tmp_path, method) == _run_folder(args, method, None, 0)
 
 
 def test_the_demo_budget_resolves_for_every_method():

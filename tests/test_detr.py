@@ -142,8 +142,8 @@ def _detector_args(data, out, **kw) -> DetectorArgs:
 
 @pytest.mark.parametrize("dn_groups", [0, 3])  # 3: DN-DETR's denoising queries, drawn from torch's RNG
 def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_path, dn_groups):
-    from agents.perception.checkpoint import load_checkpoint
     from agents.perception.detr_train import train_detector
+    from agents.perception.perception_checkpoint import load_checkpoint
 
     result = train_detector(_detector_args(tiny_store, tmp_path / "a", dn_groups=dn_groups), progress=False)
     metrics = json.loads((tmp_path / "a" / "metrics.json").read_text())
@@ -160,8 +160,8 @@ def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_pa
 
 
 def test_a_checkpoint_older_than_the_denoising_key_resumes_and_loads(tiny_store, tmp_path):
-    from agents.perception.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
     from agents.perception.detr_train import load_detector, train_detector
+    from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 
     args = _detector_args(tiny_store, tmp_path / "old")
     assert train_detector(args, progress=False, stop_after=3) is None
@@ -184,7 +184,7 @@ def test_a_checkpoint_older_than_the_denoising_key_resumes_and_loads(tiny_store,
 
 def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store, tmp_path, monkeypatch):
     from agents.perception.detr_train import train_detector
-    from agents.perception.train import NonFiniteLoss
+    from agents.runtime.nan_guard import NonFiniteLoss
 
     real = SetCriterion.__call__
     calls = []
@@ -229,9 +229,9 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
     from acrg_bullet.data.features import FeatureStore, features_root
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.checkpoint import save_checkpoint
     from agents.perception.detr_train import train_detector
     from agents.perception.features import extract
+    from agents.perception.perception_checkpoint import save_checkpoint
     from agents.perception.train import PerceptionNet
 
     data = tmp_path / "data"

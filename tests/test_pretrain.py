@@ -36,8 +36,9 @@ def test_pretrain_writes_its_run_folder(perception_run):
 
 
 def test_resume_continues_exactly(perception_run, tmp_path):
-    from agents.perception.checkpoint import load_checkpoint, weights_hash
+    from agents.perception.perception_checkpoint import load_checkpoint
     from agents.perception.train import pretrain
+    from agents.runtime.checkpoints import weights_hash
 
     root, out, _ = perception_run
     part = tmp_path / "resumed"
@@ -51,6 +52,7 @@ def test_resume_continues_exactly(perception_run, tmp_path):
 
 def test_non_finite_loss_stops_with_the_step(perception_run, tmp_path, monkeypatch):
     import agents.perception.train as T
+    from agents.runtime.nan_guard import NonFiniteLoss
 
     root, out, _ = perception_run
     real = T.sarpn_loss
@@ -62,13 +64,13 @@ def test_non_finite_loss_stops_with_the_step(perception_run, tmp_path, monkeypat
         return (total * float("nan"), terms) if calls["n"] == 3 else (total, terms)
 
     monkeypatch.setattr(T, "sarpn_loss", broken)
-    with pytest.raises(T.NonFiniteLoss, match="step 2"):
+    with pytest.raises(NonFiniteLoss, match="step 2"):
         T.pretrain(_args(root, tmp_path / "nan"), progress=False)
     assert T.load_checkpoint(tmp_path / "nan" / "last.pt")["step"] == 2
 
 
 def test_checkpoints_of_another_architecture_or_preset_are_refused(perception_run, tmp_path):
-    from agents.perception.checkpoint import CheckpointError, load_checkpoint
+    from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint
 
     _, out, _ = perception_run
     with pytest.raises(CheckpointError, match="architecture"):
@@ -81,8 +83,9 @@ def test_checkpoints_of_another_architecture_or_preset_are_refused(perception_ru
 
 
 def test_training_is_deterministic(perception_run, tmp_path):
-    from agents.perception.checkpoint import load_checkpoint, weights_hash
+    from agents.perception.perception_checkpoint import load_checkpoint
     from agents.perception.train import pretrain
+    from agents.runtime.checkpoints import weights_hash
 
     root, out, _ = perception_run
     pretrain(_args(root, tmp_path / "again"), progress=False, stop_after=3)
@@ -208,7 +211,7 @@ def test_lr_schedule_even_cuts_or_one_cut_at_a_fraction():
 
 
 def test_bf16_auto_follows_the_hardware(monkeypatch):
-    from agents.perception import train as pt
+    from agents.runtime import precision as pt
 
     cpu = torch.device("cpu")
     for native in (False, True):

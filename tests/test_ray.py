@@ -119,8 +119,8 @@ def test_a_ray_build_and_ray_features_equal_the_local_ones(tiny_data, tmp_path):
     from acrg_bullet.data.features import features_root
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.checkpoint import save_checkpoint
     from agents.perception.features import extract
+    from agents.perception.perception_checkpoint import save_checkpoint
     from agents.perception.train import PerceptionNet
 
     tiny = get_preset("tiny")
@@ -170,7 +170,7 @@ def _actor_pids() -> list[int]:
 @pytest.mark.slow
 @needs_ray
 def test_ray_a3c_with_one_actor_is_the_local_run(tiny_store, tmp_path):
-    from agents.train.checkpoint import load_checkpoint
+    from agents.train.navigation_checkpoint import load_checkpoint
     from agents.train.run import train
 
     local = train(_tiny_train(tiny_store, tmp_path / "local"), progress=False)
@@ -187,7 +187,7 @@ def test_ray_a3c_with_one_actor_is_the_local_run(tiny_store, tmp_path):
 @needs_ray
 def test_ray_a3c_survives_a_killed_actor_and_resumes(tiny_store, tmp_path, monkeypatch):
     from agents.train import ray_a3c
-    from agents.train.checkpoint import load_checkpoint
+    from agents.train.navigation_checkpoint import load_checkpoint
     from agents.train.run import train
 
     killed: list[int] = []

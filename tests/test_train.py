@@ -21,11 +21,11 @@ from acrg_bullet.data.presets import get_preset
 from agents.config import TrainArgs
 from agents.methods.agent import obs_to_tensors
 from agents.methods.registry import build
-from agents.perception.checkpoint import CheckpointError
-from agents.perception.train import NonFiniteLoss
+from agents.perception.perception_checkpoint import CheckpointError
+from agents.runtime.nan_guard import NonFiniteLoss
 from agents.train import a3c as a3c_mod
 from agents.train.a3c import SharedAdam, a3c_loss, gae
-from agents.train.checkpoint import load_checkpoint, load_model
+from agents.train.navigation_checkpoint import load_checkpoint, load_model
 from agents.train.run import train
 from tests.runs import tiny_args
 
@@ -411,13 +411,13 @@ def test_dagger_action_dropout_hides_the_previous_action(tiny_store, tmp_path):
 
 
 def test_a_run_on_another_feature_store_gets_its_own_folder(tmp_path):
-    from agents.train.run import run_folder
+    from agents.train.run import train_folder
 
     base = dict(method="acrg", preset="tiny", data_dir=str(tmp_path))
-    assert run_folder(TrainArgs(**base)).name == "acrg-s0"
-    assert run_folder(TrainArgs(**base, features="detr", seed=2)).name == "acrg-detr-s2"
+    assert train_folder(TrainArgs(**base)).name == "acrg-s0"
+    assert train_folder(TrainArgs(**base, features="detr", seed=2)).name == "acrg-detr-s2"
     noisy = TrainArgs(**base, variant="ohrg-only", features="oracle-noisy")
-    assert run_folder(noisy).name == "acrg-ohrg-only-oracle-noisy-s0"
+    assert train_folder(noisy).name == "acrg-ohrg-only-oracle-noisy-s0"
 
 
 def test_dagger_done_weight_scales_the_done_labels_only():

@@ -11,7 +11,7 @@ import torch
 from torch import nn
 
 from acrg_bullet.data.zoo import Zoo, ZooError, parse_ref
-from agents.perception.checkpoint import CheckpointError, load_checkpoint
+from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint
 from agents.zoo import export_weights, rounded
 from tests.runs import STEPS, pretrain_args
 

@@ -392,7 +392,7 @@ def attention_maps(args: CompareArgs, checkpoint: Path, records: Summary, path: 
     None (nothing drawn) for a network without a transformer decoder (ORG, bc, ACRG's attention variants).
     """
     from agents.evaluate.attention import attention_figure, cross_attention_module, pick_attention_episodes
-    from agents.train.checkpoint import load_model
+    from agents.train.navigation_checkpoint import load_model
     from agents.train.rollout import LockstepEnvs
 
     model, _ = load_model(checkpoint)

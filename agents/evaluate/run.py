@@ -32,8 +32,8 @@ from acrg_bullet.task.outcomes import OUTCOMES, outcome_fractions
 from agents.config import EvalArgs
 from agents.evaluate.tables import BUCKETS
 from agents.methods.registry import make_agent
-from agents.perception.train import set_threads
-from agents.train.checkpoint import load_model
+from agents.runtime.threads import set_threads
+from agents.train.navigation_checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
 
 SPLITS = ("val", "test")

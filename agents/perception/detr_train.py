@@ -30,10 +30,9 @@ from tqdm import tqdm
 from acrg_bullet.config import TARGET_CATEGORIES
 from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.features import FeatureStore, store_folder
-from acrg_bullet.data.presets import Preset, data_dir, get_preset
+from acrg_bullet.data.presets import Preset, get_preset
 from acrg_bullet.roomspec.io import atomic_write
 from agents.config import DetectorArgs
-from agents.perception.checkpoint import load_checkpoint, save_checkpoint, weights_hash
 from agents.perception.coco import detection_map
 from agents.perception.data import fixed_sample, room_objects
 from agents.perception.detect import (
@@ -47,15 +46,14 @@ from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.denoising import make_denoising_queries
 from agents.perception.detr.model import DETRHead
 from agents.perception.learned import map_spec, postprocess
-from agents.perception.train import (
-    NonFiniteLoss,
-    autocast,
-    bf16_used,
-    log_row,
-    pick_device,
-    set_threads,
-    tensorboard_writer,
-)
+from agents.perception.perception_checkpoint import load_checkpoint, save_checkpoint
+from agents.runtime.checkpoints import weights_hash
+from agents.runtime.device import pick_device
+from agents.runtime.folders import PERCEPTION, preset_root, run_folder
+from agents.runtime.logs import RunLog
+from agents.runtime.nan_guard import check_finite
+from agents.runtime.precision import autocast, bf16_used
+from agents.runtime.threads import set_threads
 
 log = logging.getLogger(__name__)
 
@@ -156,10 +154,6 @@ def evaluate_map(net: DETRHead, samples: DetectionSamples, ks: np.ndarray, devic
 
 
 # --- the loop ------------------------------------------------------------------------------------------
-def run_folder(args: DetectorArgs) -> Path:
-    return Path(args.out) if args.out else data_dir(args.data_dir) / args.preset / "perception" / "detr"
-
-
 def build_net(args: DetectorArgs) -> DETRHead:
     return DETRHead(map_spec(args.map)[1], len(TARGET_CATEGORIES), args.queries, args.d_model, args.heads,
                     args.enc_layers, args.dec_layers, args.ffn, args.dropout, denoising=args.dn_groups > 0)
@@ -174,17 +168,20 @@ def build_training(args: DetectorArgs, device: torch.device
 
 
 def train_step(net: DETRHead, opt: torch.optim.Optimizer, criterion: SetCriterion, samples: DetectionSamples,
-               ks: np.ndarray, args: DetectorArgs, device: torch.device) -> tuple[torch.Tensor, dict]:
+               ks: np.ndarray, args: DetectorArgs, device: torch.device, where: str = "detector loss",
+               kept: Path | None = None) -> tuple[torch.Tensor, dict]:
     """One optimiser step on samples ``ks``: the set loss (with ``args.dn_groups`` of DN-DETR's denoising
-    queries), DETR's gradient clip; the loss and its last-layer terms."""
+    queries), DETR's gradient clip; the loss and its last-layer terms.
+
+    A non-finite loss raises :class:`~agents.runtime.nan_guard.NonFiniteLoss` before the step, naming
+    ``where`` and the last good checkpoint ``kept``."""
     maps = samples.maps(ks).to(device)
     targets = [{k: v.to(device) for k, v in t.items()} for t in samples.targets(ks)]
     dn = make_denoising_queries(targets, args.dn_groups, len(TARGET_CATEGORIES))
     with autocast(device, args.bf16):
         outputs = net(maps, dn)
     loss, terms = criterion(outputs, targets, dn)
-    if not torch.isfinite(loss):
-        raise NonFiniteLoss(f"detector loss is {loss.item()} (lower --lr or try --bf16 off)")
+    check_finite(loss, where, "lower --lr or try --bf16 off", kept)
     opt.zero_grad(set_to_none=True)
     loss.backward()
     torch.nn.utils.clip_grad_norm_(net.parameters(), args.grad_clip)
@@ -199,8 +196,8 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     """
     args = args.resolved()
     preset = get_preset(args.preset)
-    root = data_dir(args.data_dir) / preset.name
-    out = run_folder(args)
+    root = preset_root(args.data_dir, preset.name)
+    out = run_folder(args.out, root, PERCEPTION, "detr")
     out.mkdir(parents=True, exist_ok=True)
     set_threads(args.threads)
     device = pick_device(args.device)
@@ -222,8 +219,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     train = DetectionSamples(preset, root, "train", args.features, args.map)
     val = DetectionSamples(preset, root, "val", args.features, args.map)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
-    tb = tensorboard_writer(out / "tb")
-    csv_path = out / "log.csv"
+    logs = RunLog(out)
 
     def checkpoint(path: Path) -> None:
         save_checkpoint(path, {"arch": {"model": "detr", **net.arch}, "preset": preset.name, "step": step,
@@ -238,23 +234,20 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
         for g in opt.param_groups:
             g["lr"] = args.lr * (0.1 if step >= args.lr_drop * steps else 1.0)
         ks = rng.integers(len(train), size=args.batch_size)
-        try:
-            loss, terms = train_step(net, opt, criterion, train, ks, args, device)
-        except NonFiniteLoss as e:
-            raise NonFiniteLoss(f"step {step}: {e}; the last good checkpoint is {last}") from None
+        loss, terms = train_step(net, opt, criterion, train, ks, args, device, f"step {step}: detector loss", last)
         step, seen, calls = step + 1, seen + len(ks), calls + 1
         if stop_after is not None and calls >= stop_after:
             bar.close()
             return None
         bar.update(1)
         if step % args.log_every == 0 or step == steps:
-            row = {"step": step, "loss": loss.item(), "lr": opt.param_groups[0]["lr"],
+            row = {"loss": loss.item(), "lr": opt.param_groups[0]["lr"],
                    "images_per_s": seen / (time.perf_counter() - t0), **terms}
-            log_row(tb, csv_path, row, "train")
+            logs.row("train", step, row)
             bar.set_postfix(loss=f"{row['loss']:.3f}")
         if step % args.val_every == 0 or step == steps:
             metrics = evaluate_map(net, val, ks_val, device, args.bf16)
-            log_row(tb, csv_path, {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}, "val")
+            logs.row("val", step, {"mAP": metrics["mAP"], "AP50": metrics["AP50"]})
             if metrics["mAP"] > best["mAP"]:
                 best = {"step": step, "mAP": metrics["mAP"], "AP50": metrics["AP50"]}
                 checkpoint(out / "best.pt")
@@ -264,8 +257,7 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     train.close()
     val.close()
     result = _final_report(args, preset, root, out, device, steps, seen / max(train_seconds, 1e-9))
-    if tb is not None:
-        tb.close()
+    logs.close()
     return result
 
 

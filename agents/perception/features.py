@@ -40,7 +40,6 @@ from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import is_ref
 from agents.config import FeaturesArgs
 from agents.perception.backbone import normalise01
-from agents.perception.checkpoint import load_checkpoint, load_encoder_weights, weights_hash
 from agents.perception.detect import (
     DETR_PAD_ROW,
     MAX_DETR_ROWS,
@@ -53,7 +52,12 @@ from agents.perception.detect import (
 )
 from agents.perception.detr_train import load_detector
 from agents.perception.learned import DETRDetector
-from agents.perception.train import PerceptionNet, autocast, bf16_used, pick_device, set_threads, to_input
+from agents.perception.perception_checkpoint import load_checkpoint, load_encoder_weights
+from agents.perception.train import PerceptionNet, to_input
+from agents.runtime.checkpoints import weights_hash
+from agents.runtime.device import pick_device
+from agents.runtime.precision import autocast, bf16_used
+from agents.runtime.threads import set_threads
 
 log = logging.getLogger(__name__)
 FEATURES_FORMAT = 1

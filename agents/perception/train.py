@@ -21,11 +21,9 @@ good checkpoint kept. TensorBoard scalars and a CSV go into the run folder.
 
 from __future__ import annotations
 
-import csv
 import json
 import logging
 import math
-import os
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -36,7 +34,7 @@ import torch.nn.functional as F
 from torch import nn
 from tqdm import tqdm
 
-from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.data.presets import get_preset
 from acrg_bullet.data.zoo import Zoo
 from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
@@ -50,28 +48,30 @@ from agents.perception.backbone import (
     resnet50,
 )
 from agents.perception.centres import CentreHead, centre_loss, centre_targets, decode_centres
-from agents.perception.checkpoint import (
-    load_checkpoint,
-    load_encoder_weights,
-    load_start_weights,
-    save_checkpoint,
-    weights_hash,
-)
 from agents.perception.coco import detection_map
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth, SmallDepthNet
 from agents.perception.depth_metrics import DepthMetrics
 from agents.perception.figures import depth_figure
+from agents.perception.perception_checkpoint import (
+    load_checkpoint,
+    load_encoder_weights,
+    load_start_weights,
+    save_checkpoint,
+)
 from agents.perception.sarpn import SARPN, sarpn_loss
+from agents.runtime.checkpoints import weights_hash
+from agents.runtime.device import pick_device
+from agents.runtime.folders import PERCEPTION, preset_root, run_folder
+from agents.runtime.logs import RunLog
+from agents.runtime.nan_guard import check_finite
+from agents.runtime.precision import autocast, bf16_used
+from agents.runtime.threads import set_threads
 
 log = logging.getLogger(__name__)
 Tensors = list[torch.Tensor]
 ENCODERS = {"resnet18": resnet18, "resnet34": resnet34, "resnet50": resnet50}
 MODELS = ("sarpn", "backbone", "small")
-
-
-class NonFiniteLoss(RuntimeError):
-    """A NaN or infinite loss: the run stops and the last good checkpoint stays."""
 
 
 # --- the network ---------------------------------------------------------------------------------
@@ -145,46 +145,6 @@ def finest(depths: list[torch.Tensor], size: int) -> torch.Tensor:
 
 
 # --- set-up helpers ------------------------------------------------------------------------------
-def pick_device(name: str) -> torch.device:
-    if name == "auto":
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    if name not in ("cpu", "cuda"):
-        raise ValueError(f"device {name!r}; expected auto, cpu or cuda")
-    if name == "cuda" and not torch.cuda.is_available():
-        raise ValueError("device 'cuda' asked for, but torch sees no CUDA device; use --device cpu")
-    return torch.device(name)
-
-
-def native_bf16(device: torch.device) -> bool:
-    """Whether bf16 has fast kernels on ``device``: a CUDA GPU that supports it, or a CPU for which oneDNN has
-    bf16 kernels (AVX-512 or AMX). An AVX2-only CPU emulates bf16: on an AVX2 EPYC a SARPN step took 54 s
-    under autocast (``bench/bench_perception.py`` measures both)."""
-    if device.type == "cuda":
-        return torch.cuda.is_bf16_supported()
-    return device.type == "cpu" and bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
-
-
-def bf16_used(device: torch.device, bf16: str) -> bool:
-    """What ``--bf16 auto|on|off`` means on ``device``: ``auto`` is on where bf16 is native (:func:`native_bf16`)."""
-    if bf16 not in ("auto", "on", "off"):
-        raise ValueError(f"bf16 {bf16!r}; expected auto, on or off")
-    return bf16 == "on" or (bf16 == "auto" and native_bf16(device))
-
-
-def autocast(device: torch.device, bf16: str):
-    """bf16 autocast where :func:`bf16_used` says so."""
-    return torch.autocast(device.type, dtype=torch.bfloat16, enabled=bf16_used(device, bf16))
-
-
-def set_threads(n: int) -> None:
-    torch.set_num_threads(n if n > 0 else len(os.sched_getaffinity(0)))
-
-
-def run_folder(args: PretrainArgs) -> Path:
-    root = data_dir(args.data_dir) / args.preset
-    return Path(args.out) if args.out else root / "perception" / args.model
-
-
 def lr_at(step: int, args: PretrainArgs, steps: int) -> float:
     """Step decay: ``lr / 10**k`` after the k-th of ``lr_drops`` even cuts, or one cut at ``lr_cut_at`` x steps."""
     if not 0.0 <= args.lr_cut_at < 1.0:
@@ -329,8 +289,8 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     last checkpoint; returns None): the resume tests use it.
     """
     preset = get_preset(args.preset)
-    root = data_dir(args.data_dir) / preset.name
-    out = run_folder(args)
+    root = preset_root(args.data_dir, preset.name)
+    out = run_folder(args.out, root, PERCEPTION, args.model)
     out.mkdir(parents=True, exist_ok=True)
     set_threads(args.threads)
     device = pick_device(args.device)
@@ -366,8 +326,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
                               objects=net.centres is not None)
     val = PerceptionSamples(preset, root, "val", objects=net.centres is not None)
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
-    tb = tensorboard_writer(out / "tb")
-    csv_path = out / "log.csv"
+    logs = RunLog(out)
 
     def checkpoint(path: Path) -> None:
         save_checkpoint(path, {"arch": net.arch, "preset": preset.name, "step": step, "state": net.state_dict(),
@@ -400,9 +359,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
             c_terms = centre_loss(*centres, centre_targets(b.objects, flip, tuple(centres[0].shape[-2:])))
             terms.update(c_terms)
             loss = loss + args.centre_weight * sum(c_terms.values())
-        if not torch.isfinite(loss):
-            raise NonFiniteLoss(f"step {step}: loss is {loss.item()}; the last good checkpoint is {last} "
-                                f"(lower --lr or try --bf16 off)")
+        check_finite(loss, f"step {step}: loss", "lower --lr or try --bf16 off", last)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         opt.step()
@@ -413,13 +370,13 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
             return None
         bar.update(1)
         if step % args.log_every == 0 or step == steps:
-            row = {"step": step, "loss": loss.item(), "lr": opt.param_groups[0]["lr"],
+            row = {"loss": loss.item(), "lr": opt.param_groups[0]["lr"],
                    "images_per_s": seen / (time.perf_counter() - t0), **{k: v.item() for k, v in terms.items()}}
-            log_row(tb, csv_path, row, "train")
+            logs.row("train", step, row)
             bar.set_postfix(loss=f"{row['loss']:.3f}")
         if step % args.val_every == 0 or step == steps:
             metrics = _validate(net, val, ks_val, device, args)
-            log_row(tb, csv_path, {"step": step, **metrics}, "val")
+            logs.row("val", step, metrics)
             # selection on val: depth AbsRel, or (backbone alone) the presence mAP; lower is better
             score = metrics["AbsRel"] if "AbsRel" in metrics else -metrics["presence_map"]
             if score < best["score"]:
@@ -431,8 +388,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     result = _final_report(args, preset, root, out, train, device, train_time, steps)
     train.close()
     val.close()
-    if tb is not None:
-        tb.close()
+    logs.close()
     return result
 
 
@@ -482,30 +438,6 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
     test.close()
     (out / "metrics.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
-
-
-def tensorboard_writer(folder: Path):
-    try:
-        from torch.utils.tensorboard import SummaryWriter
-    except ImportError:  # tensorboard is a dependency; a broken install should not stop a run
-        log.warning("tensorboard is not importable; logging to the CSV only")
-        return None
-    return SummaryWriter(str(folder))
-
-
-def log_row(tb, csv_path: Path, row: dict, group: str) -> None:
-    if tb is not None:
-        for k, v in row.items():
-            if k != "step" and isinstance(v, (int, float)):
-                tb.add_scalar(f"{group}/{k}", v, row["step"])
-    new = not csv_path.exists()
-    with csv_path.open("a", newline="") as f:
-        w = csv.writer(f)
-        if new:
-            w.writerow(["group", "step", "name", "value"])
-        for k, v in row.items():
-            if k != "step":
-                w.writerow([group, row["step"], k, v])
 
 
 def format_table(results: dict[str, dict]) -> str:

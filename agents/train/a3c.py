@@ -44,7 +44,9 @@ from torch import nn
 
 from agents.config import TrainArgs
 from agents.methods.registry import build
-from agents.perception.train import autocast, pick_device, set_threads
+from agents.runtime.device import pick_device
+from agents.runtime.precision import autocast
+from agents.runtime.threads import set_threads
 from agents.train.rollout import (
     LockstepEnvs,
     RolloutResult,

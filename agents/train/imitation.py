@@ -40,7 +40,7 @@ from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.agent import obs_to_tensors
 from agents.methods.policy import N_ACTIONS
-from agents.perception.train import NonFiniteLoss
+from agents.runtime.nan_guard import check_finite
 from agents.train.encodings import EncodingCache
 from agents.train.rollout import (
     LockstepEnvs,
@@ -121,16 +121,10 @@ def _mark(module: nn.Module, touched: dict[str, bool]) -> None:
             touched[n] = bool(p.grad.abs().sum() > 0)
 
 
-def _check(loss: Tensor, where: str) -> None:
-    if not torch.isfinite(loss):
-        raise NonFiniteLoss(f"{where}: imitation loss is {loss.item()}; the last good checkpoint is kept "
-                            "(lower --imitation-lr)")
-
-
 def _learn(opt: torch.optim.Optimizer, loss: Tensor, where: str, params: list[nn.Parameter], clip: float,
            marked: nn.Module, touched: dict[str, bool]) -> None:
     """One imitation update: NaN guard, backward, note which of ``marked``'s parameters it reached, clip, step."""
-    _check(loss, where)
+    check_finite(loss, f"{where}: imitation loss", "lower --imitation-lr")
     opt.zero_grad(set_to_none=True)
     loss.backward()
     _mark(marked, touched)

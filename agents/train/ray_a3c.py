@@ -37,7 +37,7 @@ from torch import nn
 
 from acrg_bullet.data.parallel import ray_session
 from agents.config import TrainArgs
-from agents.perception.train import set_threads
+from agents.runtime.threads import set_threads
 from agents.train.a3c import A3CWorker, OnResult, SharedAdam, WorkerFactory, apply_gradients
 from agents.train.rollout import RolloutResult, RolloutStats
 

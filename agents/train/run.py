@@ -27,7 +27,6 @@ the full resolved config). ``random`` needs no training: a run record is written
 
 from __future__ import annotations
 
-import csv
 import json
 import logging
 import math
@@ -42,17 +41,21 @@ from torch import nn
 from tqdm import tqdm
 
 from acrg_bullet.data.parallel import import_ray
-from acrg_bullet.data.presets import data_dir, get_preset
+from acrg_bullet.data.presets import get_preset
 from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
 from agents.methods.registry import ATTENTION_METHODS, build, run_dirname, variants
-from agents.perception.train import NonFiniteLoss, pick_device, set_threads
+from agents.runtime.device import pick_device
+from agents.runtime.folders import RUNS, preset_root, run_folder
+from agents.runtime.logs import RunLog
+from agents.runtime.nan_guard import NonFiniteLoss
+from agents.runtime.threads import set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
-from agents.train.checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
 from agents.train.imitation import ImitationSamples, dagger, pretrain_attention
+from agents.train.navigation_checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
 from agents.train.rollout import LockstepEnvs, RolloutStats
 
 log = logging.getLogger(__name__)
@@ -77,13 +80,11 @@ def resolve_variant(method: str, variant: str | None) -> str:
     return variant
 
 
-def run_folder(args: TrainArgs) -> Path:
+def train_folder(args: TrainArgs) -> Path:
     """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>`` (the default variant and
-    the ``oracle`` store are not named)."""
-    if args.out:
-        return Path(args.out)
+    the ``oracle`` store are not named): :func:`agents.runtime.folders.run_folder`."""
     name = run_dirname(args.method, resolve_variant(args.method, args.variant), args.seed, args.features)
-    return data_dir(args.data_dir) / args.preset / "runs" / name
+    return run_folder(args.out, preset_root(args.data_dir, args.preset), RUNS, name)
 
 
 def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
@@ -133,43 +134,6 @@ def recipe(args: TrainArgs) -> TrainArgs:
                          "attention pretraining, so a frozen encoder would keep its random initialisation; "
                          "leave them at 0")
     return replace(out, dagger_frozen_encoder=0, imitation_graph_epochs=0)
-
-
-# --- logs -------------------------------------------------------------------------------------------------
-class Logs:
-    """TensorBoard scalars and a long CSV (``group, step, name, value``) in the run folder.
-
-    ``clock`` gives the run's wall seconds (over resumes); every row then also records it as ``wall``,
-    the x axis of the learning curves against time (:mod:`agents.train.curves`).
-    """
-
-    def __init__(self, folder: Path, clock=None):
-        self.csv = folder / "log.csv"
-        self.clock = clock
-        try:
-            from torch.utils.tensorboard import SummaryWriter
-
-            self.tb = SummaryWriter(str(folder / "tb"))
-        except ImportError:  # tensorboard is a dependency; a broken install should not stop a run
-            log.warning("tensorboard is not importable; logging to the CSV only")
-            self.tb = None
-
-    def row(self, group: str, step: int, values: dict[str, float]) -> None:
-        if self.clock is not None:
-            values = {**values, "wall": self.clock()}
-        new = not self.csv.exists()
-        with self.csv.open("a", newline="") as f:
-            w = csv.writer(f)
-            if new:
-                w.writerow(["group", "step", "name", "value"])
-            for k, v in values.items():
-                w.writerow([group, step, k, v])
-                if self.tb is not None:
-                    self.tb.add_scalar(f"{group}/{k}", v, step)
-
-    def close(self) -> None:
-        if self.tb is not None:
-            self.tb.close()
 
 
 # --- validation -------------------------------------------------------------------------------------------
@@ -256,7 +220,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     if args.backend == "ray":
         import_ray()  # before imitation, not after it: say now that Ray is missing
     variant = resolve_variant(args.method, args.variant)
-    out = run_folder(args)
+    out = train_folder(args)
     if args.method == "random":
         return _random_record(args, out)
     device = pick_device(args.device)
@@ -267,7 +231,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
                         features=args.features, rooms=args.rooms, max_steps=args.max_steps)
     validate = Validator(args, variant, model.observations, progress)
-    root = data_dir(args.data_dir) / args.preset
+    root = preset_root(args.data_dir, args.preset)
     digest = features_digest(root, args.features, list(envs.base.rooms) + list(validate.envs.base.rooms))
     last = out / "last.pt"
     parts = () if args.continue_from else imitation_parts(mode)  # a continued agent starts at A3C
@@ -293,7 +257,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     def elapsed() -> float:
         return wall0 + time.perf_counter() - t_call
 
-    logs = Logs(out, elapsed)
+    logs = RunLog(out, elapsed)
 
     def save(optimizer: torch.optim.Optimizer | None = None, path: Path = last) -> None:
         st.counters.wall = elapsed()
@@ -353,7 +317,7 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
 
 
 def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
-               device: torch.device, st: RunState, logs: Logs, save, out: Path, stop_after: int | None,
+               device: torch.device, st: RunState, logs: RunLog, save, out: Path, stop_after: int | None,
                progress: bool, elapsed=lambda: 0.0) -> bool:
     """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round; True when
     the run's time limit (``elapsed()`` seconds against ``time_limit`` minutes) ended it after an epoch or round.
@@ -428,7 +392,7 @@ def _crossed(total: int, added: int, every: int) -> bool:
     return every > 0 and total // every > (total - added) // every
 
 
-def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, logs: Logs, save, ck: dict | None,
+def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, logs: RunLog, save, ck: dict | None,
          out: Path, progress: bool, stop_after: int | None, elapsed, imitated: bool = False) -> None:
     """A validation of the starting weights, the A3C stage, then a last validation (unless one just ran) and checkpoint.
 

@@ -1,12 +1,12 @@
-"""Training checkpoints: atomic writes, refusal of another method, variant or preset, and the model back.
+"""Navigation checkpoints (``train`` runs): their kind, refusal of another method, variant or preset, the model back.
 
 A checkpoint is a ``torch.save`` dict (:func:`save_checkpoint`) with ``kind`` (:data:`KIND`),
 ``format``, ``arch`` (``{"method", "variant"}``: what :func:`agents.methods.registry.build` needs),
 ``preset``, ``stage`` (an imitation part, ``attention`` or ``dagger``, then ``a3c``), the counters,
 the model ``state``, the optimiser state, the random states, the names of the parameters that
-imitation trained, the best validation so far, the run's arguments and the digest of the feature store it read. It uses
-:mod:`agents.perception.checkpoint`'s writer and reader (temp file then rename, one error class) with its
-own kind, so that a perception checkpoint is refused here and the other way round.
+imitation trained, the best validation so far, the run's arguments and the digest of the feature store it read.
+:mod:`agents.runtime.checkpoints` writes and reads it (temp file then rename, one error class) with this
+kind, so that a perception checkpoint is refused here and the other way round.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ from typing import Any
 from torch import nn
 
 from acrg_bullet.data.features import META, store_folder
-from agents.perception.checkpoint import CheckpointError, read_checkpoint
-from agents.perception.checkpoint import save_checkpoint as write_checkpoint
+from agents.runtime.checkpoints import CheckpointError, read_checkpoint
+from agents.runtime.checkpoints import save_checkpoint as write_checkpoint
 
 KIND = "acrg-bench navigation"
 
