@@ -115,7 +115,8 @@ def _variant_help() -> str:
 
 
 def _cmd_pretrain(args: argparse.Namespace) -> int:
-    from agents.perception.train import format_table, pretrain
+    from agents.perception.pretrain import pretrain
+    from agents.perception.scoring import format_table
 
     model = PRETRAIN_TARGETS[args.target]
     result = pretrain(from_namespace(PretrainArgs, args, model=model))
@@ -145,7 +146,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _cmd_features(args: argparse.Namespace) -> int:
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     print(json.dumps(extract(from_namespace(FeaturesArgs, args)), indent=1))
     return 0

@@ -157,7 +157,7 @@ def _sim(args: DemoArgs, out: Path) -> int:
 
 def _pretrain(args: DemoArgs, folder: Path, threads: int) -> None:
     from agents.config import PretrainArgs
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
 
     if (folder / "metrics.json").exists():
         print(f"reusing {folder} (finished)")
@@ -170,7 +170,7 @@ def _pretrain(args: DemoArgs, folder: Path, threads: int) -> None:
 
 def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str = STORE) -> None:
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     # rooms in parallel, one process per core with one thread each, as the mini store was written
     # (docs/perception.md: 19 states/s with 2 workers on AVX2)

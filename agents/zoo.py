@@ -80,7 +80,7 @@ def measure_backbone(net: nn.Module, preset: str, data: str | None, config: dict
     """Depth metrics of ``net`` on the run's fixed val and test states, in float32 (the same samples as
     ``pretrain``: ``val_states`` seeded ``seed + 1``, ``test_states`` seeded ``seed + 2``)."""
     from agents.perception.data import PerceptionSamples, fixed_sample
-    from agents.perception.train import evaluate
+    from agents.perception.scoring import evaluate
 
     p, root = get_preset(preset), data_dir(data) / preset
     out = {}
@@ -219,7 +219,7 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
 def _build(ck: dict) -> tuple[str, nn.Module]:
     """(``backbone`` | ``agent``, the fresh module) of a checkpoint."""
     if ck["kind"] == PERCEPTION:
-        from agents.perception.train import PerceptionNet
+        from agents.perception.perception_net import PerceptionNet
 
         if ck["arch"].get("model") != "sarpn":
             raise ValueError(f"zoo add takes SARPN (pretrain depth) and agent runs; this is {ck['arch']}")

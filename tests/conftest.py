@@ -104,7 +104,7 @@ def perception_run(tiny_data, tmp_path_factory):
     """SARPN trained for a few steps on tiny (``tests/runs.py``): (data, run folder, metrics)."""
     import torch
 
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
     from tests.runs import pretrain_args
 
     torch.set_num_threads(1)

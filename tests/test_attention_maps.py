@@ -7,7 +7,7 @@ import torch
 
 from acrg_bullet.task.metrics import Summary
 from agents.config import EvalArgs
-from agents.evaluate.attention import (
+from agents.evaluate.attention_maps import (
     attention_figure,
     pick_attention_episodes,
     region_attention,

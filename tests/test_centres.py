@@ -101,9 +101,9 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     import json
 
     from agents.config import PretrainArgs
-    from agents.perception.features import load_perception
+    from agents.perception.extract import load_perception
     from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
     from agents.runtime.checkpoints import weights_hash
 
     torch.set_num_threads(1)

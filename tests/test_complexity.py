@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from agents.evaluate.complexity import PAPER_MACS, complexity_markdown, complexity_rows
+from agents.evaluate.complexity_table import PAPER_MACS, complexity_markdown, complexity_rows
 
 
 @pytest.fixture(scope="module")

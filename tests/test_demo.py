@@ -52,7 +52,7 @@ def test_the_demo_budget_resolves_for_every_method():
 def test_the_zoo_demo_evaluates_the_zoo_agents_and_continues_one(perception_run, tmp_path, monkeypatch):
     """The default demo: features from the zoo backbone, the zoo agents beside the manifest, one continued run."""
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
     from agents.train.run import train
     from agents.zoo import add
     from tests.runs import tiny_args

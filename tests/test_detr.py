@@ -230,9 +230,9 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
     from agents.perception.detr_train import train_detector
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
     from agents.perception.perception_checkpoint import save_checkpoint
-    from agents.perception.train import PerceptionNet
+    from agents.perception.perception_net import PerceptionNet
 
     data = tmp_path / "data"
     shutil.copytree(tiny_store / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))

@@ -37,7 +37,7 @@ def test_pretrain_writes_its_run_folder(perception_run):
 
 def test_resume_continues_exactly(perception_run, tmp_path):
     from agents.perception.perception_checkpoint import load_checkpoint
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
     from agents.runtime.checkpoints import weights_hash
 
     root, out, _ = perception_run
@@ -51,7 +51,7 @@ def test_resume_continues_exactly(perception_run, tmp_path):
 
 
 def test_non_finite_loss_stops_with_the_step(perception_run, tmp_path, monkeypatch):
-    import agents.perception.train as T
+    import agents.perception.pretrain as T
     from agents.runtime.nan_guard import NonFiniteLoss
 
     root, out, _ = perception_run
@@ -84,7 +84,7 @@ def test_checkpoints_of_another_architecture_or_preset_are_refused(perception_ru
 
 def test_training_is_deterministic(perception_run, tmp_path):
     from agents.perception.perception_checkpoint import load_checkpoint
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
     from agents.runtime.checkpoints import weights_hash
 
     root, out, _ = perception_run
@@ -101,7 +101,7 @@ def feature_store(perception_run, tmp_path_factory):
     from acrg_bullet.data.cache import RoomCache, cache_path
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     root, out, _ = perception_run
     preset = get_preset("tiny")
@@ -134,7 +134,7 @@ def test_features_store_holds_every_state(feature_store):
 
 
 def test_features_resume_and_skip_finished_rooms(feature_store):
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     data, room, summary, args = feature_store
     again = extract(args, progress=False)  # complete and current: nothing to compute
@@ -145,7 +145,7 @@ def test_several_detectors_share_one_encoder_pass(feature_store):
     from dataclasses import replace
 
     from acrg_bullet.data.features import features_root
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     data, room, summary, args = feature_store
     both = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b"), progress=False)
@@ -199,7 +199,7 @@ def test_config_is_the_help(capsys):
 
 
 def test_lr_schedule_even_cuts_or_one_cut_at_a_fraction():
-    from agents.perception.train import lr_at
+    from agents.perception.pretrain import lr_at
 
     even = PretrainArgs(preset="tiny", lr=1e-3, lr_drops=2)
     assert [lr_at(s, even, 300) for s in (0, 99, 100, 199, 200, 299)] == pytest.approx(
@@ -227,7 +227,8 @@ def test_bf16_auto_follows_the_hardware(monkeypatch):
 
 
 def test_a_backbone_without_the_centre_head_has_nothing_to_evaluate():
-    from agents.perception.train import PerceptionNet, evaluate
+    from agents.perception.perception_net import PerceptionNet
+    from agents.perception.scoring import evaluate
 
     # no depth decoder and no centre head: no pass over the states (they are not even read)
     assert evaluate(PerceptionNet("backbone"), None, np.arange(4), torch.device("cpu"), "off") == {}

@@ -119,9 +119,9 @@ def test_a_ray_build_and_ray_features_equal_the_local_ones(tiny_data, tmp_path):
     from acrg_bullet.data.features import features_root
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
     from agents.perception.perception_checkpoint import save_checkpoint
-    from agents.perception.train import PerceptionNet
+    from agents.perception.perception_net import PerceptionNet
 
     tiny = get_preset("tiny")
     rooms = list(tiny.rooms)

@@ -155,7 +155,7 @@ def test_a_dirty_run_is_refused_unless_allowed(perception_run, zoo_dir, tmp_path
 
 
 def test_a_continued_pretraining_carries_the_cumulative_count(perception_run, zoo_dir, tmp_path):
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
     from agents.zoo import add
 
     data, run, _ = perception_run
@@ -185,7 +185,7 @@ def test_a_store_from_a_zoo_backbone_is_stamped_with_its_weights_and_precision(p
     from acrg_bullet.data.features import META, store_folder
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
     from agents.zoo import add
 
     data, run, _ = perception_run
@@ -213,7 +213,7 @@ def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(perception_
     from acrg_bullet.data.features import FeatureStore, store_folder
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
     from agents.zoo import add
 
     data, run, _ = perception_run

@@ -31,7 +31,7 @@ the archive.
 Written into ``--out`` (default ``results/<preset>/``): ``compare.json`` (per method and bucket the
 mean and variance over repeats and the bootstrap interval, the episodes, repeats, preset, commit and
 the full config), ``compare.md`` (Tables I and II beside the paper's numbers, and the complexity table of
-:mod:`agents.evaluate.complexity`) and the figures
+:mod:`agents.evaluate.complexity_table`) and the figures
 ``learning_curves.png`` (every trained method's first repeat), ``buckets.png`` (SR and SPL by
 L_opt bucket), ``outcomes.png`` (how the episodes ended: success, near miss, a wrong Done with or
 without the target in view, the step limit; :mod:`acrg_bullet.task.outcomes`), ``trajectories.png``
@@ -54,7 +54,7 @@ from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
 from acrg_bullet.task.outcomes import RoomCaches, outcome_fractions
 from agents.config import CompareArgs, EvalArgs, TrainArgs
-from agents.evaluate.complexity import complexity_markdown, complexity_rows
+from agents.evaluate.complexity_table import complexity_markdown, complexity_rows
 from agents.evaluate.figures import outcome_figure, trajectory_figure
 from agents.evaluate.run import eval_agent, eval_key
 from agents.evaluate.tables import (
@@ -391,7 +391,7 @@ def attention_maps(args: CompareArgs, checkpoint: Path, records: Summary, path: 
 
     None (nothing drawn) for a network without a transformer decoder (ORG, bc, ACRG's attention variants).
     """
-    from agents.evaluate.attention import attention_figure, cross_attention_module, pick_attention_episodes
+    from agents.evaluate.attention_maps import attention_figure, cross_attention_module, pick_attention_episodes
     from agents.train.navigation_checkpoint import load_model
     from agents.train.rollout import LockstepEnvs
 

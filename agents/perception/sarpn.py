@@ -196,7 +196,7 @@ class SARPN(nn.Module):
         Args:
             x: [B, 3, 224, 224] normalised images.
             scales: decode only the coarsest that many depth scales (None: all five); feature
-                extraction stops at 56 x 56 (see agents/perception/features.py).
+                extraction stops at 56 x 56 (see agents/perception/extract.py).
 
         Returns:
             (depths, levels): depths as ``forward``; levels as ``ResNet.levels`` (layer3 is

@@ -1,7 +1,7 @@
 """A synthetic feature store, for tests and benchmarks: random backbone maps, real oracle rows, true depths.
 
-It has the layout and stamps that ``acrg-bench features`` writes (:func:`~.features.store_specs`,
-:func:`~.features.room_stamps`), with ``checkpoint`` stamped ``synthetic``: the detection rows come
+It has the layout and stamps that ``acrg-bench features`` writes (:func:`~.extract.store_specs`,
+:func:`~.extract.room_stamps`), with ``checkpoint`` stamped ``synthetic``: the detection rows come
 from the caches' ground-truth boxes (so a target is learnable), the appearance features and the
 backbone maps are seeded noise, and the per-row "predicted" depth is the ground truth. No CNN
 runs, so a store for the tiny preset takes seconds.
@@ -18,7 +18,7 @@ from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.features import FeatureWriter, store_folder
 from acrg_bullet.data.presets import get_preset
 from agents.perception.detect import DetectorInputs, OracleDetector, target_labels
-from agents.perception.features import room_stamps, store_specs
+from agents.perception.extract import room_stamps, store_specs
 
 
 def write_synthetic_store(data: str | Path, preset: str = "tiny", store: str = "oracle", seed: int = 0,

@@ -1,12 +1,7 @@
 """``acrg-bench pretrain``: SARPN depth and the backbone's presence head, trained on the train rooms' renders.
 
-One readable loop (CleanRL style) serves the three models of :class:`PerceptionNet`:
-
-* ``sarpn``: SARPN (Chen et al. 2019) on a ResNet encoder, with a 22-way presence head on the same
-  encoder's layer4 (issue 9: one run gives the depth network and the global features, and one
-  encoder pass per state serves both at feature time);
-* ``backbone``: the encoder and the presence head alone;
-* ``small``: the FastDepth-class depth baseline.
+One readable loop (CleanRL style) serves the three models of :class:`~.perception_net.PerceptionNet`
+(``sarpn``, ``backbone``, ``small``); :mod:`.scoring` measures them.
 
 Samples are the train rooms' cached states plus extra off-grid views (:mod:`.data`, :mod:`.views`),
 frames resized to 224 x 224. Loss: SARPN's multi-scale loss (:func:`~.sarpn.sarpn_loss`) plus
@@ -31,7 +26,6 @@ from pathlib import Path
 import numpy as np
 import torch
 import torch.nn.functional as F
-from torch import nn
 from tqdm import tqdm
 
 from acrg_bullet.data.presets import get_preset
@@ -39,19 +33,10 @@ from acrg_bullet.data.zoo import Zoo
 from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from agents.config import EXTRA_VIEWS, PRETRAIN_BUDGET, PretrainArgs
-from agents.perception.backbone import (
-    PresenceHead,
-    ResNet,
-    normalise01,
-    resnet18,
-    resnet34,
-    resnet50,
-)
-from agents.perception.centres import CentreHead, centre_loss, centre_targets, decode_centres
-from agents.perception.coco import detection_map
+from agents.perception.backbone import normalise01
+from agents.perception.centres import centre_loss, centre_targets
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
-from agents.perception.depth_baselines import MeanDepth, SmallDepthNet
-from agents.perception.depth_metrics import DepthMetrics
+from agents.perception.depth_baselines import MeanDepth
 from agents.perception.figures import depth_figure
 from agents.perception.perception_checkpoint import (
     load_checkpoint,
@@ -59,7 +44,9 @@ from agents.perception.perception_checkpoint import (
     load_start_weights,
     save_checkpoint,
 )
-from agents.perception.sarpn import SARPN, sarpn_loss
+from agents.perception.perception_net import PerceptionNet, to_input
+from agents.perception.sarpn import sarpn_loss
+from agents.perception.scoring import backbone_probes, evaluate, evaluate_mean, pooled_features, predict_states
 from agents.runtime.checkpoints import weights_hash
 from agents.runtime.device import pick_device
 from agents.runtime.folders import PERCEPTION, preset_root, run_folder
@@ -69,79 +56,6 @@ from agents.runtime.precision import autocast, bf16_used
 from agents.runtime.threads import set_threads
 
 log = logging.getLogger(__name__)
-Tensors = list[torch.Tensor]
-ENCODERS = {"resnet18": resnet18, "resnet34": resnet34, "resnet50": resnet50}
-MODELS = ("sarpn", "backbone", "small")
-
-
-# --- the network ---------------------------------------------------------------------------------
-class PerceptionNet(nn.Module):
-    """What ``pretrain`` trains: a depth model and/or a presence head on a ResNet encoder.
-
-    Args:
-        model: ``sarpn`` | ``backbone`` | ``small``.
-        encoder: ``resnet18`` | ``resnet34`` | ``resnet50`` (ignored by ``small``).
-        centres: with the object-centre head on layer4 (:class:`~.centres.CentreHead`).
-    """
-
-    ARCH_ADDED = {"centres": False}  # arch keys newer than the first checkpoints, as those were built
-
-    def __init__(self, model: str = "sarpn", encoder: str = "resnet18", centres: bool = False):
-        super().__init__()
-        if model not in MODELS:
-            raise ValueError(f"model {model!r}; expected one of {MODELS}")
-        if encoder not in ENCODERS:
-            raise ValueError(f"encoder {encoder!r}; expected one of {sorted(ENCODERS)}")
-        self.model, self.encoder_name = model, encoder
-        if centres and model == "small":
-            raise ValueError("the object-centre head needs a ResNet encoder; model 'small' has none")
-        self.arch = {"model": model, "encoder": encoder if model != "small" else None, "centres": centres}
-        self.depth: nn.Module | None = None
-        self.encoder: ResNet | None = None
-        self.presence: PresenceHead | None = None
-        self.centres: CentreHead | None = None
-        if model == "small":
-            self.depth = SmallDepthNet()
-            return
-        self.encoder = ENCODERS[encoder]()
-        self.presence = PresenceHead(self.encoder.fc.in_features)
-        if centres:
-            self.centres = CentreHead(self.encoder.fc.in_features)
-        if model == "sarpn":
-            self.depth = SARPN(self.encoder)
-
-    def forward(self, x: torch.Tensor, scales: int | None = None) -> tuple[Tensors | None, torch.Tensor | None,
-                                                                           Tensors | None]:
-        """Depths, presence logits and encoder levels of a normalised batch.
-
-        Args:
-            x: float [B,3,224,224], ImageNet-normalised.
-            scales: SARPN decodes only its coarsest that many depth scales (None: all five).
-
-        Returns:
-            ``(depths, presence, levels)``: the depth outputs ([B,1,h,w] metres, coarsest to finest;
-            None for ``backbone``), the presence logits [B,22] (None for ``small``) and the five
-            encoder levels (None for ``small``).
-        """
-        if self.model == "small":
-            return self.depth(x), None, None
-        if self.model == "sarpn":
-            depths, levels = self.depth.forward_with_levels(x, scales)
-        else:
-            depths, levels = None, self.encoder.levels(x)
-        return depths, self.presence(levels[-1]), levels
-
-
-def to_input(rgb: np.ndarray | torch.Tensor, device: torch.device) -> torch.Tensor:
-    """uint8 [B,S,S,3] frames -> float [B,3,S,S] in 0..1 on ``device``."""
-    t = torch.as_tensor(rgb, device=device)
-    return t.permute(0, 3, 1, 2).float() / 255
-
-
-def finest(depths: list[torch.Tensor], size: int) -> torch.Tensor:
-    """The finest depth output, resized (bilinear) to the frame size: float [B,size,size]."""
-    d = depths[-1].float()
-    return F.interpolate(d, size=(size, size), mode="bilinear", align_corners=False)[:, 0]
 
 
 # --- set-up helpers ------------------------------------------------------------------------------
@@ -179,106 +93,6 @@ def continued_from(args: PretrainArgs) -> dict | None:
                          "--depth-weights starts a fresh one")
     entry = Zoo().resolve(args.continue_from)
     return {"entry": entry.key, "sha256": entry.record["sha256"], "cumulative": dict(entry.record["cumulative"])}
-
-
-# --- evaluation ------------------------------------------------------------------------------------
-@torch.no_grad()
-def evaluate(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device,
-             bf16: str, batch: int = 32) -> dict[str, dict]:
-    """One pass of ``net`` over samples ``ks``, scoring each head it has.
-
-    Returns:
-        ``depth``: depth metrics at the frame size (:class:`DepthMetrics`), when ``net`` decodes depth;
-        ``centres``: COCO mAP of the object-centre head's own detections (:func:`~.centres.decode_centres`),
-        how well layer4 holds the boxes, when it has that head (``samples`` made with ``objects``).
-    """
-    if net.depth is None and net.centres is None:
-        return {}  # nothing to score: no pass
-    net.eval()
-    depth = DepthMetrics() if net.depth is not None else None
-    parts, truth = [], []
-    for a in range(0, len(ks), batch):
-        b = samples.get(ks[a:a + batch])
-        with autocast(device, bf16):
-            depths, _, levels = net(normalise01(to_input(b.rgb, device)))
-            heads = net.centres(levels[-1]) if net.centres is not None else None
-        if depth is not None:
-            depth.update(finest(depths, samples.size).cpu(), torch.from_numpy(b.depth))
-        if heads is not None:
-            parts.append([x.cpu().numpy() for x in decode_centres(*heads)])
-            truth += b.objects
-    net.train()
-    result = {}
-    if depth is not None:
-        result["depth"] = depth.compute()
-    if parts:
-        result["centres"] = detection_map(truth, *(np.concatenate(p) for p in zip(*parts)))
-    return result
-
-
-@torch.no_grad()
-def predict_states(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device,
-                   bf16: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(rgb, ground-truth depth, predicted depth at the frame size) of samples ``ks``, for figures."""
-    net.eval()
-    b = samples.get(ks)
-    with autocast(device, bf16):
-        depths, _, _ = net(normalise01(to_input(b.rgb, device)))
-    net.train()
-    return b.rgb, b.depth, finest(depths, samples.size).cpu().numpy()
-
-
-@torch.no_grad()
-def evaluate_mean(mean: MeanDepth, samples: PerceptionSamples, ks: np.ndarray, batch: int = 64) -> dict[str, float]:
-    m = DepthMetrics()
-    for a in range(0, len(ks), batch):
-        b = samples.get(ks[a:a + batch])
-        m.update(mean.predict(len(b.depth))[:, 0], torch.from_numpy(b.depth))
-    return m.compute()
-
-
-@torch.no_grad()
-def pooled_features(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device,
-                    bf16: str, batch: int = 32) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(pooled layer4 [n,C], presence probabilities [n,22], presence labels [n,22]) of samples ``ks``."""
-    net.eval()
-    feats, probs, labels = [], [], []
-    for a in range(0, len(ks), batch):
-        b = samples.get(ks[a:a + batch])
-        with autocast(device, bf16):
-            _, logits, levels = net(normalise01(to_input(b.rgb, device)))
-        feats.append(levels[-1].float().mean((2, 3)).cpu().numpy())
-        probs.append(torch.sigmoid(logits.float()).cpu().numpy())
-        labels.append(b.presence)
-    net.train()
-    return np.concatenate(feats), np.concatenate(probs), np.concatenate(labels)
-
-
-def backbone_probes(net: PerceptionNet, train: PerceptionSamples, test: PerceptionSamples, ks_train: np.ndarray,
-                    ks_test: np.ndarray, device: torch.device, bf16: str) -> dict[str, float]:
-    """The backbone's probes on test rooms: the presence head's multi-label mAP, and linear probes.
-
-    The linear probes are one logistic regression per category on the pooled layer4 feature,
-    fitted on train-room states and scored on test-room states: does the frame show the
-    category (the target-visible bit of a navigation step)? Balanced accuracy, averaged over the
-    categories with both labels in both sets. scikit-learn supplies the average precision and the
-    logistic regression (well-kept reference implementations).
-    """
-    from sklearn.linear_model import LogisticRegression
-    from sklearn.metrics import average_precision_score, balanced_accuracy_score
-
-    f_tr, _, y_tr = pooled_features(net, train, ks_train, device, bf16)
-    f_te, p_te, y_te = pooled_features(net, test, ks_test, device, bf16)
-    aps, accs = [], []
-    mu, sd = f_tr.mean(0), f_tr.std(0) + 1e-6
-    for c in range(y_te.shape[1]):
-        if 0 < y_te[:, c].sum() < len(y_te):
-            aps.append(average_precision_score(y_te[:, c], p_te[:, c]))
-        if 0 < y_tr[:, c].sum() < len(y_tr) and 0 < y_te[:, c].sum() < len(y_te):
-            clf = LogisticRegression(max_iter=500, C=1.0).fit((f_tr - mu) / sd, y_tr[:, c])
-            accs.append(balanced_accuracy_score(y_te[:, c], clf.predict((f_te - mu) / sd)))
-    return {"presence_map": float(np.mean(aps)) if aps else float("nan"), "presence_categories": len(aps),
-            "probe_balanced_accuracy": float(np.mean(accs)) if accs else float("nan"), "probe_categories": len(accs)}
 
 
 # --- the loop ----------------------------------------------------------------------------------------
@@ -438,19 +252,3 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
     test.close()
     (out / "metrics.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
-
-
-def format_table(results: dict[str, dict]) -> str:
-    """The depth metric table of some runs (``metrics.json`` dicts by model name), as Markdown."""
-    cols = ("AbsRel", "RMSE", "log10", "delta1", "delta2", "delta3", "edge_f1")
-    lines = ["| model | " + " | ".join(cols) + " |", "|---|" + "---:|" * len(cols)]
-    rows = []
-    for name, r in results.items():
-        if "depth" in r:
-            rows.append((name, r["depth"]))
-    means = [r["mean_depth_baseline"] for r in results.values() if "mean_depth_baseline" in r]
-    if means:
-        rows.append(("mean depth", means[0]))
-    for name, m in rows:
-        lines.append(f"| {name} | " + " | ".join(f"{m.get(c, float('nan')):.3f}" for c in cols) + " |")
-    return "\n".join(lines)

@@ -53,7 +53,7 @@ from agents.perception.detect import (
 from agents.perception.detr_train import load_detector
 from agents.perception.learned import DETRDetector
 from agents.perception.perception_checkpoint import load_checkpoint, load_encoder_weights
-from agents.perception.train import PerceptionNet, to_input
+from agents.perception.perception_net import PerceptionNet, to_input
 from agents.runtime.checkpoints import weights_hash
 from agents.runtime.device import pick_device
 from agents.runtime.precision import autocast, bf16_used

@@ -1,0 +1,95 @@
+"""The network ``pretrain`` trains and ``features`` runs: a depth model and/or a presence head on a ResNet encoder.
+
+* ``sarpn``: SARPN (Chen et al. 2019) on a ResNet encoder, with a 22-way presence head on the same
+  encoder's layer4 (issue 9: one run gives the depth network and the global features, and one
+  encoder pass per state serves both at feature time);
+* ``backbone``: the encoder and the presence head alone;
+* ``small``: the FastDepth-class depth baseline.
+
+With ``centres``, the object-centre head (:mod:`.centres`) reads layer4 too.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from agents.perception.backbone import PresenceHead, ResNet, resnet18, resnet34, resnet50
+from agents.perception.centres import CentreHead
+from agents.perception.depth_baselines import SmallDepthNet
+from agents.perception.sarpn import SARPN
+
+Tensors = list[torch.Tensor]
+ENCODERS = {"resnet18": resnet18, "resnet34": resnet34, "resnet50": resnet50}
+MODELS = ("sarpn", "backbone", "small")
+
+
+class PerceptionNet(nn.Module):
+    """What ``pretrain`` trains: a depth model and/or a presence head on a ResNet encoder.
+
+    Args:
+        model: ``sarpn`` | ``backbone`` | ``small``.
+        encoder: ``resnet18`` | ``resnet34`` | ``resnet50`` (ignored by ``small``).
+        centres: with the object-centre head on layer4 (:class:`~.centres.CentreHead`).
+    """
+
+    ARCH_ADDED = {"centres": False}  # arch keys newer than the first checkpoints, as those were built
+
+    def __init__(self, model: str = "sarpn", encoder: str = "resnet18", centres: bool = False):
+        super().__init__()
+        if model not in MODELS:
+            raise ValueError(f"model {model!r}; expected one of {MODELS}")
+        if encoder not in ENCODERS:
+            raise ValueError(f"encoder {encoder!r}; expected one of {sorted(ENCODERS)}")
+        self.model, self.encoder_name = model, encoder
+        if centres and model == "small":
+            raise ValueError("the object-centre head needs a ResNet encoder; model 'small' has none")
+        self.arch = {"model": model, "encoder": encoder if model != "small" else None, "centres": centres}
+        self.depth: nn.Module | None = None
+        self.encoder: ResNet | None = None
+        self.presence: PresenceHead | None = None
+        self.centres: CentreHead | None = None
+        if model == "small":
+            self.depth = SmallDepthNet()
+            return
+        self.encoder = ENCODERS[encoder]()
+        self.presence = PresenceHead(self.encoder.fc.in_features)
+        if centres:
+            self.centres = CentreHead(self.encoder.fc.in_features)
+        if model == "sarpn":
+            self.depth = SARPN(self.encoder)
+
+    def forward(self, x: torch.Tensor, scales: int | None = None) -> tuple[Tensors | None, torch.Tensor | None,
+                                                                           Tensors | None]:
+        """Depths, presence logits and encoder levels of a normalised batch.
+
+        Args:
+            x: float [B,3,224,224], ImageNet-normalised.
+            scales: SARPN decodes only its coarsest that many depth scales (None: all five).
+
+        Returns:
+            ``(depths, presence, levels)``: the depth outputs ([B,1,h,w] metres, coarsest to finest;
+            None for ``backbone``), the presence logits [B,22] (None for ``small``) and the five
+            encoder levels (None for ``small``).
+        """
+        if self.model == "small":
+            return self.depth(x), None, None
+        if self.model == "sarpn":
+            depths, levels = self.depth.forward_with_levels(x, scales)
+        else:
+            depths, levels = None, self.encoder.levels(x)
+        return depths, self.presence(levels[-1]), levels
+
+
+def to_input(rgb: np.ndarray | torch.Tensor, device: torch.device) -> torch.Tensor:
+    """uint8 [B,S,S,3] frames -> float [B,3,S,S] in 0..1 on ``device``."""
+    t = torch.as_tensor(rgb, device=device)
+    return t.permute(0, 3, 1, 2).float() / 255
+
+
+def finest(depths: list[torch.Tensor], size: int) -> torch.Tensor:
+    """The finest depth output, resized (bilinear) to the frame size: float [B,size,size]."""
+    d = depths[-1].float()
+    return F.interpolate(d, size=(size, size), mode="bilinear", align_corners=False)[:, 0]
