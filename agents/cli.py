@@ -129,7 +129,7 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
 
 
 def _cmd_pretrain_detector(args: argparse.Namespace) -> int:
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
 
     result = train_detector(from_namespace(DetectorArgs, args))
     test = result["test"]

@@ -72,7 +72,7 @@ def test_the_shared_sarpn_run_gives_the_pinned_weights(perception_run):
 
 
 def test_a_tiny_detector_training_gives_the_pinned_weights(tiny_store, tmp_path):
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
     from tests.test_detr import _detector_args
 
     train_detector(_detector_args(tiny_store, tmp_path / "detr", dn_groups=3), progress=False)

@@ -13,9 +13,9 @@ from agents.config import DetectorArgs
 from agents.perception.detect import DETR_BOX, DETR_LABEL, DETR_SCORE, NO_OBJECT, ORG_SCORE, DetectorInputs
 from agents.perception.detr.box_ops import box_cxcywh_to_xyxy, box_xyxy_to_cxcywh, generalized_box_iou
 from agents.perception.detr.criterion import SetCriterion
+from agents.perception.detr.detector import DETRDetector
 from agents.perception.detr.matcher import HungarianMatcher
 from agents.perception.detr.model import DETRHead
-from agents.perception.learned import DETRDetector
 
 
 def small_head(**kw) -> DETRHead:
@@ -107,7 +107,7 @@ def test_detr_rows_are_in_the_oracles_format():
 
 def test_coco_map_of_the_ground_truth_is_one(tiny_store):
     from acrg_bullet.data.presets import get_preset
-    from agents.perception.detr_train import DetectionSamples, coco_map
+    from agents.perception.detr.training import DetectionSamples, coco_map
 
     samples = DetectionSamples(get_preset("tiny"), tiny_store / "tiny", "val", "oracle")
     ks = np.arange(min(len(samples), 40))
@@ -142,7 +142,7 @@ def _detector_args(data, out, **kw) -> DetectorArgs:
 
 @pytest.mark.parametrize("dn_groups", [0, 3])  # 3: DN-DETR's denoising queries, drawn from torch's RNG
 def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_path, dn_groups):
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
     from agents.perception.perception_checkpoint import load_checkpoint
 
     result = train_detector(_detector_args(tiny_store, tmp_path / "a", dn_groups=dn_groups), progress=False)
@@ -160,7 +160,7 @@ def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_pa
 
 
 def test_a_checkpoint_older_than_the_denoising_key_resumes_and_loads(tiny_store, tmp_path):
-    from agents.perception.detr_train import load_detector, train_detector
+    from agents.perception.detr.training import load_detector, train_detector
     from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 
     args = _detector_args(tiny_store, tmp_path / "old")
@@ -183,7 +183,7 @@ def test_a_checkpoint_older_than_the_denoising_key_resumes_and_loads(tiny_store,
 
 
 def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store, tmp_path, monkeypatch):
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
     from agents.runtime.nan_guard import NonFiniteLoss
 
     real = SetCriterion.__call__
@@ -203,7 +203,7 @@ def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store,
 def test_a_detector_on_layer3_maps(tiny_data, tmp_path):
     import shutil
 
-    from agents.perception.detr_train import load_detector, train_detector
+    from agents.perception.detr.training import load_detector, train_detector
     from agents.perception.synthetic import write_synthetic_store
 
     data = tmp_path / "data"
@@ -229,7 +229,7 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
     from acrg_bullet.data.features import FeatureStore, features_root
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
     from agents.perception.extract import extract
     from agents.perception.perception_checkpoint import save_checkpoint
     from agents.perception.perception_net import PerceptionNet

@@ -50,8 +50,8 @@ from agents.perception.detect import (
     OracleDetector,
     target_labels,
 )
-from agents.perception.detr_train import load_detector
-from agents.perception.learned import DETRDetector
+from agents.perception.detr.detector import DETRDetector
+from agents.perception.detr.training import load_detector
 from agents.perception.perception_checkpoint import load_checkpoint, load_encoder_weights
 from agents.perception.perception_net import PerceptionNet, to_input
 from agents.runtime.checkpoints import weights_hash

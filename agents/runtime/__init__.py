@@ -1,4 +1,4 @@
-"""What every trainer runs on, learned nothing: one module per concept.
+"""What every trainer runs on, none of it learned: one module per concept.
 
 ``device`` (``--device auto|cpu|cuda``), ``precision`` (the bf16 autocast choice), ``threads``
 (torch's CPU threads), ``nan_guard`` (:class:`~.nan_guard.NonFiniteLoss`), ``logs`` (TensorBoard

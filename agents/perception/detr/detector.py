@@ -1,6 +1,6 @@
 """The learned detector behind the :class:`~agents.perception.detect.Detector` interface (``--detector detr``).
 
-Per state, the :class:`~agents.perception.detr.model.DETRHead` reads the backbone map it was trained on
+Per state, the :class:`~.model.DETRHead` reads the backbone map it was trained on
 (layer4, or layer3: :func:`map_of`) and
 gives ``Q`` = 100 queries, each a 256-d decoder embedding, a box and class probabilities. DETR's
 post-processing: a query's confidence is its best real class's probability, its label that class
@@ -18,7 +18,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from .detect import (
+from agents.perception.detect import (
     BOX_FRAME,
     DETR_BOX,
     DETR_FEATURE,
@@ -37,8 +37,9 @@ from .detect import (
     box_depths,
     pool_boxes,
 )
-from .detr.box_ops import box_cxcywh_to_xyxy
-from .detr.model import DETRHead
+
+from .box_ops import box_cxcywh_to_xyxy
+from .model import DETRHead
 
 LEARNED_VERSION = 1  # in the settings: bump when the rows change for the same weights
 MAPS = {"layer4": ("resnet", 512), "layer3": ("layer3", 256)}  # a detector's input: the store's array, channels

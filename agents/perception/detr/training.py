@@ -44,8 +44,8 @@ from agents.perception.detect import (
 from agents.perception.detr.box_ops import box_xyxy_to_cxcywh
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.denoising import make_denoising_queries
+from agents.perception.detr.detector import map_spec, postprocess
 from agents.perception.detr.model import DETRHead
-from agents.perception.learned import map_spec, postprocess
 from agents.perception.perception_checkpoint import load_checkpoint, save_checkpoint
 from agents.runtime.checkpoints import weights_hash
 from agents.runtime.device import pick_device
