@@ -423,7 +423,7 @@ def test_a_run_on_another_feature_store_gets_its_own_folder(tmp_path):
 def test_dagger_done_weight_scales_the_done_labels_only():
     import torch.nn.functional as F
 
-    from agents.train.imitation import done_weighted
+    from agents.train.dagger import done_weighted
 
     assert done_weighted(1.0, torch.device("cpu")) is None  # the plain cross-entropy, as before the option
     w = done_weighted(4.0, torch.device("cpu"))
@@ -437,7 +437,7 @@ def test_dagger_done_weight_scales_the_done_labels_only():
 
 
 def test_dagger_min_updates_adds_whole_epochs_to_small_rounds(tiny_store, tmp_path):
-    from agents.train.imitation import dagger_epochs
+    from agents.train.dagger import dagger_epochs
 
     lengths = np.array([8, 8, 8, 8, 8, 8, 8, 8])  # 64 steps: 2 batches of 32 steps an epoch
     at = lambda **kw: dagger_epochs(lengths, TrainArgs(imitation_batch=32, dagger_epochs=1, **kw))  # noqa: E731
@@ -555,7 +555,7 @@ def test_list_options_take_spaces_or_commas():
 
 
 def test_dagger_gives_the_pretrained_parameters_their_own_rate():
-    from agents.train.imitation import dagger_optimizer
+    from agents.train.dagger import dagger_optimizer
 
     model = build("vtnet")
     pre = {n for n, _ in model.named_parameters() if n.startswith("visual.transformer.")}

@@ -6,7 +6,8 @@ Reads top to bottom (:func:`train`):
    variant (the registry lists the valid ones), open the train and val envs on the feature store
    (a missing or stale store names the command that builds it);
 2. resume from ``last.pt`` if asked (refused for another method, variant, preset or feature store);
-3. imitation (:mod:`agents.train.imitation`): attention pretraining for VTNet and ACRG, DAgger for
+3. imitation: attention pretraining (:mod:`agents.train.attention_pretraining`) for VTNet and ACRG, DAgger
+   (:mod:`agents.train.dagger`) for
    ``bc``, none for ORG (``--imitation`` overrides; ``attention+dagger`` runs both, DAgger of the
    whole agent as a warm start for A3C), checkpointed every epoch or round;
 4. A3C (:mod:`agents.train.a3c`, or :mod:`agents.train.ray_a3c` with ``--backend ray``), after a
@@ -54,7 +55,8 @@ from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss
 from agents.runtime.threads import set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
-from agents.train.imitation import ImitationSamples, dagger, pretrain_attention
+from agents.train.attention_pretraining import ImitationSamples, pretrain_attention
+from agents.train.dagger import dagger
 from agents.train.navigation_checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
 from agents.train.rollout import LockstepEnvs, RolloutStats
 
