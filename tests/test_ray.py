@@ -183,6 +183,20 @@ def test_ray_a3c_with_one_actor_is_the_local_run(tiny_store, tmp_path):
     assert ",staleness," in log  # measured and logged (0 with one actor)
 
 
+def _kill_after_first(rollouts, killed: list[int]):
+    """The rollouts' stats, one actor killed mid-rollout after the first update; returns the driver's report."""
+    while True:
+        try:
+            stats = next(rollouts)
+        except StopIteration as done:
+            return done.value
+        yield stats
+        if not killed:
+            pid = _actor_pids()[0]
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
+
+
 @pytest.mark.slow
 @needs_ray
 def test_ray_a3c_survives_a_killed_actor_and_resumes(tiny_store, tmp_path, monkeypatch):
@@ -193,14 +207,8 @@ def test_ray_a3c_survives_a_killed_actor_and_resumes(tiny_store, tmp_path, monke
     killed: list[int] = []
     real = ray_a3c.run_a3c_ray
 
-    def chaos(args, shared, optimizer, first, rollouts, on_result, **kw):
-        def on_result_then_kill(stats):
-            on_result(stats)
-            if not killed:  # after the first update, kill one actor mid-rollout
-                pid = _actor_pids()[0]
-                os.kill(pid, signal.SIGKILL)
-                killed.append(pid)
-        report = real(args, shared, optimizer, first, rollouts, on_result_then_kill, **kw)
+    def chaos(args, shared, optimizer, first, rollouts, **kw):
+        report = yield from _kill_after_first(real(args, shared, optimizer, first, rollouts, **kw), killed)
         assert report.restarts == 1
         return report
 

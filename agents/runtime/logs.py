@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import csv
 import logging
-from collections.abc import Callable
 from pathlib import Path
 
 log = logging.getLogger(__name__)
@@ -18,19 +17,14 @@ class RunLog:
 
     Args:
         folder: the run folder (``log.csv`` and ``tb/`` go there).
-        clock: the run's wall seconds (over resumes); every row then also records them as ``wall``, the
-            x axis of the learning curves against time. None: no ``wall`` column.
     """
 
-    def __init__(self, folder: Path, clock: Callable[[], float] | None = None):
+    def __init__(self, folder: Path):
         self.csv = folder / "log.csv"
-        self.clock = clock
         self.tb = _tensorboard(folder / "tb")
 
     def row(self, group: str, step: int, values: dict[str, object]) -> None:
         """Append ``values`` at ``step`` of ``group``: every value to the CSV, the numbers to TensorBoard."""
-        if self.clock is not None:
-            values = {**values, "wall": self.clock()}
         new = not self.csv.exists()
         with self.csv.open("a", newline="") as f:
             w = csv.writer(f)

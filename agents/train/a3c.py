@@ -23,7 +23,7 @@
   chunk's activations (ACRG: about 8 MB per frame) rather than its 8 x 50 frames'.
 
 :class:`A3CWorker` implements the :class:`~agents.train.rollout.Worker` interface; :func:`run_a3c`
-is the local backend (in-process or Hogwild) and reports every rollout's stats to a callback.
+is the local backend (in-process or Hogwild), a generator of every rollout's stats.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ import logging
 import queue
 import time
 import traceback
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from contextlib import contextmanager
 
 import numpy as np
@@ -271,35 +271,35 @@ _MALLOC_TRIM = None  # glibc's malloc_trim, looked up once (False where there is
 
 
 # --- the local backend --------------------------------------------------------------------------------
-OnResult = Callable[[RolloutStats], None]
 WorkerFactory = Callable[[TrainArgs], A3CWorker]
 
 
 def run_a3c(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first_rollout: int, rollouts: int,
-            on_result: OnResult, make_worker: WorkerFactory = A3CWorker) -> None:
-    """Run rollouts ``first_rollout .. rollouts - 1`` on ``args.workers`` workers, ``on_result`` after each.
+            make_worker: WorkerFactory = A3CWorker) -> Iterator[RolloutStats]:
+    """Run rollouts ``first_rollout .. rollouts - 1`` on ``args.workers`` workers; yield each one's stats.
 
-    One worker runs here, in order (deterministic); several are Hogwild processes that claim
-    rollout numbers from a shared counter, and the callback runs here as their stats arrive.
-    ``on_result`` may raise (e.g. a non-finite loss): the workers are then stopped and it propagates.
-    ``make_worker`` builds each worker (a picklable class or function; the bench passes its naive layout).
+    One worker runs here, in order (deterministic): its gradients are applied before its stats are
+    yielded. Several are Hogwild processes that claim rollout numbers from a shared counter; their
+    stats are yielded here as they arrive. Closing the generator (the trainer stops: time limit, a
+    non-finite loss) stops the workers. ``make_worker`` builds each worker (a picklable class or
+    function; the bench passes its naive layout).
     """
-    if args.workers <= 1:
-        worker = make_worker(args)
-        try:
-            for index in range(first_rollout, rollouts):
-                result = worker.run_rollout(shared.state_dict(), index)
-                if result.gradients is not None:
-                    apply_gradients(optimizer, result.gradients)
-                on_result(result.stats)
-        finally:
-            worker.close()
+    if args.workers > 1:
+        yield from _run_hogwild(args, shared, optimizer, first_rollout, rollouts, make_worker)
         return
-    _run_hogwild(args, shared, optimizer, first_rollout, rollouts, on_result, make_worker)
+    worker = make_worker(args)
+    try:
+        for index in range(first_rollout, rollouts):
+            result = worker.run_rollout(shared.state_dict(), index)
+            if result.gradients is not None:
+                apply_gradients(optimizer, result.gradients)
+            yield result.stats
+    finally:
+        worker.close()
 
 
 def _run_hogwild(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first_rollout: int, rollouts: int,
-                 on_result: OnResult, make_worker: WorkerFactory) -> None:
+                 make_worker: WorkerFactory) -> Iterator[RolloutStats]:
     ctx = mp.get_context("spawn")  # fork after OpenMP has run can hang the children
     shared.share_memory()
     optimizer.share_memory()
@@ -326,7 +326,7 @@ def _run_hogwild(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, firs
             elif isinstance(item, str):
                 raise RuntimeError(f"an A3C worker failed:\n{item}")
             else:
-                on_result(item)
+                yield item
     finally:
         _stop(procs, stop, results)
 

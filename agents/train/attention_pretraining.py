@@ -19,8 +19,7 @@ rate. It resumes from a per-epoch ``state`` dict (optimiser, scheduler, head, to
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Iterator
 
 import numpy as np
 import torch
@@ -32,11 +31,10 @@ from acrg_bullet.config import TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.agent import obs_to_tensors
 from agents.methods.policy import N_ACTIONS
-from agents.train.imitation import imitation_update
+from agents.train.imitation import ImitationRecord, imitation_update
 from agents.train.rollout import LockstepEnvs, rollout_seed
 
 Tensor = torch.Tensor
-OnEpoch = Callable[[int, dict[str, float], dict[str, Any]], None]
 IMITATION_STREAM = 10  # rollout_seed streams 10 and 11 (DAgger draws on 11-13)
 
 
@@ -100,8 +98,11 @@ def trained_names(model: nn.Module, touched: dict[str, bool]) -> set[str]:
 
 def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainArgs, device: torch.device, *,
                        skip_graph_epochs: int = 0, val: ImitationSamples | None = None, state: dict | None = None,
-                       on_epoch: OnEpoch | None = None, progress: bool = False) -> set[str]:
-    """Supervised pretraining of ``model.visual`` on the expert first actions; returns the trained names.
+                       progress: bool = False) -> Iterator[ImitationRecord]:
+    """Supervised pretraining of ``model.visual`` on the expert first actions, one record per epoch.
+
+    A generator: each epoch ends in an :class:`~agents.train.imitation.ImitationRecord` (its metrics, the
+    resume state, the names trained so far); the caller logs and checkpoints it, and stops by closing it.
 
     Args:
         model: a NavigationModel (its ``visual`` is trained, its policy is not).
@@ -113,7 +114,6 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
             whole visual part, as VTNet's has no graph).
         val: val rooms' samples: accuracy on a fixed subset (up to 512) after each epoch.
         state: a previous call's per-epoch state (resume).
-        on_epoch: ``(epoch, metrics, state)`` after each epoch, to log and checkpoint.
         progress: a progress bar per epoch (samples, running loss and accuracy).
     """
     head = nn.Linear(model.visual.output_dim, N_ACTIONS).to(device)
@@ -157,10 +157,9 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
                    "graph": float(not skip_graph)}
         if val_idx is not None:
             metrics["val_accuracy"] = _accuracy(model, head, val, val_idx, args.imitation_batch, device, skip_graph)
-        if on_epoch is not None:
-            on_epoch(epoch + 1, metrics, {"epoch": epoch + 1, "head": head.state_dict(), "optimizer": opt.state_dict(),
-                                          "scheduler": sched.state_dict(), "touched": touched})
-    return trained_names(model, touched)
+        yield ImitationRecord(epoch + 1, metrics, {"epoch": epoch + 1, "head": head.state_dict(),
+                                                   "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+                                                   "touched": touched}, trained_names(model, touched))
 
 
 @torch.no_grad()

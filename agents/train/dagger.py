@@ -11,8 +11,7 @@ aggregated data, touched parameters).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
-from typing import Any
+from collections.abc import Iterator
 
 import numpy as np
 import torch
@@ -24,7 +23,7 @@ from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.policy import N_ACTIONS
 from agents.train.encodings import EncodingCache
-from agents.train.imitation import imitation_update
+from agents.train.imitation import ImitationRecord, imitation_update
 from agents.train.rollout import (
     LockstepEnvs,
     collect,
@@ -36,7 +35,6 @@ from agents.train.rollout import (
 )
 
 Tensor = torch.Tensor
-OnRound = Callable[[int, dict[str, float], dict[str, Any]], None]
 DAGGER_STREAM = 11  # rollout_seed streams 11-13 (attention pretraining draws on 10 and 11)
 
 
@@ -152,13 +150,14 @@ def dagger_optimizer(model: nn.Module, args: TrainArgs, pretrained: set[str] = f
 
 
 def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.device, *,
-           pretrained: set[str] = frozenset(), state: dict | None = None, on_round: OnRound | None = None,
-           progress: bool = False) -> set[str]:
-    """Behaviour cloning with DAgger relabelling from the path tables (see the module doc).
+           pretrained: set[str] = frozenset(), state: dict | None = None, progress: bool = False
+           ) -> Iterator[ImitationRecord]:
+    """Behaviour cloning with DAgger relabelling from the path tables (see the module doc), one record per round.
 
-    Returns the names of the parameters it trained (all but the critic's): as after attention
-    pretraining, A3C then gives them the smaller ``lr_pretrained`` (measured on mini: at 1e-4
-    throughout, A3C took ORG's greedy val success from 0.11 to 0.04-0.08 within 2,400 episodes).
+    A generator: each round ends in an :class:`~agents.train.imitation.ImitationRecord` whose ``trained``
+    names the parameters trained so far (all but the critic's): as after attention pretraining, A3C then
+    gives them the smaller ``lr_pretrained`` (measured on mini: at 1e-4 throughout, A3C took ORG's greedy
+    val success from 0.11 to 0.04-0.08 within 2,400 episodes). The caller stops it by closing it.
 
     Args:
         model: any network with ``forward`` and ``forward_sequence`` (trained whole).
@@ -167,7 +166,6 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
         device: where it runs.
         pretrained: full names of the parameters attention pretraining trained (``dagger_lr_pretrained``).
         state: a previous call's per-round state (resume): optimiser, scheduler, aggregated data.
-        on_round: ``(round, metrics, state)`` after each round.
         progress: progress bars per round (episodes collected, then the aggregate's steps trained on).
     """
     if state and "pretrained" in state:  # a resumed run: the names as DAgger started (the run's grow per round)
@@ -219,11 +217,10 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                        "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}
             if encodings is not None:
                 metrics["encoded_states"] = encodings.computed
-            if on_round is not None:
-                on_round(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(),
-                                          "scheduler": sched.state_dict(), "data": data, "touched": touched,
-                                          "pretrained": sorted(pretrained)})
-    return {n for n, hit in touched.items() if hit}
+            yield ImitationRecord(r + 1, metrics, {"round": r + 1, "optimizer": opt.state_dict(),
+                                                   "scheduler": sched.state_dict(), "data": data, "touched": touched,
+                                                   "pretrained": sorted(pretrained)},
+                                  {n for n, hit in touched.items() if hit})
 
 
 def dagger_collect(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, r: int, beta: float,

@@ -1,10 +1,14 @@
-"""The imitation update that attention pretraining and DAgger share, and the parameters it reached.
+"""What attention pretraining and DAgger share: the update, the parameters it reached, the record of an epoch.
 
 Both note which parameters got a non-zero gradient at some step (``touched``): A3C then gives those
-the smaller ``lr_pretrained``.
+the smaller ``lr_pretrained``. Both are generators that yield an :class:`ImitationRecord` after each
+epoch (attention) or round (DAgger); the trainer logs and checkpoints it, and stops by no longer asking.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
 
 import torch
 from torch import nn
@@ -12,6 +16,23 @@ from torch import nn
 from agents.runtime.nan_guard import check_finite
 
 Tensor = torch.Tensor
+
+
+@dataclass
+class ImitationRecord:
+    """One finished epoch (attention pretraining) or round (DAgger).
+
+    Attributes:
+        index: the epoch's or round's number, from 1.
+        metrics: what the log's ``imitation-<stage>`` row holds.
+        state: the stage's resume state after it (optimiser, scheduler, ``touched``, ...), for ``last.pt``.
+        trained: full names of the parameters the stage has trained so far.
+    """
+
+    index: int
+    metrics: dict[str, float]
+    state: dict[str, Any]
+    trained: set[str]
 
 
 def mark_touched(module: nn.Module, touched: dict[str, bool]) -> None:

@@ -28,7 +28,7 @@ import logging
 import time
 import warnings
 from collections import deque
-from collections.abc import Mapping
+from collections.abc import Generator, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,7 +38,7 @@ from torch import nn
 from acrg_bullet.data.parallel import ray_session
 from agents.config import TrainArgs
 from agents.runtime.threads import set_threads
-from agents.train.a3c import A3CWorker, OnResult, SharedAdam, WorkerFactory, apply_gradients
+from agents.train.a3c import A3CWorker, SharedAdam, WorkerFactory, apply_gradients
 from agents.train.rollout import RolloutResult, RolloutStats
 
 log = logging.getLogger(__name__)
@@ -88,11 +88,12 @@ class RayReport:
 
 
 def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first_rollout: int, rollouts: int,
-                on_result: OnResult, make_worker: WorkerFactory = A3CWorker) -> RayReport:
-    """Run rollouts ``first_rollout .. rollouts - 1`` on ``args.workers`` Ray actors; ``on_result`` after each.
+                make_worker: WorkerFactory = A3CWorker) -> Generator[RolloutStats, None, RayReport]:
+    """Run rollouts ``first_rollout .. rollouts - 1`` on ``args.workers`` Ray actors; yield each one's stats.
 
-    ``on_result`` may raise (a non-finite loss, the time limit): the actors are killed and it propagates.
-    Returns the driver's :class:`RayReport`.
+    As :func:`~agents.train.a3c.run_a3c`: a rollout's gradients are applied before its stats are yielded,
+    and closing the generator (time limit, a non-finite loss) kills the actors. It returns (as its
+    ``StopIteration`` value) the driver's :class:`RayReport`, which it also logs.
     """
     bound = args.ray_max_staleness or 2 * args.workers
     report = RayReport()
@@ -153,7 +154,7 @@ def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first
                     report.updates += 1
                     report.max_staleness = max(report.max_staleness, staleness)
                 result.stats.staleness = staleness
-                on_result(result.stats)
+                yield result.stats
                 if result.stats.nonfinite:
                     break
                 submit(slot)

@@ -6,18 +6,21 @@ Reads top to bottom (:func:`train`):
    variant (the registry lists the valid ones), open the train and val envs on the feature store
    (a missing or stale store names the command that builds it);
 2. resume from ``last.pt`` if asked (refused for another method, variant, preset or feature store);
-3. imitation: attention pretraining (:mod:`agents.train.attention_pretraining`) for VTNet and ACRG, DAgger
-   (:mod:`agents.train.dagger`) for
-   ``bc``, none for ORG (``--imitation`` overrides; ``attention+dagger`` runs both, DAgger of the
-   whole agent as a warm start for A3C), checkpointed every epoch or round;
+3. imitation: attention pretraining (:mod:`agents.train.attention_pretraining`) for VTNet and ACRG,
+   DAgger (:mod:`agents.train.dagger`) for ``bc``, none for ORG (``--imitation`` overrides;
+   ``attention+dagger`` runs both, DAgger of the whole agent as a warm start for A3C); each stage
+   yields a record per epoch or round, which the loop logs and checkpoints;
 4. A3C (:mod:`agents.train.a3c`, or :mod:`agents.train.ray_a3c` with ``--backend ray``), after a
    validation of the starting weights: the pretrained parameters at ``lr_pretrained``, the new ones
-   at ``lr``; every ``log_every`` episodes a
-   TensorBoard / CSV row, every ``val_every`` a validation on the val episodes (argmax actions)
-   that keeps ``best.pt`` by val success, every ``checkpoint_every`` an atomic ``last.pt`` (model,
-   optimiser, counters, RNG states); ``--time-limit`` ends it after the rollout that crosses the
-   run's wall-clock budget;
+   at ``lr``; the backend yields a record per rollout, and the loop writes every ``log_every``
+   episodes a TensorBoard / CSV row, every ``val_every`` a validation on the val episodes (argmax
+   actions) that keeps ``best.pt`` by val success, every ``checkpoint_every`` an atomic ``last.pt``
+   (model, optimiser, counters, RNG states); ``--time-limit`` ends a stage after the epoch, round
+   or rollout that crosses the run's wall-clock budget;
 5. ``result.json``: counters, time, frames per second, the best validation.
+
+The loop asks the stages for their records and stops by no longer asking (closing the generator stops
+the A3C workers): no callbacks, no control flow by exception.
 
 Determinism: with one worker, a seed gives the same run on CPU and a resume continues it exactly
 (every rollout is seeded by its number, see :mod:`agents.train.rollout`). With several Hogwild
@@ -32,6 +35,8 @@ import json
 import logging
 import math
 import time
+from collections.abc import Iterator
+from contextlib import closing
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -52,23 +57,16 @@ from agents.methods.registry import ATTENTION_METHODS, build, run_dirname, varia
 from agents.runtime.device import pick_device
 from agents.runtime.folders import RUNS, preset_root, run_folder
 from agents.runtime.logs import RunLog
-from agents.runtime.nan_guard import NonFiniteLoss
+from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
 from agents.runtime.threads import set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.attention_pretraining import ImitationSamples, pretrain_attention
 from agents.train.dagger import dagger
+from agents.train.imitation import ImitationRecord
 from agents.train.navigation_checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
 from agents.train.rollout import LockstepEnvs, RolloutStats
 
 log = logging.getLogger(__name__)
-
-
-class Interrupted(Exception):
-    """Raised inside a run by ``stop_after`` (tests): the run stops as a kill would, after its last checkpoint."""
-
-
-class OverBudget(Exception):
-    """Raised by the A3C callback once the run's wall time passes ``--time-limit``: A3C ends there."""
 
 
 # --- names, folders, modes -------------------------------------------------------------------------------
@@ -205,12 +203,98 @@ def _restore(ck: dict, model: nn.Module, digest: str, path: Path) -> RunState:
                     imitation=ck["imitation"], best=dict(ck["best"]), last_val=ck.get("last_val"))
 
 
+# --- the open run -------------------------------------------------------------------------------------------
+@dataclass
+class Run:
+    """One ``train`` call's open run: what the loop reads and writes, and the three things it does often
+    (log a row, checkpoint, validate).
+
+    ``wall0`` is the run's wall time before this call (a resume adds to it); every log row records the
+    run's wall seconds as ``wall``, the x axis of the learning curves against time (:mod:`agents.train.curves`).
+    """
+
+    args: TrainArgs
+    variant: str
+    out: Path
+    digest: str  # the feature store's stamps (:func:`~agents.train.navigation_checkpoint.features_digest`)
+    model: nn.Module
+    st: RunState
+    envs: LockstepEnvs
+    validator: Validator
+    logs: RunLog
+    wall0: float = 0.0
+    started: float = field(default_factory=time.perf_counter)
+
+    @property
+    def last(self) -> Path:
+        return self.out / "last.pt"
+
+    def elapsed(self) -> float:
+        """The run's wall seconds (imitation, A3C, validations) over every call."""
+        return self.wall0 + time.perf_counter() - self.started
+
+    def over_budget(self) -> bool:
+        return over_time_limit(self.args, self.elapsed())
+
+    def log(self, group: str, step: int, values: dict[str, float]) -> None:
+        self.logs.row(group, step, {**values, "wall": self.elapsed()})
+
+    def save(self, optimizer: torch.optim.Optimizer | None = None, best: bool = False) -> None:
+        """An atomic ``last.pt`` (model, optimiser, counters, RNG states), or with ``best`` a ``best.pt``: that one
+        is for evaluation, so it holds no optimiser or imitation state (3/4 of ``last.pt``)."""
+        self.st.counters.wall = self.elapsed()
+        payload = _payload(self.args, self.variant, self.digest, self.model, self.st, optimizer)
+        if best:
+            payload.update(optimizer=None, imitation=None)
+        save_checkpoint(self.out / "best.pt" if best else self.last, payload)
+
+    def validated(self, **extra: int) -> dict:
+        """Validate the network now (argmax, the val episodes): the run's ``last_val``, and ``best.pt`` when it
+        beats the best so far (success, then SPL). ``extra`` keys follow ``episode`` in the record."""
+        val = {"episode": self.st.counters.episodes, **extra, **self.validator(self.model.state_dict())}
+        self.st.last_val = val
+        if (val["success"], val["spl"]) > (self.st.best["success"], self.st.best["spl"]):
+            self.st.best = dict(val)
+            self.save(best=True)
+        return val
+
+    def close(self) -> None:
+        self.logs.close()
+        self.validator.close()
+        self.envs.close()
+
+
+@dataclass
+class A3CTally:
+    """The A3C numbers of this call beside the counters: the rows' window, the episodes' successes, its clock."""
+
+    counters: Counters
+    t0: float = field(default_factory=time.perf_counter)
+    window: list[RolloutStats] = field(default_factory=list)  # the rollouts since the last train row
+    successes: list[float] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.frames0, self.seconds0 = self.counters.frames, self.counters.seconds
+
+    def add(self, s: RolloutStats) -> float:
+        """Count rollout ``s`` in; returns the frames per second of this call's A3C so far."""
+        c = self.counters
+        c.episodes += s.episodes
+        c.frames += s.frames
+        c.updates += 1
+        c.rollouts = max(c.rollouts, s.index + 1)
+        c.seconds = self.seconds0 + time.perf_counter() - self.t0
+        self.window.append(s)
+        self.successes.extend(s.success)
+        return (c.frames - self.frames0) / max(time.perf_counter() - self.t0, 1e-9)
+
+
 # --- the command ------------------------------------------------------------------------------------------
 def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None) -> dict | None:
     """Train ``args.method`` (imitation, then A3C); returns the run's summary (also in ``result.json``).
 
-    ``stop_after`` ends this call after that many A3C rollouts (or imitation epochs / rounds), as a
-    kill would (nothing saved beyond the last checkpoint; returns None): the resume tests use it.
+    ``stop_after`` ends this call after that many imitation epochs or rounds of a stage, or A3C rollouts,
+    as a kill would (nothing saved beyond the last checkpoint; returns None): the resume tests use it.
 
     Raises:
         ValueError: an unknown method, variant or preset, features missing or stale (the message
@@ -228,13 +312,80 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     device = pick_device(args.device)
     set_threads(args.threads * max(args.workers, 1))  # imitation and validation use every worker's share
     torch.manual_seed(args.seed)
-    model = build(args.method, variant)
     mode = imitation_mode(args.method, variant, args.imitation, bool(args.warm_start))
+    run, ck, parts = _open_run(args, variant, out, mode, device, progress)
+    st, c = run.st, run.st.counters
+    try:
+        # 1. imitation, stage by stage (a resumed run skips the stages done), a checkpoint after every epoch or round
+        for i, part in enumerate(parts):
+            if st.stage != part:
+                continue
+            run.model.to(device)
+            calls, cut = 0, False
+            with closing(_imitation_records(run, part, device, progress)) as records:
+                for record in records:
+                    cut = run.over_budget()  # the time limit bounds imitation too: later epochs and stages are skipped
+                    _after_imitation(run, part, record, cut)
+                    calls += 1
+                    if stop_after is not None and calls >= stop_after:
+                        return None
+                    if cut:
+                        break
+            run.model.cpu()
+            st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) and not cut else "a3c"), None
+            run.save()
+            if cut:
+                log.info("time limit of %.1f min reached in imitation stage %s", args.time_limit, part)
+                break
+        run.envs.close()  # the A3C workers open their own
+
+        # 2. A3C: the starting weights validated (episode 0 of the curves; best.pt keeps them if A3C never
+        # improves), then a record per rollout, until the episodes or the time limit are used up
+        set_threads(args.threads)
+        rollouts = math.ceil(args.episodes / args.envs)
+        optimizer = _a3c_optimizer(run, ck)
+        tally = A3CTally(c)
+        if st.last_val is None:
+            run.log("val", c.episodes, run.validated())
+            run.save(optimizer)
+        if parts and run.over_budget() and c.rollouts < rollouts:  # imitation used the budget up: no A3C rollout
+            log.info("time limit of %.1f min reached before A3C (imitation took it)", args.time_limit)
+        else:
+            calls = 0
+            with tqdm(total=rollouts * args.envs, initial=c.episodes, desc=f"a3c {args.method}", unit="ep",
+                      disable=not progress or rollouts == 0) as bar, \
+                    closing(_a3c_rollouts(args, run.model, optimizer, c.rollouts, rollouts)) as stream:
+                for s in stream:
+                    if s.nonfinite:
+                        raise NonFiniteLoss(nonfinite_message(f"rollout {s.index}: A3C loss", s.loss.get("loss"),
+                                                              "lower --lr, or --bf16 off", run.last))
+                    _after_rollout(run, s, optimizer, tally, bar)
+                    calls += 1
+                    if stop_after is not None and calls >= stop_after:
+                        return None
+                    if run.over_budget():
+                        log.info("time limit of %.1f min reached after %d episodes", args.time_limit, c.episodes)
+                        break
+            if st.last_val is None or st.last_val["episode"] != c.episodes:
+                run.log("val", c.episodes, run.validated())
+        run.save(optimizer)
+    finally:
+        run.close()
+    return _result(run, mode)
+
+
+def _open_run(args: TrainArgs, variant: str, out: Path, mode: str, device: torch.device, progress: bool
+              ) -> tuple[Run, dict | None, tuple[str, ...]]:
+    """The network and the envs, the state resumed (``last.pt``) or continued (``--continue``), ``config.json``.
+
+    Returns the open run, the resumed checkpoint (None: a fresh start) and the imitation stages to run.
+    """
+    model = build(args.method, variant)
     envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
                         features=args.features, rooms=args.rooms, max_steps=args.max_steps)
-    validate = Validator(args, variant, model.observations, progress)
+    validator = Validator(args, variant, model.observations, progress)
     root = preset_root(args.data_dir, args.preset)
-    digest = features_digest(root, args.features, list(envs.base.rooms) + list(validate.envs.base.rooms))
+    digest = features_digest(root, args.features, list(envs.base.rooms) + list(validator.envs.base.rooms))
     last = out / "last.pt"
     parts = () if args.continue_from else imitation_parts(mode)  # a continued agent starts at A3C
     st = RunState(stage=parts[0] if parts else "a3c")
@@ -251,48 +402,21 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     out.mkdir(parents=True, exist_ok=True)
     config = {**asdict(args), "variant": variant, "imitation": "none (continued)" if continued else mode,
               "continued_from": continued, "train_rooms": list(envs.base.rooms),
-              "val_episodes": validate.episodes, "features_digest": digest, "device": str(device),
+              "val_episodes": validator.episodes, "features_digest": digest, "device": str(device),
               **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
-    t_call, wall0 = time.perf_counter(), st.counters.wall
+    run = Run(args, variant, out, digest, model, st, envs, validator, RunLog(out), wall0=st.counters.wall)
+    return run, ck, parts
 
-    def elapsed() -> float:
-        return wall0 + time.perf_counter() - t_call
 
-    logs = RunLog(out, elapsed)
-
-    def save(optimizer: torch.optim.Optimizer | None = None, path: Path = last) -> None:
-        st.counters.wall = elapsed()
-        payload = _payload(args, variant, digest, model, st, optimizer)
-        if path != last:  # best.pt is for evaluation: no optimizer or imitation state (3/4 of last.pt)
-            payload.update(optimizer=None, imitation=None)
-        save_checkpoint(path, payload)
-
-    try:
-        for i, part in enumerate(parts):
-            if st.stage != part:
-                continue
-            cut = _imitation(args, part, model, envs, validate, device, st, logs, save, out, stop_after, progress,
-                             elapsed)
-            model.cpu()
-            st.stage, st.imitation = (parts[i + 1] if i + 1 < len(parts) and not cut else "a3c"), None
-            save()
-            if cut:  # the time limit bounds imitation too: its later epochs, rounds and stages are skipped
-                log.info("time limit of %.1f min reached in imitation stage %s", args.time_limit, part)
-                break
-        envs.close()  # the A3C workers open their own
-        _a3c(args, model, validate, st, logs, save, ck, out, progress, stop_after, elapsed, imitated=bool(parts))
-    except Interrupted:
-        return None
-    finally:
-        logs.close()
-        validate.close()
-        envs.close()
-    result = {"method": args.method, "variant": variant, "preset": args.preset, "seed": args.seed,
-              "imitation": mode, "time_limit_minutes": args.time_limit, **asdict(st.counters),
-              "fps": st.counters.frames / max(st.counters.seconds, 1e-9),
-              "best": st.best, "last_val": st.last_val, "run": str(out)}
-    (out / "result.json").write_text(json.dumps(result, indent=1) + "\n")
+def _result(run: Run, mode: str) -> dict:
+    """``result.json``: the counters, frames per second, the best and the last validation."""
+    args, c = run.args, run.st.counters
+    result = {"method": args.method, "variant": run.variant, "preset": args.preset, "seed": args.seed,
+              "imitation": mode, "time_limit_minutes": args.time_limit, **asdict(c),
+              "fps": c.frames / max(c.seconds, 1e-9),
+              "best": run.st.best, "last_val": run.st.last_val, "run": str(run.out)}
+    (run.out / "result.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
 
 
@@ -318,59 +442,39 @@ def _random_record(args: TrainArgs, out: Path) -> dict:
     return {**record, "run": str(out)}
 
 
-def _imitation(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
-               device: torch.device, st: RunState, logs: RunLog, save, out: Path, stop_after: int | None,
-               progress: bool, elapsed=lambda: 0.0) -> bool:
-    """One imitation stage (``attention`` or ``dagger``), checkpointed after every epoch or round; True when
-    the run's time limit (``elapsed()`` seconds against ``time_limit`` minutes) ended it after an epoch or round.
-
-    With ``dagger_val`` each DAgger round is validated like an A3C checkpoint and may become ``best.pt``.
-    """
-    model.to(device)
-    calls = 0
-
-    def on_epoch(epoch: int, metrics: dict[str, float], state: dict) -> None:
-        nonlocal calls
-        over = over_time_limit(args, elapsed())
-        st.imitation = state
-        if mode == "attention":
-            st.pretrained = sorted(_pretrained_so_far(state))
-        else:  # the whole agent: names are full ones; keep the attention stage's
-            st.pretrained = sorted(set(st.pretrained) | {n for n, hit in state["touched"].items() if hit})
-            if args.dagger_val:  # every round is a candidate for best.pt, as the A3C validations are
-                val = {"episode": st.counters.episodes, "dagger_round": epoch, **validate(model.state_dict())}
-                metrics = {**metrics, **{f"val_{k}": v for k, v in val.items() if k in ("success", "spl", "length")}}
-                st.last_val = val  # the A3C stage then starts without validating these weights again
-                keep_best(st, val, lambda: save(None, out / "best.pt"))
-                if epoch == args.dagger_rounds or over:  # the last round's weights start A3C: the curves' episode 0
-                    logs.row("val", st.counters.episodes, val)
-        logs.row(f"imitation-{mode}", epoch, metrics)
-        save()
-        calls += 1
-        if stop_after is not None and calls >= stop_after:
-            raise Interrupted
-        if over:
-            raise OverBudget
-
-    try:
-        _imitation_stage(args, mode, model, envs, validate, device, st, on_epoch, progress)
-    except OverBudget:
-        return True
-    return False
-
-
-def _imitation_stage(args: TrainArgs, mode: str, model: nn.Module, envs: LockstepEnvs, validate: Validator,
-                     device: torch.device, st: RunState, on_epoch, progress: bool) -> None:
-    if mode == "attention":
-        val = ImitationSamples(validate.envs)
+# --- imitation ---------------------------------------------------------------------------------------------
+def _imitation_records(run: Run, part: str, device: torch.device, progress: bool) -> Iterator[ImitationRecord]:
+    """Stage ``part`` (``attention`` or ``dagger``) from its resume state: a record per epoch or round."""
+    args, st = run.args, run.st
+    if part == "attention":
+        val = ImitationSamples(run.validator.envs)
         skip = max(args.imitation_epochs - args.imitation_graph_epochs, 0) if args.method == "acrg" else 0
-        names = pretrain_attention(model, ImitationSamples(envs), args, device, skip_graph_epochs=skip,
-                                   val=val, state=st.imitation, on_epoch=on_epoch, progress=progress)
-        st.pretrained = sorted(names)
-    else:
-        st.pretrained = sorted(set(st.pretrained) | dagger(model, envs, args, device, pretrained=set(st.pretrained),
-                                                           state=st.imitation, on_round=on_epoch,
-                                                           progress=progress))
+        return pretrain_attention(run.model, ImitationSamples(run.envs), args, device, skip_graph_epochs=skip,
+                                  val=val, state=st.imitation, progress=progress)
+    return dagger(run.model, run.envs, args, device, pretrained=set(st.pretrained), state=st.imitation,
+                  progress=progress)
+
+
+def _after_imitation(run: Run, part: str, record: ImitationRecord, over: bool) -> None:
+    """Book an epoch or round: the resume state, the trained names, the log row and ``last.pt``.
+
+    With ``dagger_val`` each DAgger round is validated like an A3C checkpoint and may become ``best.pt``;
+    the last round's validation (or the one the time limit ends on) is the curves' episode 0.
+    """
+    st, args = run.st, run.args
+    st.imitation = record.state
+    metrics = record.metrics
+    if part == "attention":
+        st.pretrained = sorted(record.trained)
+    else:  # the whole agent: names are full ones; keep the attention stage's
+        st.pretrained = sorted(set(st.pretrained) | record.trained)
+        if args.dagger_val:  # the A3C stage then starts without validating these weights again
+            val = run.validated(dagger_round=record.index)
+            metrics = {**metrics, **{f"val_{k}": v for k, v in val.items() if k in ("success", "spl", "length")}}
+            if record.index == args.dagger_rounds or over:
+                run.log("val", st.counters.episodes, val)
+    run.log(f"imitation-{part}", record.index, metrics)
+    run.save()
 
 
 def over_time_limit(args: TrainArgs, elapsed_s: float) -> bool:
@@ -378,98 +482,43 @@ def over_time_limit(args: TrainArgs, elapsed_s: float) -> bool:
     return args.time_limit > 0 and elapsed_s >= 60 * args.time_limit
 
 
-def keep_best(st: RunState, val: dict, save_best) -> None:
-    """Make ``val``'s weights ``best.pt`` (``save_best()``) when they beat the best so far: success, then SPL."""
-    if (val["success"], val["spl"]) > (st.best["success"], st.best["spl"]):
-        st.best = dict(val)
-        save_best()
+# --- A3C ----------------------------------------------------------------------------------------------------
+def _a3c_optimizer(run: Run, ck: dict | None) -> torch.optim.Optimizer:
+    """SharedAdam with the imitation-trained parameters at ``lr_pretrained``; a resumed A3C stage's state."""
+    optimizer = make_optimizer(run.model, set(run.st.pretrained), run.args)
+    if ck is not None and ck["stage"] == "a3c" and ck["optimizer"] is not None:
+        optimizer.load_state_dict(ck["optimizer"])
+    return optimizer
 
 
-def _pretrained_so_far(state: dict) -> set[str]:
-    return {f"visual.{n}" for n, hit in state["touched"].items() if hit}
+def _a3c_rollouts(args: TrainArgs, model: nn.Module, optimizer: torch.optim.Optimizer, first: int, rollouts: int
+                  ) -> Iterator[RolloutStats]:
+    """Rollouts ``first .. rollouts - 1`` on the local backend (one worker or Hogwild) or on Ray's."""
+    if args.backend == "ray":
+        from agents.train.ray_a3c import run_a3c_ray
+
+        return run_a3c_ray(args, model, optimizer, first, rollouts)
+    return run_a3c(args, model, optimizer, first, rollouts)
+
+
+def _after_rollout(run: Run, s: RolloutStats, optimizer: torch.optim.Optimizer, tally: A3CTally, bar: tqdm) -> None:
+    """Book a rollout: the counters, and where its episodes cross them a train row, a validation, ``last.pt``."""
+    args, c = run.args, run.st.counters
+    fps = tally.add(s)
+    bar.update(s.episodes)
+    bar.set_postfix(success=f"{running_mean(tally.successes):.2f}", fps=f"{fps:.0f}")
+    if _crossed(c.episodes, s.episodes, args.log_every):
+        run.log("train", c.episodes, _summary(tally.window, fps))
+        tally.window.clear()
+    if _crossed(c.episodes, s.episodes, args.val_every):
+        run.log("val", c.episodes, run.validated())
+    if _crossed(c.episodes, s.episodes, args.checkpoint_every):
+        run.save(optimizer)
 
 
 def _crossed(total: int, added: int, every: int) -> bool:
     """Whether ``total - added .. total`` passed a multiple of ``every``."""
     return every > 0 and total // every > (total - added) // every
-
-
-def _a3c(args: TrainArgs, model: nn.Module, validate: Validator, st: RunState, logs: RunLog, save, ck: dict | None,
-         out: Path, progress: bool, stop_after: int | None, elapsed, imitated: bool = False) -> None:
-    """A validation of the starting weights, the A3C stage, then a last validation (unless one just ran) and checkpoint.
-
-    The first validation puts the imitation result (or the initial policy) at episode 0 of the
-    curves, and lets ``best.pt`` keep it when A3C never improves on it. When imitation has used the time
-    limit up, no A3C rollout runs (the limit otherwise stops A3C after the rollout that crosses it).
-    """
-    set_threads(args.threads)
-    c = st.counters
-    rollouts = math.ceil(args.episodes / args.envs)
-    optimizer = make_optimizer(model, set(st.pretrained), args)
-    if ck is not None and ck["stage"] == "a3c" and ck["optimizer"] is not None:
-        optimizer.load_state_dict(ck["optimizer"])
-    window: list[RolloutStats] = []
-    successes: list[float] = []
-    bar = tqdm(total=rollouts * args.envs, initial=c.episodes, desc=f"a3c {args.method}", unit="ep",
-               disable=not progress or rollouts == 0)
-    t0, frames0, seconds0, calls = time.perf_counter(), c.frames, c.seconds, 0
-    over_budget = lambda: over_time_limit(args, elapsed())  # noqa: E731
-
-    def validation() -> None:
-        st.last_val = {"episode": c.episodes, **validate(model.state_dict())}
-        logs.row("val", c.episodes, st.last_val)
-        keep_best(st, st.last_val, lambda: save(optimizer, out / "best.pt"))
-
-    def on_result(s: RolloutStats) -> None:
-        nonlocal calls
-        if s.nonfinite:
-            raise NonFiniteLoss(f"rollout {s.index}: A3C loss is {s.loss.get('loss')}; the last good checkpoint "
-                                f"is {out / 'last.pt'} (lower --lr, or --bf16 off)")
-        c.episodes += s.episodes
-        c.frames += s.frames
-        c.updates += 1
-        c.rollouts = max(c.rollouts, s.index + 1)
-        c.seconds = seconds0 + time.perf_counter() - t0
-        window.append(s)
-        successes.extend(s.success)
-        fps = (c.frames - frames0) / max(time.perf_counter() - t0, 1e-9)
-        bar.update(s.episodes)
-        bar.set_postfix(success=f"{running_mean(successes):.2f}", fps=f"{fps:.0f}")
-        if _crossed(c.episodes, s.episodes, args.log_every):
-            logs.row("train", c.episodes, _summary(window, fps))
-            window.clear()
-        if _crossed(c.episodes, s.episodes, args.val_every):
-            validation()
-        if _crossed(c.episodes, s.episodes, args.checkpoint_every):
-            save(optimizer)
-        calls += 1
-        if stop_after is not None and calls >= stop_after:
-            raise Interrupted
-        if over_budget():
-            raise OverBudget
-
-    if st.last_val is None:
-        validation()
-        save(optimizer)
-    if imitated and over_budget() and c.rollouts < rollouts:
-        # imitation used the budget up: no A3C rollout, and so no second validation of the same weights
-        log.info("time limit of %.1f min reached before A3C (imitation took it)", args.time_limit)
-        save(optimizer)
-        return
-    try:
-        if args.backend == "ray":
-            from agents.train.ray_a3c import run_a3c_ray
-
-            run_a3c_ray(args, model, optimizer, c.rollouts, rollouts, on_result)
-        else:
-            run_a3c(args, model, optimizer, c.rollouts, rollouts, on_result)
-    except OverBudget:
-        log.info("time limit of %.1f min reached after %d episodes", args.time_limit, c.episodes)
-    finally:
-        bar.close()
-    if st.last_val is None or st.last_val["episode"] != c.episodes:
-        validation()
-    save(optimizer)
 
 
 def _summary(window: list[RolloutStats], fps: float) -> dict[str, float]:
