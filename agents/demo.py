@@ -183,7 +183,7 @@ def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str =
 def method_folder(runs: Path, method: str) -> Path:
     """Where the demo trains ``method``: the folder compare (``--checkpoints runs``) looks in for a finished run."""
     from agents.methods.registry import run_dirname
-    from agents.runtime.folders import run_folder
+    from agents.runtime.run_folders import run_folder
 
     return run_folder(None, runs, run_dirname(method, None, 0, STORE))
 

@@ -55,9 +55,9 @@ from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
 from agents.methods.registry import ATTENTION_METHODS, build, run_dirname, variants
 from agents.runtime.device import pick_device
-from agents.runtime.folders import RUNS, preset_root, run_folder
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
+from agents.runtime.run_folders import RUNS, preset_root, run_folder
 from agents.runtime.threads import set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.attention_pretraining import ImitationSamples, pretrain_attention
@@ -82,7 +82,7 @@ def resolve_variant(method: str, variant: str | None) -> str:
 
 def train_folder(args: TrainArgs) -> Path:
     """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>`` (the default variant and
-    the ``oracle`` store are not named): :func:`agents.runtime.folders.run_folder`."""
+    the ``oracle`` store are not named): :func:`agents.runtime.run_folders.run_folder`."""
     name = run_dirname(args.method, resolve_variant(args.method, args.variant), args.seed, args.features)
     return run_folder(args.out, preset_root(args.data_dir, args.preset), RUNS, name)
 

@@ -49,10 +49,10 @@ from agents.perception.detr.model import DETRHead
 from agents.perception.perception_checkpoint import load_checkpoint, save_checkpoint
 from agents.runtime.checkpoints import weights_hash
 from agents.runtime.device import pick_device
-from agents.runtime.folders import PERCEPTION, preset_root, run_folder
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import check_finite
 from agents.runtime.precision import autocast, bf16_used
+from agents.runtime.run_folders import PERCEPTION, preset_root, run_folder
 from agents.runtime.threads import set_threads
 
 log = logging.getLogger(__name__)
