@@ -116,7 +116,8 @@ def _variant_help() -> str:
 
 
 def _cmd_pretrain(args: argparse.Namespace) -> int:
-    from agents.perception.train import format_table, pretrain
+    from agents.perception.pretrain import pretrain
+    from agents.perception.scoring import format_table
 
     model = PRETRAIN_TARGETS[args.target]
     result = pretrain(from_namespace(PretrainArgs, args, model=model))
@@ -129,7 +130,7 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
 
 
 def _cmd_pretrain_detector(args: argparse.Namespace) -> int:
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
 
     result = train_detector(from_namespace(DetectorArgs, args))
     test = result["test"]
@@ -146,7 +147,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _cmd_features(args: argparse.Namespace) -> int:
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     print(json.dumps(extract(from_namespace(FeaturesArgs, args)), indent=1))
     return 0
@@ -155,7 +156,7 @@ def _cmd_features(args: argparse.Namespace) -> int:
 def _cmd_train(args: argparse.Namespace) -> int:
     import sys
 
-    from agents.perception.train import NonFiniteLoss
+    from agents.runtime.nan_guard import NonFiniteLoss
     from agents.train.run import train
 
     try:

@@ -162,7 +162,7 @@ def _sim(args: DemoArgs, out: Path) -> int:
 
 def _pretrain(args: DemoArgs, folder: Path, threads: int) -> None:
     from agents.config import PretrainArgs
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
 
     if (folder / "metrics.json").exists():
         print(f"reusing {folder} (finished)")
@@ -175,7 +175,7 @@ def _pretrain(args: DemoArgs, folder: Path, threads: int) -> None:
 
 def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str = STORE) -> None:
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     # rooms in parallel, one process per core with one thread each, as the mini store was written
     # (docs/perception.md: 19 states/s with 2 workers on AVX2)
@@ -185,18 +185,19 @@ def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str =
     print(f"store {r['stores'][0]}: {r['states']} states, {r['computed']} computed in {r['seconds']} s")
 
 
-def run_folder(runs: Path, method: str) -> Path:
+def method_folder(runs: Path, method: str) -> Path:
     """Where the demo trains ``method``: the folder compare (``--checkpoints runs``) looks in for a finished run."""
     from agents.methods.registry import run_dirname
+    from agents.runtime.run_folders import run_folder
 
-    return runs / run_dirname(method, None, 0, STORE)
+    return run_folder(None, runs, run_dirname(method, None, 0, STORE))
 
 
 def _train(args: DemoArgs, method: str, runs: Path, threads: int) -> None:
     from agents.config import TrainArgs
     from agents.train.run import train
 
-    run = run_folder(runs, method)
+    run = method_folder(runs, method)
     if (run / "result.json").exists():
         print(f"reusing {run} (finished)")
         return

@@ -30,10 +30,10 @@ from acrg_bullet.data.zoo import ALIASES, PREFIX, Entry, Zoo, ZooError, data_dig
 from acrg_bullet.roomspec.folders import code_version, machine, refuse_dirty, result_stamp
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
-from agents.perception.checkpoint import ARCH_VERSIONS, read_checkpoint, weights_hash, zoo_state
-from agents.perception.checkpoint import KIND as PERCEPTION
-from agents.train.checkpoint import KIND as NAVIGATION
-from agents.train.checkpoint import features_digest
+from agents.perception.perception_checkpoint import KIND as PERCEPTION
+from agents.runtime.checkpoints import ARCH_VERSIONS, read_checkpoint, weights_hash, zoo_state
+from agents.train.navigation_checkpoint import KIND as NAVIGATION
+from agents.train.navigation_checkpoint import features_digest
 
 DTYPE = torch.float16  # half precision: half the bytes; the measured metrics are the rounded weights'
 
@@ -80,7 +80,7 @@ def measure_backbone(net: nn.Module, preset: str, data: str | None, config: dict
     """Depth metrics of ``net`` on the run's fixed val and test states, in float32 (the same samples as
     ``pretrain``: ``val_states`` seeded ``seed + 1``, ``test_states`` seeded ``seed + 2``)."""
     from agents.perception.data import PerceptionSamples, fixed_sample
-    from agents.perception.train import evaluate
+    from agents.perception.scoring import evaluate
 
     p, root = get_preset(preset), data_dir(data) / preset
     out = {}
@@ -221,7 +221,7 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
 def _build(ck: dict) -> tuple[str, nn.Module]:
     """(``backbone`` | ``agent``, the fresh module) of a checkpoint."""
     if ck["kind"] == PERCEPTION:
-        from agents.perception.train import PerceptionNet
+        from agents.perception.perception_net import PerceptionNet
 
         if ck["arch"].get("model") != "sarpn":
             raise ValueError(f"zoo add takes SARPN (pretrain depth) and agent runs; this is {ck['arch']}")

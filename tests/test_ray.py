@@ -119,9 +119,9 @@ def test_a_ray_build_and_ray_features_equal_the_local_ones(tiny_data, tmp_path):
     from acrg_bullet.data.features import features_root
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
-    from agents.perception.checkpoint import save_checkpoint
-    from agents.perception.features import extract
-    from agents.perception.train import PerceptionNet
+    from agents.perception.extract import extract
+    from agents.perception.perception_checkpoint import save_checkpoint
+    from agents.perception.perception_net import PerceptionNet
 
     tiny = get_preset("tiny")
     rooms = list(tiny.rooms)
@@ -170,7 +170,7 @@ def _actor_pids() -> list[int]:
 @pytest.mark.slow
 @needs_ray
 def test_ray_a3c_with_one_actor_is_the_local_run(tiny_store, tmp_path):
-    from agents.train.checkpoint import load_checkpoint
+    from agents.train.navigation_checkpoint import load_checkpoint
     from agents.train.run import train
 
     local = train(_tiny_train(tiny_store, tmp_path / "local"), progress=False)
@@ -183,24 +183,32 @@ def test_ray_a3c_with_one_actor_is_the_local_run(tiny_store, tmp_path):
     assert ",staleness," in log  # measured and logged (0 with one actor)
 
 
+def _kill_after_first(rollouts, killed: list[int]):
+    """The rollouts' stats, one actor killed mid-rollout after the first update; returns the driver's report."""
+    while True:
+        try:
+            stats = next(rollouts)
+        except StopIteration as done:
+            return done.value
+        yield stats
+        if not killed:
+            pid = _actor_pids()[0]
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
+
+
 @pytest.mark.slow
 @needs_ray
 def test_ray_a3c_survives_a_killed_actor_and_resumes(tiny_store, tmp_path, monkeypatch):
     from agents.train import ray_a3c
-    from agents.train.checkpoint import load_checkpoint
+    from agents.train.navigation_checkpoint import load_checkpoint
     from agents.train.run import train
 
     killed: list[int] = []
     real = ray_a3c.run_a3c_ray
 
-    def chaos(args, shared, optimizer, first, rollouts, on_result, **kw):
-        def on_result_then_kill(stats):
-            on_result(stats)
-            if not killed:  # after the first update, kill one actor mid-rollout
-                pid = _actor_pids()[0]
-                os.kill(pid, signal.SIGKILL)
-                killed.append(pid)
-        report = real(args, shared, optimizer, first, rollouts, on_result_then_kill, **kw)
+    def chaos(args, shared, optimizer, first, rollouts, **kw):
+        report = yield from _kill_after_first(real(args, shared, optimizer, first, rollouts, **kw), killed)
         assert report.restarts == 1
         return report
 

@@ -20,8 +20,9 @@ from acrg_bullet.data.presets import data_dir, get_preset
 from agents.perception.backbone import normalise01
 from agents.perception.data import PerceptionSamples, fixed_sample
 from agents.perception.detect import DetectorInputs, OracleDetector, target_labels
-from agents.perception.features import load_perception
-from agents.perception.train import autocast, to_input
+from agents.perception.extract import load_perception
+from agents.perception.perception_net import to_input
+from agents.runtime.precision import autocast
 from bench.common import machine
 
 

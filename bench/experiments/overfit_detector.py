@@ -23,7 +23,7 @@ import torch
 from acrg_bullet.data.presets import data_dir, get_preset
 from agents.config import DetectorArgs
 from agents.perception.data import fixed_sample
-from agents.perception.detr_train import DetectionSamples, build_training, evaluate_map, train_step
+from agents.perception.detr.training import DetectionSamples, build_training, evaluate_map, train_step
 from bench.common import machine
 
 

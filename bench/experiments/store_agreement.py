@@ -52,7 +52,7 @@ def main() -> int:
 
     from agents.config import EvalArgs, FeaturesArgs
     from agents.evaluate.run import eval_agent
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     preset = get_preset(a.preset)
     rooms = a.rooms or preset.split_rooms("test")

@@ -18,8 +18,8 @@ import torch
 
 from acrg_bullet.data.presets import data_dir, get_preset
 from agents.perception.data import fixed_sample
-from agents.perception.detr_train import DetectionSamples, evaluate_map, load_detector
-from agents.perception.learned import map_of
+from agents.perception.detr.detector import map_of
+from agents.perception.detr.training import DetectionSamples, evaluate_map, load_detector
 from bench.common import machine
 
 

@@ -31,7 +31,7 @@ from acrg_bullet.data.presets import data_dir as default_data_dir
 from agents.methods.agent import obs_to_tensors
 from agents.methods.reactive import target_summary
 from agents.methods.registry import build
-from agents.train.checkpoint import load_model
+from agents.train.navigation_checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
 from bench.common import machine
 

@@ -20,7 +20,7 @@ import numpy as np
 
 from acrg_bullet.data.presets import data_dir, get_preset
 from agents.perception.data import fixed_sample
-from agents.perception.detr_train import DetectionSamples, coco_map
+from agents.perception.detr.training import DetectionSamples, coco_map
 from bench.common import machine
 
 

@@ -31,8 +31,8 @@ import torch
 
 from agents.config import TrainArgs
 from agents.methods.registry import build
+from agents.train.dagger import dagger_collect, dagger_loss, dagger_optimizer, episode_batches
 from agents.train.encodings import EncodingCache
-from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches
 from agents.train.rollout import LockstepEnvs
 from bench.common import machine, parse_with_smoke, tiny_store
 

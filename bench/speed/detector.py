@@ -22,7 +22,7 @@ import torch
 from agents.config import DETECTOR_SCALE
 from agents.perception.detr.criterion import SetCriterion
 from agents.perception.detr.model import DETRHead
-from agents.perception.train import autocast
+from agents.runtime.precision import autocast
 from bench.common import machine, parse_with_smoke
 
 # sizes: (encoder layers, decoder layers, feed-forward width, queries); the width stays 256. Fewer queries

@@ -23,7 +23,7 @@ import torch
 from acrg_bullet.task.evaluate import evaluate
 from agents.methods.agent import ModelAgent
 from agents.methods.registry import build
-from agents.train.checkpoint import load_checkpoint
+from agents.train.navigation_checkpoint import load_checkpoint
 from agents.train.rollout import LockstepEnvs
 from bench.common import machine, parse_with_smoke, tiny_store
 

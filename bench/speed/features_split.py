@@ -3,8 +3,8 @@
 Usage: ``python -m bench.speed.features_split [--checkpoint SARPN.pt] [--detr DETR.pt] [--preset mini]
 [--data-dir D] [--room Kitchen_01] [--states 64] [--iters 3] [--threads 1]``.
 
-The steps of :func:`agents.perception.features.extract_room` for one batch of ``--states`` states of
-one room, timed apart: :func:`~agents.perception.features.encode` (the frames read from the cache,
+The steps of :func:`agents.perception.extract.extract_room` for one batch of ``--states`` states of
+one room, timed apart: :func:`~agents.perception.extract.encode` (the frames read from the cache,
 the encoder and the depth decoder) and ``detect`` of the oracle, the noisy oracle and, with
 ``--detr``, the learned detector. Printed:
 the machine, then milliseconds per state (best of ``--iters``) and each step's share. The share of
@@ -22,7 +22,7 @@ import torch
 
 from acrg_bullet.data.cache import RoomCache, cache_path
 from acrg_bullet.data.presets import data_dir, get_preset
-from agents.perception.features import encode, load_perception, make_detector
+from agents.perception.extract import encode, load_perception, make_detector
 from bench.common import machine, parse_with_smoke
 
 # make bench-smoke builds the tiny caches and synthetic store once and passes them as --data-dir

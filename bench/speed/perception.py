@@ -27,7 +27,7 @@ from torch import nn
 from agents.perception.backbone import PresenceHead, count_macs, resnet18
 from agents.perception.depth_baselines import SmallDepthNet
 from agents.perception.sarpn import SARPN, sarpn_loss
-from agents.perception.train import native_bf16
+from agents.runtime.precision import native_bf16
 from bench.common import machine, parse_with_smoke
 
 SIDE = 224

@@ -63,9 +63,16 @@ def fps(args: TrainArgs, rollouts: int, backend: str) -> dict:
     if backend == "ray":
         from agents.train.ray_a3c import run_a3c_ray
 
-        report = run_a3c_ray(args, model, optimizer, 0, total, on_result)
+        stats = run_a3c_ray(args, model, optimizer, 0, total)
+        while True:  # the generator returns the driver's report as its StopIteration value
+            try:
+                on_result(next(stats))
+            except StopIteration as stop:
+                report = stop.value
+                break
     else:
-        run_a3c(args, model, optimizer, 0, total, on_result)
+        for s in run_a3c(args, model, optimizer, 0, total):
+            on_result(s)
     wall = time.perf_counter() - st["t0"]
     return {"fps": st["frames"] / wall, "frames_per_rollout": st["frames"] / rollouts, "startup": st["startup"],
             "staleness": (sum(st["stale"]) / len(st["stale"])) if st["stale"] else None,

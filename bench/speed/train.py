@@ -42,7 +42,7 @@ from torch.utils.flop_counter import FlopCounterMode
 
 from acrg_bullet.task.metrics import spl
 from agents.config import TrainArgs
-from agents.evaluate.complexity import lstm_macs, synthetic_observations
+from agents.evaluate.complexity_table import lstm_macs, synthetic_observations
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import one_hot_actions
 from agents.methods.registry import build
@@ -187,10 +187,12 @@ def training_fps(args: TrainArgs, seconds: float, naive: bool = False) -> dict:
             state["mem"] = [(*memory_mib(pid), peak_rss_mib(pid)) for pid in pids]
             raise _Done
 
+    stats = run_a3c(args, model, optimizer, 0, 10**9, NaiveWorker if naive else A3CWorker)
     try:
-        run_a3c(args, model, optimizer, 0, 10**9, on_result, NaiveWorker if naive else A3CWorker)
+        for s in stats:
+            on_result(s)
     except _Done:
-        pass
+        stats.close()  # stops the workers
     wall = time.perf_counter() - state["t0"]
     return {"fps": state["frames"] / wall, "episode_length": float(np.mean(state["lengths"])),
             "episodes": state["episodes"], "uss": max(m[0] for m in state["mem"]),
