@@ -51,7 +51,12 @@ def run_dirname(method: str, variant: str | None, seed: int, features: str = "or
     return f"{run_name(method, variant)}{store}-s{seed}"
 
 
-def _check_variant(method: str, variant: str | None) -> str:
+def check_variant(method: str, variant: str | None) -> str:
+    """The variant's name (None: the method's default), checked: the one place that checks a method and variant.
+
+    Raises:
+        ValueError: an unknown method or variant; the message lists the valid names.
+    """
     names = variants(method)
     variant = names[0] if variant is None else variant
     if variant not in names:
@@ -71,7 +76,7 @@ def build(method: str, variant: str | None = None) -> nn.Module:
         ValueError: an unknown method or variant (the message lists the valid names), or ``random``,
             which has no network (use :func:`make_agent`).
     """
-    variant = _check_variant(method, variant)
+    variant = check_variant(method, variant)
     if method == "random":
         raise ValueError("method 'random' has no network to build; use make_agent('random', seed=...)")
     if method == "bc":
@@ -107,7 +112,7 @@ def make_agent(method: str, variant: str | None = None, *, model: nn.Module | No
     Raises:
         ValueError: an unknown method or variant.
     """
-    variant = _check_variant(method, variant)
+    variant = check_variant(method, variant)
     if method == "random":
         from agents.methods.random import RandomAgent
 
