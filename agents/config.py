@@ -3,29 +3,73 @@
 CleanRL's ``Args`` habit: every hyperparameter is a field with a default and a one-line doc
 (``field(metadata={"help": ...})``); :func:`add_arguments` turns a dataclass into argparse options
 and :func:`from_namespace` back, and the full config is saved into every run directory.
-Per-preset defaults (the pretraining budget, the extra views, the training scale) live in
-:data:`PRETRAIN_BUDGET`, :data:`EXTRA_VIEWS` and :data:`TRAIN_SCALE`, one place each.
+Per-preset defaults (the pretraining budget, the extra views, the detector's and the training scale) are data,
+``agents/recipes.toml``, read here (:func:`tables`); ``train``'s are resolved by :func:`agents.recipe.resolve_recipe`.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
+import tomllib
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, TypeVar
 
-from acrg_bullet.data.parallel import BACKEND_HELP, RAY_ADDRESS_HELP, Backend
+from acrg_bullet.data.parallel import BACKEND_HELP, RAY_ADDRESS_HELP
 
 T = TypeVar("T")
+RECIPES = Path(__file__).with_name("recipes.toml")
 
-# Optimiser steps of `pretrain` per preset (batch 16). mini: about 30 minutes on this 2-core machine
-# (1,000 steps took 33 min at 2 threads, docs/log/2026-12-13-sarpn-first-mini-run.md). paper: about 14
-# epochs over the paper preset's ~284,000 train samples (204,000 cached states + 80,000 extra views), for
-# a GPU box (SARPN's release: 20 epochs from an ImageNet encoder).
-PRETRAIN_BUDGET = {"tiny": 4, "demo": 1000, "mini": 1000, "mini-wide": 1000, "paper": 250_000}
-# Off-grid views rendered live per train room, added to the cached states (see perception/views.py): in
-# mini, 400 per room add 14 % to the 33,440 train states. Their gain on depth is not measured yet.
-EXTRA_VIEWS = {"tiny": 4, "demo": 400, "mini": 400, "mini-wide": 400, "paper": 1000}
+
+@functools.cache
+def tables() -> dict[str, Any]:
+    """``agents/recipes.toml`` with every table's ``extends`` merged in (read once; treat it as read-only)."""
+    with RECIPES.open("rb") as f:
+        doc = tomllib.load(f)
+    return _extended(doc, doc, ())
+
+
+def _extended(node: dict, doc: dict, trail: tuple[str, ...]) -> dict:
+    """``node`` with the tables its ``extends`` names merged under its own keys, recursively."""
+    out: dict[str, Any] = {}
+    parents = node.get("extends", [])
+    for name in [parents] if isinstance(parents, str) else parents:
+        if name in trail:
+            raise ValueError(f"{RECIPES}: `extends` loops: {' -> '.join(trail + (name,))}")
+        _merge(out, _extended(_table(doc, name), doc, trail + (name,)))
+    _merge(out, {k: _extended(v, doc, trail) if isinstance(v, dict) else v for k, v in node.items() if k != "extends"})
+    return out
+
+
+def _table(doc: dict, name: str) -> dict:
+    """The table at the dotted ``name`` of the file, e.g. ``preset.mini.train``."""
+    node: Any = doc
+    for key in name.split("."):
+        node = node.get(key) if isinstance(node, dict) else None
+    if not isinstance(node, dict):
+        raise ValueError(f"{RECIPES}: `extends` names {name!r}, which is no table of the file")
+    return node
+
+
+def _merge(into: dict, new: dict) -> None:
+    """``new``'s keys into ``into``, over its own; tables on both sides merge key by key."""
+    for k, v in new.items():
+        if isinstance(v, dict) and isinstance(into.get(k), dict):
+            _merge(into[k], v)
+        else:
+            into[k] = dict(v) if isinstance(v, dict) else v
+
+
+def per_preset(key: str) -> dict[str, Any]:
+    """Preset -> its ``key`` in ``agents/recipes.toml`` (``pretrain_steps``, ``extra_views``, ``repeats``, ...)."""
+    return {name: preset[key] for name, preset in tables()["preset"].items()}
+
+
+PRETRAIN_BUDGET: dict[str, int] = per_preset("pretrain_steps")
+EXTRA_VIEWS: dict[str, int] = per_preset("extra_views")
+DETECTOR_SCALE: dict[str, dict[str, int]] = per_preset("detector")
 
 
 BF16_HELP = "bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off"
@@ -40,13 +84,20 @@ def _help(text: str, default: Any = dataclasses.MISSING, flag: str | None = None
 
 
 def _detector(text: str) -> Any:
-    """A field whose default comes from the preset's :data:`DETECTOR_SCALE` entry."""
-    return _help(text + " (default: the preset's, DETECTOR_SCALE in agents/config.py)", None)
+    """A field whose default comes from the preset's ``detector`` table (:data:`DETECTOR_SCALE`)."""
+    return _help(text + " (default: the preset's, [preset.<name>.detector] in agents/recipes.toml)", None)
 
 
 def _scale(text: str) -> Any:
-    """A field whose default comes from the preset's :data:`TRAIN_SCALE` entry."""
-    return _help(text + " (default: the preset's, TRAIN_SCALE in agents/config.py)", None)
+    """A field whose default comes from the preset's ``train`` table (a scale field of the recipe)."""
+    return field(default=None, metadata={"help": text + " (default: the preset's and method's, agents/recipes.toml)",
+                                         "scale": True})
+
+
+@functools.cache
+def scale_fields() -> frozenset[str]:
+    """The :class:`TrainArgs` fields whose value left unset comes from ``agents/recipes.toml``."""
+    return frozenset(f.name for f in dataclasses.fields(TrainArgs) if f.metadata.get("scale"))
 
 
 @dataclass
@@ -92,24 +143,6 @@ class PretrainArgs:
     bf16: str = _help(BF16_HELP, "auto")
     threads: int = _help("torch CPU threads (0: one per core)", 0)
     resume: bool = _help("continue from the run folder's last checkpoint", False)
-
-
-# `pretrain detector` per preset: optimiser steps, batch, and the transformer's size (frozen layer4 maps
-# from a feature store, so a step runs no CNN; `bench/speed/detector.py` times each size). mini: the
-# issue allows about 90 minutes of training here. The first sizes (2 encoder and 3 decoder layers,
-# feed-forward 1024, 100 queries, batch 64) took 6.6 s a step at one thread on this AVX2 CPU beside two
-# training runs, 11 hours for 6,000 steps (bf16 autocast: 15x slower still without AMX). One encoder
-# and two decoder layers, feed-forward 512 and 32 queries took 1.3 s a step of 64 there: a mini state
-# holds at most 15 target objects (train rooms; 2.5 on average), and the store pads the 32 rows to
-# the DETR format's 100. 7,000 steps of 32 are 224,000 images, about 7 epochs of the 33,440 train
-# states. paper: the first sizes, for a GPU box (not run).
-_DETECTOR_SMALL = {"queries": 32, "enc_layers": 1, "dec_layers": 2, "ffn": 512}
-DETECTOR_SCALE = {
-    "tiny": {"steps": 4, "batch_size": 8, **_DETECTOR_SMALL},
-    "mini": {"steps": 7000, "batch_size": 32, **_DETECTOR_SMALL},
-    "paper": {"steps": 150_000, "batch_size": 64, "queries": 100, "enc_layers": 2, "dec_layers": 3, "ffn": 1024},
-}
-DETECTOR_SCALE["demo"] = DETECTOR_SCALE["mini-wide"] = DETECTOR_SCALE["mini"]
 
 
 @dataclass
@@ -200,71 +233,12 @@ class FeaturesArgs:
     ray_address: str | None = _help(RAY_ADDRESS_HELP, None)
 
 
-# `train` per preset: the fields of TrainArgs whose default is None. tiny is the test suite's few
-# seconds. mini is the budget of docs/training.md: 50 minutes of one core per method (two runs side
-# by side on this 2-core machine), one deterministic worker, the paper's attention pretraining cut to
-# 4 epochs, then DAgger of the whole agent as a warm start (warm_start), then 400 episodes in which
-# only the critic learns (critic_warmup), then A3C until the time limit, validating on 100 of the 400
-# val episodes (DAgger rounds are validated only with --dagger-val 1: about 150 s a round for ACRG
-# before the agents reused the encoder output of states seen before, ModelAgent(memo=...), about a third since).
-# paper is the paper's schedule (2M episodes, 16 workers, no warm start).
-TRAIN_SCALE: dict[str, dict[str, float]] = {
-    "tiny": {"workers": 1, "envs": 2, "episodes": 8, "imitation_epochs": 1, "imitation_samples": 64,
-             "dagger_rounds": 2, "dagger_episodes": 4, "dagger_epochs": 2, "warm_start": 0, "dagger_val": 0,
-             "critic_warmup": 0, "val_every": 4, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
-             "dagger_frozen_encoder": 0, "imitation_graph_epochs": 0, "val_episodes": 0, "checkpoint_every": 4,
-             "log_every": 2, "time_limit": 0},
-    "mini": {"workers": 1, "envs": 8, "episodes": 100_000, "imitation_epochs": 4, "imitation_samples": 2048,
-             "dagger_rounds": 6, "dagger_episodes": 128, "dagger_epochs": 3, "warm_start": 1, "dagger_val": 0,
-             "critic_warmup": 400, "val_every": 400, "dagger_done_weight": 1.0, "dagger_lr_pretrained": 0.0,
-             "dagger_frozen_encoder": 0, "imitation_graph_epochs": 0, "val_episodes": 100, "checkpoint_every": 200,
-             "log_every": 64, "time_limit": 50},
-    "paper": {"workers": 16, "envs": 8, "episodes": 2_000_000, "imitation_epochs": 20, "imitation_samples": 0,
-              "dagger_rounds": 10, "dagger_episodes": 2000, "dagger_epochs": 4, "warm_start": 0, "dagger_val": 0,
-              "critic_warmup": 0, "val_every": 20_000, "dagger_done_weight": 1.0,
-              "dagger_lr_pretrained": 0.0, "dagger_frozen_encoder": 0, "imitation_graph_epochs": 0,
-              "val_episodes": 0, "checkpoint_every": 5000, "log_every": 1000, "time_limit": 0},
-}
-TRAIN_SCALE["mini-wide"] = TRAIN_SCALE["mini"]  # the same budget on 40 train rooms: what more rooms buy
-TRAIN_SCALE["demo"] = TRAIN_SCALE["mini"]  # `acrg-bench demo` cuts it further (agents/demo.py)
-
-# Per preset and method, what replaces TRAIN_SCALE's values: the recipes measured in docs/log (docs/training.md).
-# On mini, ORG memorised the 6 x 128-episode DAgger set (0.96 of the expert's actions, 0.13 val success);
-# 8 rounds of 1,024 episodes, 2 epochs each, took it to 0.28, bc's level, in 49 minutes. bc gets the same
-# DAgger, so that the two are compared at one imitation budget (it scores as with 8 x 256: 0.27).
-# Every DAgger round is validated on all 400 val episodes, as are the A3C validations (val_episodes 0).
-BIG_DAGGER = {"dagger_rounds": 8, "dagger_episodes": 1024, "dagger_epochs": 2, "dagger_val": 1, "val_episodes": 0}
-# VTNet costs about 8x ORG per step, so it got fewer episodes per round and one epoch, after an attention
-# pretraining where it learns to read the target. At DAgger's 3e-4 for its pretrained transformer its DAgger
-# accuracy fell 0.57 -> 0.37 and val success stayed 0; at 3e-5 it reached 0.26 on all 400 val episodes at 54
-# minutes. Done weighs 3, as Done is about one label in eight: at weight 1 an ACRG seed never chose Done in
-# rounds 1-4 (val 11.0 % on all 400), at 3 it stopped from round 1 and reached 19.75 % (demosarpn store).
-# VTNet's and ACRG's recipe until 2026-12-22:
-ATTENTION_DAGGER_MINI = {"imitation_epochs": 4, "imitation_samples": 16384, "dagger_rounds": 5,
-                         "dagger_episodes": 512, "dagger_epochs": 1, "dagger_lr_pretrained": 3e-5,
-                         "dagger_done_weight": 3.0, "dagger_val": 1, "val_episodes": 200, "time_limit": 60}
-# Then DAgger with the pretrained encoder frozen and its output Z stored (a round costs the LSTM's passes), which
-# buys bc's DAgger size, 1,024 episodes and 2 epochs a round, within the hour. ACRG also runs its graph in the
-# last 2 of the 4 attention epochs (the paper's pretraining skips it, and frozen it would stay random). On store
-# demosarpn-b (docs/log/2026-12-22-*.md): ACRG s0, s1 val 0.32 and 0.35 (200 episodes) at 60 minutes, against 0.265 and
-# 0.235 with the graph left random and 0.24 (s0) for the former recipe; VTNet s0 0.295 after DAgger (44 minutes),
-# then 0.325 in A3C.
-FROZEN_DAGGER = {"dagger_frozen_encoder": 1, "dagger_episodes": 1024, "dagger_epochs": 2}
-VTNET_MINI = {**ATTENTION_DAGGER_MINI, **FROZEN_DAGGER}
-ACRG_MINI = {**VTNET_MINI, "imitation_graph_epochs": 2}
-METHOD_SCALE: dict[str, dict[str, dict[str, float]]] = {
-    "mini": {"bc": BIG_DAGGER, "org": {**BIG_DAGGER, "val_every": 800, "time_limit": 60}, "vtnet": VTNET_MINI,
-             "acrg": ACRG_MINI},
-}
-METHOD_SCALE["mini-wide"] = METHOD_SCALE["demo"] = METHOD_SCALE["mini"]
-IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
-
-
 @dataclass
 class TrainArgs:
     """``acrg-bench train``: imitation (where the method has it), then A3C; selection on val, never test.
 
-    Fields left at None take the preset's value from :data:`TRAIN_SCALE` (:meth:`resolved`).
+    Fields left at None take the preset's (and method's) value from ``agents/recipes.toml``: the trainers read the
+    arguments of :func:`agents.recipe.resolve_recipe`, never these.
     """
 
     method: str = _help("random, bc, org, vtnet or acrg", "acrg")
@@ -308,7 +282,7 @@ class TrainArgs:
                            "for bc, none for org; then DAgger as well where warm_start is 1), attention, dagger, "
                            "attention+dagger (the paper's pretraining, then DAgger of the whole agent as a warm "
                            "start for A3C) or none", "auto")
-    warm_start: int | None = _scale("1: auto imitation ends with DAgger of the whole agent, a warm start for A3C")
+    warm_start: bool | None = _scale("1: auto imitation ends with DAgger of the whole agent, a warm start for A3C")
     imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
     imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
     imitation_graph_epochs: int | None = _scale("ACRG: the last N attention-pretraining epochs run the graph "
@@ -327,10 +301,10 @@ class TrainArgs:
                                     "aggregate, at least dagger_epochs; 0: off). One epoch over the first "
                                     "round's 512 expert episodes is about 30 updates, which left ACRG's fresh "
                                     "LSTM policy predicting one action on 2 of 3 mini seeds", 0)
-    dagger_frozen_encoder: int | None = _scale("1: DAgger leaves VTNet's and ACRG's visual encoder (all but the action "
-                                               "embedding) as attention pretraining left it, and stores its output Z "
-                                               "once per (room, target, state): a round then costs the LSTM's passes, "
-                                               "not the transformer's (0: the whole agent trains)")
+    dagger_frozen_encoder: bool | None = _scale("1: DAgger leaves VTNet's and ACRG's visual encoder (all but the "
+                                                "action embedding) as attention pretraining left it, and stores its "
+                                                "output Z once per (room, target, state): a round then costs the "
+                                                "LSTM's passes, not the transformer's (0: the whole agent trains)")
     dagger_lr: float = _help("AdamW learning rate of DAgger (0.1 x per 10 rounds)", 3e-4)
     dagger_lr_pretrained: float | None = _scale("AdamW learning rate in DAgger of the parameters that attention "
                                                 "pretraining trained (0: dagger_lr), so that the pretrained "
@@ -343,7 +317,7 @@ class TrainArgs:
     dagger_done_weight: float | None = _scale("DAgger: cross-entropy weight of the Done label (the other actions "
                                               "weigh 1): Done is one label in eight of the expert's rollouts (mini), "
                                               "rarer once the learner wanders, and early greedy policies never stop")
-    dagger_val: int | None = _scale("1: validate after every DAgger round, and keep the best round as best.pt "
+    dagger_val: bool | None = _scale("1: validate after every DAgger round, and keep the best round as best.pt "
                                     "(selection on val, as in A3C)")
     critic_warmup: int | None = _scale("first A3C episodes in which only the critic learns (the value loss on the "
                                        "critic's own parameters; the policy and its features stay as imitation "
@@ -360,24 +334,6 @@ class TrainArgs:
                                       "none): the epoch, DAgger round or A3C rollout that crosses it is the last "
                                       "(later imitation stages and A3C are skipped), then a validation")
     resume: bool = _help("continue from the run folder's last checkpoint", False)
-
-    def resolved(self) -> TrainArgs:
-        """A copy with every None scale field filled from the preset's :data:`TRAIN_SCALE`, overridden by the
-        method's :data:`METHOD_SCALE` (bc: 0 episodes)."""
-        if self.preset not in TRAIN_SCALE:
-            raise ValueError(f"unknown preset {self.preset!r}; expected one of {sorted(TRAIN_SCALE)}")
-        if self.imitation not in IMITATION_MODES:
-            raise ValueError(f"imitation {self.imitation!r}; expected one of {', '.join(IMITATION_MODES)}")
-        Backend(self.backend, address=self.ray_address)  # a bad name, or an address without ray: a clear error
-        scale = {**TRAIN_SCALE[self.preset], **METHOD_SCALE.get(self.preset, {}).get(self.method, {})}
-        if self.method == "bc":
-            scale["episodes"] = 0  # the reactive baseline is behaviour cloning only
-        fill = {k: v for k, v in scale.items() if getattr(self, k) is None}
-        out = dataclasses.replace(self, **fill)
-        if out.imitation_graph_epochs and self.method != "acrg":
-            raise ValueError(f"imitation_graph_epochs={out.imitation_graph_epochs}: only ACRG has a graph to "
-                             f"pretrain (method {self.method}); leave it at 0")
-        return out
 
 
 @dataclass
@@ -470,6 +426,8 @@ def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...
             p.add_argument("--no-" + f.name.replace("_", "-"), dest=f.name, action="store_false", help=text)
         elif kind == "bool":
             p.add_argument(name, action="store_true", help=text)
+        elif kind == "bool | None":  # a switch whose unset value is the preset's: --dagger-val 1 (or true)
+            p.add_argument(name, type=switch, default=None, metavar="{1,0}", help=text, dest=f.name)
         elif kind.startswith("list"):  # space- or comma-separated: --methods org vtnet, --methods org,vtnet
             p.add_argument(name, nargs="+", type=_comma_list, action=_Flatten, default=default, help=text)
         else:
@@ -477,6 +435,14 @@ def add_arguments(p: argparse.ArgumentParser, cls: type, exclude: tuple[str, ...
             shown = "" if default is None else f" (default: {default})"
             p.add_argument(name, type=typ, default=default, help=text + shown, dest=f.name)
     return p
+
+
+def switch(text: str) -> bool:
+    """``1``/``true``/``yes``/``on`` or ``0``/``false``/``no``/``off`` as a bool (a switch's command-line value)."""
+    words = {"1": True, "true": True, "yes": True, "on": True, "0": False, "false": False, "no": False, "off": False}
+    if text.lower() not in words:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected 1 or 0 (true or false)")
+    return words[text.lower()]
 
 
 def _comma_list(text: str) -> list[str]:

@@ -35,14 +35,13 @@ from pathlib import Path
 from acrg_bullet.data.presets import data_dir as resolve_data_dir
 from acrg_bullet.data.zoo import Entry, Zoo, ZooError
 from acrg_bullet.roomspec.io import atomic_write
-from agents.config import DemoArgs
+from agents.config import DemoArgs, tables
 
 STORE = "demo"  # the from-scratch demo's feature store
 ZOO_OWNER = "mini"  # the preset whose zoo agents the demo shows (the demo preset uses mini's episodes)
-# imitation of the demo's training runs: a sliver of the mini recipe (agents.config.TRAIN_SCALE)
-DEMO_IMITATION = {"imitation_epochs": 1, "imitation_samples": 512, "dagger_rounds": 3, "dagger_episodes": 48,
-                  "dagger_epochs": 3, "dagger_val": 0, "critic_warmup": 0, "val_every": 200, "val_episodes": 40,
-                  "checkpoint_every": 100}
+# the flags of the demo's training runs, cuts of the mini recipe ([demo] in agents/recipes.toml)
+DEMO_IMITATION: dict[str, int | bool] = dict(tables()["demo"]["train"])  # --from-scratch: each method's run
+DEMO_CONTINUE: dict[str, int] = dict(tables()["demo"]["continue"])  # the zoo demo's continued run
 
 
 def demo(args: DemoArgs) -> int:
@@ -142,8 +141,7 @@ def _continue(args: DemoArgs, entry: Entry, store: str, runs: Path, threads: int
     if not (run / "result.json").exists():
         train(TrainArgs(method=entry.record["method"], preset=args.preset, data_dir=args.data_dir, out=str(run),
                         features=store, threads=threads, time_limit=args.train_minutes, continue_from=entry.ref,
-                        critic_warmup=0, val_every=200, val_episodes=40, checkpoint_every=100,
-                        resume=(run / "last.pt").exists()))
+                        resume=(run / "last.pt").exists(), **DEMO_CONTINUE))
     return run
 
 

@@ -42,10 +42,11 @@ def test_the_demo_trains_where_compare_looks(tmp_path):
 def test_the_demo_budget_resolves_for_every_method():
     """The demo cuts the mini recipes (one attention epoch); ACRG's graph epochs (2 on mini) then cover that epoch."""
     from agents.config import TrainArgs
+    from agents.recipe import resolve_recipe
 
     for method in ("bc", "org", "vtnet", "acrg"):
-        r = TrainArgs(method=method, preset="demo", time_limit=3.0, **demo_mod.DEMO_IMITATION).resolved()
-        assert r.imitation_epochs == 1 and r.imitation_graph_epochs == (2 if method == "acrg" else 0)
+        r = resolve_recipe(TrainArgs(method=method, preset="demo", time_limit=3.0, **demo_mod.DEMO_IMITATION))
+        assert r.imitation.epochs == 1 and r.imitation.graph_epochs == (2 if method == "acrg" else 0)
 
 
 @pytest.mark.slow

@@ -21,6 +21,7 @@ import torch
 
 from acrg_bullet.data.parallel import Backend, MissingExtra, import_ray, map_rooms
 from agents.config import TrainArgs
+from agents.recipe import resolve_recipe
 
 needs_ray = pytest.mark.skipif(importlib.util.find_spec("ray") is None,
                                reason="Ray is not installed (pip install 'acrg-bench[ray]')")
@@ -47,7 +48,7 @@ def test_a_backend_is_checked_by_name_and_address():
     with pytest.raises(ValueError, match="needs --backend ray"):
         Backend("local", 1, "auto")
     with pytest.raises(ValueError, match="expected one of local, ray"):
-        TrainArgs(preset="tiny", backend="spark").resolved()
+        resolve_recipe(TrainArgs(preset="tiny", backend="spark"))
 
 
 def test_without_ray_the_error_says_how_to_install_it(no_ray, tmp_path, capsys):

@@ -65,13 +65,13 @@ FLAGS: dict[str, dict] = {
 
 
 def resolve(kw: dict) -> dict:
-    """What ``train`` runs with for these arguments: the resolved arguments, variant and imitation mode."""
-    from agents.train.run import imitation_mode, recipe, resolve_variant
+    """What ``train`` runs with for these arguments: the resolved arguments, variant and imitation mode (since the
+    recipe refactor the flat form of :class:`agents.recipe.Recipe`, where they are one)."""
+    from agents.recipe import resolve_recipe
 
-    args = recipe(TrainArgs(**kw))
-    variant = resolve_variant(args.method, args.variant)
-    mode = imitation_mode(args.method, variant, args.imitation, bool(args.warm_start))
-    return {**asdict(args), "variant": variant, "imitation": mode}
+    recipe = resolve_recipe(TrainArgs(**kw))
+    assert recipe.flat() == asdict(recipe.train_args())
+    return recipe.flat()
 
 
 def budgets() -> dict:

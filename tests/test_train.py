@@ -328,8 +328,7 @@ def test_dagger_trained_parameters_take_the_pretrained_rate_in_a3c(tiny_store, t
 
 
 def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
-    from agents.config import TRAIN_SCALE
-    from agents.train.run import imitation_mode
+    from agents.recipe import imitation_mode
 
     assert imitation_mode("acrg", "acrg", "auto") == "attention" and imitation_mode("org", "org", "auto") == "none"
     assert imitation_mode("acrg", "acrg", "auto", True) == "attention+dagger"
@@ -337,27 +336,39 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
     assert imitation_mode("org", "org", "auto", True) == "dagger" and imitation_mode("bc", "bc", "auto") == "dagger"
     with pytest.raises(ValueError, match="no attention block"):
         imitation_mode("org", "org", "attention+dagger")
+
+
+def test_the_recipe_takes_the_presets_then_the_methods_values_and_flags_win():
+    from acrg_bullet.data.presets import PRESETS
+    from agents.config import scale_fields, tables
+    from agents.recipe import preset_settings, resolve_recipe
+
     scaled = {f.name for f in dataclasses.fields(TrainArgs) if f.default is None and f.name not in
               ("variant", "data_dir", "out", "rooms", "val_max_steps", "ray_address", "continue_from")}
-    for preset, scale in TRAIN_SCALE.items():
-        assert set(scale) == scaled, preset  # every preset sets every scale field
-        assert all(getattr(TrainArgs(preset=preset).resolved(), k) is not None for k in scaled)
-    from agents.config import METHOD_SCALE
-
-    for preset, methods in METHOD_SCALE.items():
-        for method, over in methods.items():
-            assert set(over) <= scaled, (preset, method)  # only scale fields
-            got = TrainArgs(method=method, preset=preset).resolved()
-            assert all(getattr(got, k) == v for k, v in over.items() if not (method == "bc" and k == "episodes"))
-    assert TrainArgs(method="org", preset="mini", dagger_rounds=2).resolved().dagger_rounds == 2  # flags win
-    assert "tiny" not in METHOD_SCALE  # a preset without method entries: TRAIN_SCALE's values for every method
-    assert TrainArgs(method="vtnet", preset="tiny").resolved().dagger_episodes == TRAIN_SCALE["tiny"]["dagger_episodes"]
-    for method in ("vtnet", "acrg"):  # VTNET_MINI, and ACRG_MINI built on it
-        r = TrainArgs(method=method, preset="mini").resolved()
-        assert (r.dagger_done_weight, r.dagger_lr_pretrained, r.dagger_rounds, r.time_limit) == (3.0, 3e-5, 5, 60)
-        assert (r.dagger_frozen_encoder, r.dagger_episodes, r.dagger_epochs) == (1, 1024, 2)
-        assert r.imitation_graph_epochs == (2 if method == "acrg" else 0)
-    assert TrainArgs(method="org", preset="mini").resolved().dagger_lr_pretrained == 0.0  # nothing pretrained
+    assert scale_fields() == scaled
+    for preset in PRESETS:  # every preset sets every scale field, and the recipe leaves none unset
+        assert set(preset_settings(preset, "acrg")) == scaled, preset
+        flat = resolve_recipe(TrainArgs(preset=preset)).flat()
+        assert all(flat[k] is not None for k in scaled), preset
+    mini = tables()["preset"]["mini"]["train"]
+    for method in ("bc", "org", "vtnet", "acrg"):  # the method's table replaces the preset's values
+        got = resolve_recipe(TrainArgs(method=method, preset="mini")).flat()
+        assert all(got[k] == v for k, v in mini[method].items() if k != "extends")
+    r = resolve_recipe(TrainArgs(method="org", preset="mini", dagger_rounds=2))
+    assert r.dagger.rounds == 2  # flags win
+    assert r.train_args().dagger_rounds == 2 and r.flat()["dagger_val"] is True  # switches are real bools
+    tiny = tables()["preset"]["tiny"]["train"]
+    assert not any(isinstance(v, dict) for v in tiny.values())  # no method tables: the preset's values for all
+    assert resolve_recipe(TrainArgs(method="vtnet", preset="tiny")).dagger.episodes == tiny["dagger_episodes"]
+    for method in ("vtnet", "acrg"):  # VTNet's mini recipe, and ACRG's built on it
+        r = resolve_recipe(TrainArgs(method=method, preset="mini")).flat()
+        assert (r["dagger_done_weight"], r["dagger_lr_pretrained"], r["dagger_rounds"], r["time_limit"]) == \
+            (3.0, 3e-5, 5, 60)
+        assert (r["dagger_frozen_encoder"], r["dagger_episodes"], r["dagger_epochs"]) == (True, 1024, 2)
+        assert r["imitation_graph_epochs"] == (2 if method == "acrg" else 0)
+    assert resolve_recipe(TrainArgs(method="org", preset="mini")).dagger.lr_pretrained == 0.0  # nothing pretrained
+    for preset in PRESETS:  # the reactive floor: no A3C on any preset
+        assert resolve_recipe(TrainArgs(method="bc", preset=preset)).a3c.episodes == 0
 
 
 def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path):
@@ -383,9 +394,10 @@ def test_each_dagger_round_is_validated_and_may_become_best(tiny_store, tmp_path
 
 
 def test_the_critic_warmup_moves_the_critic_alone(tiny_store, tmp_path):
+    from agents.recipe import resolve_recipe
     from agents.train.a3c import A3CWorker, critic_names
 
-    args = tiny_args(tiny_store, tmp_path, method="org", critic_warmup=2).resolved()
+    args = resolve_recipe(tiny_args(tiny_store, tmp_path, method="org", critic_warmup=2)).train_args()
     worker = A3CWorker(args)
     try:
         warm = worker.run_rollout(None, 0).gradients  # episodes 0-1: within the warm-up
@@ -520,24 +532,24 @@ def test_graph_epochs_pretrain_acrgs_graph_before_it_is_frozen(tiny_store, tmp_p
 
 def test_variants_without_pretraining_train_their_encoder_in_dagger():
     """ACRG_MINI freezes the pretrained encoder for DAgger; Table IV's w/o-pretraining rows have none to freeze."""
-    from agents.train.run import recipe
+    from agents.recipe import resolve_recipe
 
-    full = recipe(TrainArgs(method="acrg", preset="mini"))
-    assert (full.dagger_frozen_encoder, full.imitation_graph_epochs) == (1, 2)
+    full = resolve_recipe(TrainArgs(method="acrg", preset="mini"))
+    assert (full.dagger.frozen_encoder, full.imitation.graph_epochs) == (True, 2)
     for variant in ("no-pretrain", "mha-no-pretrain", "no-transformer"):
-        r = recipe(TrainArgs(method="acrg", variant=variant, preset="mini"))
-        assert (r.dagger_frozen_encoder, r.imitation_graph_epochs, r.dagger_rounds) == (0, 0, full.dagger_rounds)
+        r = resolve_recipe(TrainArgs(method="acrg", variant=variant, preset="mini"))
+        assert (r.dagger.frozen_encoder, r.imitation.graph_epochs, r.dagger.rounds) == (False, 0, full.dagger.rounds)
     with pytest.raises(ValueError, match="dagger_frozen_encoder: imitation 'dagger' of acrg 'no-pretrain'"):
-        recipe(TrainArgs(method="acrg", variant="no-pretrain", preset="mini", dagger_frozen_encoder=1))
+        resolve_recipe(TrainArgs(method="acrg", variant="no-pretrain", preset="mini", dagger_frozen_encoder=1))
 
 
 def test_every_preset_has_its_budgets():
     """A preset added to acrg_bullet's PRESETS needs its budgets here, or its commands fail with a KeyError."""
     from acrg_bullet.data.presets import PRESETS
-    from agents.config import DETECTOR_SCALE, EXTRA_VIEWS, PRETRAIN_BUDGET, TRAIN_SCALE
+    from agents.config import DETECTOR_SCALE, EXTRA_VIEWS, PRETRAIN_BUDGET, per_preset
     from agents.evaluate.compare import DEFAULT_REPEATS
 
-    for table in (PRETRAIN_BUDGET, EXTRA_VIEWS, DETECTOR_SCALE, TRAIN_SCALE, DEFAULT_REPEATS):
+    for table in (PRETRAIN_BUDGET, EXTRA_VIEWS, DETECTOR_SCALE, per_preset("train"), DEFAULT_REPEATS):
         assert set(table) == set(PRESETS)
 
 

@@ -4,7 +4,7 @@ For each method (``acrg`` with each of ``--variants``) and each repeat ``r`` (th
 
 1. the run folder ``<checkpoints>/<method>[-<variant>][-<store>]-s<r>`` (default ``<data>/<preset>/runs``): a
    finished run (``result.json``) is reused, an interrupted one (``last.pt``) resumed, a missing one
-   trained with the preset's default budget (:data:`agents.config.TRAIN_SCALE`); ``random`` needs none;
+   trained with the preset's recipe (:func:`agents.recipe.resolve_recipe`); ``random`` needs none;
    with ``--skip-missing`` a repeat without a finished run is left out instead (Table I counts each
    method's repeats, the caption names the seeds left out), and a method or variant with none at all
    loses its row (named in the caption and ``compare.json``'s ``missing``: an ablation in progress);
@@ -64,7 +64,7 @@ from acrg_bullet.roomspec.folders import result_stamp
 from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.metrics import Summary
 from acrg_bullet.task.outcomes import RoomCaches, outcome_fractions
-from agents.config import CompareArgs, EvalArgs, TrainArgs
+from agents.config import CompareArgs, EvalArgs, TrainArgs, per_preset
 from agents.evaluate.complexity import complexity_markdown, complexity_rows
 from agents.evaluate.figures import outcome_figure, trajectory_figure
 from agents.evaluate.run import eval_agent, eval_key
@@ -78,11 +78,11 @@ from agents.evaluate.tables import (
     perception_markdown,
 )
 from agents.methods.registry import run_dirname, run_name
+from agents.recipe import resolve_recipe
 from agents.train.curves import plot_curves, read_run
-from agents.train.run import recipe as train_recipe
 
 log = logging.getLogger(__name__)
-DEFAULT_REPEATS = {"tiny": 1, "demo": 1, "mini": 3, "mini-wide": 3, "paper": 5}
+DEFAULT_REPEATS: dict[str, int] = per_preset("repeats")  # training seeds per method (agents/recipes.toml)
 
 
 def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
@@ -110,15 +110,15 @@ def recipe_differences(args: CompareArgs, method: str, variant: str | None, seed
                        ) -> dict[str, list]:
     """Where a run's ``config.json`` departs from the preset's recipe for ``method``: key -> [run's, recipe's].
 
-    The recipe is what compare would train (:func:`agents.train.run.recipe`: TRAIN_SCALE, METHOD_SCALE). Keys the
+    The recipe is what compare would train (:func:`agents.recipe.resolve_recipe`, flat). Keys the
     run's code did not record yet (older runs) and :data:`RUN_LOCAL` are not compared. Empty for ``random`` and
     for a run without a config.
     """
     if method == "random" or not config.exists():
         return {}
     stored = json.loads(config.read_text())
-    recipe = asdict(train_recipe(TrainArgs(method=method, variant=variant, preset=args.preset,
-                                           features=args.features, seed=seed)))
+    recipe = resolve_recipe(TrainArgs(method=method, variant=variant, preset=args.preset, features=args.features,
+                                      seed=seed)).flat()
     if "val_episodes" in stored:  # a run records the count it validated on; the recipe's 0 means all of them
         total = len(json.loads((data_dir(args.data_dir) / args.preset / "episodes_val.json").read_text())["episodes"])
         recipe["val_episodes"] = min(recipe["val_episodes"] or total, total)

@@ -2,8 +2,8 @@
 
 Reads top to bottom (:func:`train`):
 
-1. resolve the arguments (preset scale from :data:`agents.config.TRAIN_SCALE`), check method and
-   variant (the registry lists the valid ones), open the train and val envs on the feature store
+1. resolve the recipe (:func:`agents.recipe.resolve_recipe`: the flags over ``agents/recipes.toml``'s preset and
+   method tables; the registry checks method and variant), open the train and val envs on the feature store
    (a missing or stale store names the command that builds it);
 2. resume from ``last.pt`` if asked (refused for another method, variant, preset or feature store);
 3. imitation (:mod:`agents.train.imitation`): attention pretraining for VTNet and ACRG, DAgger for
@@ -21,8 +21,9 @@ Reads top to bottom (:func:`train`):
 Determinism: with one worker, a seed gives the same run on CPU and a resume continues it exactly
 (every rollout is seeded by its number, see :mod:`agents.train.rollout`). With several Hogwild
 workers the order of updates varies, so runs differ: compare them over repeated seeds.
-The run folder is ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>/`` (``config.json`` holds
-the full resolved config). ``random`` needs no training: a run record is written, no checkpoint.
+The run folder is ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>/`` (``recipe.json`` holds the
+recipe in sections, ``config.json`` the same settings flat, with the rooms, store digest and code version).
+``random`` needs no training: a run record is written, no checkpoint.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ import json
 import logging
 import math
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -48,8 +49,9 @@ from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
-from agents.methods.registry import ATTENTION_METHODS, build, run_dirname, variants
+from agents.methods.registry import build, check_variant, run_dirname
 from agents.perception.train import NonFiniteLoss, pick_device, set_threads
+from agents.recipe import Recipe, imitation_parts, resolve_recipe
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.checkpoint import CheckpointError, features_digest, load_checkpoint, save_checkpoint
 from agents.train.imitation import ImitationSamples, dagger, pretrain_attention
@@ -67,72 +69,13 @@ class OverBudget(Exception):
 
 
 # --- names, folders, modes -------------------------------------------------------------------------------
-def resolve_variant(method: str, variant: str | None) -> str:
-    """The variant's name (None: the method's default); ``ValueError`` listing the valid ones otherwise."""
-    names = variants(method)
-    if variant is None:
-        return names[0]
-    if variant not in names:
-        raise ValueError(f"unknown variant {variant!r} of method {method!r}; expected one of {', '.join(names)}")
-    return variant
-
-
 def run_folder(args: TrainArgs) -> Path:
     """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>`` (the default variant and
     the ``oracle`` store are not named)."""
     if args.out:
         return Path(args.out)
-    name = run_dirname(args.method, resolve_variant(args.method, args.variant), args.seed, args.features)
+    name = run_dirname(args.method, check_variant(args.method, args.variant), args.seed, args.features)
     return data_dir(args.data_dir) / args.preset / "runs" / name
-
-
-def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
-    """``attention``, ``dagger``, ``attention+dagger`` or ``none``.
-
-    ``auto`` picks the paper's recipe (bc: DAgger), and with ``warm_start`` ends it with DAgger.
-    """
-    if asked == "auto":
-        if method == "bc":
-            return "dagger"
-        paper = "none"
-        if method == "vtnet":
-            paper = "attention"
-        elif method == "acrg":
-            from agents.methods.acrg import pretrains_attention
-
-            paper = "attention" if pretrains_attention(variant) else "none"
-        if not warm_start:
-            return paper
-        return "dagger" if paper == "none" else paper + "+dagger"
-    if asked.startswith("attention") and method not in ATTENTION_METHODS:
-        raise ValueError(f"imitation {asked!r}: {method} has no attention block to pretrain; use --imitation dagger")
-    return asked
-
-
-def imitation_parts(mode: str) -> tuple[str, ...]:
-    """The imitation stages of ``mode`` in order (each a checkpoint ``stage``; A3C follows)."""
-    return () if mode == "none" else tuple(mode.split("+"))
-
-
-def recipe(args: TrainArgs) -> TrainArgs:
-    """What ``train`` runs: :meth:`TrainArgs.resolved`, less a preset's frozen-encoder settings where no attention
-    pretraining comes first (ACRG's ``no-pretrain`` rows of Table IV): frozen, that encoder would stay at its
-    random initialisation, so DAgger trains it instead.
-
-    Raises:
-        ValueError: ``dagger_frozen_encoder`` or ``imitation_graph_epochs`` asked for by flag on such a run.
-    """
-    out = args.resolved()
-    variant = resolve_variant(out.method, out.variant)
-    mode = imitation_mode(out.method, variant, out.imitation, bool(out.warm_start))
-    if out.method not in ATTENTION_METHODS or "attention" in imitation_parts(mode):  # others: no encoder to freeze
-        return out
-    asked = [k for k in ("dagger_frozen_encoder", "imitation_graph_epochs") if getattr(args, k)]
-    if asked:
-        raise ValueError(f"{', '.join(asked)}: imitation {mode!r} of {out.method} {variant!r} has no "
-                         "attention pretraining, so a frozen encoder would keep its random initialisation; "
-                         "leave them at 0")
-    return replace(out, dagger_frozen_encoder=0, imitation_graph_epochs=0)
 
 
 # --- logs -------------------------------------------------------------------------------------------------
@@ -251,19 +194,20 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
             names the command that builds them), a checkpoint of another run.
         NonFiniteLoss: a NaN or infinite loss; the last good checkpoint stays.
     """
-    args = recipe(args)
+    recipe = resolve_recipe(args)
+    args = recipe.train_args()
     get_preset(args.preset)
     if args.backend == "ray":
         import_ray()  # before imitation, not after it: say now that Ray is missing
-    variant = resolve_variant(args.method, args.variant)
+    variant = recipe.variant
     out = run_folder(args)
     if args.method == "random":
-        return _random_record(args, out)
+        return _random_record(args, recipe, out)
     device = pick_device(args.device)
     set_threads(args.threads * max(args.workers, 1))  # imitation and validation use every worker's share
     torch.manual_seed(args.seed)
     model = build(args.method, variant)
-    mode = imitation_mode(args.method, variant, args.imitation, bool(args.warm_start))
+    mode = recipe.imitation.mode
     envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
                         features=args.features, rooms=args.rooms, max_steps=args.max_steps)
     validate = Validator(args, variant, model.observations, progress)
@@ -288,6 +232,7 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
               "val_episodes": validate.episodes, "features_digest": digest, "device": str(device),
               **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
+    atomic_write(out / "recipe.json", recipe.to_json())
     t_call, wall0 = time.perf_counter(), st.counters.wall
 
     def elapsed() -> float:
@@ -343,11 +288,12 @@ def _continue(args: TrainArgs, variant: str, model: nn.Module, st: RunState) -> 
     return {"entry": entry.key, "sha256": entry.record["sha256"], "cumulative": dict(entry.record["cumulative"])}
 
 
-def _random_record(args: TrainArgs, out: Path) -> dict:
+def _random_record(args: TrainArgs, recipe: Recipe, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     record = {"method": "random", "preset": args.preset, "seed": args.seed, "trained": False,
               "note": "random needs no training: uniform actions (Done included); evaluate it directly"}
     atomic_write(out / "config.json", json.dumps(asdict(args), indent=1) + "\n")
+    atomic_write(out / "recipe.json", recipe.to_json())
     (out / "result.json").write_text(json.dumps(record, indent=1) + "\n")
     return {**record, "run": str(out)}
 

@@ -31,6 +31,7 @@ import torch
 
 from agents.config import TrainArgs
 from agents.methods.registry import build
+from agents.recipe import resolve_recipe
 from agents.train.encodings import EncodingCache
 from agents.train.imitation import dagger_collect, dagger_loss, dagger_optimizer, episode_batches
 from agents.train.rollout import LockstepEnvs
@@ -94,7 +95,8 @@ def main() -> None:
         torch.manual_seed(0)
         model = build(method)
         envs = LockstepEnvs(8, model.observations, preset=preset, data_dir=data_dir, features=a.features)
-        args = TrainArgs(method=method, preset=preset, dagger_episodes=a.episodes, dagger_rounds=1).resolved()
+        args = resolve_recipe(TrainArgs(method=method, preset=preset, dagger_episodes=a.episodes,
+                                        dagger_rounds=1)).train_args()
         data = dagger_collect(model, envs, args, 0, 1.0, torch.device("cpu"))  # round 1: the expert's
         steps = sum(len(e["states"]) for e in data)
         whole = one_epoch(model, envs, data, args, None)

@@ -33,6 +33,7 @@ import torch
 
 from agents.config import TrainArgs
 from agents.methods.registry import build
+from agents.recipe import resolve_recipe
 from agents.train.a3c import A3CWorker, apply_gradients, make_optimizer, run_a3c
 from bench.common import machine, parse_with_smoke, require, tiny_store
 
@@ -121,8 +122,9 @@ def main() -> None:
     torch.set_num_threads(1)
     print(machine())
     data = Path(opts.data_dir) if opts.data_dir else tiny_store("acrg-bench-ray-")
-    base = TrainArgs(method=opts.method, preset=opts.preset, data_dir=str(data), features=opts.features,
-                     device="cpu", threads=1, workers=1, envs=opts.envs, max_steps=50, critic_warmup=0).resolved()
+    base = resolve_recipe(TrainArgs(method=opts.method, preset=opts.preset, data_dir=str(data), features=opts.features,
+                                    device="cpu", threads=1, workers=1, envs=opts.envs, max_steps=50,
+                                    critic_warmup=0)).train_args()
     print(f"{opts.method} on {opts.preset}/{opts.features}, {opts.envs} lockstep envs per worker, 1 thread each, "
           f"{opts.rollouts} timed rollouts per layout")
     rows = {}

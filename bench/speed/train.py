@@ -46,6 +46,7 @@ from agents.evaluate.complexity import lstm_macs, synthetic_observations
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import one_hot_actions
 from agents.methods.registry import build
+from agents.recipe import resolve_recipe
 from agents.train.a3c import A3CWorker, a3c_loss, make_optimizer, run_a3c
 from agents.train.rollout import RolloutResult, RolloutStats, rollout_seed, sequence_forward, stack
 from bench.common import machine, parse_with_smoke, tiny_store
@@ -227,7 +228,7 @@ def main() -> None:
     runs = [(m, "off") for m in opts.methods] + [("acrg", "on")] * ("acrg" in opts.methods)
     for method, bf16 in runs:
         macs = frame_macs(method)
-        args = dataclasses.replace(base, method=method, bf16=bf16).resolved()
+        args = resolve_recipe(dataclasses.replace(base, method=method, bf16=bf16)).train_args()
         fast = training_fps(args, opts.seconds)
         slow = None if opts.no_naive or bf16 == "on" else training_fps(args, opts.seconds, naive=True)
         flops = 2 * macs
