@@ -60,6 +60,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                                "checkpoint is kept", TrainArgs, _cmd_train, exclude=("method", "variant"))
     p.add_argument("--method", required=True, help="random, bc, org, vtnet or acrg")
     p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
+    p.add_argument("--show-recipe", action="store_true", help="print the resolved recipe (what the run folder's "
+                                                              "recipe.json holds) and exit without training")
 
     _command(sub, "eval", "evaluate a trained agent on a split's fixed episodes (argmax actions): per-episode "
                           "records and SR / SPL per L_opt bucket", EvalArgs, _cmd_eval)
@@ -158,6 +160,11 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from agents.perception.train import NonFiniteLoss
     from agents.train.run import train
 
+    if args.show_recipe:
+        from agents.recipe import resolve_recipe
+
+        print(resolve_recipe(from_namespace(TrainArgs, args)).to_json(), end="")
+        return 0
     try:
         result = train(from_namespace(TrainArgs, args))
     except NonFiniteLoss as e:

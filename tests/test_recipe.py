@@ -111,6 +111,19 @@ def test_a_switch_takes_1_0_true_false_on_the_command_line():
         p.parse_args(["--warm-start", "2"])
 
 
+def test_show_recipe_prints_it_and_trains_nothing(tmp_path, capsys):
+    from acrg_bullet.cli import main
+
+    out = tmp_path / "run"
+    argv = ["train", "--method", "acrg", "--preset", "mini", "--dagger-rounds", "3", "--out", str(out)]
+    assert main(argv + ["--show-recipe"]) == 0
+    shown = Recipe.from_dict(json.loads(capsys.readouterr().out))
+    assert shown == resolve_recipe(TrainArgs(method="acrg", preset="mini", dagger_rounds=3, out=str(out)))
+    assert shown.dagger.rounds == 3 and shown.imitation.mode == "attention+dagger" and not out.exists()
+    assert main(["train", "--method", "acrg", "--preset", "huge", "--show-recipe"]) == 2
+    assert "unknown preset 'huge'" in capsys.readouterr().err
+
+
 def _as_before(run, args: TrainArgs) -> None:
     """Make ``run`` look written by the code before the recipe: no recipe.json, switches as 0/1 in config.json and
     last.pt, the checkpoint's arguments unresolved (variant None, imitation auto)."""
