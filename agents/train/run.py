@@ -2,8 +2,8 @@
 
 Reads top to bottom (:func:`train`):
 
-1. resolve the arguments (preset scale from :data:`agents.config.TRAIN_SCALE`), check method and
-   variant (the registry lists the valid ones), open the train and val envs on the feature store
+1. resolve the recipe (:func:`agents.recipe.resolve_recipe`: the flags over ``agents/recipes.toml``'s preset and
+   method tables; the registry checks method and variant), open the train and val envs on the feature store
    (a missing or stale store names the command that builds it);
 2. resume from ``last.pt`` if asked (refused for another method, variant, preset or feature store);
 3. imitation: attention pretraining (:mod:`agents.train.attention_pretraining`) for VTNet and ACRG,
@@ -25,7 +25,8 @@ the A3C workers): no callbacks, no control flow by exception.
 Determinism: with one worker, a seed gives the same run on CPU and a resume continues it exactly
 (every rollout is seeded by its number, see :mod:`agents.train.rollout`). With several Hogwild
 workers the order of updates varies, so runs differ: compare them over repeated seeds.
-The run folder is ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>/`` (``config.json`` holds
+The run folder is ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>/`` (``recipe.json`` holds the
+recipe in sections; ``config.json`` holds
 the full resolved config). ``random`` needs no training: a run record is written, no checkpoint.
 """
 
@@ -37,7 +38,7 @@ import math
 import time
 from collections.abc import Iterator
 from contextlib import closing
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -53,12 +54,13 @@ from acrg_bullet.roomspec.io import atomic_write
 from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
-from agents.methods.registry import ATTENTION_METHODS, build, run_dirname, variants
+from agents.methods.registry import build, check_variant, run_dirname
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
 from agents.runtime.run_folders import RUNS, preset_root, run_folder
 from agents.runtime.threads import set_threads
+from agents.recipe import Recipe, imitation_parts, resolve_recipe
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.attention_pretraining import ImitationSamples, pretrain_attention
 from agents.train.dagger import dagger
@@ -70,70 +72,11 @@ log = logging.getLogger(__name__)
 
 
 # --- names, folders, modes -------------------------------------------------------------------------------
-def resolve_variant(method: str, variant: str | None) -> str:
-    """The variant's name (None: the method's default); ``ValueError`` listing the valid ones otherwise."""
-    names = variants(method)
-    if variant is None:
-        return names[0]
-    if variant not in names:
-        raise ValueError(f"unknown variant {variant!r} of method {method!r}; expected one of {', '.join(names)}")
-    return variant
-
-
 def train_folder(args: TrainArgs) -> Path:
     """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>`` (the default variant and
     the ``oracle`` store are not named): :func:`agents.runtime.run_folders.run_folder`."""
-    name = run_dirname(args.method, resolve_variant(args.method, args.variant), args.seed, args.features)
+    name = run_dirname(args.method, check_variant(args.method, args.variant), args.seed, args.features)
     return run_folder(args.out, preset_root(args.data_dir, args.preset), RUNS, name)
-
-
-def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
-    """``attention``, ``dagger``, ``attention+dagger`` or ``none``.
-
-    ``auto`` picks the paper's recipe (bc: DAgger), and with ``warm_start`` ends it with DAgger.
-    """
-    if asked == "auto":
-        if method == "bc":
-            return "dagger"
-        paper = "none"
-        if method == "vtnet":
-            paper = "attention"
-        elif method == "acrg":
-            from agents.methods.acrg import pretrains_attention
-
-            paper = "attention" if pretrains_attention(variant) else "none"
-        if not warm_start:
-            return paper
-        return "dagger" if paper == "none" else paper + "+dagger"
-    if asked.startswith("attention") and method not in ATTENTION_METHODS:
-        raise ValueError(f"imitation {asked!r}: {method} has no attention block to pretrain; use --imitation dagger")
-    return asked
-
-
-def imitation_parts(mode: str) -> tuple[str, ...]:
-    """The imitation stages of ``mode`` in order (each a checkpoint ``stage``; A3C follows)."""
-    return () if mode == "none" else tuple(mode.split("+"))
-
-
-def recipe(args: TrainArgs) -> TrainArgs:
-    """What ``train`` runs: :meth:`TrainArgs.resolved`, less a preset's frozen-encoder settings where no attention
-    pretraining comes first (ACRG's ``no-pretrain`` rows of Table IV): frozen, that encoder would stay at its
-    random initialisation, so DAgger trains it instead.
-
-    Raises:
-        ValueError: ``dagger_frozen_encoder`` or ``imitation_graph_epochs`` asked for by flag on such a run.
-    """
-    out = args.resolved()
-    variant = resolve_variant(out.method, out.variant)
-    mode = imitation_mode(out.method, variant, out.imitation, bool(out.warm_start))
-    if out.method not in ATTENTION_METHODS or "attention" in imitation_parts(mode):  # others: no encoder to freeze
-        return out
-    asked = [k for k in ("dagger_frozen_encoder", "imitation_graph_epochs") if getattr(args, k)]
-    if asked:
-        raise ValueError(f"{', '.join(asked)}: imitation {mode!r} of {out.method} {variant!r} has no "
-                         "attention pretraining, so a frozen encoder would keep its random initialisation; "
-                         "leave them at 0")
-    return replace(out, dagger_frozen_encoder=0, imitation_graph_epochs=0)
 
 
 # --- validation -------------------------------------------------------------------------------------------
@@ -301,19 +244,20 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
             names the command that builds them), a checkpoint of another run.
         NonFiniteLoss: a NaN or infinite loss; the last good checkpoint stays.
     """
-    args = recipe(args)
+    recipe = resolve_recipe(args)
+    args = recipe.train_args()
     get_preset(args.preset)
     if args.backend == "ray":
         import_ray()  # before imitation, not after it: say now that Ray is missing
-    variant = resolve_variant(args.method, args.variant)
+    variant = recipe.variant
     out = train_folder(args)
     if args.method == "random":
-        return _random_record(args, out)
+        return _random_record(args, recipe, out)
     device = pick_device(args.device)
     set_threads(args.threads * max(args.workers, 1))  # imitation and validation use every worker's share
     torch.manual_seed(args.seed)
-    mode = imitation_mode(args.method, variant, args.imitation, bool(args.warm_start))
-    run, ck, parts = _open_run(args, variant, out, mode, device, progress)
+    mode = recipe.imitation.mode
+    run, ck, parts = _open_run(args, recipe, out, device, progress)
     st, c = run.st, run.st.counters
     try:
         # 1. imitation, stage by stage (a resumed run skips the stages done), a checkpoint after every epoch or round
@@ -374,12 +318,13 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     return _result(run, mode)
 
 
-def _open_run(args: TrainArgs, variant: str, out: Path, mode: str, device: torch.device, progress: bool
+def _open_run(args: TrainArgs, recipe: Recipe, out: Path, device: torch.device, progress: bool
               ) -> tuple[Run, dict | None, tuple[str, ...]]:
     """The network and the envs, the state resumed (``last.pt``) or continued (``--continue``), ``config.json``.
 
     Returns the open run, the resumed checkpoint (None: a fresh start) and the imitation stages to run.
     """
+    variant, mode = recipe.variant, recipe.imitation.mode
     model = build(args.method, variant)
     envs = LockstepEnvs(args.envs, model.observations, preset=args.preset, data_dir=args.data_dir,
                         features=args.features, rooms=args.rooms, max_steps=args.max_steps)
@@ -405,6 +350,7 @@ def _open_run(args: TrainArgs, variant: str, out: Path, mode: str, device: torch
               "val_episodes": validator.episodes, "features_digest": digest, "device": str(device),
               **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
+    atomic_write(out / "recipe.json", recipe.to_json())
     run = Run(args, variant, out, digest, model, st, envs, validator, RunLog(out), wall0=st.counters.wall)
     return run, ck, parts
 
@@ -433,11 +379,12 @@ def _continue(args: TrainArgs, variant: str, model: nn.Module, st: RunState) -> 
     return {"entry": entry.key, "sha256": entry.record["sha256"], "cumulative": dict(entry.record["cumulative"])}
 
 
-def _random_record(args: TrainArgs, out: Path) -> dict:
+def _random_record(args: TrainArgs, recipe: Recipe, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     record = {"method": "random", "preset": args.preset, "seed": args.seed, "trained": False,
               "note": "random needs no training: uniform actions (Done included); evaluate it directly"}
     atomic_write(out / "config.json", json.dumps(asdict(args), indent=1) + "\n")
+    atomic_write(out / "recipe.json", recipe.to_json())
     (out / "result.json").write_text(json.dumps(record, indent=1) + "\n")
     return {**record, "run": str(out)}
 
