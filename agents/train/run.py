@@ -55,12 +55,12 @@ from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
 from agents.methods.registry import build, check_variant, run_dirname
+from agents.recipe import Recipe, imitation_parts, resolve_recipe
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
 from agents.runtime.run_folders import RUNS, preset_root, run_folder
 from agents.runtime.threads import set_threads
-from agents.recipe import Recipe, imitation_parts, resolve_recipe
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
 from agents.train.attention_pretraining import ImitationSamples, pretrain_attention
 from agents.train.dagger import dagger
@@ -249,7 +249,6 @@ def train(args: TrainArgs, progress: bool = True, stop_after: int | None = None)
     get_preset(args.preset)
     if args.backend == "ray":
         import_ray()  # before imitation, not after it: say now that Ray is missing
-    variant = recipe.variant
     out = train_folder(args)
     if args.method == "random":
         return _random_record(args, recipe, out)
