@@ -60,6 +60,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                                "checkpoint is kept", TrainArgs, _cmd_train, exclude=("method", "variant"))
     p.add_argument("--method", required=True, help="random, bc, org, vtnet or acrg")
     p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
+    p.add_argument("--show-recipe", action="store_true", help="print the resolved recipe (what the run folder's "
+                                                              "recipe.json holds) and exit without training")
 
     _command(sub, "eval", "evaluate a trained agent on a split's fixed episodes (argmax actions): per-episode "
                           "records and SR / SPL per L_opt bucket", EvalArgs, _cmd_eval)
@@ -80,7 +82,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     z.add_argument("--name", required=True, help="the zoo name, e.g. sarpn-mini, acrg-mini")
     z.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
     z.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or weights/)")
-    z.add_argument("--allow-dirty", action="store_true", help="accept a run trained from a dirty tree (recorded)")
+    z.add_argument("--allow-dirty", action="store_true", help="accept a dirty tree: a run trained from one, or this "
+                                                                  "checkout with uncommitted changes (recorded)")
     z.add_argument("--threads", type=int, default=1, help="torch CPU threads of the measurement")
     z.set_defaults(fn=_cmd_zoo_add)
 
@@ -115,7 +118,8 @@ def _variant_help() -> str:
 
 
 def _cmd_pretrain(args: argparse.Namespace) -> int:
-    from agents.perception.train import format_table, pretrain
+    from agents.perception.pretrain import pretrain
+    from agents.perception.scoring import format_table
 
     model = PRETRAIN_TARGETS[args.target]
     result = pretrain(from_namespace(PretrainArgs, args, model=model))
@@ -128,7 +132,7 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
 
 
 def _cmd_pretrain_detector(args: argparse.Namespace) -> int:
-    from agents.perception.detr_train import train_detector
+    from agents.perception.detr.training import train_detector
 
     result = train_detector(from_namespace(DetectorArgs, args))
     test = result["test"]
@@ -145,7 +149,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _cmd_features(args: argparse.Namespace) -> int:
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     print(json.dumps(extract(from_namespace(FeaturesArgs, args)), indent=1))
     return 0
@@ -154,9 +158,14 @@ def _cmd_features(args: argparse.Namespace) -> int:
 def _cmd_train(args: argparse.Namespace) -> int:
     import sys
 
-    from agents.perception.train import NonFiniteLoss
+    from agents.runtime.nan_guard import NonFiniteLoss
     from agents.train.run import train
 
+    if args.show_recipe:
+        from agents.recipe import resolve_recipe
+
+        print(resolve_recipe(from_namespace(TrainArgs, args)).to_json(), end="")
+        return 0
     try:
         result = train(from_namespace(TrainArgs, args))
     except NonFiniteLoss as e:

@@ -16,6 +16,10 @@ The ``demo`` preset is 12 of mini's 20 rooms: its val and test rooms and one tra
 ``--from-scratch`` keeps the former path instead: SARPN pretrained for ``pretrain_steps``, features into
 the store ``demo``, every method trained for ``train_minutes`` and compared (a DEMO BUDGET: its agents
 barely learn). Every stage resumes and the stage times are written to ``<out>/stages.json``.
+
+The demo's compare runs with ``allow_dirty``: its tables are a demonstration (labelled DEMO BUDGET or ZOO
+AGENTS, written under ``--out``), not results, and a newcomer's local edits should not stop it; a dirty tree is
+stamped in its ``compare.json`` / ``zoo.json`` and caption all the same.
 """
 
 from __future__ import annotations
@@ -31,14 +35,13 @@ from pathlib import Path
 from acrg_bullet.data.presets import data_dir as resolve_data_dir
 from acrg_bullet.data.zoo import Entry, Zoo, ZooError
 from acrg_bullet.roomspec.io import atomic_write
-from agents.config import DemoArgs
+from agents.config import DemoArgs, tables
 
 STORE = "demo"  # the from-scratch demo's feature store
 ZOO_OWNER = "mini"  # the preset whose zoo agents the demo shows (the demo preset uses mini's episodes)
-# imitation of the demo's training runs: a sliver of the mini recipe (agents.config.TRAIN_SCALE)
-DEMO_IMITATION = {"imitation_epochs": 1, "imitation_samples": 512, "dagger_rounds": 3, "dagger_episodes": 48,
-                  "dagger_epochs": 3, "dagger_val": 0, "critic_warmup": 0, "val_every": 200, "val_episodes": 40,
-                  "checkpoint_every": 100}
+# the flags of the demo's training runs, cuts of the mini recipe ([demo] in agents/recipes.toml)
+DEMO_IMITATION: dict[str, int | bool] = dict(tables()["demo"]["train"])  # --from-scratch: each method's run
+DEMO_CONTINUE: dict[str, int] = dict(tables()["demo"]["continue"])  # the zoo demo's continued run
 
 
 def demo(args: DemoArgs) -> int:
@@ -126,7 +129,8 @@ def _zoo_compare(args: DemoArgs, out: Path, threads: int) -> dict:
     from agents.zoo import compare_zoo
 
     return compare_zoo(CompareArgs(methods=args.methods, preset=args.preset, data_dir=args.data_dir, out=str(out),
-                                   threads=threads, note="the demo preset's store, built from the zoo backbone"))
+                                   threads=threads, note="the demo preset's store, built from the zoo backbone",
+                                   allow_dirty=True))  # a demonstration, not a result: see the module doc
 
 
 def _continue(args: DemoArgs, entry: Entry, store: str, runs: Path, threads: int) -> Path:
@@ -137,8 +141,7 @@ def _continue(args: DemoArgs, entry: Entry, store: str, runs: Path, threads: int
     if not (run / "result.json").exists():
         train(TrainArgs(method=entry.record["method"], preset=args.preset, data_dir=args.data_dir, out=str(run),
                         features=store, threads=threads, time_limit=args.train_minutes, continue_from=entry.ref,
-                        critic_warmup=0, val_every=200, val_episodes=40, checkpoint_every=100,
-                        resume=(run / "last.pt").exists()))
+                        resume=(run / "last.pt").exists(), **DEMO_CONTINUE))
     return run
 
 
@@ -157,7 +160,7 @@ def _sim(args: DemoArgs, out: Path) -> int:
 
 def _pretrain(args: DemoArgs, folder: Path, threads: int) -> None:
     from agents.config import PretrainArgs
-    from agents.perception.train import pretrain
+    from agents.perception.pretrain import pretrain
 
     if (folder / "metrics.json").exists():
         print(f"reusing {folder} (finished)")
@@ -170,7 +173,7 @@ def _pretrain(args: DemoArgs, folder: Path, threads: int) -> None:
 
 def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str = STORE) -> None:
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
 
     # rooms in parallel, one process per core with one thread each, as the mini store was written
     # (docs/perception.md: 19 states/s with 2 workers on AVX2)
@@ -180,18 +183,19 @@ def _features(args: DemoArgs, checkpoint: Path | str, threads: int, store: str =
     print(f"store {r['stores'][0]}: {r['states']} states, {r['computed']} computed in {r['seconds']} s")
 
 
-def run_folder(runs: Path, method: str) -> Path:
+def method_folder(runs: Path, method: str) -> Path:
     """Where the demo trains ``method``: the folder compare (``--checkpoints runs``) looks in for a finished run."""
     from agents.methods.registry import run_dirname
+    from agents.runtime.run_folders import run_folder
 
-    return runs / run_dirname(method, None, 0, STORE)
+    return run_folder(None, runs, run_dirname(method, None, 0, STORE))
 
 
 def _train(args: DemoArgs, method: str, runs: Path, threads: int) -> None:
     from agents.config import TrainArgs
     from agents.train.run import train
 
-    run = run_folder(runs, method)
+    run = method_folder(runs, method)
     if (run / "result.json").exists():
         print(f"reusing {run} (finished)")
         return
@@ -206,6 +210,6 @@ def _compare(args: DemoArgs, runs: Path, out: Path, threads: int) -> dict:
 
     return compare(CompareArgs(methods=args.methods, repeats=1, preset=args.preset, data_dir=args.data_dir,
                                out=str(out), checkpoints=str(runs), train=False, features=STORE,
-                               episodes=args.episodes, threads=threads,
+                               episodes=args.episodes, threads=threads, allow_dirty=True,  # see the module doc
                                note=f"DEMO BUDGET ({args.train_minutes:g} min of training per method, SARPN "
                                     f"{args.pretrain_steps} steps): not the mini benchmark's numbers"))

@@ -7,7 +7,7 @@ import torch
 
 from acrg_bullet.task.metrics import Summary
 from agents.config import EvalArgs
-from agents.evaluate.attention import (
+from agents.evaluate.attention_maps import (
     attention_figure,
     pick_attention_episodes,
     region_attention,
@@ -18,7 +18,7 @@ from agents.evaluate.run import eval_agent
 from agents.methods.agent import obs_to_tensors
 from agents.methods.base import one_hot_actions
 from agents.methods.registry import build
-from agents.train.checkpoint import load_model
+from agents.train.navigation_checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
 from agents.train.run import train
 from tests.runs import tiny_args
@@ -54,7 +54,7 @@ def test_the_attention_figure_of_a_trained_run(tiny_store, tmp_path):
     run = tmp_path / "acrg"
     train(tiny_args(tiny_store, run, method="acrg", episodes=2), progress=False)
     eval_agent(EvalArgs(method="acrg", checkpoint=str(run / "best.pt"), split="test", data_dir=str(tiny_store),
-                        episodes=3, envs=1))
+                        episodes=3, envs=1, allow_dirty=True))
     records = Summary.from_json((run / "eval-test" / "records.json").read_text()).results
     model, _ = load_model(run / "best.pt")
     envs = LockstepEnvs(1, model.observations, preset="tiny", split="test", data_dir=str(tiny_store))

@@ -36,23 +36,24 @@ def test_the_demo_trains_where_compare_looks(tmp_path):
     """The demo's last stage reads its runs with ``--checkpoints``: one folder name for both (it once differed)."""
     args = CompareArgs(preset="demo", checkpoints=str(tmp_path), features=demo_mod.STORE)
     for method in ("bc", "org", "vtnet", "acrg"):
-        assert demo_mod.run_folder(tmp_path, method) == _run_folder(args, method, None, 0)
+        assert demo_mod.method_folder(tmp_path, method) == _run_folder(args, method, None, 0)
 
 
 def test_the_demo_budget_resolves_for_every_method():
     """The demo cuts the mini recipes (one attention epoch); ACRG's graph epochs (2 on mini) then cover that epoch."""
     from agents.config import TrainArgs
+    from agents.recipe import resolve_recipe
 
     for method in ("bc", "org", "vtnet", "acrg"):
-        r = TrainArgs(method=method, preset="demo", time_limit=3.0, **demo_mod.DEMO_IMITATION).resolved()
-        assert r.imitation_epochs == 1 and r.imitation_graph_epochs == (2 if method == "acrg" else 0)
+        r = resolve_recipe(TrainArgs(method=method, preset="demo", time_limit=3.0, **demo_mod.DEMO_IMITATION))
+        assert r.imitation.epochs == 1 and r.imitation.graph_epochs == (2 if method == "acrg" else 0)
 
 
 @pytest.mark.slow
 def test_the_zoo_demo_evaluates_the_zoo_agents_and_continues_one(perception_run, tmp_path, monkeypatch):
     """The default demo: features from the zoo backbone, the zoo agents beside the manifest, one continued run."""
     from agents.config import FeaturesArgs
-    from agents.perception.features import extract
+    from agents.perception.extract import extract
     from agents.train.run import train
     from agents.zoo import add
     from tests.runs import tiny_args
