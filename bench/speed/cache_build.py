@@ -59,12 +59,10 @@ def main() -> None:
     ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--ref", action="append", default=[], help="NAME=COMMIT: one more variant (repeatable)")
     ap.add_argument("--rounds", type=int, default=1)
-    ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01 at 24 px")
-    args = ap.parse_args()
-    if args.smoke:
-        args.rooms, args.size, args.preset = ["Bathroom_01"], 24, None
     from acrg_bullet.data.presets import get_preset
-    from bench.common import machine
+    from bench.common import machine, parse_with_smoke
+
+    args = parse_with_smoke(ap, {"rooms": ["Bathroom_01"], "size": 24})
     from bench.speed.trees import ROOT, cpu_line, extract, run_worker
 
     rooms = list(get_preset(args.preset).rooms) if args.preset else args.rooms

@@ -10,9 +10,9 @@ reset when an episode ends. Each variant runs in a fresh process per round, inte
 round; ``--ref NAME=COMMIT`` adds our env as of another commit. Rates are steps per CPU second of the
 process (llvmpipe's threads included), wall-clock rates in brackets.
 
-MiniWorld is no dependency: without it (``pip install miniworld``) the peer is skipped with a
-message. This benchmark stays out of CI's smoke run (the peer needs OpenGL); ``--smoke`` runs a
-few steps of each. Pin it to one core: ``OMP_NUM_THREADS=1 taskset -c 1 python -m bench.speed...``.
+MiniWorld is no dependency: without it (``pip install miniworld``) the benchmark is skipped with a
+message (exit 77, :data:`bench.common.SKIP`), so CI's smoke run, which has no MiniWorld, skips it;
+``--smoke`` runs a few steps of each. Pin it to one core: ``OMP_NUM_THREADS=1 taskset -c 1 python -m bench.speed...``.
 """
 
 from __future__ import annotations
@@ -109,13 +109,12 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--ref", action="append", default=[], help="NAME=COMMIT: our env as of another commit")
-    ap.add_argument("--smoke", action="store_true", help="a few seconds: 20 steps, 1 round")
-    args = ap.parse_args()
-    if args.smoke:
-        args.steps, args.rounds = 20, 1
     import tempfile
 
-    from bench.common import machine
+    from bench.common import machine, parse_with_smoke, require
+
+    args = parse_with_smoke(ap, {"steps": 20, "rounds": 1})
+    require("miniworld", "pip install miniworld")  # the peer is the point: without it, skipped (exit 77)
     from bench.speed.trees import ROOT, cpu_line, extract, run_worker
 
     print(machine())

@@ -1,5 +1,6 @@
 """What parts of a TinyRenderer frame cost, measured by taking them away (docs/rendering.md).
 
+    python -m bench.speed.render_costs [all]                # each of the four below
     python -m bench.speed.render_costs objects              # per render object and per off-screen triangle
     python -m bench.speed.render_costs groups [--room R]    # floor, ceiling, walls, furniture and objects
     python -m bench.speed.render_costs oracle [--room R]    # bodies in view that win no pixel (occlusion bound)
@@ -209,28 +210,24 @@ def tiled_box(plain_box, tile: float):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("what", choices=["objects", "groups", "oracle", "tiles"])
+    ap.add_argument("what", nargs="?", default="all", choices=["all", "objects", "groups", "oracle", "tiles"])
     ap.add_argument("--room", default="Kitchen_01")
     ap.add_argument("--size", type=int, default=128)
+    ap.add_argument("--states", type=int, default=48, help="frames per pass (groups, oracle, tiles)")
+    ap.add_argument("--boxes", type=int, default=400, help="objects: off-screen boxes")
     ap.add_argument("--tile", type=float, default=1.0, help="tiles: largest tile side, metres")
-    ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01, 48 px, 8 states")
-    args = ap.parse_args()
-    n, count = 48, 400
-    if args.smoke:
-        args.room, args.size, n, count = "Bathroom_01", 48, 8, 40
-    from bench.common import machine
+    from bench.common import machine, parse_with_smoke
     from bench.speed.trees import cpu_line
 
+    args = parse_with_smoke(ap, {"room": "Bathroom_01", "size": 48, "states": 8, "boxes": 40})
     print(machine())
     print(cpu_line())
-    if args.what == "objects":
-        objects(args.size, count)
-    elif args.what == "groups":
-        groups(args.room, args.size, n)
-    elif args.what == "oracle":
-        oracle(args.room, args.size, n)
-    else:
-        tiles(args.room, args.size, n, args.tile)
+    run = {"objects": lambda: objects(args.size, args.boxes),
+           "groups": lambda: groups(args.room, args.size, args.states),
+           "oracle": lambda: oracle(args.room, args.size, args.states),
+           "tiles": lambda: tiles(args.room, args.size, args.states, args.tile)}
+    for name in run if args.what == "all" else [args.what]:
+        run[name]()
 
 
 if __name__ == "__main__":

@@ -130,11 +130,9 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=200)
     ap.add_argument("--no-cull", action="store_true")
     ap.add_argument("--env", action="store_true", help="profile live env steps (RGB, depth, detections) instead")
-    ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01, 48 px, 10 frames")
-    args = ap.parse_args()
-    if args.smoke:
-        args.room, args.size, args.frames = "Bathroom_01", 48, 10
-    from bench.common import machine
+    from bench.common import SKIP, machine, parse_with_smoke
+
+    args = parse_with_smoke(ap, {"room": "Bathroom_01", "size": 48, "frames": 10})
     from bench.speed.trees import ROOT, cpu_line, extract
 
     print(machine())
@@ -144,7 +142,8 @@ def main() -> None:
     worker_args += ["--no-cull"] if args.no_cull else []
     worker_args += ["--env"] if args.env else []
     if shutil.which("perf") is None:
-        sys.exit("perf is not installed here (linux-perf): no profile")
+        print("skipped: perf is not installed (apt-get install linux-perf)", flush=True)
+        raise SystemExit(SKIP)
     with tempfile.TemporaryDirectory(prefix="acrg-bench-perf-") as tmp:
         ctl, ack, data = Path(tmp) / "ctl", Path(tmp) / "ack", Path(tmp) / "perf.data"
         os.mkfifo(ctl)

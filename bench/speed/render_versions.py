@@ -87,11 +87,9 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--ref", action="append", default=[], help="NAME=COMMIT: one more variant (repeatable)")
     ap.add_argument("--no-plain", action="store_true", help="leave out the 'v4 no culling' variant")
-    ap.add_argument("--smoke", action="store_true", help="a few seconds: Bathroom_01, 48 px, 4 frames, 1 round")
-    args = ap.parse_args()
-    if args.smoke:
-        args.rooms, args.sizes, args.frames, args.rounds = ["Bathroom_01"], [48], 4, 1
-    from bench.common import machine
+    from bench.common import machine, parse_with_smoke
+
+    args = parse_with_smoke(ap, {"rooms": ["Bathroom_01"], "sizes": [48], "frames": 4, "rounds": 1})
     from bench.speed.trees import cpu_line, run_worker
 
     print(machine())

@@ -1,5 +1,8 @@
 """Other versions of the code, side by side: a commit's tree extracted once, and workers run in it.
 
+    python -m bench.speed.trees [COMMIT ...]     # extract (default: v3's commit) and print the folders
+
+
 A speed comparison "against v3" needs v3's code and rooms, not v3's rooms loaded by today's code:
 :func:`extract` writes a commit's files (``git archive``) into a cache folder, and :func:`run_worker`
 runs a benchmark's worker function in a fresh process whose ``acrg_bullet`` is that tree's. The
@@ -62,3 +65,23 @@ def cpu_line() -> str:
 
     info = cpu_info()
     return f"CPU flags: {' '.join(info['flags']) or 'none of note'}; cores usable here: {info['cores']}"
+
+
+def main() -> None:
+    """Extract commits' trees (as the benchmarks do) and print where they are."""
+    import argparse
+
+    from bench.common import parse_with_smoke
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("refs", nargs="*", default=[V3_COMMIT], help="commits (default: v3's)")
+    args = parse_with_smoke(ap, {})
+    for ref in args.refs:
+        try:
+            print(f"{ref}: {resolve(ref) if args.smoke else extract(ref)}")
+        except RuntimeError as err:  # a checkout without history (a wheel, a shallow clone)
+            print(f"{ref}: {err}")
+
+
+if __name__ == "__main__":
+    main()
