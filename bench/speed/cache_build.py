@@ -7,7 +7,7 @@ Builds each room's cache (TinyRenderer) in a fresh process per room and variant,
 folder: this checkout (``v4``) and every ``--ref NAME=COMMIT`` (e.g. main before the change),
 interleaved room by room. The rate is states per CPU second of the worker (rendering, visibility,
 Zstd frames and HDF5 writes; the state graph and the path tables too), the wall-clock rate in
-brackets. The default rooms are the first of each type, mini's train rooms (``bench/bench_cache.py``'s
+brackets. The default rooms are the first of each type, mini's train rooms (``bench/speed/cache.py``'s
 default); ``--preset mini`` takes all 20. ``--size`` defaults to mini's 128 px (the paper's is 300).
 Where two variants built one room, their caches are compared: frames and tables byte for byte.
 Pin it to one core: ``OMP_NUM_THREADS=1 taskset -c 1 python -m bench.speed.cache_build``.

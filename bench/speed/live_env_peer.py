@@ -2,7 +2,7 @@
 
     python -m bench.speed.live_env_peer [--steps 300] [--rounds 5] [--size 128] [--ref before=COMMIT] [--smoke]
 
-Ours: ``ObjectNavEnv(backend="live")`` in Bathroom_01 (train split, as ``bench/bench_env.py``), with
+Ours: ``ObjectNavEnv(backend="live")`` in Bathroom_01 (train split, as ``bench/speed/env.py``), with
 RGB, depth and detections, so every step renders a frame with TinyRenderer and labels it; its cache
 is built first in a temporary folder. The peer: ``MiniWorld-OneRoom-v0`` with ``obs_width`` and
 ``obs_height`` at the same size, headless (pyglet's EGL), RGB only. Both take random actions and
