@@ -162,11 +162,13 @@ def test_several_detectors_share_one_encoder_pass(feature_store):
     assert same("oracle", "pair-a") and same("pair-c", "pair-b")  # as passes of their own wrote them
     shutil.rmtree(features_root(root, "pair-b"))
     stamp = (features_root(root, "pair-a") / room / "meta.json").stat().st_mtime_ns
-    again = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b"), progress=False)
-    assert again["computed"] == summary["states"] and same("pair-c", "pair-b")  # pair-b written again
+    # the rewrite goes through the workers' job path (workers=2: a job per room, here one, run in this process),
+    # so one pass checks both: only the missing store is written again, and a job writes the same bytes as a
+    # pass of its own in this process
+    again = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b", workers=2), progress=False)
+    assert again["workers"] == 2 and again["backend"] == "local"
+    assert again["computed"] == summary["states"] and same("pair-c", "pair-b")  # pair-b written again, the same
     assert (features_root(root, "pair-a") / room / "meta.json").stat().st_mtime_ns == stamp  # pair-a left alone
-    extract(replace(args, detector="oracle,oracle-noisy", store="pair-d,pair-e", workers=2), progress=False)
-    assert same("pair-a", "pair-d") and same("pair-c", "pair-e")  # a worker process writes the same
     with pytest.raises(ValueError, match="one distinct store name per detector"):
         extract(replace(args, detector="oracle,oracle-noisy", store="pair-a"), progress=False)
 

@@ -183,28 +183,41 @@ def test_a_continued_pretraining_carries_the_cumulative_count(perception_run, zo
                                depth_weights=str(run / "best.pt")), progress=False)
 
 
-def test_a_store_from_a_zoo_backbone_is_stamped_with_its_weights_and_precision(perception_run, zoo_dir, tmp_path):
+@pytest.fixture(scope="module")
+def zoo_store(perception_run, tmp_path_factory):
+    """The fixture's run added to a zoo of its own as ``sarpn-tiny.1``, and the smallest tiny room's oracle store
+    written from ``zoo:sarpn-tiny`` at one thread (store ``t1``) in a copy of the data: (weights folder, entry,
+    data copy, room). The stamp test and the thread test read it; the thread test writes ``t2`` beside it."""
     from acrg_bullet.data.cache import RoomCache, cache_path
-    from acrg_bullet.data.features import META, store_folder
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
     from agents.perception.extract import extract
     from agents.zoo import add
 
     data, run, _ = perception_run
-    entry = add(run, "sarpn-tiny", data=str(data), allow_dirty=True)
-    sizes = {r: RoomCache(cache_path(data / "tiny", r)).graph.n_states for r in get_preset("tiny").rooms}
-    room = min(sizes, key=sizes.get)
-    copy = tmp_path / "data"
-    shutil.copytree(data / "tiny", copy / "tiny", ignore=shutil.ignore_patterns("features", "runs"))
-    extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room], threads=1),
-            progress=False)
-    stamps = json.loads((store_folder(copy / "tiny", "oracle", room) / META).read_text())["stamps"]
+    weights = tmp_path_factory.mktemp("zoo") / "weights"
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("ACRG_WEIGHTS_DIR", str(weights))
+        entry = add(run, "sarpn-tiny", data=str(data), allow_dirty=True)
+        sizes = {r: RoomCache(cache_path(data / "tiny", r)).graph.n_states for r in get_preset("tiny").rooms}
+        room = min(sizes, key=sizes.get)
+        copy = tmp_path_factory.mktemp("zoo-data")
+        shutil.copytree(data / "tiny", copy / "tiny", ignore=shutil.ignore_patterns("features", "runs"))
+        extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
+                             threads=1, store="t1"), progress=False)
+    return weights, entry, copy, room
+
+
+def test_a_store_from_a_zoo_backbone_is_stamped_with_its_weights_and_precision(zoo_store):
+    from acrg_bullet.data.features import META, store_folder
+
+    _, entry, copy, room = zoo_store
+    stamps = json.loads((store_folder(copy / "tiny", "t1", room) / META).read_text())["stamps"]
     assert stamps["checkpoint"] == entry.record["weights_hash"]  # the widened float16 weights, on any machine
     assert stamps["precision"] == "fp32"  # features default to float32
 
 
-def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(perception_run, zoo_dir, tmp_path):
+def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(zoo_store, monkeypatch):
     """The thread count changes the order of oneDNN's float32 sums, so activations differ by float32 rounding,
     and after the store's rounding to float16 some land one float16 step apart. The stated tolerance, per
     array: no element further from the other build than one float16 step at the array's largest magnitude
@@ -212,22 +225,14 @@ def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(perception_
     where the steps are fine, move by several)."""
     import numpy as np
 
-    from acrg_bullet.data.cache import RoomCache, cache_path
     from acrg_bullet.data.features import FeatureStore, store_folder
-    from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
     from agents.perception.extract import extract
-    from agents.zoo import add
 
-    data, run, _ = perception_run
-    add(run, "sarpn-tiny", data=str(data), allow_dirty=True)
-    sizes = {r: RoomCache(cache_path(data / "tiny", r)).graph.n_states for r in get_preset("tiny").rooms}
-    room = min(sizes, key=sizes.get)
-    copy = tmp_path / "data"
-    shutil.copytree(data / "tiny", copy / "tiny", ignore=shutil.ignore_patterns("features", "runs"))
-    for threads in (1, 2):
-        extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
-                             threads=threads, store=f"t{threads}"), progress=False)
+    weights, _, copy, room = zoo_store  # t1: written at one thread by the fixture
+    monkeypatch.setenv("ACRG_WEIGHTS_DIR", str(weights))
+    extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
+                         threads=2, store="t2"), progress=False)
     one, two = (FeatureStore(store_folder(copy / "tiny", f"t{t}", room)) for t in (1, 2))
     assert one.stamps == two.stamps  # the same weights, detector, cache and precision
     for name in ("resnet", "org", "detr_depth"):
