@@ -24,20 +24,15 @@ import pybullet as p
 
 from acrg_bullet.data.cache import DEPTH_SCALE, FRAME_FILTERS
 from acrg_bullet.roomspec.store import load_spec
-from acrg_bullet.sim.grid import cell_xy, walk_on_ids, walkable_cells
 from acrg_bullet.sim.render import Renderer, view_matrix
 from acrg_bullet.sim.world import connect, load_room
 from bench.common import machine, parse_with_smoke
+from bench.speed.render import states
 
 PAPER_STATES = 360_944
 BUDGET_GB = 12.0
 OTHER_KB_PER_STATE = 0.6  # vis/ and paths/ tables per state (proto7, Q4)
 CODECS = {"zstd-9": FRAME_FILTERS, "gzip-4": {"compression": "gzip", "compression_opts": 4}}
-
-
-def sample_states(room, n: int) -> list[tuple[float, float, int, int]]:
-    cells = walkable_cells(room, walk_on_ids(room))
-    return [(*cell_xy(cells[(k * 7919) % len(cells)]), 45 * (k % 8), 30 * ((k // 8) % 2)) for k in range(n)]
 
 
 def render_room(name: str, n: int, size: int, backend: str) -> tuple[np.ndarray, np.ndarray]:
@@ -46,7 +41,7 @@ def render_room(name: str, n: int, size: int, backend: str) -> tuple[np.ndarray,
     try:
         renderer = Renderer(client, backend)
         room = load_room(load_spec(name), client)
-        frames = [renderer.render(view_matrix(*s), size) for s in sample_states(room, n)]
+        frames = [renderer.render(view_matrix(*s), size) for s in states(room, n)]
         renderer.close()
     finally:
         p.disconnect(client)
