@@ -111,8 +111,7 @@ def machine() -> dict[str, object]:
 def code_version() -> dict[str, object]:
     """``commit`` (sha or None), ``dirty`` (bool or None), ``command`` (this process's command line) and
     ``machine``: what a run's config records, so that ``acrg-bench zoo add`` can copy where its weights came from."""
-    found = checkout_commit()
-    commit = {"commit": None, "dirty": None} if found is None else \
-        {"commit": found.removesuffix("+dirty"), "dirty": found.endswith("+dirty")}
+    tree = _tree()
+    commit = {"commit": None, "dirty": None} if tree is None else {"commit": tree[0], "dirty": bool(tree[1])}
     command = shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]]) if sys.argv and sys.argv[0] else None
     return {**commit, "command": command, "machine": machine()}
