@@ -31,7 +31,7 @@ from acrg_bullet.config import TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.agent import obs_to_tensors
 from agents.methods.policy import N_ACTIONS
-from agents.train.imitation import ImitationRecord, imitation_update
+from agents.train.imitation import FitTally, ImitationRecord, imitation_update
 from agents.train.rollout import LockstepEnvs, rollout_seed
 
 Tensor = torch.Tensor
@@ -136,7 +136,7 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
         order = rng.choice(len(samples), size=per_epoch, replace=per_epoch > len(samples))
         torch.manual_seed(rollout_seed(args.seed, epoch, IMITATION_STREAM + 1))
         skip_graph = epoch < skip_graph_epochs
-        t0, total, correct, losses = time.perf_counter(), 0, 0, []
+        t0, tally = time.perf_counter(), FitTally()
         bar = tqdm(total=per_epoch, desc=f"attention {epoch + 1}/{args.imitation_epochs}", unit="sample",
                    disable=not progress)
         for a in range(0, len(order), args.imitation_batch):
@@ -145,15 +145,11 @@ def pretrain_attention(model: nn.Module, samples: ImitationSamples, args: TrainA
             logits = imitation_logits(model, head, obs_to_tensors(obs, model.observations, device), skip_graph)
             loss = F.cross_entropy(logits.float(), labels)  # on logits: no second softmax
             imitation_update(opt, loss, f"imitation epoch {epoch}", params, args.imitation_clip, model.visual, touched)
-            losses.append(loss.item())
-            correct += int((logits.argmax(-1) == labels).sum())
-            total += len(y)
-            bar.update(len(y))
-            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
+            tally.add(loss, logits, labels, bar)
         bar.close()
         sched.step()
-        metrics = {"loss": float(np.mean(losses)), "accuracy": correct / max(total, 1),
-                   "samples_per_s": total / (time.perf_counter() - t0), "lr": opt.param_groups[0]["lr"],
+        metrics = {"loss": tally.loss(), "accuracy": tally.accuracy(),
+                   "samples_per_s": tally.total / (time.perf_counter() - t0), "lr": opt.param_groups[0]["lr"],
                    "graph": float(not skip_graph)}
         if val_idx is not None:
             metrics["val_accuracy"] = _accuracy(model, head, val, val_idx, args.imitation_batch, device, skip_graph)

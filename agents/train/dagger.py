@@ -23,7 +23,7 @@ from acrg_bullet.config import ACTIONS, TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.policy import N_ACTIONS
 from agents.train.encodings import EncodingCache
-from agents.train.imitation import ImitationRecord, imitation_update
+from agents.train.imitation import FitTally, ImitationRecord, imitation_update
 from agents.train.rollout import (
     LockstepEnvs,
     collect,
@@ -189,7 +189,7 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
             data.extend(new)
             success = float(np.mean([e["success"] for e in new])) if new else float("nan")
             collect_s = time.perf_counter() - t0
-            losses, correct, total = [], 0, 0
+            tally = FitTally()
             model.train()
             lengths = np.array([len(e["states"]) for e in data])
             epochs = dagger_epochs(lengths, args)
@@ -202,16 +202,12 @@ def dagger(model: nn.Module, envs: LockstepEnvs, args: TrainArgs, device: torch.
                     loss, logits, y = dagger_loss(model, envs, data, batch, args, device, weight, encodings)
                     imitation_update(opt, loss, f"DAgger round {r}", list(model.parameters()), args.imitation_clip,
                                      model, touched)
-                    losses.append(loss.item())
-                    correct += int((logits.argmax(-1) == y).sum())
-                    total += len(y)
-                    bar.update(len(y))
-                    bar.set_postfix(loss=f"{np.mean(losses[-20:]):.3f}", accuracy=f"{correct / total:.3f}")
+                    tally.add(loss, logits, y, bar)
             bar.close()
             # the step decay counts DAgger rounds, not epochs: per epoch, 6 rounds of 4 epochs took the rate
             # to 1e-6 by round 5 and the mini bc run never learned to stop (val success 0)
             sched.step()
-            metrics = {"loss": float(np.mean(losses)) if losses else float("nan"), "accuracy": correct / max(total, 1),
+            metrics = {"loss": tally.loss(), "accuracy": tally.accuracy(),
                        "rollout_success": success, "beta": beta, "episodes": len(data), "steps": int(lengths.sum()),
                        "collect_seconds": collect_s, "train_seconds": time.perf_counter() - t0 - collect_s,
                        "lr": opt.param_groups[0]["lr"], "envs": k, "epochs": epochs}

@@ -7,9 +7,10 @@ epoch (attention) or round (DAgger); the trainer logs and checkpoints it, and st
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -33,6 +34,29 @@ class ImitationRecord:
     metrics: dict[str, float]
     state: dict[str, Any]
     trained: set[str]
+
+
+@dataclass
+class FitTally:
+    """The losses and argmax accuracy of one epoch or round of imitation updates, and the progress bar's figures."""
+
+    losses: list[float] = field(default_factory=list)
+    correct: int = 0
+    total: int = 0
+
+    def add(self, loss: Tensor, logits: Tensor, labels: Tensor, bar) -> None:
+        """Count one batch in, and show the last 20 batches' mean loss and the accuracy so far on ``bar``."""
+        self.losses.append(loss.item())
+        self.correct += int((logits.argmax(-1) == labels).sum())
+        self.total += len(labels)
+        bar.update(len(labels))
+        bar.set_postfix(loss=f"{np.mean(self.losses[-20:]):.3f}", accuracy=f"{self.correct / self.total:.3f}")
+
+    def loss(self) -> float:
+        return float(np.mean(self.losses)) if self.losses else float("nan")
+
+    def accuracy(self) -> float:
+        return self.correct / max(self.total, 1)
 
 
 def mark_touched(module: nn.Module, touched: dict[str, bool]) -> None:
