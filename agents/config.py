@@ -128,9 +128,11 @@ class PretrainArgs:
     lr_cut_at: float = _help("instead of lr_drops' even cuts, one cut by 10 after this fraction of the steps "
                              "(e.g. 0.8; 0: the even cuts)", 0.0)
     presence_weight: float = _help("weight of the 22-way presence loss beside the depth loss (0: depth only)", 1.0)
-    centre_weight: float = _help("weight of the object-centre loss on layer4 (CenterNet's heatmap, size and offset "
-                                 "of every target object, agents/perception/centres.py), so that layer4 holds "
-                                 "boxes for the detector; 0: no centre head", 0.0)
+    centre_weight: float = _help("weight of the object-centre loss (CenterNet's heatmap, size and offset of every "
+                                 "target object, agents/perception/centres.py), so that the shared encoder holds "
+                                 "boxes and the head detects them; 0: no centre head", 0.0)
+    centre_stride: int = _help("the centre head's map: 8 (a pyramid over layer2 to layer4, 28 x 28), 16 (layer3 "
+                               "and layer4) or 32 (layer4 alone, the first head's)", 8)
     extra_views: int | None = _help("off-grid live views per train room (default: EXTRA_VIEWS of the preset)", None)
     views_renderer: str = _help("renderer of the extra views: auto (EGL, else TinyRenderer), egl or tiny", "auto")
     val_every: int = _help("steps between validations (checkpoint selection on val rooms)", 400)

@@ -57,20 +57,20 @@ def test_the_loss_is_lowest_for_the_right_answer_and_ignores_samples_without_box
 
 def test_the_head_learns_a_fixed_batch():
     torch.manual_seed(0)
-    head = CentreHead(in_channels=16)
+    head = CentreHead((4, 4, 4, 4, 16))
     layer4 = torch.randn(4, 16, 7, 7)
     objects = [_one_object(3), _one_object(7, (0.6, 0.6, 0.9, 0.8)), None, _one_object(1, (0.0, 0.5, 0.1, 0.6))]
     t = centre_targets(objects, torch.zeros(4, dtype=torch.bool), (7, 7))
     opt = torch.optim.Adam(head.parameters(), lr=1e-2)
     first = None
     for _ in range(150):
-        loss = sum(centre_loss(*head(layer4), t).values())
+        loss = sum(centre_loss(*head([layer4] * 5), t).values())
         first = first if first is not None else loss.item()
         opt.zero_grad()
         loss.backward()
         opt.step()
     assert loss.item() < 0.1 * first
-    heat = head(layer4)[0].sigmoid()
+    heat = head([layer4] * 5)[0].sigmoid()
     for b, r, c in t.index.tolist():
         k = int(t.heat[b, :, r, c].argmax())
         assert heat[b, k].argmax() == r * 7 + c  # each object's category peaks at its centre cell
@@ -167,3 +167,24 @@ def test_start_weights_may_differ_only_in_the_optional_parts(tmp_path):
         load_start_weights(tmp_path / "a.pt", net(True, 4), arch(True, 4), optional={"centres"})
     with pytest.raises(CheckpointError, match="do not fit"):
         load_start_weights(tmp_path / "a.pt", net(True, 4), arch(True), optional={"centres"})
+
+
+def test_the_stride_8_pyramid_reads_layer2_to_layer4_and_learns_a_fixed_batch():
+    torch.manual_seed(0)
+    head = CentreHead((4, 4, 8, 12, 16), hidden=16, stride=8)
+    levels = [torch.randn(2, c, s, s) for c, s in ((4, 112), (4, 56), (8, 28), (12, 14), (16, 7))]
+    heat, size, offset = head(levels)
+    assert heat.shape == (2, 22, 28, 28) and size.shape == offset.shape == (2, 2, 28, 28)
+    assert len(head.lateral) == 3  # layer2, layer3, layer4
+    small = _one_object(5, (0.40, 0.40, 0.45, 0.44))  # 1.4 x 1.1 cells of the 28 x 28 map: under a 7 x 7 cell
+    t = centre_targets([small, None], torch.zeros(2, dtype=torch.bool), (28, 28))
+    opt = torch.optim.Adam(head.parameters(), lr=1e-2)
+    for _ in range(100):
+        loss = sum(centre_loss(*head(levels), t).values())
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    b, r, c = t.index[0].tolist()
+    assert head(levels)[0][b, 4].argmax() == r * 28 + c
+    with pytest.raises(ValueError, match="stride 4"):
+        CentreHead(stride=4)

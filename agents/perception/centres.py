@@ -1,10 +1,14 @@
-"""Object centres on layer4, a pretraining target: CenterNet's head (Zhou et al. 2019, "Objects as Points").
+"""Object centres, a pretraining target and the learned detector: CenterNet's head (Zhou et al. 2019, "Objects as
+Points") on layer4 (stride 32) or on a small feature pyramid over layer2 to layer4 (stride 8 or 16).
 
 Why: SARPN's depth loss and the pooled presence head leave layer4 without object extents. The DN-DETR
 check of docs/log/2026-12-23-dn-detr-check.md showed it: denoising queries handed their object's box within 40 % could
 not correct it from the frozen 7 x 7 map. Asking layer4 where each target object's centre lies, how
 large the object is and where in its cell the centre falls makes the map the detector reads hold
-exactly that. The head is for pretraining only, like the presence head; the features store layer4.
+exactly that. On layer4 alone the head stayed blind (docs/log/2026-12-24-centre-target-runs.md): 60 % of the
+test objects are smaller than one of its 7 x 7 cells. At ``stride`` 8 or 16 the head reads an FPN-style sum (Lin
+et al. 2017): a 1 x 1 lateral conv per level from the finest one read up to layer4, each coarser sum upsampled
+(nearest) and added, so that a 28 x 28 (stride 8) map keeps layer4's context.
 
 Per category a heatmap ``Y [B, 22, h, w]``: at the cell of each object's centre 1, around it an
 elliptical Gaussian of the box's extent (TTFNet's choice, Liu et al. 2020: sigma = alpha * size / 6,
@@ -29,20 +33,47 @@ MIN_SIGMA = 0.25  # cells: a box smaller than a cell marks its own cell only (ex
 PRIOR = 0.1  # the heatmap's initial probability (CenterNet's bias init)
 
 
-class CentreHead(nn.Module):
-    """``layer4 [B, C, h, w]`` -> ``heat`` logits ``[B, 22, h, w]``, ``size [B, 2, h, w]`` (w, h in
-    cells) and ``offset [B, 2, h, w]`` (the centre's x, y within its cell, in [0, 1))."""
+LEVEL_CHANNELS = (64, 64, 128, 256, 512)  # ResNet18/34's levels: stem, layer1..layer4
+FINEST_LEVEL = {32: 4, 16: 3, 8: 2}  # the head's stride -> the finest encoder level it reads
 
-    def __init__(self, in_channels: int = 512, num_categories: int = len(TARGET_CATEGORIES), hidden: int = 128):
+
+class CentreHead(nn.Module):
+    """The encoder's levels -> ``heat`` logits ``[B, 22, h, w]``, ``size [B, 2, h, w]`` (w, h in cells) and
+    ``offset [B, 2, h, w]`` (the centre's x, y within its cell, in [0, 1)), on the map of ``stride``.
+
+    Args:
+        level_channels: channels of the five encoder levels (stem, layer1..layer4).
+        stride: 32 (layer4 alone, the first head), 16 (layer3 + layer4) or 8 (layer2 to layer4).
+    """
+
+    def __init__(self, level_channels: tuple[int, ...] = LEVEL_CHANNELS, num_categories: int = len(TARGET_CATEGORIES),
+                 hidden: int = 128, stride: int = 32):
         super().__init__()
-        self.body = nn.Sequential(nn.Conv2d(in_channels, hidden, 3, padding=1), nn.ReLU(inplace=True))
+        if stride not in FINEST_LEVEL:
+            raise ValueError(f"centre head stride {stride}; expected one of {sorted(FINEST_LEVEL)}")
+        self.stride, self.first = stride, FINEST_LEVEL[stride]
+        read = tuple(level_channels[self.first:])
+        self.lateral = nn.ModuleList(nn.Conv2d(c, hidden, 1) for c in read) if len(read) > 1 else None
+        self.body = nn.Sequential(nn.Conv2d(hidden if self.lateral is not None else read[0], hidden, 3, padding=1),
+                                  nn.ReLU(inplace=True))
         self.heat = nn.Conv2d(hidden, num_categories, 1)
         self.size = nn.Conv2d(hidden, 2, 1)
         self.offset = nn.Conv2d(hidden, 2, 1)
         nn.init.constant_(self.heat.bias, float(np.log(PRIOR / (1 - PRIOR))))
 
-    def forward(self, layer4: Tensor) -> tuple[Tensor, Tensor, Tensor]:
-        x = self.body(layer4)
+    def pyramid(self, levels: list[Tensor]) -> Tensor:
+        """The map the head reads: layer4 itself, or the top-down sum of the laterals at the finest level read."""
+        maps = levels[self.first:]
+        if self.lateral is None:
+            return maps[0]
+        x = self.lateral[-1](maps[-1])
+        for lateral, m in zip(reversed(self.lateral[:-1]), reversed(maps[:-1])):
+            x = lateral(m) + F.interpolate(x, size=m.shape[-2:], mode="nearest")
+        return x
+
+    def forward(self, levels: list[Tensor]) -> tuple[Tensor, Tensor, Tensor]:
+        """``levels``: the encoder's five levels (:meth:`~.backbone.ResNet.levels`)."""
+        x = self.body(self.pyramid(levels))
         return self.heat(x), self.size(x), self.offset(x)
 
 

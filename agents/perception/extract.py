@@ -117,7 +117,7 @@ def load_perception(path: Path | str, backbone_weights: str | None = None) -> tu
     if ck["arch"]["model"] != "sarpn":
         raise ValueError(f"{path}: a {ck['arch']['model']!r} checkpoint; features need a sarpn one "
                          f"(acrg-bench pretrain depth)")
-    net = PerceptionNet("sarpn", ck["arch"]["encoder"], ck["arch"]["centres"])
+    net = PerceptionNet("sarpn", ck["arch"]["encoder"], ck["arch"]["centres"], ck["arch"]["centre_stride"])
     net.load_state_dict(ck["state"])
     if backbone_weights:
         load_encoder_weights(net.encoder, backbone_weights)

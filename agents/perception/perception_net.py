@@ -6,7 +6,7 @@
 * ``backbone``: the encoder and the presence head alone;
 * ``small``: the FastDepth-class depth baseline.
 
-With ``centres``, the object-centre head (:mod:`.centres`) reads layer4 too.
+With ``centres``, the object-centre head (:mod:`.centres`) reads the same encoder, at ``centre_stride``.
 """
 
 from __future__ import annotations
@@ -32,12 +32,15 @@ class PerceptionNet(nn.Module):
     Args:
         model: ``sarpn`` | ``backbone`` | ``small``.
         encoder: ``resnet18`` | ``resnet34`` | ``resnet50`` (ignored by ``small``).
-        centres: with the object-centre head on layer4 (:class:`~.centres.CentreHead`).
+        centres: with the object-centre head (:class:`~.centres.CentreHead`).
+        centre_stride: the head's map: 32 (layer4, the first head), 16 or 8 (a pyramid); 32 without a head.
     """
 
-    ARCH_ADDED = {"centres": False}  # arch keys newer than the first checkpoints, as those were built
+    # arch keys newer than the first checkpoints, as those were built
+    ARCH_ADDED = {"centres": False, "centre_stride": 32}
 
-    def __init__(self, model: str = "sarpn", encoder: str = "resnet18", centres: bool = False):
+    def __init__(self, model: str = "sarpn", encoder: str = "resnet18", centres: bool = False,
+                 centre_stride: int = 32):
         super().__init__()
         if model not in MODELS:
             raise ValueError(f"model {model!r}; expected one of {MODELS}")
@@ -46,7 +49,9 @@ class PerceptionNet(nn.Module):
         self.model, self.encoder_name = model, encoder
         if centres and model == "small":
             raise ValueError("the object-centre head needs a ResNet encoder; model 'small' has none")
-        self.arch = {"model": model, "encoder": encoder if model != "small" else None, "centres": centres}
+        centre_stride = centre_stride if centres else 32  # one arch for every run without a head
+        self.arch = {"model": model, "encoder": encoder if model != "small" else None, "centres": centres,
+                     "centre_stride": centre_stride}
         self.depth: nn.Module | None = None
         self.encoder: ResNet | None = None
         self.presence: PresenceHead | None = None
@@ -57,7 +62,7 @@ class PerceptionNet(nn.Module):
         self.encoder = ENCODERS[encoder]()
         self.presence = PresenceHead(self.encoder.fc.in_features)
         if centres:
-            self.centres = CentreHead(self.encoder.fc.in_features)
+            self.centres = CentreHead(self.encoder.level_channels, stride=centre_stride)
         if model == "sarpn":
             self.depth = SARPN(self.encoder)
 

@@ -6,7 +6,7 @@ One readable loop (CleanRL style) serves the three models of :class:`~.perceptio
 Samples are the train rooms' cached states plus extra off-grid views (:mod:`.data`, :mod:`.views`),
 frames resized to 224 x 224. Loss: SARPN's multi-scale loss (:func:`~.sarpn.sarpn_loss`) plus
 ``presence_weight`` times the presence head's binary cross-entropy, plus with ``centre_weight`` the
-object-centre head's CenterNet loss on layer4 (:mod:`.centres`; its own mAP is logged). Adam (SARPN's release: lr
+object-centre head's CenterNet loss at ``centre_stride`` (:mod:`.centres`; its own mAP is logged). Adam (SARPN's release: lr
 1e-4, weight decay 1e-5), the rate cut by 10 ``lr_drops`` times evenly over the steps. Every
 ``val_every`` steps the val rooms' depth metrics select ``best.pt``; the test rooms are measured
 once, at the end, with the best checkpoint. Checkpoints are atomic and carry the optimiser and
@@ -111,7 +111,8 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     steps = args.steps if args.steps is not None else PRETRAIN_BUDGET[preset.name]
     n_views = args.extra_views if args.extra_views is not None else EXTRA_VIEWS[preset.name]
     torch.manual_seed(args.seed)
-    net = PerceptionNet(args.model, args.encoder, args.centre_weight > 0).to(device, memory_format=torch.channels_last)
+    net = PerceptionNet(args.model, args.encoder, args.centre_weight > 0, args.centre_stride)
+    net.to(device, memory_format=torch.channels_last)
     opt = torch.optim.Adam(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
     gen = torch.Generator().manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
@@ -130,7 +131,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
             load_encoder_weights(net.encoder, args.backbone_weights)
         for start in (args.depth_weights, args.continue_from):
             if start:  # the centre head may differ: one the start lacks starts fresh, one the run lacks is dropped
-                load_start_weights(start, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres"})
+                load_start_weights(start, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres", "centre_stride"})
     continued = continued_from(args)
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views,
                                                   "continued_from": continued, "lr_schedule": schedule(args),
@@ -159,7 +160,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         rgb01, depth, flip = augment(rgb01, depth, gen)
         with autocast(device, args.bf16):
             depths, logits, levels = net(normalise01(rgb01))
-            centres = net.centres(levels[-1]) if net.centres is not None else None
+            centres = net.centres(levels) if net.centres is not None else None
         terms: dict[str, torch.Tensor] = {}
         loss = torch.zeros((), device=device)
         if depths is not None:

@@ -38,7 +38,7 @@ def evaluate(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, dev
         b = samples.get(ks[a:a + batch])
         with autocast(device, bf16):
             depths, _, levels = net(normalise01(to_input(b.rgb, device)))
-            heads = net.centres(levels[-1]) if net.centres is not None else None
+            heads = net.centres(levels) if net.centres is not None else None
         if depth is not None:
             depth.update(finest(depths, samples.size).cpu(), torch.from_numpy(b.depth))
         if heads is not None:
