@@ -6,8 +6,8 @@ One readable loop (CleanRL style) serves the three models of :class:`~.perceptio
 Samples are the train rooms' cached states plus extra off-grid views (:mod:`.data`, :mod:`.views`),
 frames resized to 224 x 224. Loss: SARPN's multi-scale loss (:func:`~.sarpn.sarpn_loss`) plus
 ``presence_weight`` times the presence head's binary cross-entropy, plus with ``centre_weight`` the
-object-centre head's CenterNet loss at ``centre_stride`` (:mod:`.centres`; its own mAP is logged). Adam (SARPN's release: lr
-1e-4, weight decay 1e-5), the rate cut by 10 ``lr_drops`` times evenly over the steps. Every
+object-centre head's CenterNet loss at ``centre_stride`` (:mod:`.centres`; its own mAP is logged).
+Adam (SARPN's release: lr 1e-4, weight decay 1e-5), the rate cut by 10 ``lr_drops`` times evenly over the steps. Every
 ``val_every`` steps the val rooms' depth metrics select ``best.pt``; the test rooms are measured
 once, at the end, with the best checkpoint. Checkpoints are atomic and carry the optimiser and
 random states, so ``--resume`` continues exactly; a non-finite loss stops the run with the last
@@ -131,7 +131,8 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
             load_encoder_weights(net.encoder, args.backbone_weights)
         for start in (args.depth_weights, args.continue_from):
             if start:  # the centre head may differ: one the start lacks starts fresh, one the run lacks is dropped
-                load_start_weights(start, net, net.arch, PerceptionNet.ARCH_ADDED, optional={"centres", "centre_stride"})
+                load_start_weights(start, net, net.arch, PerceptionNet.ARCH_ADDED,
+                                   optional={"centres", "centre_stride"})
     continued = continued_from(args)
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views,
                                                   "continued_from": continued, "lr_schedule": schedule(args),
