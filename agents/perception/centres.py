@@ -31,6 +31,7 @@ from acrg_bullet.config import TARGET_CATEGORIES
 ALPHA = 0.54  # TTFNet's Gaussian extent, as a fraction of the box
 MIN_SIGMA = 0.25  # cells: a box smaller than a cell marks its own cell only (exp(-8) beside it)
 PRIOR = 0.1  # the heatmap's initial probability (CenterNet's bias init)
+TERM_WEIGHTS = {"centre_heat": 1.0, "centre_size": 0.1, "centre_offset": 1.0}  # CenterNet's: sizes are in cells
 
 
 LEVEL_CHANNELS = (64, 64, 128, 256, 512)  # ResNet18/34's levels: stem, layer1..layer4
@@ -126,7 +127,8 @@ def centre_targets(objects: list[tuple[np.ndarray, np.ndarray] | None], flip: Te
 
 
 def centre_loss(heat: Tensor, size: Tensor, offset: Tensor, t: CentreTargets) -> dict[str, Tensor]:
-    """CenterNet's terms: ``centre_heat`` (focal, per object), ``centre_size`` and ``centre_offset`` (L1)."""
+    """CenterNet's terms: ``centre_heat`` (focal, per object), ``centre_size`` and ``centre_offset`` (L1), unweighted
+    (:func:`weighted_centre_loss` sums them with :data:`TERM_WEIGHTS`)."""
     t = CentreTargets(*(x.to(heat.device) for x in (t.heat, t.valid, t.index, t.size, t.offset)))
     heat, size, offset = heat.float(), size.float(), offset.float()
     valid = t.valid[:, None, None, None]
@@ -142,6 +144,11 @@ def centre_loss(heat: Tensor, size: Tensor, offset: Tensor, t: CentreTargets) ->
         at = pred[b, :, r, c]  # [N, 2]
         terms[name] = F.l1_loss(at, target) if len(target) else pred.sum() * 0
     return terms
+
+
+def weighted_centre_loss(terms: dict[str, Tensor]) -> Tensor:
+    """The terms of :func:`centre_loss` summed with CenterNet's weights."""
+    return sum(TERM_WEIGHTS[k] * v for k, v in terms.items())
 
 
 def decode_centres(heat: Tensor, size: Tensor, offset: Tensor, k: int = 100) -> tuple[Tensor, Tensor, Tensor]:

@@ -34,7 +34,7 @@ from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from agents.config import EXTRA_VIEWS, PRETRAIN_BUDGET, PretrainArgs
 from agents.perception.backbone import normalise01
-from agents.perception.centres import centre_loss, centre_targets
+from agents.perception.centres import centre_loss, centre_targets, weighted_centre_loss
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth
 from agents.perception.figures import depth_figure
@@ -174,7 +174,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if centres is not None:
             c_terms = centre_loss(*centres, centre_targets(b.objects, flip, tuple(centres[0].shape[-2:])))
             terms.update(c_terms)
-            loss = loss + args.centre_weight * sum(c_terms.values())
+            loss = loss + args.centre_weight * weighted_centre_loss(c_terms)
         check_finite(loss, f"step {step}: loss", "lower --lr or try --bf16 off", last)
         opt.zero_grad(set_to_none=True)
         loss.backward()
