@@ -243,7 +243,7 @@ class TrainArgs:
     arguments of :func:`agents.recipe.resolve_recipe`, never these.
     """
 
-    method: str = _help("random, bc, org, vtnet or acrg", "acrg")
+    method: str = _help("random, bc, bc-rnn, org, vtnet or acrg", "acrg")
     variant: str | None = _help("the method's variant (default: the method's own)", None)
     preset: str = _help("preset whose train rooms are trained on (val selects the checkpoint)", "mini")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
@@ -342,7 +342,7 @@ class TrainArgs:
 class EvalArgs:
     """``acrg-bench eval``: a trained agent on a split's fixed episodes, argmax actions, evaluation step limits."""
 
-    method: str = _help("random, bc, org, vtnet or acrg", "acrg")
+    method: str = _help("random, bc, bc-rnn, org, vtnet or acrg", "acrg")
     checkpoint: str | None = _help("the run's checkpoint (best.pt: chosen on val) or a zoo agent, e.g. zoo:acrg-mini; "
                                    "not for random", None)
     split: str = _help("val or test (test only reports: checkpoints are chosen on val)", "val")
@@ -364,7 +364,7 @@ class EvalArgs:
 class CompareArgs:
     """``acrg-bench compare``: every method's repeats trained (where missing) and evaluated on test; the tables."""
 
-    methods: list[str] = _help("methods to compare", ["random", "bc", "org", "vtnet", "acrg"])
+    methods: list[str] = _help("methods to compare", ["random", "bc", "bc-rnn", "org", "vtnet", "acrg"])
     variants: list[str] | None = _help("acrg variants, one row each (full = the default ACRG), e.g. full "
                                        "ohrg-only atdrg-only (Table III)", None)
     repeats: int | None = _help("training seeds per method (default: tiny 1, mini 3, paper 5)", None)
@@ -403,6 +403,7 @@ class DemoArgs:
     preset: str = _help("preset (the demo's budget is sized for demo: 12 of mini's rooms)", "demo")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str = _help("folder for the pictures, the results and stages.json", "out/demo")
+    # bc-rnn joins once the zoo holds a bc-rnn-mini agent (the zoo demo evaluates zoo agents only)
     methods: list[str] = _help("methods trained and compared", ["random", "bc", "org", "vtnet", "acrg"])
     pretrain_steps: int = _help("SARPN pretraining steps (batch 16)", 120)
     train_minutes: float = _help("wall-clock budget of the continued run (zoo demo), or of each method's training "

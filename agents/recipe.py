@@ -28,7 +28,7 @@ from typing import Any, ClassVar
 
 from acrg_bullet.data.parallel import Backend
 from agents.config import RECIPES, TrainArgs, scale_fields, tables
-from agents.methods.registry import ATTENTION_METHODS, check_variant
+from agents.methods.registry import ATTENTION_METHODS, CLONED_METHODS, check_variant
 
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
@@ -263,10 +263,10 @@ def _switch(name: str, value: Any) -> bool:
 def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
     """``attention``, ``dagger``, ``attention+dagger`` or ``none``.
 
-    ``auto`` picks the paper's recipe (bc: DAgger), and with ``warm_start`` ends it with DAgger.
+    ``auto`` picks the paper's recipe (bc and bc-rnn: DAgger), and with ``warm_start`` ends it with DAgger.
     """
     if asked == "auto":
-        if method == "bc":
+        if method in CLONED_METHODS:
             return "dagger"
         paper = "none"
         if method == "vtnet":

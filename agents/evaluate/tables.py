@@ -32,7 +32,8 @@ PAPER: dict[str, dict[str, tuple[float, float]]] = {
     "acrg": {"all": (77.6, 0.439), "L>=5": (71.0, 0.423), "L>=10": (55.8, 0.351), "L>=15": (32.3, 0.203),
              "L>=20": (21.2, 0.141), "L>=25": (9.33, 0.067)},
 }
-LABELS = {"random": "Random", "bc": "bc (reactive, ours)", "org": "ORG", "vtnet": "VTNet", "acrg": "ACRG"}
+LABELS = {"random": "Random", "bc": "bc (reactive, ours)", "bc-rnn": "bc-rnn (recurrent, ours)", "org": "ORG",
+          "vtnet": "VTNet", "acrg": "ACRG"}
 
 
 def _values(summary: Summary, bucket: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:

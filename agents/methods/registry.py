@@ -12,13 +12,15 @@ from torch import nn
 from acrg_bullet.task.agent import Agent
 from agents.methods.base import NavigationModel
 
-METHODS = ("random", "bc", "org", "vtnet", "acrg")
+METHODS = ("random", "bc", "bc-rnn", "org", "vtnet", "acrg")
+CLONED_METHODS = ("bc", "bc-rnn")  # the floors: DAgger only, no A3C
 # the methods with a transformer: imitation can pretrain it (the paper's attention stage) and DAgger freeze it
 ATTENTION_METHODS = ("vtnet", "acrg")
 ORG_DROPOUT = 0.5  # the rate of org's dropout variant (the public code's dropout_rate is 0)
 _FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
     "random": ("random",),
     "bc": ("bc",),
+    "bc-rnn": ("bc-rnn", "gt-rows"),
     "org": ("org", "dropout"),
     "vtnet": ("vtnet", "vtnet-release", "vtnet-image"),
 }
@@ -69,7 +71,8 @@ def build(method: str, variant: str | None = None) -> nn.Module:
 
     Returns:
         A :class:`~agents.methods.base.NavigationModel` (``org``, ``vtnet``, ``acrg``) or a
-        :class:`~agents.methods.reactive.ReactiveModel` (``bc``); both have ``observations``,
+        :class:`~agents.methods.reactive.ReactiveModel` (``bc``) or a
+        :class:`~agents.methods.recurrent.RecurrentModel` (``bc-rnn``); all have ``observations``,
         ``initial_state``, ``forward`` and ``forward_sequence``.
 
     Raises:
@@ -83,6 +86,10 @@ def build(method: str, variant: str | None = None) -> nn.Module:
         from agents.methods.reactive import ReactiveModel
 
         return ReactiveModel()
+    if method == "bc-rnn":
+        from agents.methods.recurrent import VARIANTS, RecurrentModel
+
+        return RecurrentModel(VARIANTS[variant])
     if method == "org":
         from agents.methods.org import ORGVisual
 

@@ -25,7 +25,7 @@ from acrg_bullet.roomspec.io import DataFileError
 FORMAT = 1
 # The layout version of each zoo method's module: bump it when a change of code makes old weights unloadable,
 # so that an old entry is refused by name instead of failing inside load_state_dict.
-ARCH_VERSIONS = {"sarpn": 1, "detr": 1, "bc": 1, "org": 1, "vtnet": 1, "acrg": 1}
+ARCH_VERSIONS = {"sarpn": 1, "detr": 1, "bc": 1, "bc-rnn": 1, "org": 1, "vtnet": 1, "acrg": 1}
 
 
 class CheckpointError(DataFileError):
