@@ -188,9 +188,11 @@ class LockstepEnvs:
         return [env.reset(options={"episode": ep})[0] for env, ep in zip(self.envs, episodes)]
 
     def observe(self, room: str, target: int, states: np.ndarray) -> dict[str, np.ndarray]:
-        """The observations at ``states`` of ``room`` for target index ``target``, stacked, straight from the store."""
-        store = self.base.rooms[room].features
-        out = {name: store.get_batch(name, states) for name in self.names}
+        """The observations at ``states`` of ``room`` for target index ``target``, stacked, straight from the store
+        (the env's ground-truth ``detections`` from its per-state table)."""
+        r = self.base.rooms[room]
+        out = {name: r.detections[states] if name == "detections" else r.features.get_batch(name, states)
+               for name in self.names}
         out["target"] = np.full(len(states), target, np.int64)
         return out
 
