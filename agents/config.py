@@ -208,12 +208,13 @@ class FeaturesArgs:
                                    "<data>/<preset>/perception/sarpn/best.pt)", None)
     backbone_weights: str | None = _help("torchvision ResNet18 state dict used as the backbone instead of "
                                          "the checkpoint's encoder", None)
-    detector: str = _help("oracle, oracle-noisy or detr (the learned detector of `pretrain detector`); several, "
+    detector: str = _help("oracle, oracle-noisy, centres (the backbone's own centre head: a checkpoint pretrained "
+                          "with --centre-weight) or detr (the learned detector of `pretrain detector`); several, "
                           "comma-separated, share one encoder pass and write a store each", "oracle")
     detector_checkpoint: str | None = _help("detr: the detector checkpoint (default: "
                                             "<data>/<preset>/perception/detr/best.pt)", None)
-    org_threshold: float = _help("detr: confidence an ORG row needs (ORG keeps the top-scoring detection per "
-                                 "category above a threshold)", 0.3)
+    org_threshold: float = _help("detr and centres: confidence an ORG row needs (ORG keeps the top-scoring "
+                                 "detection per category above a threshold)", 0.3)
     store: str | None = _help("feature store name, what `train --features` reads (default: the detector's name); "
                               "comma-separated, one per detector, with several", None)
     noise_seed: int = _help("seed of the oracle-noisy detector", 0)

@@ -17,7 +17,8 @@ visibility, backbone maps, predicted and true depth) into one :class:`Detections
 :class:`OracleDetector` (``--detector oracle``) reads boxes and labels from the ground-truth instance
 visibility with confidence 1; with a :class:`NoiseModel` (``oracle-noisy``) it misses small objects,
 jitters boxes, confuses labels and lowers confidences, seeded per (seed, room, state). The learned
-DETR-style detector of a later issue implements the same :class:`Detector` interface.
+DETR-style detector (:mod:`.detr.detector`) and the backbone's centre head (:mod:`.centre_detector`) implement
+the same :class:`Detector` interface.
 """
 
 from __future__ import annotations
@@ -97,6 +98,8 @@ class DetectorInputs:
         depth_gt: float32 ``[B, S, S]`` ground-truth depth, metres (0 where unknown).
         states: int64 ``[B]`` state indices (they seed the noise).
         room: the room's name (it seeds the noise).
+        centres: the backbone's centre head decoded (:func:`~.centres.decode_centres`: scores ``[B, k]``, labels
+            ``[B, k]`` 1..22, boxes ``[B, k, 4]`` xyxy in [0, 1]); None where the backbone has no head.
     """
 
     pixels: np.ndarray
@@ -109,6 +112,7 @@ class DetectorInputs:
     depth_gt: np.ndarray
     states: np.ndarray
     room: str
+    centres: tuple[Tensor, Tensor, Tensor] | None = None
 
     def __post_init__(self) -> None:
         b, m = np.shape(self.pixels)

@@ -40,6 +40,8 @@ from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import is_ref
 from agents.config import FeaturesArgs
 from agents.perception.backbone import normalise01
+from agents.perception.centre_detector import CentreDetector
+from agents.perception.centres import decode_centres
 from agents.perception.detect import (
     DETR_PAD_ROW,
     MAX_DETR_ROWS,
@@ -83,18 +85,21 @@ def store_specs(depth_map: bool = False, layer3_map: bool = False) -> list[Featu
 
 def make_detector(name: str, noise_seed: int = 0, checkpoint: str | Path | None = None,
                   org_threshold: float = 0.3) -> Detector:
-    """``oracle``, ``oracle-noisy`` (seeded by ``noise_seed``) or ``detr`` (the ``pretrain detector`` checkpoint)."""
+    """``oracle``, ``oracle-noisy`` (seeded by ``noise_seed``), ``centres`` (the backbone's own centre head) or
+    ``detr`` (the ``pretrain detector`` checkpoint)."""
     if name == "oracle":
         return OracleDetector()
     if name == "oracle-noisy":
         return OracleDetector(noise=NoiseModel(seed=noise_seed))
+    if name == "centres":
+        return CentreDetector(org_threshold=org_threshold)
     if name == "detr":
         if checkpoint is None or not Path(checkpoint).exists():
             raise ValueError(f"detector detr needs a checkpoint; {checkpoint} does not exist (train one with "
                              "`acrg-bench pretrain detector`, or pass --detector-checkpoint)")
         net, weights = load_detector(Path(checkpoint))
         return DETRDetector(net, weights, org_threshold)
-    raise ValueError(f"detector {name!r}; expected oracle, oracle-noisy or detr")
+    raise ValueError(f"detector {name!r}; expected oracle, oracle-noisy, centres or detr")
 
 
 def detectors_for(args: FeaturesArgs, root: Path) -> list[tuple[Detector, Path]]:
@@ -145,10 +150,12 @@ def encode(net: PerceptionNet, cache: RoomCache, states: np.ndarray, device: tor
     depth_gt = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
     with autocast(device, bf16):
         depths, _, levels = net(normalise01(to_input(rgb, device)), depth_scales)
+        heads = net.centres(levels) if net.centres is not None else None
+    centres = tuple(t.cpu() for t in decode_centres(*heads)) if heads is not None else None
     return DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),
                           frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
                           layer4=levels[4].float().cpu(), depth_pred=depths[-1].float()[:, 0].cpu(),
-                          depth_gt=depth_gt, states=states, room=cache.room)
+                          depth_gt=depth_gt, states=states, room=cache.room, centres=centres)
 
 
 @torch.no_grad()

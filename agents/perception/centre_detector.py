@@ -1,0 +1,136 @@
+"""The centre head as the store's detector (``--detector centres``): learned boxes in the oracle's row format.
+
+The SARPN backbone's own object-centre head (:mod:`.centres`, trained jointly with depth on the shared
+encoder) is decoded per state by :func:`~.centres.decode_centres` inside the encoder pass
+(``DetectorInputs.centres``), so that building a store costs one head more, not a second network.
+Post-processing: peaks under ``min_score`` are dropped, then a class-wise non-maximum suppression at
+``nms_iou`` (written in torch: torchvision's ops fail with the CPU torch here), at most 100 rows.
+
+Rows, as the oracle writes them, so that a learned store differs from an oracle store in the boxes,
+labels and confidences alone:
+
+* DETR rows: by confidence, descending; the feature is the box pooled from layer3 of the same encoder
+  (256-d, RoIAlign, as the oracle pools it); the confidence is the heatmap's peak probability;
+* ORG rows: per category its most confident row with confidence at least ``org_threshold``, pooled from
+  layer4 (512-d).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from agents.perception.detect import (
+    BOX_FRAME,
+    DETR_BOX,
+    DETR_FEATURE,
+    DETR_LABEL,
+    DETR_SCORE,
+    DETR_WIDTH,
+    MAX_DETR_ROWS,
+    N_CATEGORIES,
+    ORG_BOX,
+    ORG_FEATURE,
+    ORG_SCORE,
+    ORG_WIDTH,
+    Detections,
+    Detector,
+    DetectorInputs,
+    box_depths,
+    pool_boxes,
+)
+from agents.perception.detr.box_ops import box_iou
+
+CENTRES_VERSION = 1  # in the settings: bump when the rows change for the same weights
+
+
+def nms(boxes: Tensor, scores: Tensor, labels: Tensor, iou: float) -> Tensor:
+    """Class-wise greedy non-maximum suppression: the indices kept, by score descending (ties: first).
+
+    Args:
+        boxes: ``[N, 4]`` xyxy; scores: ``[N]``; labels: ``[N]`` (boxes of two labels never suppress).
+        iou: a box overlapping a kept box of its label by more than this is dropped.
+    """
+    order = torch.argsort(scores, descending=True, stable=True)
+    b, lab = boxes[order].double(), labels[order]
+    overlap = (box_iou(b, b)[0] > iou) & (lab[:, None] == lab[None])
+    keep = torch.ones(len(order), dtype=torch.bool)
+    for i in range(len(order)):  # N <= 100: a loop of microseconds
+        if keep[i]:
+            keep[i + 1:] &= ~overlap[i, i + 1:]
+    return order[keep]
+
+
+class CentreDetector(Detector):
+    """Detections of the backbone's centre head (weights named by the backbone's hash in the store stamps).
+
+    Args:
+        min_score: peaks below this confidence are not rows.
+        nms_iou: the suppression's overlap.
+        org_threshold: the confidence an ORG row needs.
+    """
+
+    name = "centres"
+
+    def __init__(self, min_score: float = 0.05, nms_iou: float = 0.5, org_threshold: float = 0.3,
+                 roi_size: int = 7, sampling_ratio: int = 2):
+        for what, v in (("min_score", min_score), ("nms_iou", nms_iou), ("org_threshold", org_threshold)):
+            if not 0.0 <= v <= 1.0:
+                raise ValueError(f"{what} {v}; expected a value in [0, 1]")
+        self.min_score, self.nms_iou, self.org_threshold = float(min_score), float(nms_iou), float(org_threshold)
+        self.roi_size, self.sampling_ratio = int(roi_size), int(sampling_ratio)
+
+    def settings(self) -> dict:
+        return {"detector": self.name, "version": CENTRES_VERSION, "min_score": self.min_score,
+                "nms_iou": self.nms_iou, "org_threshold": self.org_threshold, "roi_size": self.roi_size,
+                "sampling_ratio": self.sampling_ratio, "max_detr_rows": MAX_DETR_ROWS, "box_frame": BOX_FRAME,
+                "detr_layer": "layer3", "org_layer": "layer4"}
+
+    def select(self, scores: Tensor, labels: Tensor, boxes: Tensor) -> Tensor:
+        """The kept peaks of one state (``[k]`` each, boxes ``[k, 4]``), by confidence descending."""
+        ok = torch.nonzero(scores >= self.min_score)[:, 0]
+        return ok[nms(boxes[ok], scores[ok], labels[ok], self.nms_iou)][:MAX_DETR_ROWS]
+
+    @torch.no_grad()
+    def detect(self, batch: DetectorInputs) -> list[Detections]:
+        if batch.centres is None:
+            raise ValueError("detector centres reads the backbone's centre head, and this backbone has none: "
+                             "pretrain it with --centre-weight > 0 (or use --detector oracle)")
+        n, s = batch.batch_size, batch.frame_size
+        scores, labels, boxes = (t.cpu() for t in batch.centres)
+        picks = [self.select(scores[b], labels[b], boxes[b]) for b in range(n)]
+        d_b = np.repeat(np.arange(n), [len(p) for p in picks])
+        d_score = torch.cat([scores[b, p] for b, p in enumerate(picks)]).numpy()
+        d_label = torch.cat([labels[b, p] for b, p in enumerate(picks)]).numpy().astype(np.int64)
+        d_boxes = torch.cat([boxes[b, p] for b, p in enumerate(picks)]).double().numpy().reshape(-1, 4) * s
+        org = [np.flatnonzero(d_b == b) for b in range(n)]  # the first (most confident) row of each label
+        org = [idx[np.unique(d_label[idx], return_index=True)[1]] for idx in org]
+        org = [idx[d_score[idx] >= self.org_threshold] for idx in org]
+        o_i = np.concatenate(org + [np.zeros(0, np.int64)]).astype(np.int64)
+        o_b, o_boxes = d_b[o_i], d_boxes[o_i]
+        d_feat = pool_boxes(batch.layer3, d_b, d_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
+        o_feat = pool_boxes(batch.layer4, o_b, o_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
+        depth = box_depths(batch.depth_pred, batch.depth_gt, np.concatenate([d_b, o_b]),
+                           np.concatenate([d_boxes, o_boxes]), s)
+        d_depth, o_depth = depth[:len(d_b)], depth[len(d_b):]
+        detr = np.zeros((len(d_b), DETR_WIDTH), np.float32)
+        detr[:, DETR_FEATURE], detr[:, DETR_SCORE], detr[:, DETR_LABEL] = d_feat, d_score, d_label
+        detr[:, DETR_BOX] = d_boxes * (BOX_FRAME / s)
+        out, start = [], 0
+        for b in range(n):
+            rows = np.flatnonzero(d_b == b)
+            k = len(org[b])
+            cats = d_label[org[b]] - 1
+            org_rows = np.zeros((N_CATEGORIES, ORG_WIDTH), np.float32)
+            org_rows[cats, ORG_FEATURE] = o_feat[start:start + k]
+            org_rows[cats, ORG_BOX] = o_boxes[start:start + k] * (BOX_FRAME / s)
+            org_rows[cats, ORG_SCORE] = d_score[org[b]]
+            org_depth = np.zeros((N_CATEGORIES, 2), np.float32)
+            org_depth[cats] = o_depth[start:start + k]
+            present = np.zeros(N_CATEGORIES, bool)
+            present[cats] = True
+            start += k
+            out.append(Detections(detr=detr[rows], detr_depth=d_depth[rows], org=org_rows, org_present=present,
+                                  org_depth=org_depth, detr_instance=np.full(len(rows), -1, np.int32)))
+        return out
