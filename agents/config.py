@@ -276,6 +276,10 @@ class TrainArgs:
     entropy: float = _help("entropy bonus weight", 0.01)
     value_weight: float = _help("value loss weight (loss = policy + value_weight x value)", 0.5)
     grad_clip: float = _help("gradient norm clip of each A3C update", 100.0)
+    a3c_update: str = _help("episode: one optimiser step per episode, each episode of a lockstep rollout its own "
+                            "gradient and step, as the public code's asynchronous workers take them (the step "
+                            "counter equals the episode counter); rollout: one step per rollout of --envs "
+                            "episodes with their loss averaged (the update before 2026-12-24)", "episode")
     bf16: str = _help(BF16_HELP + "; of the learning pass, off by default: its small matrices gain little "
                       "(bench/speed/train.py measures both)", "off")
     learn_chunk: int = _help("frames per checkpointed chunk of the learning pass beyond which the visual part is "

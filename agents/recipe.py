@@ -33,6 +33,9 @@ from agents.methods.registry import ATTENTION_METHODS, CLONED_METHODS, check_var
 IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
 
+A3C_UPDATES = ("episode", "rollout")  # TrainArgs.a3c_update: one optimiser step per episode, or per rollout
+
+
 def _arg(name: str | None) -> Any:
     """A recipe field held by the :class:`TrainArgs` field ``name`` (None: by none), not ``<PREFIX><field>``."""
     return field(metadata={"arg": name})
@@ -91,6 +94,7 @@ class A3C:
     entropy: float
     value_weight: float
     grad_clip: float
+    update: str = _arg("a3c_update")
     bf16: str
     learn_chunk: int
 
@@ -203,7 +207,8 @@ def resolve_recipe(args: TrainArgs) -> Recipe:
     """The recipe ``train`` runs for ``args`` (steps 1-3 of the module docstring).
 
     Raises:
-        ValueError: an unknown method, variant, preset, imitation mode or backend (each names the valid ones);
+        ValueError: an unknown method, variant, preset, imitation mode, backend or A3C update (each names the
+            valid ones);
             a switch that is not 0/1; ``imitation_graph_epochs`` for a method without a graph; the frozen-encoder
             settings asked for by flag where no attention pretraining comes first.
     """
@@ -211,6 +216,8 @@ def resolve_recipe(args: TrainArgs) -> Recipe:
     if args.imitation not in IMITATION_MODES:
         raise ValueError(f"imitation {args.imitation!r}; expected one of {', '.join(IMITATION_MODES)}")
     Backend(args.backend, address=args.ray_address)  # a bad name, or an address without ray: a clear error
+    if args.a3c_update not in A3C_UPDATES:
+        raise ValueError(f"a3c_update {args.a3c_update!r}; expected one of {', '.join(A3C_UPDATES)}")
     layers = preset_settings(args.preset, args.method)
     flat = {k: layers[k] if v is None and k in layers else v for k, v in dataclasses.asdict(args).items()}
     flat.update({k: _switch(k, flat[k]) for k in _switches()})

@@ -54,14 +54,16 @@ def check(key: str, weights: dict, counters: dict | None = None) -> None:
     assert not bad, f"{key}: {len(bad)} of {len(weights)} tensors moved, first {bad[:3]}"
 
 
+# the pins of 2026-12-24 took one A3C step per rollout (``rollout``); one step per episode was pinned after
+@pytest.mark.parametrize("update", ["rollout", "episode"])
 @pytest.mark.parametrize("method,imitation", [("acrg", "attention+dagger"), ("org", "none"), ("bc", "dagger")])
-def test_a_tiny_navigation_training_gives_the_pinned_weights(tiny_store, tmp_path, method, imitation):
+def test_a_tiny_navigation_training_gives_the_pinned_weights(tiny_store, tmp_path, method, imitation, update):
     out = tmp_path / method
-    result = train(tiny_args(tiny_store, out, method=method, imitation=imitation, episodes=4, seed=5),
-                   progress=False)
+    result = train(tiny_args(tiny_store, out, method=method, imitation=imitation, episodes=4, seed=5,
+                             a3c_update=update), progress=False)
     state = torch.load(out / "last.pt", weights_only=False)["state"]
     counters = {k: result[k] for k in ("episodes", "frames", "updates")}
-    check(f"train-{method}", fingerprint(state), counters)
+    check(f"train-{method}" + ("-per-episode" if update == "episode" else ""), fingerprint(state), counters)
 
 
 def test_the_shared_sarpn_run_gives_the_pinned_weights(perception_run):

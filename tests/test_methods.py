@@ -250,9 +250,9 @@ def test_obs_to_tensors():
 
 
 def test_registry_names_and_errors():
-    assert METHODS == ("random", "bc", "org", "vtnet", "acrg")
+    assert METHODS == ("random", "bc", "bc-rnn", "org", "vtnet", "acrg")
     assert variants("vtnet") == ["vtnet", "vtnet-release", "vtnet-image"]
-    with pytest.raises(ValueError, match="random, bc, org, vtnet, acrg"):
+    with pytest.raises(ValueError, match="random, bc, bc-rnn, org, vtnet, acrg"):
         build("savn")
     with pytest.raises(ValueError, match="vtnet, vtnet-release"):
         build("vtnet", "vtnet-big")

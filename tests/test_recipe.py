@@ -39,7 +39,7 @@ def test_a_recipe_is_typed_and_resolving_it_again_changes_nothing(preset, method
 
 @pytest.mark.parametrize("kw,match", [
     (dict(preset="huge"), "unknown preset 'huge'; expected one of tiny, mini, mini-wide, demo, paper"),
-    (dict(method="dqn"), "unknown method 'dqn'; expected one of random, bc, org, vtnet, acrg"),
+    (dict(method="dqn"), "unknown method 'dqn'; expected one of random, bc, bc-rnn, org, vtnet, acrg"),
     (dict(method="org", variant="ohrg-only"), "unknown variant 'ohrg-only' of method 'org'; expected one of org, "
                                               "dropout"),
     (dict(imitation="bogus"), "imitation 'bogus'; expected one of auto, attention, dagger"),
@@ -163,3 +163,10 @@ def test_a_run_holds_its_recipe_and_a_run_of_the_code_before_resumes_and_compare
     differ = recipe_differences(compare, "org", None, 0, old)
     assert differ["episodes"] == [6, 8]  # tiny_args' flags, not tiny's recipe
     assert not {"dagger_val", "warm_start", "dagger_frozen_encoder"} & set(differ)
+
+
+def test_an_unknown_a3c_update_names_the_valid_ones():
+    from agents.recipe import resolve_recipe
+
+    with pytest.raises(ValueError, match="a3c_update 'sync'; expected one of episode, rollout"):
+        resolve_recipe(TrainArgs(method="org", preset="tiny", a3c_update="sync"))

@@ -400,8 +400,8 @@ def test_the_critic_warmup_moves_the_critic_alone(tiny_store, tmp_path):
     args = resolve_recipe(tiny_args(tiny_store, tmp_path, method="org", critic_warmup=2)).train_args()
     worker = A3CWorker(args)
     try:
-        warm = worker.run_rollout(None, 0).gradients  # episodes 0-1: within the warm-up
-        after = worker.run_rollout(None, 1).gradients  # episodes 2-3: past it
+        warm = worker.run_rollout(None, 0).gradients[0]  # episodes 0-1: within the warm-up
+        after = worker.run_rollout(None, 1).gradients[0]  # episodes 2-3: past it
     finally:
         worker.close()
     critic = critic_names(worker.model)
@@ -581,3 +581,55 @@ def test_dagger_gives_the_pretrained_parameters_their_own_rate():
     assert len(new["params"]) + len(old["params"]) == len(list(model.parameters()))
     with pytest.raises(ValueError, match="dagger_lr_pretrained"):
         dagger_optimizer(model, TrainArgs(dagger_lr_pretrained=-1.0), pre)
+
+
+@pytest.mark.parametrize("update,steps_per_rollout", [("episode", 2), ("rollout", 1)])
+def test_a3c_takes_one_step_per_episode_unless_asked_per_rollout(tiny_store, tmp_path, update, steps_per_rollout):
+    import json
+
+    out = tmp_path / update
+    train(tiny_args(tiny_store, out, method="org", imitation="none", episodes=4, a3c_update=update), progress=False)
+    c = json.loads((out / "result.json").read_text())
+    assert c["episodes"] == 4 and c["rollouts"] == 2 and c["updates"] == 2 * steps_per_rollout
+
+
+def test_each_episode_s_gradient_equals_a_one_env_learner_s_on_that_episode(tiny_store, tmp_path):
+    """The per-episode update of a lockstep rollout: episode k's gradient, from its own batched pass, equals a
+    reference that steps the model through episode k alone and sums the public code's loss."""
+    from agents.methods.base import one_hot_actions
+    from agents.recipe import resolve_recipe
+    from agents.train.a3c import A3CWorker, a3c_loss
+    from agents.train.rollout import collect
+
+    args = resolve_recipe(tiny_args(tiny_store, tmp_path, method="org", critic_warmup=0)).train_args()
+    worker = A3CWorker(args)
+    try:
+        result = worker.run_rollout(None, 0)
+        torch.manual_seed(0)
+        gen = torch.Generator().manual_seed(0)
+        ro = collect(worker.model.eval(), worker.envs, worker.envs.sample_episodes(3), gen)
+        worker.model.train()
+        grads = [worker._learn(ro, [k], False)[0] for k in range(ro.valid.shape[1])]
+        model, names = worker.model, worker.model.observations
+        for k, want in enumerate(grads):
+            n = int(ro.valid[:, k].sum())
+            hidden, logits, values = model.initial_state(1), [], []
+            for t in range(n):
+                obs = obs_to_tensors({key: v[t, k:k + 1] for key, v in ro.obs.items()}, names)
+                prev = torch.as_tensor(ro.actions[t - 1:t, k] if t else [-1])
+                lg, v, hidden = model(obs, one_hot_actions(prev), hidden)
+                logits.append(lg)
+                values.append(v[:, 0])
+            loss, _ = a3c_loss(torch.stack(logits), torch.stack(values), torch.as_tensor(ro.actions[:n, k:k + 1]),
+                               torch.as_tensor(ro.rewards[:n, k:k + 1]), torch.as_tensor(ro.bootstrap[k:k + 1]),
+                               torch.ones(n, 1, dtype=torch.bool), args.gamma, args.tau, args.entropy,
+                               args.value_weight)
+            model.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), args.grad_clip)
+            for name, p in model.named_parameters():
+                if p.grad is not None:
+                    assert torch.allclose(want[name], p.grad, rtol=1e-4, atol=1e-6), (k, name)
+    finally:
+        worker.close()
+    assert len(result.gradients) == args.envs  # one update per episode

@@ -5,9 +5,13 @@
   its moments in shared memory); each copies the shared weights, acts, computes its gradients and
   writes them into the shared optimiser without a lock. One worker runs in this process and is
   deterministic on CPU for a seed.
-* One update per rollout of ``K`` episodes that start together and run to their end (Done or the
-  50-step limit), as the public code's one update per episode: :func:`a3c_loss` sums over the steps
-  of each episode and averages over the ``K`` episodes, so the step size is one episode's.
+* One update per episode, as the public code takes them (``--a3c-update episode``, the default): the ``K``
+  episodes of a rollout start together and run to their end (Done or the 50-step limit), then each
+  episode's loss (:func:`a3c_loss`, summed over its steps) gets its own learning pass, gradient and
+  optimiser step, in env order. All ``K`` gradients are computed on the rollout's weights, as
+  asynchronous workers' would be, up to ``K - 1`` updates stale, so the step counter equals the
+  episode counter. ``--a3c-update rollout`` keeps the earlier update: one step per rollout, the loss
+  averaged over the ``K`` episodes (2M episodes: 250k steps with 8 envs).
 * Returns and advantages (:func:`gae`): ``R_t = r_t + gamma R_{t+1}`` from ``R = 0`` after Done or
   ``V(s_T)`` where the step limit cut the episode; GAE with ``tau`` (1.0: the n-step advantage);
   loss ``= sum_t [-log pi(a_t) A_t - beta H_t] + 0.5 sum_t 0.5 (R_t - V_t)^2`` (the public code's
@@ -171,6 +175,15 @@ def make_optimizer(model: nn.Module, pretrained: set[str], args: TrainArgs) -> S
     return SharedAdam(groups, lr=args.lr, eps=args.adam_eps)
 
 
+def apply_updates(optimizer: torch.optim.Optimizer, updates: Iterable[Mapping[str, Tensor]]) -> int:
+    """:func:`apply_gradients` for each update of a rollout, in order; returns how many steps were taken."""
+    n = 0
+    for gradients in updates:
+        apply_gradients(optimizer, gradients)
+        n += 1
+    return n
+
+
 def apply_gradients(optimizer: torch.optim.Optimizer, gradients: Mapping[str, Tensor]) -> None:
     """Set each parameter's gradient by name (none: skipped this step) and take one optimiser step."""
     for group in optimizer.param_groups:
@@ -199,7 +212,8 @@ class A3CWorker:
                                  features=args.features, rooms=args.rooms, max_steps=args.max_steps)
 
     def run_rollout(self, weights: Mapping[str, Tensor] | None, index: int) -> RolloutResult:
-        """Act ``K`` episodes seeded by ``index`` (eval mode, sampling), then one learning pass; the clipped grads."""
+        """Act ``K`` episodes seeded by ``index`` (eval mode, sampling), then learn: one pass and update per episode
+        (``a3c_update`` episode) or one for the rollout; the clipped gradients of each update."""
         a = self.args
         if weights is not None:
             self.model.load_state_dict(weights)
@@ -213,28 +227,49 @@ class A3CWorker:
         t1 = time.perf_counter()
         stats = ro.stats(index)
         stats.act_seconds = t1 - t0
-        valid = torch.as_tensor(ro.valid, device=self.device)
         warmup = index * a.envs < (a.critic_warmup or 0)
+        # per episode: each env's episode its own pass and step (the public code's workers); else one for all
+        groups = [[k] for k in range(ro.valid.shape[1])] if a.a3c_update == "episode" else [None]
+        updates, losses = [], []
+        for columns in groups:
+            grads, loss = self._learn(ro, columns, warmup)
+            losses.append(loss)
+            if grads is None:
+                stats.nonfinite = True
+                break
+            updates.append(grads)
+        stats.loss = {k: float(np.mean([x[k] for x in losses])) for k in losses[0]}
+        _release_heap()
+        stats.learn_seconds = time.perf_counter() - t1
+        return RolloutResult(None if stats.nonfinite else updates, stats)
+
+    def _learn(self, ro, columns: list[int] | None, warmup: bool) -> tuple[dict[str, Tensor] | None, dict[str, float]]:
+        """The clipped gradients of the episodes ``columns`` of rollout ``ro`` (None: all), by one batched pass,
+        and the loss terms; no gradients where the loss is not finite."""
+        a = self.args
+        if columns is None:
+            pick, bootstrap = (lambda x: x), ro.bootstrap
+        else:  # the episodes' own steps: they all start at t = 0
+            t = int(ro.valid[:, columns].any(1).sum())
+            pick, bootstrap = (lambda x: x[:t, columns]), ro.bootstrap[columns]
+        valid_np = pick(ro.valid)
+        valid = torch.as_tensor(valid_np, device=self.device)
         with autocast(self.device, a.bf16), _only_critic_learns(self.model, warmup):
-            logits, values = sequence_forward(self.model, valid_observations(ro.obs, ro.valid, self.model.observations,
-                                                                             self.device),
-                                              previous_actions(ro.actions).to(self.device), valid, a.learn_chunk)
-        loss, terms = a3c_loss(logits, values, torch.as_tensor(ro.actions, device=self.device),
-                               torch.as_tensor(ro.rewards, device=self.device),
-                               torch.as_tensor(ro.bootstrap, device=self.device), valid,
+            obs = valid_observations({k: pick(v) for k, v in ro.obs.items()}, valid_np, self.model.observations,
+                                     self.device)
+            logits, values = sequence_forward(self.model, obs, previous_actions(pick(ro.actions)).to(self.device),
+                                              valid, a.learn_chunk)
+        loss, terms = a3c_loss(logits, values, torch.as_tensor(pick(ro.actions), device=self.device),
+                               torch.as_tensor(pick(ro.rewards), device=self.device),
+                               torch.as_tensor(bootstrap, device=self.device), valid,
                                a.gamma, a.tau, a.entropy, a.value_weight, critic_only=warmup)
-        stats.loss = {"loss": loss.item(), **{k: v.item() for k, v in terms.items()}}
+        row = {"loss": loss.item(), **{k: v.item() for k, v in terms.items()}}
         if not torch.isfinite(loss):
-            stats.nonfinite, stats.learn_seconds = True, time.perf_counter() - t1
-            return RolloutResult(None, stats)
+            return None, row
         self.model.zero_grad(set_to_none=True)
         loss.backward()
         nn.utils.clip_grad_norm_(self.model.parameters(), a.grad_clip)
-        grads = {n: p.grad.detach().cpu() for n, p in self.model.named_parameters() if p.grad is not None}
-        del logits, values, loss
-        _release_heap()
-        stats.learn_seconds = time.perf_counter() - t1
-        return RolloutResult(grads, stats)
+        return {n: p.grad.detach().cpu() for n, p in self.model.named_parameters() if p.grad is not None}, row
 
     def close(self) -> None:
         self.envs.close()
@@ -292,7 +327,7 @@ def run_a3c(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first_rol
         for index in range(first_rollout, rollouts):
             result = worker.run_rollout(shared.state_dict(), index)
             if result.gradients is not None:
-                apply_gradients(optimizer, result.gradients)
+                result.stats.updates = apply_updates(optimizer, result.gradients)
             yield result.stats
     finally:
         worker.close()
@@ -359,8 +394,8 @@ def _hogwild_loop(args: TrainArgs, make_worker: WorkerFactory, worker_id: int, s
                     break
                 counter.value = index + 1
             result = worker.run_rollout(shared.state_dict(), index)
-            if result.gradients is not None:
-                apply_gradients(optimizer, result.gradients)  # Hogwild: no lock around the shared update
+            if result.gradients is not None:  # Hogwild: no lock around the shared updates
+                result.stats.updates = apply_updates(optimizer, result.gradients)
             results.put(result.stats)
             if result.stats.nonfinite:
                 break

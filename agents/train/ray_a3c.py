@@ -38,7 +38,7 @@ from torch import nn
 from acrg_bullet.data.parallel import ray_session
 from agents.config import TrainArgs
 from agents.runtime.threads import set_threads
-from agents.train.a3c import A3CWorker, SharedAdam, WorkerFactory, apply_gradients
+from agents.train.a3c import A3CWorker, SharedAdam, WorkerFactory, apply_updates
 from agents.train.rollout import RolloutResult, RolloutStats
 
 log = logging.getLogger(__name__)
@@ -70,9 +70,9 @@ class RolloutActor:
         self.worker = make_worker(args)
 
     def run_rollout(self, weights: Mapping[str, np.ndarray], index: int
-                    ) -> tuple[dict[str, np.ndarray] | None, RolloutStats]:
+                    ) -> tuple[list[dict[str, np.ndarray]] | None, RolloutStats]:
         result = self.worker.run_rollout(to_torch(weights), index)  # load_state_dict copies them
-        return (None if result.gradients is None else to_numpy(result.gradients)), result.stats
+        return (None if result.gradients is None else [to_numpy(g) for g in result.gradients]), result.stats
 
 
 @dataclass
@@ -124,7 +124,7 @@ def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first
                 slot, index, seen = inflight.pop(ref)
                 try:
                     grads, stats = ray.get(ref)
-                    result = RolloutResult(None if grads is None else to_torch(grads), stats)
+                    result = RolloutResult(None if grads is None else [to_torch(g) for g in grads], stats)
                 except ray.exceptions.RayActorError as e:
                     restarts[slot] += 1
                     if restarts[slot] > RESTARTS_PER_WORKER:
@@ -146,12 +146,12 @@ def run_a3c_ray(args: TrainArgs, shared: nn.Module, optimizer: SharedAdam, first
                     continue
                 if result.gradients is not None:
                     t0 = time.perf_counter()
-                    apply_gradients(optimizer, result.gradients)
+                    result.stats.updates = apply_updates(optimizer, result.gradients)
                     t1 = time.perf_counter()
                     version, weights = version + 1, ray.put(to_numpy(shared.state_dict()))
                     report.apply_seconds += t1 - t0
                     report.put_seconds += time.perf_counter() - t1
-                    report.updates += 1
+                    report.updates += result.stats.updates
                     report.max_staleness = max(report.max_staleness, staleness)
                 result.stats.staleness = staleness
                 yield result.stats

@@ -62,6 +62,7 @@ class RolloutStats:
         loss: the loss terms (``loss``, ``policy``, ``value``, ``entropy``), means over the episodes.
         act_seconds, learn_seconds: time in acting (env steps and no-grad forwards) and in the learning pass.
         nonfinite: the loss was NaN or infinite; no gradients were returned.
+        updates: the optimiser steps its gradients took (set by the backend that applied them).
         staleness: Ray backend: updates applied to the shared weights between the weights this
             rollout acted on and its own update (None where not measured: in-process, Hogwild).
     """
@@ -76,6 +77,7 @@ class RolloutStats:
     act_seconds: float = 0.0
     learn_seconds: float = 0.0
     nonfinite: bool = False
+    updates: int = 0
     staleness: int | None = None
 
     @property
@@ -85,9 +87,10 @@ class RolloutStats:
 
 @dataclass
 class RolloutResult:
-    """A worker's answer: the (clipped) gradients by parameter name, or None after a non-finite loss."""
+    """A worker's answer: its updates, each the (clipped) gradients by parameter name, applied in order as
+    optimiser steps (one per episode, or one per rollout: ``--a3c-update``); None after a non-finite loss."""
 
-    gradients: dict[str, Tensor] | None
+    gradients: list[dict[str, Tensor]] | None
     stats: RolloutStats
 
 

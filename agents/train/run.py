@@ -224,7 +224,7 @@ class A3CTally:
         c = self.counters
         c.episodes += s.episodes
         c.frames += s.frames
-        c.updates += 1
+        c.updates += s.updates
         c.rollouts = max(c.rollouts, s.index + 1)
         c.seconds = self.seconds0 + time.perf_counter() - self.t0
         self.window.append(s)

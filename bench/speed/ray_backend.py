@@ -87,7 +87,7 @@ def driver_seconds(args: TrainArgs, repeats: int = 20) -> dict[str, float]:
     from agents.train.ray_a3c import to_numpy, to_torch
 
     worker = A3CWorker(args)
-    grads = worker.run_rollout(None, 0).gradients
+    grads = worker.run_rollout(None, 0).gradients[0]
     worker.close()
     model = build(args.method, args.variant)
     optimizer = make_optimizer(model, set(), args)

@@ -136,7 +136,7 @@ class NaiveWorker(A3CWorker):
         stats = RolloutStats(index, n, [float(sum(rewards))], [float(success)], [spl(success, ep.l_opt, n)], [n],
                              {"loss": loss.item(), **{k: v.item() for k, v in terms.items()}},
                              act_seconds=time.perf_counter() - t0)
-        return RolloutResult(grads, stats)
+        return RolloutResult([grads], stats)
 
 
 # --- frames per second and memory ----------------------------------------------------------------------------
