@@ -78,7 +78,8 @@ def n_params(module: nn.Module) -> int:
 # --- measuring --------------------------------------------------------------------------------------------
 def measure_backbone(net: nn.Module, preset: str, data: str | None, config: dict) -> dict[str, dict]:
     """Depth metrics of ``net`` on the run's fixed val and test states, in float32 (the same samples as
-    ``pretrain``: ``val_states`` seeded ``seed + 1``, ``test_states`` seeded ``seed + 2``)."""
+    ``pretrain``: ``val_states`` seeded ``seed + 1``, ``test_states`` seeded ``seed + 2``), and with a centre
+    head its detections' COCO metrics (``detection``: over the instances the task counts as visible)."""
     from agents.perception.data import PerceptionSamples, fixed_sample
     from agents.perception.scoring import evaluate
 
@@ -86,9 +87,12 @@ def measure_backbone(net: nn.Module, preset: str, data: str | None, config: dict
     out = {}
     for split, n, seed in (("val", config["val_states"], config["seed"] + 1),
                            ("test", config["test_states"], config["seed"] + 2)):
-        samples = PerceptionSamples(p, root, split)
+        samples = PerceptionSamples(p, root, split, objects=net.centres is not None)
         ks = fixed_sample(len(samples), n, seed)
-        out[split] = {**evaluate(net, samples, ks, torch.device("cpu"), "off")["depth"], "states": int(len(ks))}
+        scores = evaluate(net, samples, ks, torch.device("cpu"), "off")
+        out[split] = {**scores["depth"], "states": int(len(ks))}
+        if "centres" in scores:
+            out[split]["detection"] = scores["centres"]
         samples.close()
     return out
 

@@ -114,6 +114,7 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     rows = (tmp_path / "a" / "log.csv").read_text()
     assert all(f"train,4,centre_{k}," in rows for k in ("heat", "size", "offset")) and "val,4,centre_mAP," in rows
     m = json.loads((tmp_path / "a" / "metrics.json").read_text())["centres"]
+    assert (tmp_path / "a" / "box_examples.png").stat().st_size > 0  # the boxes figure
     assert 0 <= m["mAP"] <= 1 and m["states"] == 6 and m["objects"] > 0  # the head's own detections, by COCO
     args = PretrainArgs(**base, out=str(tmp_path / "b"))
     assert pretrain(args, progress=False, stop_after=3) is None

@@ -37,7 +37,7 @@ from agents.perception.backbone import normalise01
 from agents.perception.centres import centre_loss, centre_targets, weighted_centre_loss
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth
-from agents.perception.figures import depth_figure
+from agents.perception.figures import box_figure, depth_figure
 from agents.perception.perception_checkpoint import (
     load_checkpoint,
     load_encoder_weights,
@@ -46,7 +46,14 @@ from agents.perception.perception_checkpoint import (
 )
 from agents.perception.perception_net import PerceptionNet, to_input
 from agents.perception.sarpn import sarpn_loss
-from agents.perception.scoring import backbone_probes, evaluate, evaluate_mean, pooled_features, predict_states
+from agents.perception.scoring import (
+    backbone_probes,
+    evaluate,
+    evaluate_mean,
+    pooled_features,
+    predict_boxes,
+    predict_states,
+)
 from agents.runtime.checkpoints import weights_hash
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
@@ -248,6 +255,11 @@ def _final_report(args: PretrainArgs, preset, root: Path, out: Path, train: Perc
         mean = MeanDepth()
         mean.fit(train.get(np.array([k])).depth[0] for k in fixed_sample(len(train), args.probe_states, args.seed + 3))
         result["mean_depth_baseline"] = evaluate_mean(mean, test, ks_test)
+    if net.centres is not None:
+        shown = ks_test[np.linspace(0, len(ks_test) - 1, min(8, len(ks_test))).astype(int)]
+        box_figure(*predict_boxes(net, test, shown, device, args.bf16), out / "box_examples.png",
+                   f"centre head on {preset.name} test rooms (step {ck['step']}, mAP@0.5 "
+                   f"{result['centres']['AP50']:.3f} over {len(ks_test)} states); green: true, orange: detected")
     if net.presence is not None:
         ks_probe = fixed_sample(len(train), args.probe_states, args.seed + 4)
         result["backbone"] = backbone_probes(net, train, test, ks_probe, ks_test, device, args.bf16)

@@ -66,6 +66,20 @@ def predict_states(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarra
 
 
 @torch.no_grad()
+def predict_boxes(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, device: torch.device, bf16: str
+                  ) -> tuple[np.ndarray, list, list]:
+    """(rgb, true objects, the centre head's decoded detections per state) of samples ``ks``, for figures."""
+    net.eval()
+    b = samples.get(ks)
+    with autocast(device, bf16):
+        _, _, levels = net(normalise01(to_input(b.rgb, device)))
+        heads = net.centres(levels)
+    net.train()
+    scores, labels, boxes = (x.cpu().numpy() for x in decode_centres(*heads))
+    return b.rgb, b.objects, list(zip(scores, labels, boxes))
+
+
+@torch.no_grad()
 def evaluate_mean(mean: MeanDepth, samples: PerceptionSamples, ks: np.ndarray, batch: int = 64) -> dict[str, float]:
     m = DepthMetrics()
     for a in range(0, len(ks), batch):
