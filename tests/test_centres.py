@@ -189,3 +189,11 @@ def test_the_stride_8_pyramid_reads_layer2_to_layer4_and_learns_a_fixed_batch():
     assert head(levels)[0][b, 4].argmax() == r * 28 + c
     with pytest.raises(ValueError, match="stride 4"):
         CentreHead(stride=4)
+
+
+def test_best_pt_is_chosen_by_depth_else_by_the_centre_head_else_by_presence():
+    from agents.perception.pretrain import selection_score
+
+    assert selection_score({"AbsRel": 0.12, "centre_mAP": 0.3, "presence_map": 0.5}) == 0.12
+    assert selection_score({"centre_mAP": 0.3, "presence_map": 0.5}) == -0.3
+    assert selection_score({"presence_map": 0.5}) == -0.5

@@ -102,6 +102,14 @@ def continued_from(args: PretrainArgs) -> dict | None:
     return {"entry": entry.key, "sha256": entry.record["sha256"], "cumulative": dict(entry.record["cumulative"])}
 
 
+def selection_score(metrics: dict[str, float]) -> float:
+    """What ``best.pt`` minimises on val: depth AbsRel; without depth, the centre head's mAP, else the presence
+    head's (negated)."""
+    if "AbsRel" in metrics:
+        return metrics["AbsRel"]
+    return -metrics["centre_mAP"] if "centre_mAP" in metrics else -metrics["presence_map"]
+
+
 # --- the loop ----------------------------------------------------------------------------------------
 def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None = None) -> dict | None:
     """Train, select on val, report on test; returns the run's metrics (also in ``metrics.json``).
@@ -200,8 +208,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         if step % args.val_every == 0 or step == steps:
             metrics = _validate(net, val, ks_val, device, args)
             logs.row("val", step, metrics)
-            # selection on val: depth AbsRel, or (backbone alone) the presence mAP; lower is better
-            score = metrics["AbsRel"] if "AbsRel" in metrics else -metrics["presence_map"]
+            score = selection_score(metrics)
             if score < best["score"]:
                 best = {"step": step, "score": score}
                 checkpoint(out / "best.pt")
@@ -219,7 +226,7 @@ def _validate(net: PerceptionNet, val: PerceptionSamples, ks: np.ndarray, device
               args: PretrainArgs) -> dict[str, float]:
     scores = evaluate(net, val, ks, device, args.bf16)
     centres = {}
-    if "centres" in scores:  # logged, not selected on: the run stays a depth (or presence) run
+    if "centres" in scores:  # logged; selected on only where there is no depth (selection_score)
         centres = {"centre_mAP": scores["centres"]["mAP"], "centre_AP50": scores["centres"]["AP50"]}
     if "depth" in scores:
         return {**scores["depth"], **centres}
