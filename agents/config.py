@@ -131,6 +131,8 @@ class PretrainArgs:
     centre_weight: float = _help("weight of the object-centre loss (CenterNet's heatmap, size and offset of every "
                                  "target object, agents/perception/centres.py), so that the shared encoder holds "
                                  "boxes and the head detects them; 0: no centre head", 0.0)
+    input_size: int = _help("the side frames are resized to before the encoder: 224 (ImageNet's) or e.g. 128, mini's "
+                            "frames at their own size, for a third of the cost", 224)
     centre_stride: int = _help("the centre head's map: 8 (a pyramid over layer2 to layer4, 28 x 28), 16 (layer3 "
                                "and layer4) or 32 (layer4 alone, the first head's)", 8)
     extra_views: int | None = _help("off-grid live views per train room (default: EXTRA_VIEWS of the preset)", None)

@@ -197,3 +197,17 @@ def test_best_pt_is_chosen_by_depth_else_by_the_centre_head_else_by_presence():
     assert selection_score({"AbsRel": 0.12, "centre_mAP": 0.3, "presence_map": 0.5}) == 0.12
     assert selection_score({"centre_mAP": 0.3, "presence_map": 0.5}) == -0.3
     assert selection_score({"presence_map": 0.5}) == -0.5
+
+
+def test_a_net_reading_frames_at_128_gives_the_head_a_16_x_16_map():
+    from agents.perception.perception_net import PerceptionNet
+
+    net = PerceptionNet("backbone", centres=True, centre_stride=8, input_size=128).eval()
+    x = net.prepare(torch.rand(1, 3, 128, 128))
+    assert x.shape[-1] == 128 and net.arch["input_size"] == 128
+    with torch.no_grad():
+        _, _, levels = net(x)
+        heat, _, _ = net.centres(levels)
+    assert heat.shape[-2:] == (16, 16)
+    with pytest.raises(ValueError, match="multiple of 32"):
+        PerceptionNet(input_size=100)

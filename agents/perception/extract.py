@@ -39,7 +39,6 @@ from acrg_bullet.data.parallel import Backend, map_rooms
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import is_ref
 from agents.config import FeaturesArgs
-from agents.perception.backbone import normalise01
 from agents.perception.centre_detector import CentreDetector
 from agents.perception.centres import decode_centres
 from agents.perception.detect import (
@@ -122,7 +121,8 @@ def load_perception(path: Path | str, backbone_weights: str | None = None) -> tu
     if ck["arch"]["model"] != "sarpn":
         raise ValueError(f"{path}: a {ck['arch']['model']!r} checkpoint; features need a sarpn one "
                          f"(acrg-bench pretrain depth)")
-    net = PerceptionNet("sarpn", ck["arch"]["encoder"], ck["arch"]["centres"], ck["arch"]["centre_stride"])
+    net = PerceptionNet("sarpn", ck["arch"]["encoder"], ck["arch"]["centres"], ck["arch"]["centre_stride"],
+                        ck["arch"]["input_size"])
     net.load_state_dict(ck["state"])
     if backbone_weights:
         load_encoder_weights(net.encoder, backbone_weights)
@@ -149,7 +149,7 @@ def encode(net: PerceptionNet, cache: RoomCache, states: np.ndarray, device: tor
     rgb = np.stack([cache.rgb(int(s)) for s in states])
     depth_gt = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
     with autocast(device, bf16):
-        depths, _, levels = net(normalise01(to_input(rgb, device)), depth_scales)
+        depths, _, levels = net(net.prepare(to_input(rgb, device)), depth_scales)
         heads = net.centres(levels) if net.centres is not None else None
     centres = tuple(t.cpu() for t in decode_centres(*heads)) if heads is not None else None
     return DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),

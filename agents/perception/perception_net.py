@@ -16,7 +16,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from agents.perception.backbone import PresenceHead, ResNet, resnet18, resnet34, resnet50
+from agents.perception.backbone import BACKBONE_INPUT, PresenceHead, ResNet, normalise01, resnet18, resnet34, resnet50
 from agents.perception.centres import CentreHead
 from agents.perception.depth_baselines import SmallDepthNet
 from agents.perception.sarpn import SARPN
@@ -34,13 +34,15 @@ class PerceptionNet(nn.Module):
         encoder: ``resnet18`` | ``resnet34`` | ``resnet50`` (ignored by ``small``).
         centres: with the object-centre head (:class:`~.centres.CentreHead`).
         centre_stride: the head's map: 32 (layer4, the first head), 16 or 8 (a pyramid); 32 without a head.
+        input_size: the side frames are resized to (:meth:`prepare`): 224 (ImageNet's), or e.g. 128, a mini
+            frame at its own size, for a third of the cost; a multiple of 32.
     """
 
     # arch keys newer than the first checkpoints, as those were built
-    ARCH_ADDED = {"centres": False, "centre_stride": 32}
+    ARCH_ADDED = {"centres": False, "centre_stride": 32, "input_size": BACKBONE_INPUT}
 
     def __init__(self, model: str = "sarpn", encoder: str = "resnet18", centres: bool = False,
-                 centre_stride: int = 32):
+                 centre_stride: int = 32, input_size: int = BACKBONE_INPUT):
         super().__init__()
         if model not in MODELS:
             raise ValueError(f"model {model!r}; expected one of {MODELS}")
@@ -50,8 +52,11 @@ class PerceptionNet(nn.Module):
         if centres and model == "small":
             raise ValueError("the object-centre head needs a ResNet encoder; model 'small' has none")
         centre_stride = centre_stride if centres else 32  # one arch for every run without a head
+        if input_size < 32 or input_size % 32:
+            raise ValueError(f"input_size {input_size}; expected a multiple of 32 (layer4 is input_size / 32)")
+        self.input_size = input_size
         self.arch = {"model": model, "encoder": encoder if model != "small" else None, "centres": centres,
-                     "centre_stride": centre_stride}
+                     "centre_stride": centre_stride, "input_size": input_size}
         self.depth: nn.Module | None = None
         self.encoder: ResNet | None = None
         self.presence: PresenceHead | None = None
@@ -66,12 +71,16 @@ class PerceptionNet(nn.Module):
         if model == "sarpn":
             self.depth = SARPN(self.encoder)
 
+    def prepare(self, rgb01: torch.Tensor) -> torch.Tensor:
+        """Frames float [B,3,S,S] in 0..1 -> the network's input: resized to ``input_size``, ImageNet-normalised."""
+        return normalise01(rgb01, self.input_size)
+
     def forward(self, x: torch.Tensor, scales: int | None = None) -> tuple[Tensors | None, torch.Tensor | None,
                                                                            Tensors | None]:
         """Depths, presence logits and encoder levels of a normalised batch.
 
         Args:
-            x: float [B,3,224,224], ImageNet-normalised.
+            x: float [B,3,input_size,input_size], ImageNet-normalised (:meth:`prepare`).
             scales: SARPN decodes only its coarsest that many depth scales (None: all five).
 
         Returns:

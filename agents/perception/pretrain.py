@@ -33,7 +33,6 @@ from acrg_bullet.data.zoo import Zoo
 from acrg_bullet.roomspec.folders import code_version
 from acrg_bullet.roomspec.io import atomic_write
 from agents.config import EXTRA_VIEWS, PRETRAIN_BUDGET, PretrainArgs
-from agents.perception.backbone import normalise01
 from agents.perception.centres import centre_loss, centre_targets, weighted_centre_loss
 from agents.perception.data import PerceptionSamples, augment, fixed_sample
 from agents.perception.depth_baselines import MeanDepth
@@ -126,7 +125,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     steps = args.steps if args.steps is not None else PRETRAIN_BUDGET[preset.name]
     n_views = args.extra_views if args.extra_views is not None else EXTRA_VIEWS[preset.name]
     torch.manual_seed(args.seed)
-    net = PerceptionNet(args.model, args.encoder, args.centre_weight > 0, args.centre_stride)
+    net = PerceptionNet(args.model, args.encoder, args.centre_weight > 0, args.centre_stride, args.input_size)
     net.to(device, memory_format=torch.channels_last)
     opt = torch.optim.Adam(net.parameters(), lr=args.lr, weight_decay=args.weight_decay)
     gen = torch.Generator().manual_seed(args.seed)
@@ -147,7 +146,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         for start in (args.depth_weights, args.continue_from):
             if start:  # the centre head may differ: one the start lacks starts fresh, one the run lacks is dropped
                 load_start_weights(start, net, net.arch, PerceptionNet.ARCH_ADDED,
-                                   optional={"centres", "centre_stride"})
+                                   optional={"centres", "centre_stride", "input_size"})
     continued = continued_from(args)
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views,
                                                   "continued_from": continued, "lr_schedule": schedule(args),
@@ -175,7 +174,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
         depth = torch.from_numpy(b.depth).to(device)[:, None]
         rgb01, depth, flip = augment(rgb01, depth, gen)
         with autocast(device, args.bf16):
-            depths, logits, levels = net(normalise01(rgb01))
+            depths, logits, levels = net(net.prepare(rgb01))
             centres = net.centres(levels) if net.centres is not None else None
         terms: dict[str, torch.Tensor] = {}
         loss = torch.zeros((), device=device)

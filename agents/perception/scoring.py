@@ -9,7 +9,6 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from agents.perception.backbone import normalise01
 from agents.perception.centres import decode_centres
 from agents.perception.coco import detection_map
 from agents.perception.data import PerceptionSamples
@@ -37,7 +36,7 @@ def evaluate(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray, dev
     for a in range(0, len(ks), batch):
         b = samples.get(ks[a:a + batch])
         with autocast(device, bf16):
-            depths, _, levels = net(normalise01(to_input(b.rgb, device)))
+            depths, _, levels = net(net.prepare(to_input(b.rgb, device)))
             heads = net.centres(levels) if net.centres is not None else None
         if depth is not None:
             depth.update(finest(depths, samples.size).cpu(), torch.from_numpy(b.depth))
@@ -60,7 +59,7 @@ def predict_states(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarra
     net.eval()
     b = samples.get(ks)
     with autocast(device, bf16):
-        depths, _, _ = net(normalise01(to_input(b.rgb, device)))
+        depths, _, _ = net(net.prepare(to_input(b.rgb, device)))
     net.train()
     return b.rgb, b.depth, finest(depths, samples.size).cpu().numpy()
 
@@ -72,7 +71,7 @@ def predict_boxes(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarray
     net.eval()
     b = samples.get(ks)
     with autocast(device, bf16):
-        _, _, levels = net(normalise01(to_input(b.rgb, device)))
+        _, _, levels = net(net.prepare(to_input(b.rgb, device)))
         heads = net.centres(levels)
     net.train()
     scores, labels, boxes = (x.cpu().numpy() for x in decode_centres(*heads))
@@ -97,7 +96,7 @@ def pooled_features(net: PerceptionNet, samples: PerceptionSamples, ks: np.ndarr
     for a in range(0, len(ks), batch):
         b = samples.get(ks[a:a + batch])
         with autocast(device, bf16):
-            _, logits, levels = net(normalise01(to_input(b.rgb, device)))
+            _, logits, levels = net(net.prepare(to_input(b.rgb, device)))
         feats.append(levels[-1].float().mean((2, 3)).cpu().numpy())
         probs.append(torch.sigmoid(logits.float()).cpu().numpy())
         labels.append(b.presence)
