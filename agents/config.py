@@ -214,7 +214,9 @@ class FeaturesArgs:
                           "with --centre-weight) or detr (the learned detector of `pretrain detector`); several, "
                           "comma-separated, share one encoder pass and write a store each", "oracle")
     detector_checkpoint: str | None = _help("detr: the detector checkpoint (default: "
-                                            "<data>/<preset>/perception/detr/best.pt)", None)
+                                            "<data>/<preset>/perception/detr/best.pt); centres: a detector "
+                                            "network of its own (`pretrain backbone --centre-weight`; default: "
+                                            "the backbone's own head)", None)
     org_threshold: float = _help("detr and centres: confidence an ORG row needs (ORG keeps the top-scoring "
                                  "detection per category above a threshold)", 0.3)
     store: str | None = _help("feature store name, what `train --features` reads (default: the detector's name); "

@@ -82,3 +82,27 @@ def test_features_with_the_centres_detector(tiny_store, tmp_path):
     real = rows[..., DETR_LABEL] <= 22
     assert real.any() and (rows[..., DETR_SCORE][real] < 1).all()  # confidences are the head's, not 1
     assert json.loads(store.stamps["detector_settings"])["detector"] == "centres"
+
+
+def test_a_detector_network_of_its_own_runs_on_the_frames(tmp_path):
+    from agents.perception.extract import load_centre_net, make_detector
+    from agents.perception.perception_checkpoint import save_checkpoint
+    from agents.perception.perception_net import PerceptionNet
+
+    torch.manual_seed(0)
+    net = PerceptionNet("backbone", centres=True, centre_stride=8, input_size=64)
+    with torch.no_grad():
+        net.centres.heat.bias.fill_(2.0)  # confident everywhere: rows come out
+    save_checkpoint(tmp_path / "det.pt", {"arch": net.arch, "preset": "tiny", "state": net.state_dict()})
+    detector = make_detector("centres", checkpoint=tmp_path / "det.pt")
+    assert detector.settings()["input_size"] == 64 and detector.settings()["weights"] != "backbone"
+    batch = _inputs(None)
+    with pytest.raises(ValueError, match="frames"):
+        detector.detect(batch)
+    batch.rgb = np.random.default_rng(0).integers(0, 255, (2, 64, 64, 3), dtype=np.uint8)
+    dets = detector.detect(batch)
+    assert len(dets) == 2 and 0 < len(dets[0].detr) <= 100 and (dets[0].detr[:, DETR_SCORE] < 1).all()
+    plain = PerceptionNet("backbone")
+    save_checkpoint(tmp_path / "plain.pt", {"arch": plain.arch, "preset": "tiny", "state": plain.state_dict()})
+    with pytest.raises(ValueError, match="no centre head"):
+        load_centre_net(tmp_path / "plain.pt")

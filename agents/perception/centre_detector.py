@@ -3,8 +3,10 @@
 The SARPN backbone's own object-centre head (:mod:`.centres`, trained jointly with depth on the shared
 encoder) is decoded per state by :func:`~.centres.decode_centres` inside the encoder pass
 (``DetectorInputs.centres``), so that building a store costs one head more, not a second network.
-Post-processing: peaks under ``min_score`` are dropped, then a class-wise non-maximum suppression at
-``nms_iou`` (written in torch: torchvision's ops fail with the CPU torch here), at most 100 rows.
+With ``--detector-checkpoint``, a detector network of its own (``pretrain backbone --centre-weight``, e.g.
+on the frames at their own 128 px) runs on the frames instead. Post-processing: peaks under ``min_score`` are
+dropped, then a class-wise non-maximum suppression at ``nms_iou`` (written in torch: torchvision's ops fail
+with the CPU torch here), at most 100 rows.
 
 Rows, as the oracle writes them, so that a learned store differs from an oracle store in the boxes,
 labels and confidences alone:
@@ -19,8 +21,9 @@ from __future__ import annotations
 
 import numpy as np
 import torch
-from torch import Tensor
+from torch import Tensor, nn
 
+from agents.perception.centres import decode_centres
 from agents.perception.detect import (
     BOX_FRAME,
     DETR_BOX,
@@ -66,6 +69,9 @@ class CentreDetector(Detector):
     """Detections of the backbone's centre head (weights named by the backbone's hash in the store stamps).
 
     Args:
+        net: a network of its own with a centre head (``pretrain backbone --centre-weight``), run on the frames;
+            None: the store's backbone's own head (``DetectorInputs.centres``).
+        weights: ``net``'s weights hash (in the settings, so that a store names its detector).
         min_score: peaks below this confidence are not rows.
         nms_iou: the suppression's overlap.
         org_threshold: the confidence an ORG row needs.
@@ -73,8 +79,9 @@ class CentreDetector(Detector):
 
     name = "centres"
 
-    def __init__(self, min_score: float = 0.05, nms_iou: float = 0.5, org_threshold: float = 0.3,
-                 roi_size: int = 7, sampling_ratio: int = 2):
+    def __init__(self, net: nn.Module | None = None, weights: str | None = None, min_score: float = 0.05,
+                 nms_iou: float = 0.5, org_threshold: float = 0.3, roi_size: int = 7, sampling_ratio: int = 2):
+        self.net, self.weights = net, weights
         for what, v in (("min_score", min_score), ("nms_iou", nms_iou), ("org_threshold", org_threshold)):
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"{what} {v}; expected a value in [0, 1]")
@@ -82,10 +89,20 @@ class CentreDetector(Detector):
         self.roi_size, self.sampling_ratio = int(roi_size), int(sampling_ratio)
 
     def settings(self) -> dict:
-        return {"detector": self.name, "version": CENTRES_VERSION, "min_score": self.min_score,
+        return {"detector": self.name, "version": CENTRES_VERSION, "weights": self.weights or "backbone",
+                "input_size": None if self.net is None else self.net.input_size, "min_score": self.min_score,
                 "nms_iou": self.nms_iou, "org_threshold": self.org_threshold, "roi_size": self.roi_size,
                 "sampling_ratio": self.sampling_ratio, "max_detr_rows": MAX_DETR_ROWS, "box_frame": BOX_FRAME,
                 "detr_layer": "layer3", "org_layer": "layer4"}
+
+    def _run(self, batch: DetectorInputs) -> tuple[Tensor, Tensor, Tensor]:
+        """Its own network's decoded centres on the batch's frames (fp32, on the network's device)."""
+        if batch.rgb is None:
+            raise ValueError("detector centres with a network of its own needs the frames (DetectorInputs.rgb)")
+        device = next(self.net.parameters()).device
+        rgb01 = torch.as_tensor(batch.rgb, device=device).permute(0, 3, 1, 2).float() / 255
+        _, _, levels = self.net(self.net.prepare(rgb01))
+        return decode_centres(*self.net.centres(levels))
 
     def select(self, scores: Tensor, labels: Tensor, boxes: Tensor) -> Tensor:
         """The kept peaks of one state (``[k]`` each, boxes ``[k, 4]``), by confidence descending."""
@@ -94,11 +111,12 @@ class CentreDetector(Detector):
 
     @torch.no_grad()
     def detect(self, batch: DetectorInputs) -> list[Detections]:
-        if batch.centres is None:
+        centres = batch.centres if self.net is None else self._run(batch)
+        if centres is None:
             raise ValueError("detector centres reads the backbone's centre head, and this backbone has none: "
                              "pretrain it with --centre-weight > 0 (or use --detector oracle)")
         n, s = batch.batch_size, batch.frame_size
-        scores, labels, boxes = (t.cpu() for t in batch.centres)
+        scores, labels, boxes = (t.cpu() for t in centres)
         picks = [self.select(scores[b], labels[b], boxes[b]) for b in range(n)]
         d_b = np.repeat(np.arange(n), [len(p) for p in picks])
         d_score = torch.cat([scores[b, p] for b, p in enumerate(picks)]).numpy()

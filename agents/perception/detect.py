@@ -98,6 +98,7 @@ class DetectorInputs:
         depth_gt: float32 ``[B, S, S]`` ground-truth depth, metres (0 where unknown).
         states: int64 ``[B]`` state indices (they seed the noise).
         room: the room's name (it seeds the noise).
+        rgb: uint8 ``[B, S, S, 3]`` the frames (a detector with its own network reads them); None if not given.
         centres: the backbone's centre head decoded (:func:`~.centres.decode_centres`: scores ``[B, k]``, labels
             ``[B, k]`` 1..22, boxes ``[B, k, 4]`` xyxy in [0, 1]); None where the backbone has no head.
     """
@@ -112,6 +113,7 @@ class DetectorInputs:
     depth_gt: np.ndarray
     states: np.ndarray
     room: str
+    rgb: np.ndarray | None = None
     centres: tuple[Tensor, Tensor, Tensor] | None = None
 
     def __post_init__(self) -> None:

@@ -90,8 +90,9 @@ def make_detector(name: str, noise_seed: int = 0, checkpoint: str | Path | None 
         return OracleDetector()
     if name == "oracle-noisy":
         return OracleDetector(noise=NoiseModel(seed=noise_seed))
-    if name == "centres":
-        return CentreDetector(org_threshold=org_threshold)
+    if name == "centres":  # the backbone's own head, or with --detector-checkpoint a network of its own
+        own = load_centre_net(checkpoint) if checkpoint is not None else (None, None)
+        return CentreDetector(*own, org_threshold=org_threshold)
     if name == "detr":
         if checkpoint is None or not Path(checkpoint).exists():
             raise ValueError(f"detector detr needs a checkpoint; {checkpoint} does not exist (train one with "
@@ -109,9 +110,19 @@ def detectors_for(args: FeaturesArgs, root: Path) -> list[tuple[Detector, Path]]
     if not names or len(stores) != len(names) or len(set(stores)) != len(stores):
         raise ValueError(f"detectors {args.detector!r} and stores {args.store!r}: expected one distinct store name "
                          "per detector, comma-separated")
-    ck = args.detector_checkpoint or root / "perception" / "detr" / "best.pt"
-    return [(make_detector(n, args.noise_seed, ck, args.org_threshold), features_root(root, s))
-            for n, s in zip(names, stores)]
+    detr = args.detector_checkpoint or root / "perception" / "detr" / "best.pt"
+    return [(make_detector(n, args.noise_seed, detr if n == "detr" else args.detector_checkpoint, args.org_threshold),
+             features_root(root, s)) for n, s in zip(names, stores)]
+
+
+def load_centre_net(path: Path | str) -> tuple[PerceptionNet, str]:
+    """A ``pretrain backbone --centre-weight`` (or depth) checkpoint's network with its centre head, and its hash."""
+    ck = load_checkpoint(path, arch_defaults=PerceptionNet.ARCH_ADDED)
+    if not ck["arch"]["centres"]:
+        raise ValueError(f"{path}: no centre head (pretrain with --centre-weight > 0)")
+    net = PerceptionNet(**{k: v for k, v in ck["arch"].items() if v is not None})
+    net.load_state_dict(ck["state"])
+    return net.eval(), weights_hash(net.state_dict())
 
 
 def load_perception(path: Path | str, backbone_weights: str | None = None) -> tuple[PerceptionNet, str]:
@@ -155,7 +166,7 @@ def encode(net: PerceptionNet, cache: RoomCache, states: np.ndarray, device: tor
     return DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),
                           frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
                           layer4=levels[4].float().cpu(), depth_pred=depths[-1].float()[:, 0].cpu(),
-                          depth_gt=depth_gt, states=states, room=cache.room, centres=centres)
+                          depth_gt=depth_gt, states=states, room=cache.room, rgb=rgb, centres=centres)
 
 
 @torch.no_grad()
