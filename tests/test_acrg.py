@@ -210,3 +210,16 @@ def test_forward_sequence_equals_stepping():
             torch.testing.assert_close(v, value[i], atol=1e-5, rtol=1e-5)
     torch.testing.assert_close(h[0], hidden[0], atol=1e-5, rtol=1e-5)
     torch.testing.assert_close(h[1], hidden[1], atol=1e-5, rtol=1e-5)
+
+
+def test_only_the_coordinates_a_graph_names_enter_the_node_projection():
+    from agents.methods.acrg import build_acrg
+
+    def coordinates(variant: str) -> tuple[str, ...]:
+        return build_acrg(variant).visual.graph.coordinates
+
+    assert coordinates("acrg") == ("h1", "v1", "h2", "v2")  # both graphs: the release's projection
+    assert coordinates("ohrg-only") == ("h1", "h2")  # no vertical coordinate reaches the transformer
+    assert coordinates("atdrg-only") == ("v1", "v2")
+    assert coordinates("release") == ("h1", "v1", "h2", "v2")  # the release's projection as it is
+    assert build_acrg("ohrg-only").visual.graph.projection.in_features == 256 + 2 + 2

@@ -162,13 +162,25 @@ class RelationGraph(nn.Module):
         return self.A(XW.transpose(1, 2)).transpose(1, 2)  # A acts on the node axis
 
 
+COORDINATES = ("h1", "v1", "h2", "v2")  # the release projection's order
+
+
+def named_coordinates(graphs: Mapping[str, Sequence[str]], vector_inputs: Sequence[str] = ()) -> tuple[str, ...]:
+    """The box coordinates (of ``h1 v1 h2 v2``, in that order) that some graph or vector input reads."""
+    named = {c for cols in graphs.values() for c in cols} | set(vector_inputs)
+    return tuple(c for c in COORDINATES if c in named)
+
+
 class AgentCentricRelationGraph(nn.Module):
     """OHRG and ATDRG, their fusion ``Z_t`` (Eq. 3) and the ACRG representation ``F = Z_t . f`` (Eq. 4).
 
     The release (not the paper's text) then concatenates each node's box, label and indicator to
     ``F`` and projects back to 256 with a ReLU (``graph_detection``, Linear(262, 256)); the paper's
     graph parameter count includes that layer, and it gives the transformer where each node is and
-    which is the target. ``node_projection=False`` feeds ``F`` straight to the transformer.
+    which is the target. ``node_projection=False`` feeds ``F`` straight to the transformer. Only the
+    box coordinates a graph (or a vector input) names enter the projection (:func:`named_coordinates`),
+    so that ``ohrg-only`` sees no vertical coordinate and ``atdrg-only`` no horizontal one; ACRG's two
+    graphs name all four, as the release's projection has them.
 
     Args:
         graphs: graph name -> its node inputs (names of :data:`NODE_INPUTS`), e.g. :data:`ACRG_GRAPHS`.
@@ -177,12 +189,15 @@ class AgentCentricRelationGraph(nn.Module):
         nodes: ``N``.
         feature_dim: width of ``f`` (256).
         adjacency_layers: see :class:`RelationGraph`.
-        node_projection: the release's Linear(256 + 6 + len(vector_inputs), 256) + ReLU after Eq. (4).
+        node_projection: the release's Linear(256 + coordinates + 2 + len(vector_inputs), 256) + ReLU after
+            Eq. (4).
+        projection_coordinates: the box coordinates the projection reads (None: those the graphs and vector
+            inputs name, :func:`named_coordinates`).
     """
 
     def __init__(self, graphs: Mapping[str, Sequence[str]] = ACRG_GRAPHS, vector_inputs: Sequence[str] = (),
                  nodes: int = MAX_DETR_ROWS, feature_dim: int = 256, adjacency_layers: int = 4,
-                 node_projection: bool = True):
+                 node_projection: bool = True, projection_coordinates: Sequence[str] | None = None):
         super().__init__()
         unknown = sorted(({n for cols in graphs.values() for n in cols} | set(vector_inputs)) - set(NODE_INPUTS))
         if not graphs or unknown:
@@ -197,7 +212,10 @@ class AgentCentricRelationGraph(nn.Module):
         # Eq. (3): an FC that compresses the stacked graphs, per (node, embedding) entry, as the
         # release does (Linear(2, 1) over [Z_h, Z_d]); one graph needs no fusion (paper: F = Z_h . f)
         self.fusion = nn.Linear(len(graphs), 1) if len(graphs) > 1 else None
-        extra = 6 + len(self.vector_inputs)  # box (4), label, indicator, then the vector inputs
+        if projection_coordinates is None:
+            projection_coordinates = named_coordinates(self.inputs, self.vector_inputs)
+        self.coordinates = tuple(projection_coordinates)
+        extra = len(self.coordinates) + 2 + len(self.vector_inputs)  # coordinates, label, indicator, vector inputs
         self.projection = nn.Linear(feature_dim + extra, feature_dim) if node_projection else None
 
     def relations(self, nodes: Mapping[str, torch.Tensor]) -> dict[str, torch.Tensor]:
@@ -222,7 +240,7 @@ class AgentCentricRelationGraph(nn.Module):
             F = Z_t @ f  # Eq. 4: Z_t [N, N] as an attention map over the nodes' features
         if self.projection is None:
             return F
-        extra = graph_input(nodes, ("h1", "v1", "h2", "v2", "s", "i") + self.vector_inputs)
+        extra = graph_input(nodes, self.coordinates + ("s", "i") + self.vector_inputs)
         return relu(self.projection(torch.cat([F, extra], dim=-1)))
 
 
@@ -273,6 +291,7 @@ class ACRGVisual(ActionTokenVisual):
         nodes: ``N``, DETR rows per state (100).
         resnet_channels: channels of the ResNet map (512).
         grid: the ResNet map's height and width (7).
+        projection_coordinates: see :class:`AgentCentricRelationGraph`.
     """
 
     observations = ("resnet", "detr", "detr_depth")
@@ -283,7 +302,8 @@ class ACRGVisual(ActionTokenVisual):
                  adjacency_layers: int = 4, node_projection: bool = True, depth_all_nodes: bool = False,
                  ground_truth_depth: bool = False, top_per_label: bool = False, attention: str = "transformer",
                  heads: int = 8, layers: int = 1, feedforward: int = 512, dropout: float = 0.1,
-                 d_model: int = 256, nodes: int = MAX_DETR_ROWS, resnet_channels: int = 512, grid: int = 7):
+                 d_model: int = 256, nodes: int = MAX_DETR_ROWS, resnet_channels: int = 512, grid: int = 7,
+                 projection_coordinates: Sequence[str] | None = None):
         super().__init__()
         if attention not in ATTENTIONS:
             raise ValueError(f"attention={attention!r}; expected one of {', '.join(ATTENTIONS)}")
@@ -294,7 +314,7 @@ class ACRGVisual(ActionTokenVisual):
         self.ground_truth_depth = ground_truth_depth
         self.top_per_label = top_per_label
         self.graph = AgentCentricRelationGraph(graphs, vector_inputs, nodes, d_model, adjacency_layers,
-                                               node_projection)
+                                               node_projection, projection_coordinates)
         self.global_conv = nn.Conv2d(resnet_channels, d_model, 1)
         self.register_buffer("position", sine_position_embedding(grid, d_model), persistent=False)
         if attention == "transformer":
@@ -379,7 +399,7 @@ VARIANTS: dict[str, dict] = {
     "heads8-layers6": {"heads": 8, "layers": 6},
     # beyond the tables: the author's release, and Eqs. (1)-(4) read literally
     "release": {"graphs": {"ohrg": ("s", "tv1", "tv2", "th1", "th2", "i"), "atdrg": ("s", "d", "i")},
-                "top_per_label": True},
+                "top_per_label": True, "projection_coordinates": COORDINATES},  # the release's projection
     "eq-literal": {"adjacency_layers": 1, "node_projection": False},
 }
 """Variant name -> :class:`ACRGVisual` keyword overrides; the first is the default."""
