@@ -270,7 +270,8 @@ def _switch(name: str, value: Any) -> bool:
 def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = False) -> str:
     """``attention``, ``dagger``, ``attention+dagger`` or ``none``.
 
-    ``auto`` picks the paper's recipe (bc and bc-rnn: DAgger), and with ``warm_start`` ends it with DAgger.
+    ``auto`` picks the paper's recipe (bc and bc-rnn: DAgger), and with ``warm_start`` ends it with DAgger, except
+    for ACRG's variants without pretraining (``no-pretrain``, ...), which start A3C from their initialisation.
     """
     if asked == "auto":
         if method in CLONED_METHODS:
@@ -281,7 +282,9 @@ def imitation_mode(method: str, variant: str, asked: str, warm_start: bool = Fal
         elif method == "acrg":
             from agents.methods.acrg import pretrains_attention
 
-            paper = "attention" if pretrains_attention(variant) else "none"
+            if not pretrains_attention(variant):
+                return "none"  # Table IV's rows without pretraining get no warm start of any kind either
+            paper = "attention"
         if not warm_start:
             return paper
         return "dagger" if paper == "none" else paper + "+dagger"
