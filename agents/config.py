@@ -284,6 +284,11 @@ class TrainArgs:
                             "gradient and step, as the public code's asynchronous workers take them (the step "
                             "counter equals the episode counter); rollout: one step per rollout of --envs "
                             "episodes with their loss averaged (the update before 2026-12-24)", "episode")
+    a3c_frozen_encoder: bool = _help("VTNet, ACRG: the pretrained encoder stays fixed during A3C and its output Z is "
+                                     "kept per (state, target), so that a frame costs the LSTM's passes "
+                                     "(agents/train/encodings.py)", False)
+    a3c_encodings: int = _help("with --a3c-frozen-encoder: Z kept per worker at most (float16, the least recently "
+                               "used dropped; ACRG: 6 KB each)", 65536)
     bf16: str = _help(BF16_HELP + "; of the learning pass, off by default: its small matrices gain little "
                       "(bench/speed/train.py measures both)", "off")
     learn_chunk: int = _help("frames per checkpointed chunk of the learning pass beyond which the visual part is "

@@ -95,6 +95,8 @@ class A3C:
     value_weight: float
     grad_clip: float
     update: str = _arg("a3c_update")
+    frozen_encoder: bool = _arg("a3c_frozen_encoder")
+    encodings: int = _arg("a3c_encodings")
     bf16: str
     learn_chunk: int
 

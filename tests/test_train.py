@@ -530,16 +530,17 @@ def test_graph_epochs_pretrain_acrgs_graph_before_it_is_frozen(tiny_store, tmp_p
               progress=False)
 
 
-def test_variants_without_pretraining_train_their_encoder_in_dagger():
-    """ACRG_MINI freezes the pretrained encoder for DAgger; Table IV's w/o-pretraining rows have none to freeze."""
+def test_variants_without_pretraining_get_no_warm_start_and_no_frozen_encoder():
+    """ACRG_MINI freezes the pretrained encoder for DAgger; Table IV's w/o-pretraining rows have none to freeze, and
+    since 2026-12-24 no DAgger warm start either (A3C from their initialisation)."""
     from agents.recipe import resolve_recipe
 
     full = resolve_recipe(TrainArgs(method="acrg", preset="mini"))
     assert (full.dagger.frozen_encoder, full.imitation.graph_epochs) == (True, 2)
     for variant in ("no-pretrain", "mha-no-pretrain", "no-transformer"):
         r = resolve_recipe(TrainArgs(method="acrg", variant=variant, preset="mini"))
-        assert (r.dagger.frozen_encoder, r.imitation.graph_epochs, r.dagger.rounds) == (False, 0, full.dagger.rounds)
-    with pytest.raises(ValueError, match="dagger_frozen_encoder: imitation 'dagger' of acrg 'no-pretrain'"):
+        assert (r.dagger.frozen_encoder, r.imitation.graph_epochs, r.imitation.mode) == (False, 0, "none")
+    with pytest.raises(ValueError, match="dagger_frozen_encoder: imitation 'none' of acrg 'no-pretrain'"):
         resolve_recipe(TrainArgs(method="acrg", variant="no-pretrain", preset="mini", dagger_frozen_encoder=1))
 
 
@@ -633,3 +634,38 @@ def test_each_episode_s_gradient_equals_a_one_env_learner_s_on_that_episode(tiny
     finally:
         worker.close()
     assert len(result.gradients) == args.envs  # one update per episode
+
+
+def test_a_bounded_encoding_cache_drops_the_least_recently_used_and_recomputes_it_the_same(tiny_store):
+    from agents.train.encodings import EncodingCache
+    from agents.train.rollout import LockstepEnvs
+
+    torch.manual_seed(0)
+    model = build("acrg")
+    envs = LockstepEnvs(1, model.observations, preset="tiny", data_dir=str(tiny_store))
+    room = next(iter(envs.base.rooms))
+    try:
+        full = EncodingCache(model.visual, envs, torch.device("cpu"))
+        small = EncodingCache(model.visual, envs, torch.device("cpu"), max_entries=2, dtype=torch.float16)
+        want = full.get(room, 1, [0, 1, 2, 0])
+        got = small.get(room, 1, [0, 1, 2, 0])  # 0 is dropped at 2 and computed again
+        assert len(small) == 2 and small.computed == 4 and got.dtype == torch.float32
+        torch.testing.assert_close(got, want, rtol=2e-3, atol=2e-3)  # float16 storage
+        small.get(room, 1, [2])  # 2 is now the most recent: asking for 1 drops 0
+        small.get(room, 1, [1])
+        assert set(small._z) == {(room, 1, 2), (room, 1, 1)}
+    finally:
+        envs.close()
+
+
+def test_a3c_with_a_frozen_encoder_moves_only_what_follows_it(tiny_store, tmp_path):
+    kw = dict(method="vtnet", imitation="attention", episodes=0)
+    train(tiny_args(tiny_store, tmp_path / "attn", **kw), progress=False)
+    train(tiny_args(tiny_store, tmp_path / "a3c", **{**kw, "episodes": 4, "a3c_frozen_encoder": 1,
+                                                    "critic_warmup": 0}), progress=False)
+    before = torch.load(tmp_path / "attn" / "last.pt", weights_only=False)["state"]
+    after = torch.load(tmp_path / "a3c" / "last.pt", weights_only=False)["state"]
+    moved = {k for k in before if not torch.equal(before[k], after[k])}
+    encoder = {n for n, _ in build("vtnet").visual.named_parameters() if not n.startswith("embed_action")}
+    assert moved and not moved & {f"visual.{n}" for n in encoder}  # the encoder stayed as pretrained
+    assert any(k.startswith("policy.") for k in moved) and any(k.startswith("visual.embed_action") for k in moved)

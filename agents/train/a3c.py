@@ -46,11 +46,13 @@ import torch.multiprocessing as mp
 import torch.nn.functional as F
 from torch import nn
 
+from acrg_bullet.config import TARGET_CATEGORIES
 from agents.config import TrainArgs
 from agents.methods.registry import build
 from agents.runtime.device import pick_device
 from agents.runtime.precision import autocast
 from agents.runtime.threads import set_threads
+from agents.train.encodings import EncodingCache
 from agents.train.rollout import (
     LockstepEnvs,
     RolloutResult,
@@ -210,6 +212,9 @@ class A3CWorker:
         self.model = build(args.method, args.variant).to(self.device).train()
         self.envs = LockstepEnvs(args.envs, self.model.observations, preset=args.preset, data_dir=args.data_dir,
                                  features=args.features, rooms=args.rooms, max_steps=args.max_steps)
+        # the frozen encoder's Z per (state, target): acting and learning run the action token and the LSTM only
+        self.encodings = (EncodingCache(self.model.visual, self.envs, self.device, args.a3c_encodings, torch.float16)
+                          if args.a3c_frozen_encoder else None)
 
     def run_rollout(self, weights: Mapping[str, Tensor] | None, index: int) -> RolloutResult:
         """Act ``K`` episodes seeded by ``index`` (eval mode, sampling), then learn: one pass and update per episode
@@ -222,7 +227,7 @@ class A3CWorker:
         t0 = time.perf_counter()
         self.model.eval()  # acting: no dropout (see the module doc)
         ro = collect(self.model, self.envs, self.envs.sample_episodes(rollout_seed(a.seed, index, EPISODES)), gen,
-                     device=self.device)
+                     device=self.device, encodings=self.encodings)
         self.model.train()
         t1 = time.perf_counter()
         stats = ro.stats(index)
@@ -254,11 +259,20 @@ class A3CWorker:
             pick, bootstrap = (lambda x: x[:t, columns]), ro.bootstrap[columns]
         valid_np = pick(ro.valid)
         valid = torch.as_tensor(valid_np, device=self.device)
-        with autocast(self.device, a.bf16), _only_critic_learns(self.model, warmup):
-            obs = valid_observations({k: pick(v) for k, v in ro.obs.items()}, valid_np, self.model.observations,
-                                     self.device)
-            logits, values = sequence_forward(self.model, obs, previous_actions(pick(ro.actions)).to(self.device),
-                                              valid, a.learn_chunk)
+        encoder = self.model.visual.encoder_parameters() if self.encodings is not None else []
+        with autocast(self.device, a.bf16), _only_critic_learns(self.model, warmup), frozen(encoder):
+            if self.encodings is None:
+                inputs = {"obs": valid_observations({k: pick(v) for k, v in ro.obs.items()}, valid_np,
+                                                    self.model.observations, self.device)}
+            else:  # the stored Z of the valid frames, in (t, k) order as valid_observations flattens them
+                cols = np.arange(ro.valid.shape[1]) if columns is None else np.asarray(columns)
+                targets = [TARGET_CATEGORIES.index(e.target) for e in ro.episodes]
+                states = pick(ro.states)
+                keys = [(ro.episodes[cols[k]].room, targets[cols[k]], int(states[t, k]))
+                        for t, k in zip(*np.nonzero(valid_np))]
+                inputs = {"obs": None, "Z": self.encodings.get_many(keys).to(self.device)}
+            logits, values = sequence_forward(self.model, prev=previous_actions(pick(ro.actions)).to(self.device),
+                                              valid=valid, chunk=a.learn_chunk, **inputs)
         loss, terms = a3c_loss(logits, values, torch.as_tensor(pick(ro.actions), device=self.device),
                                torch.as_tensor(pick(ro.rewards), device=self.device),
                                torch.as_tensor(bootstrap, device=self.device), valid,

@@ -14,6 +14,7 @@ each visited cell as one batch: on the expert's first DAgger round that was 7.2x
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Sequence
 
 import numpy as np
@@ -31,47 +32,60 @@ class EncodingCache:
     Args:
         visual: the method's visual part, with :meth:`~agents.methods.base.ActionTokenVisual.encode`.
         envs: the envs whose stores are read (:meth:`~agents.train.rollout.LockstepEnvs.observe`).
-        device: where the encoder runs (``Z`` is kept on the CPU, float32).
+        device: where the encoder runs (``Z`` is kept on the CPU).
+        max_entries: keep at most this many ``Z`` (0: all), dropping the least recently used: a bounded
+            memory for A3C, whose episodes visit far more states than a DAgger aggregate. A dropped ``Z`` is
+            computed again when asked for, to the same value (each is computed alone).
+        dtype: how ``Z`` is kept (float32; float16 halves the memory, a rounding of about 1e-3 relative).
 
     Raises:
         TypeError: ``visual`` has no separate encoder (ORG tiles its action into the map; bc has no encoder).
     """
 
-    def __init__(self, visual: torch.nn.Module, envs: LockstepEnvs, device: torch.device):
+    def __init__(self, visual: torch.nn.Module, envs: LockstepEnvs, device: torch.device, max_entries: int = 0,
+                 dtype: torch.dtype = torch.float32):
         if not isinstance(visual, ActionTokenVisual):
             raise TypeError(f"{type(visual).__name__} has no frozen-encoder split (only VTNet's and ACRG's "
-                            "[Z, action token] outputs have one); leave --dagger-frozen-encoder at 0")
+                            "[Z, action token] outputs have one); leave --dagger-frozen-encoder and "
+                            "--a3c-frozen-encoder at 0")
+        if max_entries < 0:
+            raise ValueError(f"max_entries {max_entries}; expected 0 (unbounded) or more")
         self.visual, self.envs, self.device = visual, envs, device
-        self._z: dict[tuple[str, int], dict[int, Tensor]] = {}
-        self.computed = 0  # states encoded so far
+        self.max_entries, self.dtype = max_entries, dtype
+        self._z: OrderedDict[tuple[str, int, int], Tensor] = OrderedDict()
+        self.computed = 0  # states encoded so far (again after a drop)
+
+    def __len__(self) -> int:
+        return len(self._z)
 
     @torch.no_grad()
-    def _fill(self, room: str, target: int, states: list[int]) -> None:
-        known = self._z.setdefault((room, target), {})
+    def _encode(self, room: str, target: int, state: int) -> Tensor:
         was = self.visual.training
         self.visual.eval()
         try:
-            for state in states:
-                obs = obs_to_tensors(self.envs.observe(room, target, np.array([state])), self.visual.observations,
-                                     self.device)
-                known[state] = self.visual.encode(obs)[0].float().cpu()
-                self.computed += 1
+            obs = obs_to_tensors(self.envs.observe(room, target, np.array([state])), self.visual.observations,
+                                 self.device)
+            z = self.visual.encode(obs)[0].float().cpu().to(self.dtype)
         finally:
             self.visual.train(was)
+        self.computed += 1
+        return z
+
+    def _one(self, key: tuple[str, int, int]) -> Tensor:
+        z = self._z.get(key)
+        if z is None:
+            z = self._z[key] = self._encode(*key)
+            if self.max_entries and len(self._z) > self.max_entries:
+                self._z.popitem(last=False)
+        elif self.max_entries:
+            self._z.move_to_end(key)
+        return z
 
     def get(self, room: str, target: int, states: Sequence[int] | np.ndarray) -> Tensor:
-        """``Z`` of ``states`` of ``room`` for target index ``target``, in that order: [len(states), encoding_dim]."""
-        states = np.asarray(states, np.int64)
-        known = self._z.get((room, target), {})
-        missing = [s for s in np.unique(states).tolist() if s not in known]
-        if missing:
-            self._fill(room, target, missing)
-            known = self._z[(room, target)]
-        return torch.stack([known[s] for s in states.tolist()])
+        """``Z`` of ``states`` of ``room`` for target index ``target``, in that order: [len(states), encoding_dim]
+        (float32)."""
+        return self.get_many([(room, target, s) for s in np.asarray(states, np.int64).tolist()])
 
     def get_many(self, keys: Sequence[tuple[str, int, int]]) -> Tensor:
-        """``Z`` of (room, target, state) triples, in that order: [len(keys), encoding_dim]."""
-        for room, target, state in keys:
-            if state not in self._z.get((room, target), {}):
-                self._fill(room, target, [state])
-        return torch.stack([self._z[(room, target)][state] for room, target, state in keys])
+        """``Z`` of (room, target, state) triples, in that order: [len(keys), encoding_dim] (float32)."""
+        return torch.stack([self._one((room, int(target), int(state))) for room, target, state in keys]).float()
