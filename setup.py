@@ -1,4 +1,7 @@
-"""Ship the committed ``assets/``, ``scenes/``, ``episodes/`` and ``weights/`` (the model zoo) in the wheel, as ``acrg_bullet/_data/<name>``.
+"""Ship the committed ``assets/``, ``scenes/`` and ``episodes/`` in the wheel, as ``acrg_bullet/_data/<name>``.
+
+The model zoo, ``weights/``, ships as a distribution of its own (``packaging/weights``: ``acrg-bench-weights``),
+since with it this wheel would pass 100 MB.
 
 Everything else is in pyproject.toml. The folders stay at the top of the repository (where the
 builders write them and a source checkout reads them, see ``acrg_bullet/roomspec/folders.py``);
@@ -12,10 +15,9 @@ from setuptools import setup
 from setuptools.command.build_py import build_py
 
 HERE = Path(__file__).resolve().parent
-DATA_FOLDERS = ("assets", "scenes", "episodes", "weights")
+DATA_FOLDERS = ("assets", "scenes", "episodes")
 # a file each folder must hold for the wheel to be built: the catalog, the manifests, a frozen episode set
-REQUIRED = {"assets": "catalog.json", "scenes": "manifest.json", "episodes": "mini/episodes_test.json",
-            "weights": "manifest.json"}
+REQUIRED = {"assets": "catalog.json", "scenes": "manifest.json", "episodes": "mini/episodes_test.json"}
 
 
 class BuildPyWithData(build_py):

@@ -250,3 +250,25 @@ def test_the_committed_zoo_verifies():
 
     findings = verify_zoo(weights_dir())
     assert findings and all(f.ok for f in findings), [f.line() for f in findings if not f.ok]
+
+
+def test_an_installed_acrg_bench_finds_the_zoo_in_the_weights_distribution(tmp_path, monkeypatch):
+    """The wheel has no weights/ (packaging/weights ships them as acrg-bench-weights): weights_dir finds that copy,
+    and without it a zoo name's error says what to install."""
+    import sys
+    from pathlib import Path
+
+    from acrg_bullet.data import zoo as zoo_module
+
+    packaged = tmp_path / "site" / "acrg_bullet" / "_data" / "weights"  # what an installed wheel would look in
+    monkeypatch.setattr(zoo_module, "data_folder", lambda name, env, override=None: Path(override or packaged))
+    monkeypatch.delitem(sys.modules, "acrg_bench_weights", raising=False)
+    monkeypatch.setattr(sys, "path", [p for p in sys.path if "packaging" not in p])
+    assert zoo_module.weights_dir() == packaged  # not installed: the packaged path, empty
+    with pytest.raises(zoo_module.ZooError, match="pip install acrg-bench-weights"):
+        zoo_module.Zoo().resolve("zoo:sarpn-mini")
+    monkeypatch.syspath_prepend(str(Path(__file__).parents[1] / "packaging" / "weights"))
+    import acrg_bench_weights
+
+    assert zoo_module.weights_dir() == acrg_bench_weights.ZOO and acrg_bench_weights.ZOO.name == "zoo"
+    assert zoo_module.weights_dir(tmp_path / "mine") == tmp_path / "mine"  # an explicit folder still wins

@@ -15,7 +15,8 @@ it was measured on (``data``, :func:`data_digests`).
 
 This module knows files, digests and names, not models: :mod:`agents.zoo` turns the arrays into networks
 and adds entries. The folder is found like the other data folders (:mod:`acrg_bullet.roomspec.folders`):
-an explicit folder, ``$ACRG_WEIGHTS_DIR``, the checkout's ``weights/``, or the wheel's copy.
+an explicit folder, ``$ACRG_WEIGHTS_DIR``, the checkout's ``weights/``, or, installed, the ``acrg-bench-weights``
+distribution's copy (``packaging/weights``: the zoo passes the 100 MB a wheel should hold).
 """
 
 from __future__ import annotations
@@ -53,8 +54,17 @@ class ZooError(DataFileError):
 
 
 def weights_dir(override: str | os.PathLike | None = None) -> Path:
-    """The zoo folder: ``override``, ``$ACRG_WEIGHTS_DIR``, the checkout's ``weights/`` or the wheel's copy."""
-    return data_folder("weights", WEIGHTS_ENV, override)
+    """The zoo folder: ``override``, ``$ACRG_WEIGHTS_DIR``, the checkout's ``weights/``, or installed, the
+    ``acrg-bench-weights`` distribution's folder (where that is not installed: the packaged path, which has none,
+    so that :class:`Zoo` names it)."""
+    folder = data_folder("weights", WEIGHTS_ENV, override)
+    if folder.parent.name != "_data" or folder.is_dir():  # not the wheel's own _data (or an old wheel with it)
+        return folder
+    try:
+        from acrg_bench_weights import ZOO
+    except ImportError:
+        return folder
+    return ZOO
 
 
 def is_ref(value: object) -> bool:
@@ -169,8 +179,11 @@ class Zoo:
         if version is None:
             if name not in self.manifest["current"]:
                 known = ", ".join(sorted(self.manifest["current"])) or "none yet"
-                raise ZooError(self.path, f"{ref}: no zoo name {name!r} (names: {known})",
-                               "`acrg-bench zoo list` shows them; `acrg-bench zoo add RUN --name NAME` adds one")
+                remedy = ("installed acrg-bench finds the zoo in its own distribution: `pip install "
+                          "acrg-bench-weights` (built from the repository's packaging/weights)"
+                          if not self.path.parent.is_dir() and self.path.parent.parent.name == "_data" else
+                          "`acrg-bench zoo list` shows them; `acrg-bench zoo add RUN --name NAME` adds one")
+                raise ZooError(self.path, f"{ref}: no zoo name {name!r} (names: {known})", remedy)
             version = int(self.manifest["current"][name])
         return self.entry(f"{name}.{version}")
 
