@@ -12,7 +12,9 @@ Prints, in one run:
 * training frames per second of the trainer's layout (``workers`` Hogwild processes, each ``envs``
   lockstep envs, no-grad acting and one batched learning pass, 1 thread each), and of the naive
   layout measured the same way (one env per worker, a forward with autograd at every step, one
-  backward at the end, fp32, 1 thread, the same workers); ACRG also with bf16 autocast;
+  backward at the end, fp32, 1 thread, the same workers); ACRG also with bf16 autocast; every method but bc
+  also with one optimiser step per rollout (``-per-rollout``, the update before 2026-12-24: the default now
+  steps once per episode) and VTNet and ACRG with the frozen encoder (``-frozen``);
 * the ratios: frames/s x FLOPs per frame / matrix-product rate, and the speed-up over naive;
 * memory per worker as USS and PSS (psutil if installed, else ``/proc/<pid>/smaps_rollup``), so
   that the memory-mapped feature store shared by the workers is not counted once per worker,
@@ -227,20 +229,26 @@ def main() -> None:
     head = (f"{'method':12s} {'MACs/frame':>11s} {'GFLOP/frame':>11s} {'fps':>7s} {'naive fps':>9s} {'speed-up':>8s} "
             f"{'of matmul':>9s} {'ep len':>6s} {'USS MiB':>8s} {'PSS MiB':>8s} {'peak RSS':>8s} {'2M episodes':>12s}")
     print(head)
-    runs = [(m, "off") for m in opts.methods] + [("acrg", "on")] * ("acrg" in opts.methods)
-    for method, bf16 in runs:
+    # the default (one step per episode), then ACRG in bf16, one step per rollout, and the frozen encoder
+    runs = [(m, {}) for m in opts.methods] + [("acrg", {"bf16": "on"})] * ("acrg" in opts.methods)
+    runs += [(m, {"a3c_update": "rollout"}) for m in opts.methods if m != "bc"]
+    runs += [(m, {"a3c_frozen_encoder": True}) for m in opts.methods if m in ("vtnet", "acrg")]
+    suffix = {"bf16": "-bf16", "a3c_update": "-per-rollout", "a3c_frozen_encoder": "-frozen"}
+    for method, change in runs:
         macs = frame_macs(method)
-        args = resolve_recipe(dataclasses.replace(base, method=method, bf16=bf16)).train_args()
+        args = resolve_recipe(dataclasses.replace(base, method=method, **change)).train_args()
         fast = training_fps(args, opts.seconds)
-        slow = None if opts.no_naive or bf16 == "on" else training_fps(args, opts.seconds, naive=True)
+        slow = None if opts.no_naive or change else training_fps(args, opts.seconds, naive=True)
         flops = 2 * macs
         days = PAPER_EPISODES * fast["episode_length"] / fast["fps"] / 86400
-        name = method + ("-bf16" if bf16 == "on" else "")
+        name = method + "".join(suffix[k] for k in change)
         naive = "-" if slow is None else f"{slow['fps']:.1f}"
         gain = "-" if slow is None else f"{fast['fps'] / slow['fps']:.1f}x"
         print(f"{name:12s} {macs / 1e6:9.1f} M {flops / 1e9:11.3f} {fast['fps']:7.1f} {naive:>9s} {gain:>8s} "
               f"{fast['fps'] * flops / (peak * 1e9):9.3f} {fast['episode_length']:6.1f} {fast['uss']:8.0f} "
               f"{fast['pss']:8.0f} {fast['peak_rss']:8.0f} {days:9.1f} d", flush=True)
+    print("-per-rollout: one optimiser step per rollout (--a3c-update rollout; the default steps per episode); "
+          "-frozen: --a3c-frozen-encoder (Z kept per state: its FLOPs/frame column is still the full model's)")
     print("of matmul = fps x FLOPs/frame / fp32 matmul rate at the trainer's thread count; 2M episodes at the "
           "measured fps and episode length (an untrained policy's: trained episodes are longer); "
           f"the paper's: 43 h on a GPU. Total {time.perf_counter() - t0:.0f} s.")
