@@ -1,6 +1,7 @@
 """What a trained agent's visual representation knows: linear probes on its per-step output.
 
-Usage: ``python -m bench.probes.representation --preset mini [--features STORE] RUN_OR_CHECKPOINT... [--states 3000]``.
+Usage: ``python -m bench.probes.representation --preset mini [--features STORE] RUN_OR_CHECKPOINT_OR_ZOO...
+[--states 3000]``.
 
 For each checkpoint (a run folder means its ``best.pt``), the visual part runs on states of the
 preset's train rooms (fit) and val rooms (measured), with the previous action MoveAhead and a
@@ -10,6 +11,8 @@ fitted per question:
 * ``blocked``: does MoveAhead fail from this state (a wall or furniture ahead)? The state graph's
   ``failed`` table; the base rate is printed beside it.
 * ``expert``: the expert's first action towards the target (the path table), 6-way.
+* ``target side``: where the target's most confident detection row lies: none, the left, middle or right
+  third of the frame (by its box centre), 4-way: what the representation keeps of the target's box.
 
 Two inputs without a trained network are probed the same way, as references: the ResNet map
 (mean over the 7 x 7 positions, 512-d: what the frame gives a linear reader) and the detection
@@ -54,6 +57,18 @@ def sample(envs: LockstepEnvs, n: int, seed: int) -> list[tuple[str, int, np.nda
                         cache.graph.failed[states, MOVE_AHEAD].astype(np.int64),
                         np.asarray(cache.actions)[states, j].astype(np.int64)))
     return out
+
+
+def target_side(envs: LockstepEnvs, pairs: list) -> np.ndarray:
+    """Per sampled pair: 0 where no detection row has the target's label, else 1-3 for the left, middle or right
+    third of the frame holding the centre of the target's most confident row."""
+    out = []
+    for room, target, states, _, _ in pairs:
+        detr = torch.as_tensor(envs.observe(room, target, states)["detr"]).float()
+        s = target_summary(detr, torch.full((len(states),), target))  # [present, score, x1, y1, x2, y2]
+        centre = ((s[:, 2] + s[:, 4]) / 2).numpy()
+        out.append(np.where(s[:, 0].numpy() > 0, 1 + np.clip((centre * 3).astype(np.int64), 0, 2), 0))
+    return np.concatenate(out)
 
 
 @torch.no_grad()
@@ -113,6 +128,7 @@ def main() -> None:
     fit, val = sample(fit_envs, a.states, a.seed), sample(val_envs, a.states, a.seed + 1)
     labels = {q: (np.concatenate([t[i] for t in fit]), np.concatenate([t[i] for t in val]))
               for q, i in (("blocked", 3), ("expert", 4))}
+    labels["target side"] = (target_side(fit_envs, fit), target_side(val_envs, val))
     rows = [("base rate (majority class)", {q: float(np.mean(v == np.bincount(f).argmax()))
                                             for q, (f, v) in labels.items()})]
     probes: list[tuple[str, torch.nn.Module | None, str]] = [("ResNet map, mean over 7x7 (512)", None, "resnet"),
@@ -123,7 +139,7 @@ def main() -> None:
             torch.manual_seed(0)
             probes.append((f"{variant or method}, untrained", build(method, variant or None).eval(), "model"))
             continue
-        path = Path(c) / "best.pt" if Path(c).is_dir() else Path(c)
+        path = c if c.startswith("zoo:") else Path(c) / "best.pt" if Path(c).is_dir() else Path(c)
         model, _ = load_model(path)
         probes.append((str(path), model, "model"))
     for name, model, kind in probes:
@@ -133,9 +149,9 @@ def main() -> None:
     n_fit, n_val = len(labels["blocked"][0]), len(labels["blocked"][1])
     print(f"\nval accuracy of linear probes ({a.preset}: fitted on {n_fit} train-room pairs, "
           f"measured on {n_val} val-room pairs; previous action MoveAhead)")
-    print("| input | blocked (MoveAhead fails) | expert action |\n|---|---|---|")
+    print("| input | blocked (MoveAhead fails) | expert action | target side |\n|---|---|---|---|")
     for name, acc in rows:
-        print(f"| {name} | {acc['blocked']:.3f} | {acc['expert']:.3f} |")
+        print(f"| {name} | {acc['blocked']:.3f} | {acc['expert']:.3f} | {acc['target side']:.3f} |")
 
 
 if __name__ == "__main__":
