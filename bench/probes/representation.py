@@ -39,7 +39,7 @@ from agents.train.rollout import LockstepEnvs
 from bench.common import machine
 
 MOVE_AHEAD = ACTIONS.index("MoveAhead")
-OBS = ("resnet", "detr", "detr_depth")
+OBS = ("resnet", "detr", "detr_depth", "org")  # what ACRG, VTNet and ORG read
 
 
 def sample(envs: LockstepEnvs, n: int, seed: int) -> list[tuple[str, int, np.ndarray, np.ndarray, np.ndarray]]:
@@ -145,7 +145,8 @@ def main() -> None:
     for name, model, kind in probes:
         xf, xv = features(model, fit_envs, fit, kind), features(model, val_envs, val, kind)
         rows.append((name, {q: probe(xf, f, xv, v) for q, (f, v) in labels.items()}))
-        print(f"  probed {name}: {xf.shape[1]} dims", flush=True)
+        print(f"  probed {name}: {xf.shape[1]} dims, " + ", ".join(f"{q} {acc:.3f}" for q, acc in rows[-1][1].items()),
+              flush=True)
     n_fit, n_val = len(labels["blocked"][0]), len(labels["blocked"][1])
     print(f"\nval accuracy of linear probes ({a.preset}: fitted on {n_fit} train-room pairs, "
           f"measured on {n_val} val-room pairs; previous action MoveAhead)")
