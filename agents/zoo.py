@@ -147,7 +147,8 @@ def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
         meta = store_folder(root, store, room) / META
         if not meta.is_file():
             raise ZooError(meta, f"store {store!r} has no room {room}: the zoo records what an agent was scored on",
-                           f"build it: `acrg-bench features --preset {preset} --checkpoint zoo:sarpn-{preset}`")
+                           f"build it: `acrg-bench features --preset {preset} --checkpoint zoo:sarpn-{preset}.N "
+                           f"--store {store}`, N the backbone version it was made from")
         stamps[room] = json.loads(meta.read_text())["stamps"]
     weights = {s["checkpoint"] for s in stamps.values()}
     backbone = [e.key for e in zoo.entries() if e.record.get("weights_hash") in weights]
