@@ -1,4 +1,4 @@
-"""The centre head's mAP on train-room states beside val: does it learn object categories or the train rooms?
+"""The centre head's mAP on train-room states beside val: object categories learned, or the train rooms.
 
 Usage: ``python -m bench.probes.centre_map CHECKPOINT_OR_ZOO --out PREFIX [--preset mini] [--train-states 512]
 [--val-states 256]``.
