@@ -188,7 +188,7 @@ def test_resume_continues_exactly_with_one_worker(tiny_store, tmp_path):
 def test_two_hogwild_workers_train(tiny_store, tmp_path):
     result = train(tiny_args(tiny_store, tmp_path / "hog", method="bc", imitation="none", episodes=4, workers=2),
                    progress=False)
-    assert result["episodes"] == 4 and result["updates"] == 2
+    assert result["episodes"] == 4 and result["updates"] == 4  # one optimiser step per episode
 
 
 def test_a_checkpoint_of_another_run_is_refused(tiny_store, tmp_path):
@@ -211,7 +211,8 @@ def test_a_nan_loss_stops_and_keeps_the_last_good_checkpoint(tiny_store, tmp_pat
     def poisoned(*a, **kw):
         loss, terms = real(*a, **kw)
         calls.append(1)
-        return (loss * float("nan"), terms) if len(calls) >= 3 else (loss, terms)
+        # one loss per episode: the 5th is the third rollout's first (2 envs), after 4 good episodes
+        return (loss * float("nan"), terms) if len(calls) >= 5 else (loss, terms)
 
     monkeypatch.setattr(a3c_mod, "a3c_loss", poisoned)
     args = tiny_args(tiny_store, tmp_path / "nan", method="bc", imitation="none", episodes=8)
@@ -223,7 +224,7 @@ def test_a_nan_loss_stops_and_keeps_the_last_good_checkpoint(tiny_store, tmp_pat
 
 
 def test_bad_input_names_the_valid_choices_and_the_features_command(tiny_store, tmp_path):
-    with pytest.raises(ValueError, match="unknown method 'acgr'; expected one of random, bc, org"):
+    with pytest.raises(ValueError, match="unknown method 'acgr'; expected one of random, bc, bc-rnn, org"):
         train(tiny_args(tiny_store, tmp_path / "x", method="acgr"), progress=False)
     with pytest.raises(ValueError, match="unknown variant 'nope' of method 'acrg'; expected one of acrg, ohrg"):
         train(tiny_args(tiny_store, tmp_path / "x", variant="nope"), progress=False)
@@ -332,7 +333,7 @@ def test_auto_imitation_is_the_papers_recipe_plus_the_presets_warm_start():
 
     assert imitation_mode("acrg", "acrg", "auto") == "attention" and imitation_mode("org", "org", "auto") == "none"
     assert imitation_mode("acrg", "acrg", "auto", True) == "attention+dagger"
-    assert imitation_mode("acrg", "no-pretrain", "auto", True) == "dagger"
+    assert imitation_mode("acrg", "no-pretrain", "auto", True) == "none"  # no warm start of any kind
     assert imitation_mode("org", "org", "auto", True) == "dagger" and imitation_mode("bc", "bc", "auto") == "dagger"
     with pytest.raises(ValueError, match="no attention block"):
         imitation_mode("org", "org", "attention+dagger")
