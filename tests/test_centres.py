@@ -101,7 +101,9 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     import json
 
     from agents.config import PretrainArgs
-    from agents.perception.extract import load_perception
+    from acrg_bullet.data.cache import RoomCache, cache_path
+    from agents.perception.centre_detector import CentreDetector
+    from agents.perception.extract import encode, load_perception
     from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint, save_checkpoint
     from agents.perception.pretrain import pretrain
     from agents.runtime.checkpoints import weights_hash
@@ -123,6 +125,13 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     assert a["arch"]["centres"] and weights_hash(a["state"]) == weights_hash(b["state"])
     net, _ = load_perception(tmp_path / "a" / "best.pt")
     assert net.centres is not None  # features load the head too (its weights are part of the stamp)
+    cache = RoomCache(cache_path(tiny_data / "tiny", "Bathroom_01"))
+    states = np.arange(3)
+    inputs = [encode(net, cache, states, torch.device("cpu"), "off", centres=c) for c in (False, True)]
+    assert inputs[0].centres is None and inputs[1].centres is not None  # decoded only for a centres store
+    assert torch.equal(inputs[0].layer4, inputs[1].layer4)
+    assert CentreDetector().reads_backbone_centres and not CentreDetector(net, "w").reads_backbone_centres
+    cache.close()
 
     # a checkpoint from before the key: it loads as without the head, and starts a run with one
     old = load_checkpoint(tmp_path / "a" / "last.pt")

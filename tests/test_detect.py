@@ -382,3 +382,15 @@ def test_inputs_checked_and_labels():
         _inputs([[1]], np.zeros((1, 1, 4)), [23])
     np.testing.assert_array_equal(target_labels(["Book", b"Toaster", "Sofa", "AlarmClock"]), [2, 22, 0, 1])
     assert len(TARGET_CATEGORIES) == 22
+
+
+def test_the_org_rows_are_each_states_best_box_of_each_real_label_above_the_threshold():
+    from agents.perception.detect import NO_OBJECT, RankedBoxes, best_per_label
+
+    state = np.array([0, 0, 0, 0, 2, 2])
+    label = np.array([5, 3, 5, NO_OBJECT, 3, 3])
+    score = np.array([0.9, 0.2, 0.8, 0.95, 0.5, 0.4])
+    boxes = RankedBoxes(state, np.zeros((6, 4)), score, label)
+    assert best_per_label(boxes).tolist() == [1, 0, 4]  # per state by label; NO_OBJECT never a row
+    assert best_per_label(boxes, 0.3).tolist() == [0, 4]  # label 3 of state 0 is under the threshold
+    assert best_per_label(boxes.take(np.zeros(0, np.int64))).tolist() == []

@@ -26,22 +26,13 @@ from torch import Tensor, nn
 from agents.perception.centres import decode_centres
 from agents.perception.detect import (
     BOX_FRAME,
-    DETR_BOX,
-    DETR_FEATURE,
-    DETR_LABEL,
-    DETR_SCORE,
-    DETR_WIDTH,
     MAX_DETR_ROWS,
-    N_CATEGORIES,
-    ORG_BOX,
-    ORG_FEATURE,
-    ORG_SCORE,
-    ORG_WIDTH,
     Detections,
     Detector,
     DetectorInputs,
-    box_depths,
-    pool_boxes,
+    RankedBoxes,
+    assemble,
+    best_per_label,
 )
 from agents.perception.detr.box_ops import box_iou
 
@@ -82,6 +73,7 @@ class CentreDetector(Detector):
     def __init__(self, net: nn.Module | None = None, weights: str | None = None, min_score: float = 0.05,
                  nms_iou: float = 0.5, org_threshold: float = 0.3, roi_size: int = 7, sampling_ratio: int = 2):
         self.net, self.weights = net, weights
+        self.reads_backbone_centres = net is None  # else its own network runs on the frames
         for what, v in (("min_score", min_score), ("nms_iou", nms_iou), ("org_threshold", org_threshold)):
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"{what} {v}; expected a value in [0, 1]")
@@ -118,37 +110,9 @@ class CentreDetector(Detector):
         n, s = batch.batch_size, batch.frame_size
         scores, labels, boxes = (t.cpu() for t in centres)
         picks = [self.select(scores[b], labels[b], boxes[b]) for b in range(n)]
-        d_b = np.repeat(np.arange(n), [len(p) for p in picks])
-        d_score = torch.cat([scores[b, p] for b, p in enumerate(picks)]).numpy()
-        d_label = torch.cat([labels[b, p] for b, p in enumerate(picks)]).numpy().astype(np.int64)
-        d_boxes = torch.cat([boxes[b, p] for b, p in enumerate(picks)]).double().numpy().reshape(-1, 4) * s
-        org = [np.flatnonzero(d_b == b) for b in range(n)]  # the first (most confident) row of each label
-        org = [idx[np.unique(d_label[idx], return_index=True)[1]] for idx in org]
-        org = [idx[d_score[idx] >= self.org_threshold] for idx in org]
-        o_i = np.concatenate(org + [np.zeros(0, np.int64)]).astype(np.int64)
-        o_b, o_boxes = d_b[o_i], d_boxes[o_i]
-        d_feat = pool_boxes(batch.layer3, d_b, d_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
-        o_feat = pool_boxes(batch.layer4, o_b, o_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
-        depth = box_depths(batch.depth_pred, batch.depth_gt, np.concatenate([d_b, o_b]),
-                           np.concatenate([d_boxes, o_boxes]), s)
-        d_depth, o_depth = depth[:len(d_b)], depth[len(d_b):]
-        detr = np.zeros((len(d_b), DETR_WIDTH), np.float32)
-        detr[:, DETR_FEATURE], detr[:, DETR_SCORE], detr[:, DETR_LABEL] = d_feat, d_score, d_label
-        detr[:, DETR_BOX] = d_boxes * (BOX_FRAME / s)
-        out, start = [], 0
-        for b in range(n):
-            rows = np.flatnonzero(d_b == b)
-            k = len(org[b])
-            cats = d_label[org[b]] - 1
-            org_rows = np.zeros((N_CATEGORIES, ORG_WIDTH), np.float32)
-            org_rows[cats, ORG_FEATURE] = o_feat[start:start + k]
-            org_rows[cats, ORG_BOX] = o_boxes[start:start + k] * (BOX_FRAME / s)
-            org_rows[cats, ORG_SCORE] = d_score[org[b]]
-            org_depth = np.zeros((N_CATEGORIES, 2), np.float32)
-            org_depth[cats] = o_depth[start:start + k]
-            present = np.zeros(N_CATEGORIES, bool)
-            present[cats] = True
-            start += k
-            out.append(Detections(detr=detr[rows], detr_depth=d_depth[rows], org=org_rows, org_present=present,
-                                  org_depth=org_depth, detr_instance=np.full(len(rows), -1, np.int32)))
-        return out
+        detr = RankedBoxes(np.repeat(np.arange(n), [len(p) for p in picks]),
+                           torch.cat([boxes[b, p] for b, p in enumerate(picks)]).double().numpy().reshape(-1, 4) * s,
+                           torch.cat([scores[b, p] for b, p in enumerate(picks)]).numpy(),
+                           torch.cat([labels[b, p] for b, p in enumerate(picks)]).numpy().astype(np.int64))
+        org = detr.take(best_per_label(detr, self.org_threshold))
+        return assemble(batch, detr, org, self.roi_size, self.sampling_ratio)

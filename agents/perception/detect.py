@@ -169,6 +169,7 @@ class Detector(ABC):
     """
 
     name: str
+    reads_backbone_centres: bool = False  # it reads DetectorInputs.centres: the encoder pass decodes the head
 
     @abstractmethod
     def settings(self) -> dict:
@@ -360,6 +361,89 @@ def box_depths(depth_pred: Tensor, depth_gt: np.ndarray, batch: np.ndarray, boxe
     return out
 
 
+# --- rows: one assembly for every detector ---------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RankedBoxes:
+    """Boxes of a batch, grouped by state and best first within a state, as rows are written.
+
+    Attributes:
+        state: int ``[K]`` the state of each box, ascending.
+        boxes: float64 ``[K, 4]`` x1 y1 x2 y2, cache pixels.
+        score: ``[K]`` confidences.
+        label: int ``[K]`` 1..22 (DETR rows may hold ``NO_OBJECT``).
+        instance: int ``[K]`` the true instance of each box (the oracle's), or None (a learned detector's: -1).
+    """
+
+    state: np.ndarray
+    boxes: np.ndarray
+    score: np.ndarray
+    label: np.ndarray
+    instance: np.ndarray | None = None
+
+    def take(self, index: np.ndarray) -> RankedBoxes:
+        """The boxes at ``index`` (ascending, so that they stay grouped by state)."""
+        return RankedBoxes(self.state[index], self.boxes[index], self.score[index], self.label[index],
+                           None if self.instance is None else self.instance[index])
+
+
+def best_per_label(boxes: RankedBoxes, threshold: float = 0.0) -> np.ndarray:
+    """Indices of the ORG rows among ranked ``boxes``: per state, the first (best) box of each real label with
+    confidence at least ``threshold``; ascending, by state, then label."""
+    picks = []
+    for b in np.unique(boxes.state):
+        idx = np.flatnonzero(boxes.state == b)
+        idx = idx[(boxes.label[idx] != NO_OBJECT) & (boxes.score[idx] >= threshold)]
+        picks.append(idx[np.unique(boxes.label[idx], return_index=True)[1]])
+    return np.concatenate(picks + [np.zeros(0, np.int64)]).astype(np.int64)
+
+
+def assemble(batch: DetectorInputs, detr: RankedBoxes, org: RankedBoxes, roi_size: int, sampling_ratio: int,
+             detr_features: np.ndarray | None = None) -> list[Detections]:
+    """Every detector's rows from its chosen boxes: the DETR rows (features ``detr_features``, else pooled from
+    layer3) and per category the ORG row (pooled from layer4), each with its box's mean predicted and true depth.
+
+    Args:
+        batch: the encoder pass's inputs.
+        detr: the DETR rows of every state, at most 100 per state.
+        org: the ORG rows, at most one per label and state.
+        roi_size, sampling_ratio: the RoIAlign pooling (:func:`pool_boxes`).
+        detr_features: ``[len(detr.state), 256]`` the detector's own features, or None.
+    """
+    n, s = batch.batch_size, batch.frame_size
+    if detr_features is None:
+        detr_features = pool_boxes(batch.layer3, detr.state, detr.boxes, s, roi_size, sampling_ratio).cpu().numpy()
+    o_feat = pool_boxes(batch.layer4, org.state, org.boxes, s, roi_size, sampling_ratio).cpu().numpy()
+    depth = box_depths(batch.depth_pred, batch.depth_gt, np.concatenate([detr.state, org.state]),
+                       np.concatenate([detr.boxes, org.boxes]), s)
+    d_depth, o_depth = depth[:len(detr.state)], depth[len(detr.state):]
+    rows = np.zeros((len(detr.state), DETR_WIDTH), np.float32)
+    rows[:, DETR_FEATURE], rows[:, DETR_SCORE], rows[:, DETR_LABEL] = detr_features, detr.score, detr.label
+    rows[:, DETR_BOX] = detr.boxes * (BOX_FRAME / s)
+    d_at, o_at = (np.searchsorted(r.state, np.arange(n + 1)) for r in (detr, org))
+    out = []
+    for b in range(n):
+        d, o = slice(d_at[b], d_at[b + 1]), slice(o_at[b], o_at[b + 1])
+        cats = np.asarray(org.label[o], np.int64) - 1
+        org_rows = np.zeros((N_CATEGORIES, ORG_WIDTH), np.float32)
+        org_rows[cats, ORG_FEATURE] = o_feat[o]
+        org_rows[cats, ORG_BOX] = org.boxes[o] * (BOX_FRAME / s)
+        org_rows[cats, ORG_SCORE] = org.score[o]
+        org_depth = np.zeros((N_CATEGORIES, 2), np.float32)
+        org_depth[cats] = o_depth[o]
+        present = np.zeros(N_CATEGORIES, bool)
+        present[cats] = True
+        org_instance = np.full(N_CATEGORIES, -1, np.int32)
+        if org.instance is not None:
+            org_instance[cats] = org.instance[o]
+        detr_instance = np.full(d.stop - d.start, -1, np.int32) if detr.instance is None \
+            else detr.instance[d].astype(np.int32)
+        out.append(Detections(detr=rows[d], detr_depth=d_depth[d], org=org_rows, org_present=present,
+                              org_depth=org_depth, detr_instance=detr_instance, org_instance=org_instance))
+    return out
+
+
 # --- the oracle ------------------------------------------------------------------------------------
 
 
@@ -428,7 +512,6 @@ class OracleDetector(Detector):
     def detect(self, batch: DetectorInputs) -> list[Detections]:
         """Detections of every state of ``batch`` (one roi_align pass per map for the whole batch)."""
         n = batch.batch_size
-        s = batch.frame_size
         eligible, boxes, labels, confidence = self._candidates(batch)
         pixels = np.asarray(batch.pixels)
         detr_sel, org_sel = [], []
@@ -438,42 +521,10 @@ class OracleDetector(Detector):
             detr_sel.append(idx[:MAX_DETR_ROWS])
             _, first = np.unique(labels[b, idx], return_index=True)  # first = best of each label
             org_sel.append(idx[first])
-        d_count = np.array([len(i) for i in detr_sel], np.int64)
-        o_count = np.array([len(i) for i in org_sel], np.int64)
-        d_b, d_m = np.repeat(np.arange(n), d_count), np.concatenate(detr_sel + [np.zeros(0, np.int64)])
-        o_b, o_m = np.repeat(np.arange(n), o_count), np.concatenate(org_sel + [np.zeros(0, np.int64)])
-        d_boxes, o_boxes = boxes[d_b, d_m], boxes[o_b, o_m]
-        d_feat = pool_boxes(batch.layer3, d_b, d_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
-        o_feat = pool_boxes(batch.layer4, o_b, o_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
-        depth = box_depths(batch.depth_pred, batch.depth_gt, np.concatenate([d_b, o_b]),
-                           np.concatenate([d_boxes, o_boxes]), s)
-        d_depth, o_depth = depth[: len(d_b)], depth[len(d_b):]
-
-        detr = np.zeros((len(d_b), DETR_WIDTH), np.float32)
-        detr[:, DETR_FEATURE] = d_feat
-        detr[:, DETR_SCORE] = confidence[d_b, d_m]
-        detr[:, DETR_LABEL] = labels[d_b, d_m]
-        detr[:, DETR_BOX] = d_boxes * (BOX_FRAME / s)
-        org_rows = np.zeros((len(o_b), ORG_WIDTH), np.float32)
-        org_rows[:, ORG_FEATURE] = o_feat
-        org_rows[:, ORG_BOX] = o_boxes * (BOX_FRAME / s)
-        org_rows[:, ORG_SCORE] = confidence[o_b, o_m]
-        o_label = labels[o_b, o_m]
-
-        out = []
-        d_end, o_end = np.cumsum(d_count), np.cumsum(o_count)
-        for b in range(n):
-            dl, dh, ol, oh = d_end[b] - d_count[b], d_end[b], o_end[b] - o_count[b], o_end[b]
-            rows = o_label[ol:oh] - 1
-            org = np.zeros((N_CATEGORIES, ORG_WIDTH), np.float32)
-            org[rows] = org_rows[ol:oh]
-            org_depth = np.zeros((N_CATEGORIES, 2), np.float32)
-            org_depth[rows] = o_depth[ol:oh]
-            present = np.zeros(N_CATEGORIES, bool)
-            present[rows] = True
-            org_instance = np.full(N_CATEGORIES, -1, np.int32)
-            org_instance[rows] = o_m[ol:oh]
-            out.append(Detections(detr=detr[dl:dh], detr_depth=d_depth[dl:dh], org=org, org_present=present,
-                                  org_depth=org_depth, detr_instance=d_m[dl:dh].astype(np.int32),
-                                  org_instance=org_instance))
-        return out
+        d_b = np.repeat(np.arange(n), [len(i) for i in detr_sel])
+        o_b = np.repeat(np.arange(n), [len(i) for i in org_sel])
+        d_m = np.concatenate(detr_sel + [np.zeros(0, np.int64)])
+        o_m = np.concatenate(org_sel + [np.zeros(0, np.int64)])
+        detr = RankedBoxes(d_b, boxes[d_b, d_m], confidence[d_b, d_m], labels[d_b, d_m], d_m)
+        org = RankedBoxes(o_b, boxes[o_b, o_m], confidence[o_b, o_m], labels[o_b, o_m], o_m)
+        return assemble(batch, detr, org, self.roi_size, self.sampling_ratio)

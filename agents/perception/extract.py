@@ -154,14 +154,16 @@ def room_stamps(cache: RoomCache, weights: str, detector: Detector, depth_map: b
 
 @torch.no_grad()
 def encode(net: PerceptionNet, cache: RoomCache, states: np.ndarray, device: torch.device, bf16: str,
-           depth_scales: int = 4) -> DetectorInputs:
+           depth_scales: int = 4, centres: bool = False) -> DetectorInputs:
     """The frames of ``states`` through the SARPN encoder and depth decoder: what every detector reads
-    (layer3, layer4 and the predicted depth on the CPU in float32, with the cache's boxes and depths)."""
+    (layer3, layer4 and the predicted depth on the CPU in float32, with the cache's boxes and depths), and with
+    ``centres`` the backbone's own centre head decoded (only then: the head and its top-k cost about 7 % of the
+    encoder pass, wasted on an oracle store)."""
     rgb = np.stack([cache.rgb(int(s)) for s in states])
     depth_gt = np.stack([cache.depth(int(s)) for s in states]).astype(np.float32)
     with autocast(device, bf16):
         depths, _, levels = net(net.prepare(to_input(rgb, device)), depth_scales)
-        heads = net.centres(levels) if net.centres is not None else None
+        heads = net.centres(levels) if centres and net.centres is not None else None
     centres = tuple(t.cpu() for t in decode_centres(*heads)) if heads is not None else None
     return DetectorInputs(pixels=cache.pixels[states], boxes=cache.boxes[states], labels=target_labels(cache.kinds),
                           frame_size=cache.settings.size, layer3=levels[3].float().cpu(),
@@ -181,9 +183,10 @@ def extract_room(net: PerceptionNet, weights: str, cache: RoomCache, outputs: li
                for d, folder in outputs]
     pending = [set(w.pending()) for _, w in writers]
     todo = np.array(sorted(set().union(*pending)), dtype=np.int64)
+    wants_centres = any(d.reads_backbone_centres for d, _ in outputs)
     for a in range(0, len(todo), batch):
         states = todo[a:a + batch]
-        inputs = encode(net, cache, states, device, bf16, depth_scales)
+        inputs = encode(net, cache, states, device, bf16, depth_scales, wants_centres)
         dense = {"resnet": inputs.layer4.numpy().astype(np.float16)}
         if layer3_map:
             dense["layer3"] = inputs.layer3.numpy().astype(np.float16)

@@ -20,22 +20,14 @@ from torch import Tensor
 
 from agents.perception.detect import (
     BOX_FRAME,
-    DETR_BOX,
     DETR_FEATURE,
-    DETR_LABEL,
-    DETR_SCORE,
-    DETR_WIDTH,
-    N_CATEGORIES,
     NO_OBJECT,
-    ORG_BOX,
-    ORG_FEATURE,
-    ORG_SCORE,
-    ORG_WIDTH,
     Detections,
     Detector,
     DetectorInputs,
-    box_depths,
-    pool_boxes,
+    RankedBoxes,
+    assemble,
+    best_per_label,
 )
 
 from .box_ops import box_cxcywh_to_xyxy
@@ -107,39 +99,8 @@ class DETRDetector(Detector):
         boxes = boxes.gather(1, order[..., None].expand(-1, -1, 4)) * s  # cache pixels
         feats = feats.gather(1, order[..., None].expand(-1, -1, feats.shape[-1]))
         q = scores.shape[1]
-        d_b = np.repeat(np.arange(n), q)
-        d_boxes = boxes.reshape(-1, 4).double().numpy()
-        org_pick = []  # (state, query) of each ORG row: first (most confident) query of each label
-        for b in range(n):
-            lab = labels[b].numpy()
-            ok = (lab != NO_OBJECT) & (scores[b].numpy() >= self.org_threshold)
-            _, first = np.unique(lab[ok], return_index=True)
-            org_pick.append(np.flatnonzero(ok)[first])
-        o_b = np.repeat(np.arange(n), [len(p) for p in org_pick])
-        o_q = np.concatenate(org_pick + [np.zeros(0, np.int64)])
-        o_boxes = boxes[o_b, o_q].double().numpy().reshape(-1, 4)
-        o_feat = pool_boxes(batch.layer4, o_b, o_boxes, s, self.roi_size, self.sampling_ratio).cpu().numpy()
-        depth = box_depths(batch.depth_pred, batch.depth_gt, np.concatenate([d_b, o_b]),
-                           np.concatenate([d_boxes, o_boxes]), s)
-        d_depth, o_depth = depth[: len(d_b)].reshape(n, q, 2), depth[len(d_b):]
-        out, start = [], 0
-        for b in range(n):
-            detr = np.zeros((q, DETR_WIDTH), np.float32)
-            detr[:, DETR_FEATURE] = feats[b].numpy()
-            detr[:, DETR_SCORE] = scores[b].numpy()
-            detr[:, DETR_LABEL] = labels[b].numpy()
-            detr[:, DETR_BOX] = boxes[b].numpy() * (BOX_FRAME / s)
-            k = len(org_pick[b])
-            rows = labels[b, org_pick[b]].numpy().astype(np.int64) - 1
-            org = np.zeros((N_CATEGORIES, ORG_WIDTH), np.float32)
-            org[rows, ORG_FEATURE] = o_feat[start:start + k]
-            org[rows, ORG_BOX] = o_boxes[start:start + k] * (BOX_FRAME / s)
-            org[rows, ORG_SCORE] = scores[b, org_pick[b]].numpy()
-            org_depth = np.zeros((N_CATEGORIES, 2), np.float32)
-            org_depth[rows] = o_depth[start:start + k]
-            present = np.zeros(N_CATEGORIES, bool)
-            present[rows] = True
-            start += k
-            out.append(Detections(detr=detr, detr_depth=d_depth[b], org=org, org_present=present,
-                                  org_depth=org_depth, detr_instance=np.full(q, -1, np.int32)))
-        return out
+        detr = RankedBoxes(np.repeat(np.arange(n), q), boxes.reshape(-1, 4).double().numpy(),
+                           scores.reshape(-1).numpy(), labels.reshape(-1).numpy().astype(np.int64))
+        org = detr.take(best_per_label(detr, self.org_threshold))
+        return assemble(batch, detr, org, self.roi_size, self.sampling_ratio,
+                        detr_features=feats.reshape(n * q, -1).numpy())
