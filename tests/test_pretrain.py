@@ -9,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -97,7 +98,9 @@ def test_training_is_deterministic(perception_run, tmp_path):
 
 @pytest.fixture(scope="session")
 def feature_store(perception_run, tmp_path_factory):
-    """The oracle store of the smallest tiny room, written with the fixture's checkpoint."""
+    """The oracle store of the smallest tiny room, written with the fixture's checkpoint, and in the same
+    encoder pass the noisy oracle's store ``pair-noisy`` (the suite's only two-detector pass: each pass over
+    a room costs about 40 s here, so the tests share it)."""
     from acrg_bullet.data.cache import RoomCache, cache_path
     from acrg_bullet.data.presets import get_preset
     from agents.config import FeaturesArgs
@@ -111,7 +114,8 @@ def feature_store(perception_run, tmp_path_factory):
     shutil.copytree(root / "tiny", data / "tiny")
     args = FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(out / "best.pt"), rooms=[room],
                         batch_size=32, threads=1, depth_map=True)
-    return data, room, extract(args, progress=False), args
+    summary = extract(replace(args, detector="oracle,oracle-noisy", store="oracle,pair-noisy"), progress=False)
+    return data, room, summary, args
 
 
 def test_features_store_holds_every_state(feature_store):
@@ -142,15 +146,11 @@ def test_features_resume_and_skip_finished_rooms(feature_store):
 
 
 def test_several_detectors_share_one_encoder_pass(feature_store):
-    from dataclasses import replace
-
     from acrg_bullet.data.features import features_root
     from agents.perception.extract import extract
 
-    data, room, summary, args = feature_store
-    both = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b"), progress=False)
-    alone = extract(replace(args, detector="oracle-noisy", store="pair-c"), progress=False)
-    assert both["computed"] == alone["computed"] == summary["states"]  # one pass for two stores
+    data, room, summary, args = feature_store  # oracle and pair-noisy: written in one pass
+    assert summary["computed"] == summary["states"] and len(summary["stores"]) == 2  # one pass for two stores
     root = data / "tiny"
 
     def same(x: str, y: str) -> bool:  # the same files, byte for byte
@@ -159,16 +159,15 @@ def test_several_detectors_share_one_encoder_pass(feature_store):
         return names == sorted(p.name for p in b.iterdir()) and all(
             (a / n).read_bytes() == (b / n).read_bytes() for n in names)
 
-    assert same("oracle", "pair-a") and same("pair-c", "pair-b")  # as passes of their own wrote them
-    shutil.rmtree(features_root(root, "pair-b"))
-    stamp = (features_root(root, "pair-a") / room / "meta.json").stat().st_mtime_ns
-    # the rewrite goes through the workers' job path (workers=2: a job per room, here one, run in this process),
-    # so one pass checks both: only the missing store is written again, and a job writes the same bytes as a
-    # pass of its own in this process
-    again = extract(replace(args, detector="oracle,oracle-noisy", store="pair-a,pair-b", workers=2), progress=False)
-    assert again["workers"] == 2 and again["backend"] == "local"
-    assert again["computed"] == summary["states"] and same("pair-c", "pair-b")  # pair-b written again, the same
-    assert (features_root(root, "pair-a") / room / "meta.json").stat().st_mtime_ns == stamp  # pair-a left alone
+    stamp = (features_root(root, "oracle") / room / "meta.json").stat().st_mtime_ns
+    # the noisy store again, alone, through the workers' job path (workers=2: a job per room, here one, run in
+    # this process) beside the complete oracle store: one pass checks that only the missing store is written,
+    # and that it holds the same bytes as the one written beside another detector in this process
+    alone = extract(replace(args, detector="oracle,oracle-noisy", store="oracle,alone-noisy", workers=2),
+                    progress=False)
+    assert alone["workers"] == 2 and alone["backend"] == "local"
+    assert alone["computed"] == summary["states"] and same("pair-noisy", "alone-noisy")
+    assert (features_root(root, "oracle") / room / "meta.json").stat().st_mtime_ns == stamp  # oracle left alone
     with pytest.raises(ValueError, match="one distinct store name per detector"):
         extract(replace(args, detector="oracle,oracle-noisy", store="pair-a"), progress=False)
 
