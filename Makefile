@@ -19,11 +19,14 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/acrg-bench demo
 
+# Two pytest-xdist workers, each test file on one of them (--dist loadfile), so that a file's module fixtures
+# are built once; TEST_WORKERS=0 runs the suite in this process.
+TEST_WORKERS ?= 2
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadfile
 
 test-all: $(STAMP)
-	$(BIN)/python -m pytest -q -m ''
+	$(BIN)/python -m pytest -q -m '' -n $(TEST_WORKERS) --dist loadfile
 
 # A plain `pip install .` into a throwaway venv under /tmp, used from another directory (CI runs it).
 check-install:

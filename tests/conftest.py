@@ -111,3 +111,14 @@ def perception_run(tiny_data, tmp_path_factory):
     out = tmp_path_factory.mktemp("perception") / "sarpn"
     result = pretrain(pretrain_args(tiny_data, out), progress=False)
     return tiny_data, out, result
+
+
+# `make test` runs two pytest-xdist workers with --dist loadfile, which hands out whole files in collection order:
+# the files that take a minute or more (each builds feature stores over a tiny room) go first, so that none of them
+# starts last and leaves one worker running alone. The rest keep their order (a stable sort).
+HEAVY_FILES = ("test_zoo.py", "test_pretrain.py", "test_train.py", "test_detr.py")
+
+
+def pytest_collection_modifyitems(session, config, items) -> None:
+    rank = {name: i for i, name in enumerate(HEAVY_FILES)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))

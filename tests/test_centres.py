@@ -100,8 +100,8 @@ def test_pretraining_with_the_centre_head_logs_its_terms_resumes_and_feeds_featu
     import dataclasses
     import json
 
-    from agents.config import PretrainArgs
     from acrg_bullet.data.cache import RoomCache, cache_path
+    from agents.config import PretrainArgs
     from agents.perception.centre_detector import CentreDetector
     from agents.perception.extract import encode, load_perception
     from agents.perception.perception_checkpoint import CheckpointError, load_checkpoint, save_checkpoint

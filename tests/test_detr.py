@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 
 import numpy as np
 import pytest
@@ -236,7 +237,9 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
 
     data = tmp_path / "data"
     shutil.copytree(tiny_store / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))
-    shutil.copytree(tiny_store / "tiny" / "features" / "oracle", data / "tiny" / "features" / "oracle")
+    # hard links: the detector only reads the shared synthetic store (236 MB)
+    shutil.copytree(tiny_store / "tiny" / "features" / "oracle", data / "tiny" / "features" / "oracle",
+                    copy_function=os.link)
     train_detector(_detector_args(data, tmp_path / "detr", steps=2, queries=100, d_model=256), progress=False)
     with pytest.raises(ValueError, match="pretrain detector"):
         extract(FeaturesArgs(preset="tiny", data_dir=str(data), detector="detr",
@@ -250,7 +253,8 @@ def test_features_with_the_detr_detector(tiny_store, tmp_path):
     room = min(sizes, key=sizes.get)
     summary = extract(FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(tmp_path / "sarpn.pt"),
                                    detector="detr", detector_checkpoint=str(tmp_path / "detr" / "best.pt"),
-                                   rooms=[room], batch_size=32, threads=1, layer3_map=True), progress=False)
+                                   rooms=[room], batch_size=32, threads=1, layer3_map=True, depth_scales=2),
+                      progress=False)
     store = FeatureStore(features_root(data / "tiny", "detr") / room)
     assert summary["computed"] == store.n_states > 0
     assert store.space_shape("layer3") == (256, 14, 14) and store.stamps["layer3_map"] == "True"

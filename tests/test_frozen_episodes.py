@@ -31,8 +31,9 @@ TINY = get_preset("tiny")
 
 @pytest.fixture()
 def data(tiny_data, tmp_path):
-    """A private copy of the tiny dataset (``<tmp>/data/tiny/...``)."""
-    shutil.copytree(tiny_data / "tiny", tmp_path / "data" / "tiny")
+    """A private copy of the tiny dataset (``<tmp>/data/tiny/...``), without the feature stores that other tests
+    add to the shared one (236 MB, unused here)."""
+    shutil.copytree(tiny_data / "tiny", tmp_path / "data" / "tiny", ignore=shutil.ignore_patterns("features"))
     return tmp_path / "data"
 
 

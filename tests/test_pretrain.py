@@ -111,9 +111,10 @@ def feature_store(perception_run, tmp_path_factory):
     sizes = {r: RoomCache(cache_path(root / "tiny", r)).graph.n_states for r in preset.rooms}
     room = min(sizes, key=sizes.get)
     data = tmp_path_factory.mktemp("feat")
-    shutil.copytree(root / "tiny", data / "tiny")
+    shutil.copytree(root / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))  # its own stores only
+    # two depth scales (finest 14 x 14) instead of four: the decoder's finer scales cost a third of the pass
     args = FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(out / "best.pt"), rooms=[room],
-                        batch_size=32, threads=1, depth_map=True)
+                        batch_size=32, threads=1, depth_map=True, depth_scales=2)
     summary = extract(replace(args, detector="oracle,oracle-noisy", store="oracle,pair-noisy"), progress=False)
     return data, room, summary, args
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import shutil
 
 import numpy as np
@@ -236,9 +237,11 @@ def test_bad_input_names_the_valid_choices_and_the_features_command(tiny_store, 
 
 def test_stale_features_give_the_command_that_rebuilds_them(tiny_store, tmp_path):
     stale = tmp_path / "data"
-    shutil.copytree(tiny_store, stale)
+    shutil.copytree(tiny_store, stale, copy_function=os.link)  # hard links: the shared store (236 MB) is only read
     meta = store_folder(stale / "tiny", "oracle", "Bathroom_01") / "meta.json"
-    meta.write_text(meta.read_text().replace('"cache": "', '"cache": "0'))
+    text = meta.read_text()
+    meta.unlink()  # a file of its own, so that the shared store's meta.json stays as it is
+    meta.write_text(text.replace('"cache": "', '"cache": "0'))
     with pytest.raises(ValueError, match="stamp 'cache'.*acrg-bench features --preset tiny --detector oracle"):
         train(tiny_args(stale, tmp_path / "x"), progress=False)
 

@@ -183,6 +183,11 @@ def test_a_continued_pretraining_carries_the_cumulative_count(perception_run, zo
                                depth_weights=str(run / "best.pt")), progress=False)
 
 
+# the stores' depth decoded at two scales (14 x 14), not the default four: the finer ones cost a third of each
+# 40-second pass; the encoder, the rows and the threads' sums are the same code either way
+ZOO_STORE_SCALES = 2
+
+
 @pytest.fixture(scope="module")
 def zoo_store(perception_run, tmp_path_factory):
     """The fixture's run added to a zoo of its own as ``sarpn-tiny.1``, and the smallest tiny room's oracle store
@@ -204,7 +209,7 @@ def zoo_store(perception_run, tmp_path_factory):
         copy = tmp_path_factory.mktemp("zoo-data")
         shutil.copytree(data / "tiny", copy / "tiny", ignore=shutil.ignore_patterns("features", "runs"))
         extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
-                             threads=1, store="t1"), progress=False)
+                             threads=1, store="t1", depth_scales=ZOO_STORE_SCALES), progress=False)
     return weights, entry, copy, room
 
 
@@ -232,7 +237,7 @@ def test_a_store_from_zoo_weights_is_the_same_at_one_and_two_threads(zoo_store, 
     weights, _, copy, room = zoo_store  # t1: written at one thread by the fixture
     monkeypatch.setenv("ACRG_WEIGHTS_DIR", str(weights))
     extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
-                         threads=2, store="t2"), progress=False)
+                         threads=2, store="t2", depth_scales=ZOO_STORE_SCALES), progress=False)
     one, two = (FeatureStore(store_folder(copy / "tiny", f"t{t}", room)) for t in (1, 2))
     assert one.stamps == two.stamps  # the same weights, detector, cache and precision
     for name in ("resnet", "org", "detr_depth"):
