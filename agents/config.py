@@ -298,7 +298,12 @@ class TrainArgs:
                            "for bc, none for org; then DAgger as well where warm_start is 1), attention, dagger, "
                            "attention+dagger (the paper's pretraining, then DAgger of the whole agent as a warm "
                            "start for A3C) or none", "auto")
-    warm_start: bool | None = _scale("1: auto imitation ends with DAgger of the whole agent, a warm start for A3C")
+    base: str | None = _scale("the named base recipe (agents/recipes.toml [base.*]): paper (the paper's: imitation "
+                              "pretraining of VTNet's and ACRG's transformer, none for ORG, then A3C) or dagger "
+                              "(beyond the paper: that, then DAgger of the whole agent as A3C's warm start); an "
+                              "explicit --warm-start picks the base it implies")
+    warm_start: bool | None = _scale("1: auto imitation ends with DAgger of the whole agent, a warm start for A3C "
+                                     "(set by the base recipe)")
     imitation_epochs: int | None = _scale("imitation epochs (attention pretraining)")
     imitation_samples: int | None = _scale("(state, target) samples per epoch, drawn anew each epoch (0: all)")
     imitation_graph_epochs: int | None = _scale("ACRG: the last N attention-pretraining epochs run the graph "
@@ -390,6 +395,9 @@ class CompareArgs:
     train: bool = _help("with --no-train a missing run is an error (default: train or resume it)", True)
     skip_missing: bool = _help("leave out a repeat that has no finished run (result.json) instead of training it; "
                                "the tables give each method's repeats, and a method with none is an error", False)
+    base: str | None = _help("the base recipe of the repeats it trains: paper or dagger (default: the preset's, "
+                             "agents/recipes.toml); runs of another base than the preset's get folders of their own "
+                             "(<method>-<base>-s<seed>), and the caption names it", None)
     archive: str | None = _help("folder of archived runs (e.g. docs/results/mini/runs): each evaluated repeat's "
                                 "small outputs (config, result, log.csv, test records) are copied there, and a "
                                 "repeat whose run is not on this machine is taken from its archived records", None)

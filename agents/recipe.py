@@ -6,15 +6,17 @@
 1. the method and variant are checked by the registry (:func:`~agents.methods.registry.check_variant`), the
    preset, the imitation mode and the backend against their lists;
 2. every scale field left unset (None) takes its value from ``agents/recipes.toml`` in layers, later ones winning:
-   the preset's ``train`` table, its table for the method, the method's table for every preset;
+   the preset's ``train`` table, its table for the method, the method's table for every preset, then the named base
+   recipe's table (``[base.paper]`` or ``[base.dagger]``; the preset names its default, ``--base`` another, and an
+   explicit ``--warm-start`` the one it implies);
 3. ``auto`` imitation becomes the paper's stages (bc: DAgger), ending with DAgger where ``warm_start``; where no
    attention pretraining comes first, the frozen-encoder settings are dropped (frozen, that encoder would keep its
    random initialisation).
 
 ``train`` saves the recipe as ``recipe.json`` beside ``config.json`` and ``acrg-bench train --show-recipe`` prints
 it. The trainers still read flat arguments: :meth:`Recipe.train_args` gives them, each :class:`TrainArgs` field the
-value of one recipe field (``config.json`` keeps that flat form, so old runs still compare and resume). ``base`` is
-the named base recipe a later change adds (``paper``, ``dagger``: a layer under the preset's tables); None for now.
+value of one recipe field (``config.json`` keeps that flat form, so old runs still compare and resume; a run from
+before the base recipes resolves to its preset's default, which is what it ran).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ IMITATION_MODES = ("auto", "attention", "dagger", "attention+dagger", "none")
 
 
 A3C_UPDATES = ("episode", "rollout")  # TrainArgs.a3c_update: one optimiser step per episode, or per rollout
+BASES = ("paper", "dagger")  # the named base recipes, agents/recipes.toml [base.*]
 
 
 def _arg(name: str | None) -> Any:
@@ -134,7 +137,7 @@ class Recipe:
     """Every setting of one ``train`` run (:func:`resolve_recipe`)."""
 
     PREFIX: ClassVar[str] = ""
-    base: str | None = _arg(None)  # the named base recipe (none yet: the preset's tables alone)
+    base: str = _arg("base")  # the named base recipe, BASES: the paper's (paper) or beyond it (dagger)
     preset: str
     method: str
     variant: str
@@ -163,9 +166,9 @@ class Recipe:
         return json.dumps(dataclasses.asdict(self), indent=1) + "\n"
 
     @classmethod
-    def from_flat(cls, flat: dict[str, Any], base: str | None = None) -> Recipe:
+    def from_flat(cls, flat: dict[str, Any]) -> Recipe:
         """The recipe whose :meth:`flat` form is ``flat`` (every ``TrainArgs`` field)."""
-        data: dict[str, Any] = {"base": base}
+        data: dict[str, Any] = {}
         for part, name, arg, _ in _layout():
             if arg is not None:
                 (data if part is None else data.setdefault(part, {}))[name] = flat[arg]
@@ -220,7 +223,7 @@ def resolve_recipe(args: TrainArgs) -> Recipe:
     Backend(args.backend, address=args.ray_address)  # a bad name, or an address without ray: a clear error
     if args.a3c_update not in A3C_UPDATES:
         raise ValueError(f"a3c_update {args.a3c_update!r}; expected one of {', '.join(A3C_UPDATES)}")
-    layers = preset_settings(args.preset, args.method)
+    layers = preset_settings(args.preset, args.method, base_of(args))
     flat = {k: layers[k] if v is None and k in layers else v for k, v in dataclasses.asdict(args).items()}
     flat.update({k: _switch(k, flat[k]) for k in _switches()})
     if flat["imitation_graph_epochs"] and args.method != "acrg":
@@ -231,9 +234,38 @@ def resolve_recipe(args: TrainArgs) -> Recipe:
     return Recipe.from_flat(flat)
 
 
-def preset_settings(preset: str, method: str) -> dict[str, Any]:
+def base_of(args: TrainArgs) -> str | None:
+    """The base recipe ``args`` ask for: ``--base``, else the one an explicit ``--warm-start`` implies (dagger's warm
+    start or the paper's none), else None (the preset's default).
+
+    Raises:
+        ValueError: an unknown base, or ``--warm-start`` against the ``--base`` given.
+    """
+    if args.base is not None and args.base not in BASES:
+        raise ValueError(f"base {args.base!r}; expected one of {', '.join(BASES)}")
+    if args.warm_start is None:
+        return args.base
+    implied = "dagger" if _switch("warm_start", args.warm_start) else "paper"
+    if args.base not in (None, implied):
+        raise ValueError(f"warm_start={args.warm_start!r} is base {implied!r}'s, not {args.base!r}'s: "
+                         f"give --base {implied} or leave --warm-start out")
+    return implied
+
+
+def default_base(preset: str) -> str:
+    """The base recipe ``preset``'s ``train`` table names (``paper`` or ``dagger``)."""
+    return preset_settings(preset, "acrg")["base"]
+
+
+def other_base(preset: str, base: str | None) -> str | None:
+    """``base`` where it is not ``preset``'s default, else None: what a run folder's name carries."""
+    return base if base is not None and base != default_base(preset) else None
+
+
+def preset_settings(preset: str, method: str, base: str | None = None) -> dict[str, Any]:
     """Every scale field's value for ``method`` on ``preset`` from ``agents/recipes.toml``: the preset's ``train``
-    table, then its table for the method, then ``[train.<method>]`` (every preset's), later layers winning."""
+    table, then its table for the method, then ``[train.<method>]`` (every preset's), then ``[base.<base>]`` (None:
+    the base the preset names), later layers winning."""
     presets = tables()["preset"]
     if preset not in presets:
         raise ValueError(f"unknown preset {preset!r}; expected one of {', '.join(presets)}")
@@ -246,6 +278,13 @@ def preset_settings(preset: str, method: str) -> dict[str, Any]:
         for key, value in layer.items():
             _check_value(where, key, value)
             out[key] = value
+    out["base"] = base or out.get("base")
+    if out["base"] not in BASES:
+        raise ValueError(f"{RECIPES}: [preset.{preset}.train] base = {out['base']!r}; expected one of "
+                         f"{', '.join(BASES)}")
+    for key, value in tables()["base"][out["base"]].items():
+        _check_value(f"base.{out['base']}", key, value)
+        out[key] = value
     if missing := sorted(scale_fields() - out.keys()):
         raise ValueError(f"{RECIPES}: [preset.{preset}.train] sets no value for {', '.join(missing)}")
     return out
@@ -258,7 +297,7 @@ def _check_value(where: str, key: str, value: Any) -> None:
                          f"{', '.join(sorted(scale_fields()))}")
     kind = str(next(f.type for f in dataclasses.fields(TrainArgs) if f.name == key)).split(" | ")[0]
     ok = {"bool": isinstance(value, bool), "int": isinstance(value, int) and not isinstance(value, bool),
-          "float": isinstance(value, int | float) and not isinstance(value, bool)}[kind]
+          "float": isinstance(value, int | float) and not isinstance(value, bool), "str": isinstance(value, str)}[kind]
     if not ok:
         raise ValueError(f"{RECIPES}: [{where}] {key} = {value!r}; expected a {kind}")
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 
 import pytest
 
@@ -18,7 +19,8 @@ from tests.runs import tiny_args
 def org_run(tiny_store, tmp_path_factory):
     out = tmp_path_factory.mktemp("runs") / "org"
     train(tiny_args(tiny_store, out, method="org", episodes=2), progress=False)
-    return tiny_store, out
+    yield tiny_store, out
+    shutil.rmtree(out.parent, ignore_errors=True)  # pytest keeps a fixture's folders to the session's end
 
 
 def test_eval_writes_records_and_the_summary(org_run):
@@ -142,10 +144,19 @@ def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, t
     summary = archive / "org-s0" / "eval-test" / "summary.json"
     stored = json.loads(summary.read_text())
     assert len(stored["key"]["store"]) == 16
+    live_store = stored["key"]["store"]
     stored["key"]["store"] = "0" * 16
     summary.write_text(json.dumps(stored))
     with pytest.raises(ValueError, match="archived with another store"):
         compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "d")), progress=False)
+    # nor repeats of another base recipe or architecture version (tiny's base: paper)
+    assert {k: stored["key"][k] for k in ("base", "arch_version")} == {"base": "paper", "arch_version": 1}
+    for key, other in (("base", "dagger"), ("arch_version", 0)):
+        summary.write_text(json.dumps({**stored, "key": {**stored["key"], "store": live_store, key: other}}))
+        with pytest.raises(ValueError, match=f"archived with another {key}"):
+            compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "e")), progress=False)
+    with pytest.raises(ValueError, match="base 'nope'; expected one of paper, dagger"):
+        compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "f"), base="nope"), progress=False)
 
 
 def test_compare_over_several_stores_writes_the_side_by_side_table(tmp_path, monkeypatch):

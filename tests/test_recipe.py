@@ -170,3 +170,36 @@ def test_an_unknown_a3c_update_names_the_valid_ones():
 
     with pytest.raises(ValueError, match="a3c_update 'sync'; expected one of episode, rollout"):
         resolve_recipe(TrainArgs(method="org", preset="tiny", a3c_update="sync"))
+
+
+def test_the_base_recipes_paper_and_dagger():
+    """The preset names its base; --base picks another, an explicit --warm-start the one it implies."""
+    from agents.recipe import resolve_recipe
+
+    def resolved(**kw):
+        r = resolve_recipe(TrainArgs(**kw))
+        return r.base, r.imitation.mode, r.imitation.warm_start
+
+    assert resolved(method="vtnet", preset="mini") == ("dagger", "attention+dagger", True)  # mini's default
+    assert resolved(method="vtnet", preset="mini", base="paper") == ("paper", "attention", False)
+    assert resolved(method="org", preset="mini", base="paper") == ("paper", "none", False)  # ORG: no imitation
+    assert resolved(method="org", preset="mini") == ("dagger", "dagger", True)
+    assert resolved(method="acrg", preset="paper") == ("paper", "attention", False)
+    assert resolved(method="acrg", preset="tiny", base="dagger") == ("dagger", "attention+dagger", True)
+    assert resolved(method="vtnet", preset="mini", warm_start=0) == ("paper", "attention", False)
+    assert resolved(method="vtnet", preset="mini", warm_start=1, base="dagger")[0] == "dagger"
+    with pytest.raises(ValueError, match="base 'nope'; expected one of paper, dagger"):
+        resolved(method="acrg", preset="mini", base="nope")
+    with pytest.raises(ValueError, match="is base 'dagger''s, not 'paper''s"):
+        resolved(method="acrg", preset="mini", base="paper", warm_start=1)
+
+
+def test_a_run_of_another_base_than_the_presets_gets_a_folder_of_its_own(tmp_path):
+    from agents.train.run import train_folder
+
+    def name(**kw) -> str:
+        return train_folder(TrainArgs(method="acrg", data_dir=str(tmp_path), **kw)).name
+
+    assert name(preset="mini") == name(preset="mini", base="dagger") == "acrg-s0"
+    assert name(preset="mini", base="paper") == name(preset="mini", warm_start=0) == "acrg-paper-s0"
+    assert name(preset="tiny", base="dagger", features="detr", seed=2) == "acrg-detr-dagger-s2"

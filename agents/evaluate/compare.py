@@ -78,7 +78,7 @@ from agents.evaluate.tables import (
     perception_markdown,
 )
 from agents.methods.registry import run_dirname, run_name
-from agents.recipe import resolve_recipe
+from agents.recipe import BASES, default_base, other_base, resolve_recipe
 from agents.train.curves import plot_curves, read_run
 
 log = logging.getLogger(__name__)
@@ -98,7 +98,14 @@ def entries(args: CompareArgs) -> list[tuple[str, str | None]]:
 
 def _run_folder(args: CompareArgs, method: str, variant: str | None, seed: int) -> Path:
     base = Path(args.checkpoints) if args.checkpoints else data_dir(args.data_dir) / args.preset / "runs"
-    return base / run_dirname(method, variant, seed, args.features)
+    return base / run_dirname(method, variant, seed, args.features, other_base(args.preset, args.base))
+
+
+def base_recipe(args: CompareArgs) -> str:
+    """The base recipe of the repeats compare trains: ``--base``, else the preset's."""
+    if args.base is not None and args.base not in BASES:
+        raise ValueError(f"base {args.base!r}; expected one of {', '.join(BASES)}")
+    return args.base or default_base(args.preset)
 
 
 # TrainArgs fields that say where and how fast a run ran, not what it learned: left out of the recipe check
@@ -118,7 +125,7 @@ def recipe_differences(args: CompareArgs, method: str, variant: str | None, seed
         return {}
     stored = json.loads(config.read_text())
     recipe = resolve_recipe(TrainArgs(method=method, variant=variant, preset=args.preset, features=args.features,
-                                      seed=seed)).flat()
+                                      seed=seed, base=args.base)).flat()
     if "val_episodes" in stored:  # a run records the count it validated on; the recipe's 0 means all of them
         total = len(json.loads((data_dir(args.data_dir) / args.preset / "episodes_val.json").read_text())["episodes"])
         recipe["val_episodes"] = min(recipe["val_episodes"] or total, total)
@@ -157,7 +164,8 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
                              "with `acrg-bench train --resume` and its own flags, or move it away to train anew")
         log.info("training %s seed %d into %s", run_name(method, variant), seed, run)
         train(TrainArgs(method=method, variant=variant, preset=args.preset, data_dir=args.data_dir, out=str(run),
-                        features=args.features, seed=seed, threads=args.threads, resume=(run / "last.pt").exists()),
+                        features=args.features, seed=seed, threads=args.threads, resume=(run / "last.pt").exists(),
+                        base=args.base),
               progress=progress)
     best = run / "best.pt"
     if not best.exists():
@@ -166,7 +174,10 @@ def ensure_trained(args: CompareArgs, method: str, variant: str | None, seed: in
 
 
 def _eval_key(args: CompareArgs, method: str, checkpoint: Path | None, seed: int) -> dict:
-    return eval_key(method, args.preset, args.split, args.features, checkpoint, args.episodes, seed, args.data_dir)
+    """The evaluation's key (:func:`~agents.evaluate.run.eval_key`): a run's own base recipe, or without a
+    checkpoint (an archived repeat) the one compare asks for, so that another recipe's repeat is never merged."""
+    return eval_key(method, args.preset, args.split, args.features, checkpoint, args.episodes, seed, args.data_dir,
+                    None if checkpoint is not None else base_recipe(args))
 
 
 def evaluate_repeat(args: CompareArgs, method: str, variant: str | None, seed: int, checkpoint: Path | None
@@ -203,7 +214,7 @@ def archived_repeat(args: CompareArgs, method: str, variant: str | None, seed: i
         ValueError: the archived evaluation was made on other episodes, split, store or preset (its key
             differs in more than the checkpoint); the message names the keys.
     """
-    folder = Path(args.archive) / run_dirname(method, variant, seed, args.features)
+    folder = Path(args.archive) / run_dirname(method, variant, seed, args.features, other_base(args.preset, args.base))
     summary, records = folder / f"eval-{args.split}" / "summary.json", folder / f"eval-{args.split}" / "records.json"
     if not (summary.exists() and records.exists()):
         return None
@@ -362,13 +373,19 @@ def _no_run(group: list[Repeat]) -> str:
 def caption(args: CompareArgs, preset: str, repeats: int, rows: Rows, stamp: dict | None = None) -> str:
     """The tables' and figures' caption: the scale, the subset, the note, and every departure from a plain run
     (archived, skipped and missing repeats, other recipes, a dirty tree in ``stamp``: see :func:`dirty_note`)."""
-    return (f"{preset} preset, {args.split} split, {repeats} repeat(s)"
+    return (f"{preset} preset, {args.split} split, {repeats} repeat(s), base recipe {_base_words(args)}"
             + (f", {args.episodes} of the split's episodes (a SUBSET, evenly spaced)" if args.episodes else "")
             + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if preset != "paper" else "")
             + (f"; {args.note}" if args.note else "")
             + _archived_note(rows.archived) + _skipped_note(rows.skipped) + _recipe_note(rows.recipes)
             + (f"; MISSING ROWS (no finished run, left out): {', '.join(rows.missing)}" if rows.missing else "")
             + dirty_note(stamp))
+
+
+def _base_words(args: CompareArgs) -> str:
+    base = base_recipe(args)
+    return "paper (the paper's imitation, then A3C)" if base == "paper" else \
+        f"{base} (BEYOND THE PAPER: DAgger of the whole agent before A3C)"
 
 
 def dirty_note(stamp: dict | None) -> str:
@@ -427,6 +444,7 @@ def compare(args: CompareArgs, progress: bool = True) -> dict:
     """
     stamp = result_stamp("a comparison", args.allow_dirty)
     preset = get_preset(args.preset)
+    base_recipe(args)  # a bad --base: refused before any run folder is named after it
     repeats = args.repeats or DEFAULT_REPEATS[preset.name]
     out = Path(args.out) if args.out else Path("results") / preset.name
     found = collect_repeats(args, repeats, progress)

@@ -36,6 +36,7 @@ from acrg_bullet.task.outcomes import OUTCOMES, outcome_fractions
 from agents.config import EvalArgs
 from agents.evaluate.tables import BUCKETS
 from agents.methods.registry import make_agent
+from agents.runtime.checkpoints import ARCH_VERSIONS
 from agents.runtime.threads import set_threads
 from agents.train.navigation_checkpoint import load_model
 from agents.train.rollout import LockstepEnvs
@@ -50,14 +51,32 @@ def summary_table(summary: Summary) -> dict[str, dict[str, float | None]]:
 
 
 def eval_key(method: str, preset: str, split: str, features: str, checkpoint: str | Path | None,
-             subset: int | None, seed: int, data: str | None) -> dict:
+             subset: int | None, seed: int, data: str | None, base: str | None = None) -> dict:
     """What an evaluation's records depend on, stored in ``summary.json`` as ``key``: ``compare`` reuses the
-    records when it asks for the same key (``seed`` is the run's training seed, or random's action stream)."""
+    records when it asks for the same key (``seed`` is the run's training seed, or random's action stream).
+
+    A trained method's key holds its architecture version and the base recipe of its run (``base``, else read
+    from the run's ``config.json``, :func:`run_base`), so that ``compare`` never merges repeats of two recipes or
+    two networks."""
     root = data_dir(data) / preset
+    trained = method != "random"
     return {"method": method, "preset": preset, "split": split, "features": features,
             "checkpoint": None if checkpoint is None else checkpoint_digest(checkpoint),
             "episodes": file_digest(root / f"episodes_{split}.json")[:16], "subset": subset, "seed": seed,
-            "store": store_stamp(root, features)[:16]}
+            "store": store_stamp(root, features)[:16],
+            "base": (base or run_base(checkpoint)) if trained else None,
+            "arch_version": ARCH_VERSIONS.get(method) if trained else None}
+
+
+def run_base(checkpoint: str | Path | None) -> str | None:
+    """The base recipe of the run that wrote ``checkpoint``: its ``config.json``'s ``base``, or for a run from
+    before the base recipes the one its ``warm_start`` implies; None for a zoo entry or a file without a run."""
+    if checkpoint is None or is_ref(checkpoint) or not (Path(checkpoint).parent / "config.json").is_file():
+        return None
+    config = json.loads((Path(checkpoint).parent / "config.json").read_text())
+    if config.get("base"):
+        return config["base"]
+    return None if config.get("warm_start") is None else ("dagger" if config["warm_start"] else "paper")
 
 
 def checkpoint_digest(checkpoint: str | Path) -> str:

@@ -46,11 +46,13 @@ def run_name(method: str, variant: str | None = None) -> str:
     return method if variant in (None, method) else f"{method}-{variant}"
 
 
-def run_dirname(method: str, variant: str | None, seed: int, features: str = "oracle") -> str:
+def run_dirname(method: str, variant: str | None, seed: int, features: str = "oracle", base: str | None = None
+                ) -> str:
     """A run folder's name: ``<run_name>-s<seed>``, with ``-<store>`` before the seed for a feature store
-    other than ``oracle`` (so that runs of one method on other detections do not share a folder)."""
+    other than ``oracle`` (so that runs of one method on other detections do not share a folder), and
+    ``-<base>`` for a base recipe other than the preset's (:func:`agents.recipe.other_base`)."""
     store = "" if features == "oracle" else f"-{features}"
-    return f"{run_name(method, variant)}{store}-s{seed}"
+    return f"{run_name(method, variant)}{store}{'' if base is None else '-' + base}-s{seed}"
 
 
 def check_variant(method: str, variant: str | None) -> str:

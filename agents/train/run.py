@@ -55,7 +55,7 @@ from acrg_bullet.task.evaluate import evaluate
 from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
 from agents.methods.registry import build, check_variant, run_dirname
-from agents.recipe import Recipe, imitation_parts, resolve_recipe
+from agents.recipe import Recipe, base_of, imitation_parts, other_base, resolve_recipe
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
@@ -73,9 +73,11 @@ log = logging.getLogger(__name__)
 
 # --- names, folders, modes -------------------------------------------------------------------------------
 def train_folder(args: TrainArgs) -> Path:
-    """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>]-s<seed>`` (the default variant and
-    the ``oracle`` store are not named): :func:`agents.runtime.run_folders.run_folder`."""
-    name = run_dirname(args.method, check_variant(args.method, args.variant), args.seed, args.features)
+    """``--out``, else ``<data>/<preset>/runs/<method>[-<variant>][-<store>][-<base>]-s<seed>`` (the default
+    variant, the ``oracle`` store and the preset's base recipe are not named):
+    :func:`agents.runtime.run_folders.run_folder`."""
+    name = run_dirname(args.method, check_variant(args.method, args.variant), args.seed, args.features,
+                       other_base(args.preset, base_of(args)))
     return run_folder(args.out, preset_root(args.data_dir, args.preset), RUNS, name)
 
 
