@@ -151,6 +151,7 @@ def test_pretrain_detector_writes_metrics_and_resumes_exactly(tiny_store, tmp_pa
     assert metrics["test"]["states"] == 8 and 0.0 <= metrics["test"]["mAP"] <= 1.0 and result["best_step"] in (2, 4)
     assert metrics["train_images_per_s"] > 0 and metrics["inference_images_per_s"] > 0
     assert (tmp_path / "a" / "log.csv").exists() and (tmp_path / "a" / "best.pt").exists()
+    assert load_checkpoint(tmp_path / "a" / "best.pt")["optimizer"] is None  # weights only: last.pt resumes
 
     args = _detector_args(tiny_store, tmp_path / "b", dn_groups=dn_groups)
     assert train_detector(args, progress=False, stop_after=3) is None  # killed after step 3; last.pt at step 2
@@ -201,16 +202,18 @@ def test_a_non_finite_detector_loss_stops_the_run_and_names_the_step(tiny_store,
     assert (tmp_path / "nan" / "last.pt").exists()  # written at step 2's validation, before the bad step
 
 
-def test_a_detector_on_layer3_maps(tiny_data, tmp_path):
+def test_a_detector_on_layer3_maps(tiny_store, tmp_path):
     import shutil
 
     from agents.perception.detr.training import load_detector, train_detector
     from agents.perception.synthetic import write_synthetic_store
 
     data = tmp_path / "data"
-    shutil.copytree(tiny_data / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))
+    shutil.copytree(tiny_store / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))
     write_synthetic_store(data, store="l3", layer3_map=True)
-    write_synthetic_store(data, store="plain")
+    # a store without layer3 maps: the shared synthetic one, hard-linked (236 MB, only read)
+    shutil.copytree(tiny_store / "tiny" / "features" / "oracle", data / "tiny" / "features" / "plain",
+                    copy_function=os.link)
     with pytest.raises(ValueError, match="no `layer3` maps .*features --layer3-map"):
         train_detector(_detector_args(data, tmp_path / "x", features="plain", map="layer3"), progress=False)
     with pytest.raises(ValueError, match="map 'layer5'; expected one of layer4, layer3"):

@@ -34,6 +34,12 @@ def test_pretrain_writes_its_run_folder(perception_run):
     assert 0 <= m["backbone"]["presence_map"] <= 1
     rows = (out / "log.csv").read_text().splitlines()
     assert rows[0] == "group,step,name,value" and any(r.startswith("val,") for r in rows)
+    from agents.perception.perception_checkpoint import load_checkpoint
+
+    best, last = load_checkpoint(out / "best.pt"), load_checkpoint(out / "last.pt")
+    assert best["optimizer"] is None and best["rng"] is None  # best.pt is read for its weights only
+    assert last["optimizer"] is not None and last["rng"] is not None  # last.pt resumes
+    assert (out / "best.pt").stat().st_size < 0.5 * (out / "last.pt").stat().st_size
 
 
 def test_resume_continues_exactly(perception_run, tmp_path):
@@ -96,7 +102,7 @@ def test_training_is_deterministic(perception_run, tmp_path):
     assert weights_hash(a["state"]) == weights_hash(b["state"])
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def feature_store(perception_run, tmp_path_factory):
     """The oracle store of the smallest tiny room, written with the fixture's checkpoint, and in the same
     encoder pass the noisy oracle's store ``pair-noisy`` (the suite's only two-detector pass: each pass over
@@ -116,7 +122,8 @@ def feature_store(perception_run, tmp_path_factory):
     args = FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(out / "best.pt"), rooms=[room],
                         batch_size=32, threads=1, depth_map=True, depth_scales=2)
     summary = extract(replace(args, detector="oracle,oracle-noisy", store="oracle,pair-noisy"), progress=False)
-    return data, room, summary, args
+    yield data, room, summary, args
+    shutil.rmtree(data, ignore_errors=True)  # pytest keeps a fixture's folders to the session's end
 
 
 def test_features_store_holds_every_state(feature_store):

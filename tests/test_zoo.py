@@ -210,7 +210,9 @@ def zoo_store(perception_run, tmp_path_factory):
         shutil.copytree(data / "tiny", copy / "tiny", ignore=shutil.ignore_patterns("features", "runs"))
         extract(FeaturesArgs(preset="tiny", data_dir=str(copy), checkpoint="zoo:sarpn-tiny", rooms=[room],
                              threads=1, store="t1", depth_scales=ZOO_STORE_SCALES), progress=False)
-    return weights, entry, copy, room
+    yield weights, entry, copy, room
+    for folder in (weights.parent, copy):  # pytest keeps a fixture's folders to the session's end
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def test_a_store_from_a_zoo_backbone_is_stamped_with_its_weights_and_precision(zoo_store):

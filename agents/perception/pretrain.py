@@ -158,11 +158,13 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
     logs = RunLog(out)
 
-    def checkpoint(path: Path) -> None:
+    def checkpoint(path: Path) -> None:  # best.pt is read for its weights only: no optimiser or RNG (2/3 of last.pt)
+        resumable = path == last
         save_checkpoint(path, {"arch": net.arch, "preset": preset.name, "step": step, "state": net.state_dict(),
-                               "optimizer": opt.state_dict(), "best": best, "args": asdict(args),
-                               "rng": {"torch": gen.get_state(), "numpy": rng.bit_generator.state},
-                               "view_renderers": train.view_renderers})
+                               "optimizer": opt.state_dict() if resumable else None, "best": best,
+                               "args": asdict(args), "view_renderers": train.view_renderers,
+                               "rng": {"torch": gen.get_state(), "numpy": rng.bit_generator.state} if resumable
+                               else None})
 
     bar = tqdm(total=steps, initial=step, desc=f"pretrain {args.model}", unit="step", disable=not progress)
     t0, seen = time.perf_counter(), 0

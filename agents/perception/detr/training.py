@@ -221,11 +221,13 @@ def train_detector(args: DetectorArgs, progress: bool = True, stop_after: int | 
     ks_val = fixed_sample(len(val), args.val_states, args.seed + 1)
     logs = RunLog(out)
 
-    def checkpoint(path: Path) -> None:
+    def checkpoint(path: Path) -> None:  # best.pt is read for its weights only: no optimiser or RNG
+        resumable = path == last
         save_checkpoint(path, {"arch": {"model": "detr", **net.arch}, "preset": preset.name, "step": step,
-                               "state": net.state_dict(), "optimizer": opt.state_dict(), "best": best,
-                               "args": asdict(args), "features": args.features,
-                               "rng": {"torch": torch.get_rng_state(), "numpy": rng.bit_generator.state}})
+                               "state": net.state_dict(), "optimizer": opt.state_dict() if resumable else None,
+                               "best": best, "args": asdict(args), "features": args.features,
+                               "rng": {"torch": torch.get_rng_state(), "numpy": rng.bit_generator.state}
+                               if resumable else None})
 
     bar = tqdm(total=steps, initial=step, desc="pretrain detector", unit="step", disable=not progress)
     t0, seen, calls = time.perf_counter(), 0, 0
