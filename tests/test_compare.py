@@ -143,15 +143,18 @@ def _rows(tmp_path: Path) -> Rows:
 def test_the_caption_names_every_departure_from_a_plain_run(tmp_path):
     rows = _rows(tmp_path)
     text = cmp.caption(CompareArgs(preset="tiny", episodes=2, note="a note"), "tiny", 2, rows)
-    assert text.startswith("tiny preset, test split, 2 repeat(s), 2 of the split's episodes (a SUBSET, evenly "
-                           "spaced) (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule); a note")
+    assert text.startswith("tiny preset, test split, 2 repeat(s), base recipe paper (the paper's imitation, then "
+                           "A3C), 2 of the split's episodes (a SUBSET, evenly spaced) (REDUCED SCALE: not the paper's "
+                           "120 rooms and 2M-episode schedule); a note")
     for words in ("from archived test records (runs of an earlier machine): org s0",
                   "FEWER REPEATS for some methods (no finished run, left out): org seed(s) 1",
                   "OTHER RECIPE than the preset's (compare.json: recipes): org s0 (lr)",
                   "MISSING ROWS (no finished run, left out): vtnet"):
         assert words in text
     plain = cmp.caption(CompareArgs(preset="paper"), "paper", 5, Rows(results={"random": {}}))
-    assert plain == "paper preset, test split, 5 repeat(s)"
+    assert plain == "paper preset, test split, 5 repeat(s), base recipe paper (the paper's imitation, then A3C)"
+    assert "base recipe dagger (BEYOND THE PAPER: DAgger of the whole agent before A3C)" in cmp.caption(
+        CompareArgs(preset="mini"), "mini", 3, Rows())
     stamp = {"commit": "0123456789abcdef+dirty", "dirty": True, "dirty_files": ["a.py", "b.py"], "allow_dirty": True}
     assert cmp.caption(CompareArgs(preset="paper"), "paper", 5, Rows(), stamp) == plain + (
         "; FROM A DIRTY TREE (--allow-dirty: 0123456789ab+dirty, 2 file(s) changed, listed in the json's dirty_files)")

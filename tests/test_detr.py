@@ -227,43 +227,14 @@ def test_a_detector_on_layer3_maps(tiny_store, tmp_path):
     assert detector.settings()["input"] == "layer3" and len(detector.detect(_inputs())) == 3
 
 
-def test_features_with_the_detr_detector(tiny_store, tmp_path):
-    import shutil
-
-    from acrg_bullet.data.features import FeatureStore, features_root
-    from acrg_bullet.data.presets import get_preset
+def test_features_without_a_detr_checkpoint_say_how_to_make_one(tiny_data, tmp_path):
+    """A missing checkpoint names the command (the DETR store itself: tests/test_pretrain.py's shared pass)."""
     from agents.config import FeaturesArgs
-    from agents.perception.detr.training import train_detector
     from agents.perception.extract import extract
-    from agents.perception.perception_checkpoint import save_checkpoint
-    from agents.perception.perception_net import PerceptionNet
 
-    data = tmp_path / "data"
-    shutil.copytree(tiny_store / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))
-    # hard links: the detector only reads the shared synthetic store (236 MB)
-    shutil.copytree(tiny_store / "tiny" / "features" / "oracle", data / "tiny" / "features" / "oracle",
-                    copy_function=os.link)
-    train_detector(_detector_args(data, tmp_path / "detr", steps=2, queries=100, d_model=256), progress=False)
     with pytest.raises(ValueError, match="pretrain detector"):
-        extract(FeaturesArgs(preset="tiny", data_dir=str(data), detector="detr",
+        extract(FeaturesArgs(preset="tiny", data_dir=str(tiny_data), detector="detr",
                              detector_checkpoint=str(tmp_path / "missing.pt")), progress=False)
-    torch.manual_seed(0)
-    net = PerceptionNet("sarpn", "resnet18")
-    save_checkpoint(tmp_path / "sarpn.pt", {"arch": net.arch, "preset": "tiny", "state": net.state_dict()})
-    from acrg_bullet.data.cache import RoomCache, cache_path
-
-    sizes = {r: RoomCache(cache_path(data / "tiny", r)).graph.n_states for r in get_preset("tiny").rooms}
-    room = min(sizes, key=sizes.get)
-    summary = extract(FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(tmp_path / "sarpn.pt"),
-                                   detector="detr", detector_checkpoint=str(tmp_path / "detr" / "best.pt"),
-                                   rooms=[room], batch_size=32, threads=1, layer3_map=True, depth_scales=2),
-                      progress=False)
-    store = FeatureStore(features_root(data / "tiny", "detr") / room)
-    assert summary["computed"] == store.n_states > 0
-    assert store.space_shape("layer3") == (256, 14, 14) and store.stamps["layer3_map"] == "True"
-    rows = store.get_batch("detr", np.arange(4)).astype(np.float32)
-    assert rows.shape == (4, 100, 264) and (rows[..., DETR_LABEL] >= 1).all()
-    assert json.loads(store.stamps["detector_settings"])["weights"] != ""
 
 
 def test_detector_args_take_the_presets_size_unless_given():

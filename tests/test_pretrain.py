@@ -103,13 +103,15 @@ def test_training_is_deterministic(perception_run, tmp_path):
 
 
 @pytest.fixture(scope="module")
-def feature_store(perception_run, tmp_path_factory):
-    """The oracle store of the smallest tiny room, written with the fixture's checkpoint, and in the same
-    encoder pass the noisy oracle's store ``pair-noisy`` (the suite's only two-detector pass: each pass over
-    a room costs about 40 s here, so the tests share it)."""
+def feature_store(perception_run, tiny_store, tmp_path_factory):
+    """The oracle store of the smallest tiny room, written with the fixture's checkpoint and its layer3 maps,
+    and in the same encoder pass the noisy oracle's store ``pair-noisy`` and the store ``detr`` of a DETR
+    detector trained two steps on the synthetic store (each pass over a room costs about 40 s here, so the
+    tests share this one)."""
     from acrg_bullet.data.cache import RoomCache, cache_path
     from acrg_bullet.data.presets import get_preset
-    from agents.config import FeaturesArgs
+    from agents.config import DetectorArgs, FeaturesArgs
+    from agents.perception.detr.training import train_detector
     from agents.perception.extract import extract
 
     root, out, _ = perception_run
@@ -120,8 +122,14 @@ def feature_store(perception_run, tmp_path_factory):
     shutil.copytree(root / "tiny", data / "tiny", ignore=shutil.ignore_patterns("features"))  # its own stores only
     # two depth scales (finest 14 x 14) instead of four: the decoder's finer scales cost a third of the pass
     args = FeaturesArgs(preset="tiny", data_dir=str(data), checkpoint=str(out / "best.pt"), rooms=[room],
-                        batch_size=32, threads=1, depth_map=True, depth_scales=2)
-    summary = extract(replace(args, detector="oracle,oracle-noisy", store="oracle,pair-noisy"), progress=False)
+                        batch_size=32, threads=1, depth_map=True, depth_scales=2, layer3_map=True)
+    detr = data / "detr-run"
+    train_detector(DetectorArgs(preset="tiny", data_dir=str(tiny_store), out=str(detr), steps=2, batch_size=4,
+                                queries=100, d_model=256, heads=4, enc_layers=1, dec_layers=2, ffn=128, val_every=2,
+                                val_states=8, test_states=8, log_every=1, threads=1, bf16="off", device="cpu"),
+                   progress=False)
+    summary = extract(replace(args, detector="oracle,oracle-noisy,detr", store="oracle,pair-noisy,detr",
+                              detector_checkpoint=str(detr / "best.pt")), progress=False)
     yield data, room, summary, args
     shutil.rmtree(data, ignore_errors=True)  # pytest keeps a fixture's folders to the session's end
 
@@ -157,8 +165,8 @@ def test_several_detectors_share_one_encoder_pass(feature_store):
     from acrg_bullet.data.features import features_root
     from agents.perception.extract import extract
 
-    data, room, summary, args = feature_store  # oracle and pair-noisy: written in one pass
-    assert summary["computed"] == summary["states"] and len(summary["stores"]) == 2  # one pass for two stores
+    data, room, summary, args = feature_store  # oracle, pair-noisy and detr: written in one pass
+    assert summary["computed"] == summary["states"] and len(summary["stores"]) == 3  # one pass for three stores
     root = data / "tiny"
 
     def same(x: str, y: str) -> bool:  # the same files, byte for byte
@@ -178,6 +186,18 @@ def test_several_detectors_share_one_encoder_pass(feature_store):
     assert (features_root(root, "oracle") / room / "meta.json").stat().st_mtime_ns == stamp  # oracle left alone
     with pytest.raises(ValueError, match="one distinct store name per detector"):
         extract(replace(args, detector="oracle,oracle-noisy", store="pair-a"), progress=False)
+
+
+def test_features_with_the_detr_detector(feature_store):
+    from acrg_bullet.data.features import FeatureStore, features_root
+    from agents.perception.detect import DETR_LABEL
+
+    data, room, _, _ = feature_store
+    store = FeatureStore(features_root(data / "tiny", "detr") / room)
+    assert store.space_shape("layer3") == (256, 14, 14) and store.stamps["layer3_map"] == "True"
+    rows = store.get_batch("detr", np.arange(4)).astype(np.float32)
+    assert rows.shape == (4, 100, 264) and (rows[..., DETR_LABEL] >= 1).all()
+    assert json.loads(store.stamps["detector_settings"])["weights"] != ""
 
 
 def test_env_serves_the_feature_store(feature_store):
