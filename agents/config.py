@@ -72,7 +72,8 @@ EXTRA_VIEWS: dict[str, int] = per_preset("extra_views")
 DETECTOR_SCALE: dict[str, dict[str, int]] = per_preset("detector")
 
 
-BF16_HELP = "bf16 autocast: auto (where bf16 has fast kernels: AVX-512, AMX, CUDA), on or off"
+BF16_HELP = ("bf16 autocast: auto (where a one-second test finds bf16 matrix products at least 1.3x as fast: "
+             "AMX, avx512_bf16, CUDA), on or off")
 
 
 def _help(text: str, default: Any = dataclasses.MISSING, flag: str | None = None) -> Any:

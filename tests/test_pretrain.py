@@ -28,7 +28,11 @@ def test_pretrain_writes_its_run_folder(perception_run):
     m = json.loads((out / "metrics.json").read_text())
     assert m == json.loads(json.dumps(result))
     assert m["steps"] == STEPS and m["extra_views"] == 2 * 2  # two train rooms in tiny
-    assert m["bf16_used"] is bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())  # auto: what ran, recorded
+    from agents.runtime.precision import native_bf16
+
+    assert m["bf16_used"] is native_bf16(torch.device("cpu"))  # auto: what ran, recorded
+    precision = json.loads((out / "config.json").read_text())["precision"]
+    assert precision["bf16_used"] is m["bf16_used"] and set(precision["matmul_gflops"]) == {"fp32", "bf16"}
     for key in ("AbsRel", "RMSE", "delta1"):
         assert np.isfinite(m["depth"][key]) and np.isfinite(m["mean_depth_baseline"][key])
     assert 0 <= m["backbone"]["presence_map"] <= 1
@@ -237,6 +241,23 @@ def test_lr_schedule_even_cuts_or_one_cut_at_a_fraction():
     assert [lr_at(s, late, 1000) for s in (0, 799, 800, 999)] == pytest.approx([1e-3, 1e-3, 1e-4, 1e-4])
     with pytest.raises(ValueError, match="lr_cut_at 1.5"):
         lr_at(0, PretrainArgs(preset="tiny", lr_cut_at=1.5), 10)
+
+
+def test_bf16_auto_takes_bf16_where_the_measured_products_are_faster(monkeypatch):
+    from agents.runtime import precision as pt
+
+    cpu = torch.device("cpu")
+    rates = pt.matmul_rates()
+    assert rates["fp32"] > 0 and rates["bf16"] > 0 and pt.matmul_rates() is rates  # measured once
+    state = torch.get_rng_state()
+    pt._rates.cache_clear()
+    pt.matmul_rates()
+    assert torch.equal(torch.get_rng_state(), state)  # the test leaves torch's random stream alone
+    monkeypatch.setattr(torch.ops.mkldnn, "_is_mkldnn_bf16_supported", lambda: True)
+    for fp32, bf16, used in ((100.0, 250.0, True), (100.0, 120.0, False), (100.0, 7.0, False)):
+        monkeypatch.setattr(pt, "matmul_rates", lambda f=fp32, b=bf16: {"fp32": f, "bf16": b})
+        assert pt.native_bf16(cpu) is used and pt.precision_record(cpu, "auto")["bf16_used"] is used
+    assert "matmul_gflops" not in pt.precision_record(cpu, "off")
 
 
 def test_bf16_auto_follows_the_hardware(monkeypatch):

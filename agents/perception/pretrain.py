@@ -57,7 +57,7 @@ from agents.runtime.checkpoints import weights_hash
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import check_finite
-from agents.runtime.precision import autocast, bf16_used
+from agents.runtime.precision import autocast, bf16_used, precision_record
 from agents.runtime.run_folders import PERCEPTION, preset_root, run_folder
 from agents.runtime.threads import set_threads
 
@@ -150,6 +150,7 @@ def pretrain(args: PretrainArgs, progress: bool = True, stop_after: int | None =
     continued = continued_from(args)
     atomic_write(out / "config.json", json.dumps({**asdict(args), "steps": steps, "extra_views": n_views,
                                                   "continued_from": continued, "lr_schedule": schedule(args),
+                                                  "precision": precision_record(device, args.bf16),
                                                   **code_version()}, indent=1))
 
     train = PerceptionSamples(preset, root, "train", n_views, args.seed, args.views_renderer,

@@ -59,6 +59,7 @@ from agents.recipe import Recipe, base_of, imitation_parts, other_base, resolve_
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
+from agents.runtime.precision import precision_record
 from agents.runtime.run_folders import RUNS, preset_root, run_folder
 from agents.runtime.threads import set_threads
 from agents.train.a3c import make_optimizer, run_a3c, running_mean
@@ -349,7 +350,7 @@ def _open_run(args: TrainArgs, recipe: Recipe, out: Path, device: torch.device, 
     config = {**asdict(args), "variant": variant, "imitation": "none (continued)" if continued else mode,
               "continued_from": continued, "train_rooms": list(envs.base.rooms),
               "val_episodes": validator.episodes, "features_digest": digest, "device": str(device),
-              **code_version()}
+              "precision": precision_record(device, args.bf16), **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
     atomic_write(out / "recipe.json", recipe.to_json())
     run = Run(args, variant, out, digest, model, st, envs, validator, RunLog(out), wall0=st.counters.wall)
