@@ -58,7 +58,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 
     p = _command(sub, "train", "train a navigation method on the feature store: imitation, then A3C; the best val "
                                "checkpoint is kept", TrainArgs, _cmd_train, exclude=("method", "variant"))
-    p.add_argument("--method", required=True, help="random, bc, org, vtnet or acrg")
+    p.add_argument("--method", required=True, help="random, bc, bc-rnn, org, vtnet or acrg")
     p.add_argument("--variant", default=None, help=_LazyHelp(_variant_help))
     p.add_argument("--show-recipe", action="store_true", help="print the resolved recipe (what the run folder's "
                                                               "recipe.json holds) and exit without training")

@@ -427,7 +427,7 @@ class DemoArgs:
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str = _help("folder for the pictures, the results and stages.json", "out/demo")
     # bc-rnn joins once the zoo holds a bc-rnn-mini agent (the zoo demo evaluates zoo agents only)
-    methods: list[str] = _help("methods trained and compared", ["random", "bc", "org", "vtnet", "acrg"])
+    methods: list[str] = _help("methods trained and compared", ["random", "bc", "bc-rnn", "org", "vtnet", "acrg"])
     pretrain_steps: int = _help("SARPN pretraining steps (batch 16)", 120)
     train_minutes: float = _help("wall-clock budget of the continued run (zoo demo), or of each method's training "
                                  "with --from-scratch, imitation included", 3.0)
