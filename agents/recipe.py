@@ -245,16 +245,24 @@ def base_of(args: TrainArgs) -> str | None:
         raise ValueError(f"base {args.base!r}; expected one of {', '.join(BASES)}")
     if args.warm_start is None:
         return args.base
-    implied = "dagger" if _switch("warm_start", args.warm_start) else "paper"
+    implied = implied_base(_switch("warm_start", args.warm_start))
     if args.base not in (None, implied):
         raise ValueError(f"warm_start={args.warm_start!r} is base {implied!r}'s, not {args.base!r}'s: "
                          f"give --base {implied} or leave --warm-start out")
     return implied
 
 
+def implied_base(warm_start: bool) -> str:
+    """The base recipe a warm start means: dagger's, or the paper's none."""
+    return "dagger" if warm_start else "paper"
+
+
 def default_base(preset: str) -> str:
     """The base recipe ``preset``'s ``train`` table names (``paper`` or ``dagger``)."""
-    return preset_settings(preset, "acrg")["base"]
+    presets = tables()["preset"]
+    if preset not in presets:
+        raise ValueError(f"unknown preset {preset!r}; expected one of {', '.join(presets)}")
+    return presets[preset]["train"]["base"]
 
 
 def other_base(preset: str, base: str | None) -> str | None:

@@ -36,6 +36,7 @@ from acrg_bullet.task.outcomes import OUTCOMES, outcome_fractions
 from agents.config import EvalArgs
 from agents.evaluate.tables import BUCKETS
 from agents.methods.registry import make_agent
+from agents.recipe import implied_base
 from agents.runtime.checkpoints import ARCH_VERSIONS
 from agents.runtime.threads import set_threads
 from agents.train.navigation_checkpoint import load_model
@@ -76,7 +77,7 @@ def run_base(checkpoint: str | Path | None) -> str | None:
     config = json.loads((Path(checkpoint).parent / "config.json").read_text())
     if config.get("base"):
         return config["base"]
-    return None if config.get("warm_start") is None else ("dagger" if config["warm_start"] else "paper")
+    return None if config.get("warm_start") is None else implied_base(bool(config["warm_start"]))
 
 
 def checkpoint_digest(checkpoint: str | Path) -> str:
