@@ -388,7 +388,7 @@ class CompareArgs:
     variants: list[str] | None = _help("acrg variants, one row each (full = the default ACRG), e.g. full "
                                        "ohrg-only atdrg-only (Table III)", None)
     repeats: int | None = _help("training seeds per method (default: tiny 1, mini 3, paper 5)", None)
-    preset: str = _help("preset: tiny, demo, mini, mini-wide or paper", "mini")
+    preset: str = _help("preset: tiny, demo, mini, mini-wide, mini-full or paper", "mini")
     data_dir: str | None = _help("cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)", None)
     out: str | None = _help("results folder (default: results/<preset>/)", None)
     checkpoints: str | None = _help("folder of run folders <method>[-<variant>][-<store>]-s<seed>/ (default: "

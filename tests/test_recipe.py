@@ -38,7 +38,7 @@ def test_a_recipe_is_typed_and_resolving_it_again_changes_nothing(preset, method
 
 
 @pytest.mark.parametrize("kw,match", [
-    (dict(preset="huge"), "unknown preset 'huge'; expected one of tiny, mini, mini-wide, demo, paper"),
+    (dict(preset="huge"), "unknown preset 'huge'; expected one of tiny, mini, mini-wide, mini-full, demo, paper"),
     (dict(method="dqn"), "unknown method 'dqn'; expected one of random, bc, bc-rnn, org, vtnet, acrg"),
     (dict(method="org", variant="ohrg-only"), "unknown variant 'ohrg-only' of method 'org'; expected one of org, "
                                               "dropout"),

@@ -1,5 +1,6 @@
 """Scale presets sharing one code path: ``tiny`` (tests), ``demo`` (``make demo``: 12 of mini's rooms),
-``mini`` (the reduced-scale benchmark), ``mini-wide`` (mini with 40 train rooms), ``paper`` (all 120 rooms).
+``mini`` (the reduced-scale benchmark), ``mini-wide`` (mini with 40 train rooms),
+``mini-full`` (mini with all 80 train rooms), ``paper`` (all 120 rooms).
 
 A preset fixes the rooms, the frame size of the offline caches and the number of fixed
 evaluation episodes (frozen per preset in ``episodes/<preset>/``, see :mod:`acrg_bullet.data.episodes`);
@@ -22,7 +23,7 @@ class Preset:
     """One scale of the benchmark.
 
     Attributes:
-        name: ``tiny`` | ``demo`` | ``mini`` | ``mini-wide`` | ``paper``.
+        name: ``tiny`` | ``demo`` | ``mini`` | ``mini-wide`` | ``mini-full`` | ``paper``.
         rooms: the rooms it covers (all splits).
         size: square frame size of the cached observations, pixels.
         episodes_per_room: fixed val / test episodes per room (paper: 50, i.e. 250 per room type).
@@ -57,6 +58,9 @@ PRESETS: dict[str, Preset] = {
     # mini's val and test rooms, frame size and episodes (so its val/test episodes are mini's: the sampler
     # seeds each room on its own), with 10 train rooms per type instead of 3: what more train rooms buy
     "mini-wide": Preset("mini-wide", _per_type(tuple(range(1, 11)) + (21, 22)), 128, 100),
+    # the same with every train room of the benchmark (20 per type), for perception pretraining, where
+    # 12 -> 40 train rooms more than doubled the centre head's val AP50 (docs/log/2026-12-24-sarpn-mini-3.md)
+    "mini-full": Preset("mini-full", _per_type(tuple(range(1, 21)) + (21, 22)), 128, 100),
     "paper": Preset("paper", tuple(all_room_names()), 300, 50),
 }
 DEFAULT_PRESET = "mini"  # the env's and every command's default
