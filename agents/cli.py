@@ -70,8 +70,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     _command(sub, "demo", "what `make demo` runs: build the mini preset, pretrain perception, write the features, "
                           "train every method and compare them, all on a demo budget (about an hour on 2 cores)",
              DemoArgs, _cmd_demo)
-    p = sub.add_parser("zoo", help="the model zoo in weights/: list its entries, or add a run's best weights as a "
-                                   "new version (measured again with the stored weights, refused if worse on val)")
+    p = sub.add_parser("zoo", help="the model zoo in weights/: list its entries, add a run's best weights as a new "
+                                   "version (measured again with the stored weights, refused if worse on val), or "
+                                   "remove one that nothing depends on")
     zoo = p.add_subparsers(dest="zoo_command", required=True, metavar="ZOO_COMMAND")
     z = zoo.add_parser("list", help="every entry: version (* current), kind, size, cumulative steps, val and test")
     z.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or weights/)")
@@ -86,6 +87,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                                                                   "checkout with uncommitted changes (recorded)")
     z.add_argument("--threads", type=int, default=1, help="torch CPU threads of the measurement")
     z.set_defaults(fn=_cmd_zoo_add)
+    z = zoo.add_parser("remove", help="delete an entry and its file (refused while another entry depends on it); "
+                                      "its record stays under the manifest's `removed`")
+    z.add_argument("entry", help="the entry, NAME.VERSION (e.g. sarpn-mini.2)")
+    z.add_argument("--weights-dir", default=None, help="the zoo folder (default: $ACRG_WEIGHTS_DIR or weights/)")
+    z.set_defaults(fn=_cmd_zoo_remove)
 
     p = _command(sub, "curves", "learning curves of training runs (val and training success and episode length "
                                 "against episodes and wall time), all runs on one PNG", None, _cmd_curves)
@@ -217,6 +223,17 @@ def _cmd_zoo_add(args: argparse.Namespace) -> int:
 
     entry = add(args.run, args.name, args.data_dir, args.weights_dir, args.allow_dirty, args.threads)
     print(json.dumps({"added": entry.ref, "file": str(entry.path), "metrics": entry.record["metrics"]}, indent=1))
+    print("\n".join(list_rows(args.weights_dir)))
+    return 0
+
+
+def _cmd_zoo_remove(args: argparse.Namespace) -> int:
+    from acrg_bullet.data.zoo import Zoo
+    from agents.zoo import list_rows
+
+    zoo = Zoo(args.weights_dir)
+    record = zoo.remove(args.entry)
+    print(f"removed {args.entry} ({int(record['bytes']) / 1e6:.1f} MB); the zoo is {zoo.size() / 1e6:.1f} MB")
     print("\n".join(list_rows(args.weights_dir)))
     return 0
 

@@ -107,6 +107,27 @@ def test_a_missing_dependency_names_both_entries(tmp_path):
     assert key == "acrg-tiny.1" and "depends on backbone sarpn-tiny.3, which is not in the zoo" in problem
 
 
+def test_remove_refuses_a_dependency_and_keeps_the_record(tmp_path):
+    zoo = Zoo(tmp_path / "weights")
+    for v in (1, 2):
+        f = tmp_path / f"c{v}.safetensors"
+        zoo.add(_record("sarpn-tiny", v, export_weights({"w": torch.full((3,), float(v))}, f)), f)
+    f = tmp_path / "a.safetensors"
+    zoo.add(_record("acrg-tiny", 1, export_weights({"w": torch.ones(2)}, f), kind="agent",
+                    depends={"entries": {"backbone": "sarpn-tiny.1"}}), f)
+    with pytest.raises(ZooError, match="sarpn-tiny.1 is a dependency of acrg-tiny.1"):
+        zoo.remove("sarpn-tiny.1")
+    size, path = zoo.size(), zoo.entry("sarpn-tiny.2").path
+    zoo.remove("sarpn-tiny.2")  # the current version: current falls back to the highest one left
+    zoo = Zoo(tmp_path / "weights")
+    assert zoo.resolve("zoo:sarpn-tiny").key == "sarpn-tiny.1" and not path.exists()
+    assert zoo.size() < size and zoo.manifest["removed"]["sarpn-tiny.2"]["sha256"]
+    assert zoo.next_version("sarpn-tiny") == 3  # a removed version's number is never given again
+    assert [p for _, p in zoo.problems(data=False)] == [None, None]
+    with pytest.raises(ZooError, match="no zoo entry 'sarpn-tiny.2'"):
+        zoo.remove("sarpn-tiny.2")
+
+
 def test_another_architecture_version_is_refused(tmp_path, monkeypatch):
     monkeypatch.setenv("ACRG_WEIGHTS_DIR", str(tmp_path / "weights"))
     f = tmp_path / "a.safetensors"

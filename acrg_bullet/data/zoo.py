@@ -188,7 +188,8 @@ class Zoo:
         return self.entry(f"{name}.{version}")
 
     def next_version(self, name: str) -> int:
-        found = [int(r["version"]) for r in self.manifest["entries"].values() if r["name"] == name]
+        found = [int(r["version"]) for part in ("entries", "removed") for r in self.manifest.get(part, {}).values()
+                 if r["name"] == name]
         return max(found, default=0) + 1
 
     def size(self) -> int:
@@ -237,8 +238,9 @@ class Zoo:
         if not _NAME.match(name):
             raise ValueError(f"zoo name {name!r}; expected lower-case letters, digits and '-' (e.g. acrg-mini)")
         key = f"{name}.{version}"
-        if key in self.manifest["entries"]:
-            raise ZooError(self.path, f"zoo entry {key} exists; versions are immutable", "add a new version")
+        if key in self.manifest["entries"] or key in self.manifest.get("removed", {}):
+            raise ZooError(self.path, f"zoo entry {key} exists or existed; versions are immutable",
+                           "add a new version")
         have = file_sha256(weights, memo=False)
         if have != record["sha256"]:
             raise ZooError(weights, f"sha256 {have[:16]}... is not the record's {record['sha256'][:16]}...")
@@ -257,6 +259,34 @@ class Zoo:
         self.manifest["current"][name] = version
         self.write()
         return Entry(key, record, dest)
+
+    def dependents(self, key: str) -> list[str]:
+        """The entries that name ``key`` among the entries they depend on (an agent's backbone, say)."""
+        return sorted(e.key for e in self.entries()
+                      if key in (e.record.get("depends", {}).get("entries") or {}).values())
+
+    def remove(self, key: str) -> dict[str, Any]:
+        """Delete entry ``key`` and its file; refused while another entry depends on it. Its record (less the
+        file) stays under the manifest's ``removed``, so that a later version's ``continued_from`` still names
+        what it grew from. A removed current version hands ``current`` to the name's highest remaining one."""
+        entry = self.entry(key)
+        users = self.dependents(key)
+        if users:
+            raise ZooError(self.path, f"zoo entry {key} is a dependency of {', '.join(users)}",
+                           "replace or remove those entries in the same commit first")
+        record = dict(self.manifest["entries"].pop(key))
+        name = record["name"]
+        if self.manifest["current"].get(name) == int(record["version"]):
+            left = [int(r["version"]) for r in self.manifest["entries"].values() if r["name"] == name]
+            if left:
+                self.manifest["current"][name] = max(left)
+            else:
+                del self.manifest["current"][name]
+        record.pop("file", None)
+        self.manifest.setdefault("removed", {})[key] = record
+        self.write()
+        entry.path.unlink(missing_ok=True)
+        return record
 
     def write(self) -> None:
         atomic_write(self.path, json.dumps(self.manifest, indent=1, sort_keys=True) + "\n")
