@@ -191,7 +191,7 @@ def _cmd_eval(args: argparse.Namespace) -> int:
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from agents.evaluate.compare import compare_stores
+    from agents.evaluate.compare import compare_bases
 
     if args.zoo:
         from agents.zoo import compare_zoo
@@ -201,7 +201,11 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         print(f"wrote {result['out']}/zoo.json and zoo.md")
         return 0
 
-    result = compare_stores(from_namespace(CompareArgs, args))
+    result = compare_bases(from_namespace(CompareArgs, args))
+    if "bases" in result:  # --base paper,dagger: one compare per base, and the table of both
+        print((Path(result["out"]) / "bases.md").read_text())
+        print(f"wrote {result['out']}/bases.json, bases.md, and each base's compare in its folder")
+        return 0
     if "stores" in result:  # --features a,b: one compare per store, and the side-by-side table
         print((Path(result["out"]) / "perception.md").read_text())
         print(f"wrote {result['out']}/perception.json, perception.md, and each store's compare in its folder")

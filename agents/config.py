@@ -397,7 +397,8 @@ class CompareArgs:
     skip_missing: bool = _help("leave out a repeat that has no finished run (result.json) instead of training it; "
                                "the tables give each method's repeats, and a method with none is an error", False)
     base: str | None = _help("the base recipe of the repeats it trains: paper or dagger (default: the preset's, "
-                             "agents/recipes.toml); runs of another base than the preset's get folders of their own "
+                             "agents/recipes.toml), or both (paper,dagger: one compare per base and bases.md, a row "
+                             "per method and base); runs of another base than the preset's get folders of their own "
                              "(<method>-<base>-s<seed>), and the caption names it", None)
     archive: str | None = _help("folder of archived runs (e.g. docs/results/mini/runs): each evaluated repeat's "
                                 "small outputs (config, result, log.csv, test records) are copied there, and a "

@@ -265,6 +265,16 @@ def default_base(preset: str) -> str:
     return presets[preset]["train"]["base"]
 
 
+def base_matters(preset: str, method: str, variant: str | None = None) -> bool:
+    """Whether ``method`` (``variant``) on ``preset`` trains differently under the base recipes: the floors
+    (bc, bc-rnn: DAgger either way) and Random do not, so a table of several bases shows them once."""
+    if method == "random":
+        return False
+    flats = [resolve_recipe(TrainArgs(method=method, variant=variant, preset=preset, base=b)).flat() for b in BASES]
+    return any({k: v for k, v in f.items() if k not in ("base", "warm_start")}
+               != {k: v for k, v in flats[0].items() if k not in ("base", "warm_start")} for f in flats[1:])
+
+
 def other_base(preset: str, base: str | None) -> str | None:
     """``base`` where it is not ``preset``'s default, else None: what a run folder's name carries."""
     return base if base is not None and base != default_base(preset) else None

@@ -196,3 +196,41 @@ def test_compare_over_several_stores_writes_the_side_by_side_table(tmp_path, mon
     with pytest.raises(ValueError, match="distinct store names"):
         cmp.compare_stores(CompareArgs(methods=["org"], preset="tiny", features="oracle,oracle",
                                        allow_dirty=True), progress=False)
+
+
+def test_compare_over_both_bases_shows_a_row_per_method_and_base(tmp_path, monkeypatch):
+    """``--base paper,dagger``: one compare per base into <out>/<base>/; the floors and Random, which both bases
+    train alike, are trained and shown once, under the preset's base."""
+    import agents.evaluate.compare as cmp
+    from agents.config import CompareArgs
+    from agents.evaluate.tables import BUCKET_KEYS
+
+    def row(sr):
+        cell = {"mean": sr, "var": 0.0, "per_repeat": [sr], "ci95": [sr - 0.05, sr + 0.05]}
+        return {k: {"n": 40, "SR": cell, "SPL": {**cell, "mean": sr / 2, "ci95": None}} for k in BUCKET_KEYS}
+
+    calls = []
+
+    def fake(args, progress=True):
+        calls.append((args.base, args.methods, args.out))
+        sr = {"paper": 0.25, "dagger": 0.5}[args.base]
+        return {"repeats": 1, "reduced_scale": True, "commit": "abc", "out": args.out,
+                "results": {m: row(0.05 if m == "random" else sr) for m in args.methods}}
+
+    monkeypatch.setattr(cmp, "compare", fake)
+    out = tmp_path / "res"
+    result = cmp.compare_bases(CompareArgs(methods=["random", "bc-rnn", "org"], preset="tiny", out=str(out),
+                                           base="dagger,paper", allow_dirty=True), progress=False)
+    # tiny's own base is paper: the floors go there; dagger trains only what it changes
+    assert calls == [("dagger", ["org"], str(out / "dagger")),
+                     ("paper", ["random", "bc-rnn", "org"], str(out / "paper"))]
+    assert list(result["results"]) == ["random", "bc-rnn", "org[dagger]", "org[paper]"]
+    md = (out / "bases.md").read_text()
+    assert "| ORG, dagger recipe | 50.0 [45.0, 55.0] | 65.3 |" in md and "| ORG, paper recipe | 25.0" in md
+    assert "| Random | 5.0" in md and "bc-rnn, " not in md.replace("bc-rnn (recurrent, ours)", "")
+    assert "BEYOND THE PAPER" in md and (out / "bases_buckets.png").exists()
+    with pytest.raises(ValueError, match="distinct names of paper, dagger"):
+        cmp.compare_bases(CompareArgs(methods=["org"], preset="tiny", base="paper,paper", allow_dirty=True))
+    with pytest.raises(ValueError, match="several bases take one store"):
+        cmp.compare_bases(CompareArgs(methods=["org"], preset="tiny", base="paper,dagger", features="oracle,detr",
+                                      allow_dirty=True))

@@ -72,13 +72,14 @@ from agents.evaluate.tables import (
     BUCKET_KEYS,
     LABELS,
     aggregate,
+    based,
     markdown,
     mean_outcomes,
     outcome_markdown,
     perception_markdown,
 )
 from agents.methods.registry import run_dirname, run_name
-from agents.recipe import BASES, default_base, other_base, resolve_recipe
+from agents.recipe import BASES, base_matters, default_base, other_base, resolve_recipe
 from agents.train.curves import plot_curves, read_run
 
 log = logging.getLogger(__name__)
@@ -482,6 +483,48 @@ def compare_stores(args: CompareArgs, progress: bool = True) -> dict:
     atomic_write(out / "perception.json", json.dumps(summary, indent=1) + "\n")
     atomic_write(out / "perception.md", perception_markdown(records, caption))
     perception_figure(records, out / "perception.png", caption)
+    return {**summary, "out": str(out)}
+
+
+def compare_bases(args: CompareArgs, progress: bool = True) -> dict:
+    """``--base paper,dagger``: :func:`compare` once per base recipe, into ``<out>/<base>/``, then ``bases.md``
+    and ``bases.json`` in ``<out>``: Tables I and II with a row per method and base (``ACRG, paper recipe``).
+    A method the bases train alike (:func:`~agents.recipe.base_matters`: Random and the floors) is trained and
+    shown once, under the preset's base (or the first one named). One base is :func:`compare_stores` itself."""
+    bases = [b for b in (args.base or "").split(",") if b] or [None]
+    if len(bases) == 1:
+        return compare_stores(replace(args, base=bases[0]), progress)
+    if len(set(bases)) != len(bases) or any(b not in BASES for b in bases):
+        raise ValueError(f"base {args.base!r}: expected distinct names of {', '.join(BASES)} separated by commas")
+    if "," in args.features:
+        raise ValueError(f"--base {args.base} with --features {args.features}: several bases take one store")
+    stamp = result_stamp("a comparison", args.allow_dirty)  # before the first base's compare
+    preset = get_preset(args.preset)
+    out = Path(args.out) if args.out else Path("results") / preset.name
+    home = default_base(preset.name) if default_base(preset.name) in bases else bases[0]
+    records, results = {}, {}
+    once = {run_name(m, v) for m, v in entries(args) if not base_matters(preset.name, m, v)}
+    for b in bases:
+        rows = [(m, v) for m, v in entries(args) if b == home or run_name(m, v) not in once]
+        if rows:
+            records[b] = compare(replace(args, base=b, methods=list(dict.fromkeys(m for m, _ in rows)),
+                                         variants=[v or "full" for m, v in rows if m == "acrg"] if args.variants
+                                         else args.variants, out=str(out / b)), progress)
+    for name in dict.fromkeys(run_name(m, v) for m, v in entries(args)):  # table order, then base order
+        for b, r in records.items():
+            if name in r["results"] and (name not in once or b == home):
+                results[name if name in once else based(name, b)] = r["results"][name]
+    first = records[home]
+    text = (f"{preset.name} preset, {args.split} split, up to {first['repeats']} repeat(s) per row, base recipes "
+            + " and ".join(_base_words(replace(args, base=b)) for b in bases)
+            + "; Random and the floors, which the bases train alike, once"
+            + (" (REDUCED SCALE: not the paper's 120 rooms and 2M-episode schedule)" if first["reduced_scale"]
+               else "") + (f"; {args.note}" if args.note else "") + dirty_note(stamp))
+    summary = {"preset": preset.name, "split": args.split, "bases": bases, **stamp, "results": results,
+               "folders": {b: r["out"] for b, r in records.items()}}
+    atomic_write(out / "bases.json", json.dumps(summary, indent=1) + "\n")
+    atomic_write(out / "bases.md", markdown(results, text))
+    bucket_figure(results, out / "bases_buckets.png", text)
     return {**summary, "out": str(out)}
 
 

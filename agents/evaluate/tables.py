@@ -36,6 +36,24 @@ LABELS = {"random": "Random", "bc": "bc (reactive, ours)", "bc-rnn": "bc-rnn (re
           "vtnet": "VTNet", "acrg": "ACRG"}
 
 
+def based(name: str, base: str) -> str:
+    """The row name of ``name`` (a method or ``acrg-<variant>``) trained with base recipe ``base``, in a table that
+    shows several bases: ``acrg[paper]``."""
+    return f"{name}[{base}]"
+
+
+def row_name(row: str) -> str:
+    """The method (variant) of a row name: ``acrg[paper]`` -> ``acrg``; a plain name is its own."""
+    return row.split("[", 1)[0]
+
+
+def row_label(row: str) -> str:
+    """A row's label in the tables: ``ACRG``, or ``ACRG, paper recipe`` for a :func:`based` row."""
+    name, _, base = row.partition("[")
+    label = LABELS.get(name, name)
+    return f"{label}, {base.rstrip(']')} recipe" if base else label
+
+
 def _values(summary: Summary, bucket: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     rs = [r for r in summary.results if r.l_opt >= bucket]
     ids = np.array([r.episode_id for r in rs])
@@ -99,7 +117,7 @@ def _cell(row: Mapping | None, metric: str) -> str:
 
 
 def _paper(method: str, key: str, metric: str) -> str:
-    v = PAPER.get(method, {}).get(key)
+    v = PAPER.get(row_name(method), {}).get(key)
     if v is None:
         return "-"
     return f"{v[0]:.1f}" if metric == "SR" else f"{v[1]:.3f}"
@@ -120,7 +138,7 @@ def markdown(results: Mapping[str, Mapping[str, dict]], caption: str) -> str:
             for metric in ("SR", "SPL"):
                 cells += [_cell(agg.get(key), metric), _paper(method, key, metric)]
         repeats = len(agg["all"]["SR"]["per_repeat"])
-        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + f" | {agg['all']['n']} | {repeats} |")
+        lines.append(f"| {row_label(method)} | " + " | ".join(cells) + f" | {agg['all']['n']} | {repeats} |")
     lines += ["", f"**Table II.** {caption}", "",
               "| Method | " + " | ".join(f"{m} {k} | {m} {k} (paper)" for k in TABLE_II for m in ("SR", "SPL"))
               + " |", "|---|" + "---|" * (4 * len(TABLE_II))]
@@ -129,7 +147,7 @@ def markdown(results: Mapping[str, Mapping[str, dict]], caption: str) -> str:
         for key in TABLE_II:
             for metric in ("SR", "SPL"):
                 cells += [_cell(agg.get(key), metric), _paper(method, key, metric)]
-        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + " |")
+        lines.append(f"| {row_label(method)} | " + " | ".join(cells) + " |")
     counts = ", ".join(f"{k}: {next(iter(results.values()))[k]['n']}" for k in BUCKET_KEYS) if results else ""
     lines += ["", f"Episodes per bucket: {counts}. SR in percent, SPL as a fraction; the paper's columns are its "
               "AI2-THOR numbers (Tables I and II), printed for reference, not a like-for-like comparison."]
@@ -155,7 +173,7 @@ def outcome_markdown(outcomes: Mapping[str, Mapping[str, float]], caption: str) 
              "| Method | " + " | ".join(OUTCOME_LABELS.values()) + " | episodes |",
              "|---|" + "---|" * (len(OUTCOME_LABELS) + 1)]
     for method, row in outcomes.items():
-        lines.append(f"| {LABELS.get(method, method)} | "
+        lines.append(f"| {row_label(method)} | "
                      + " | ".join(f"{100 * row[k]:.1f}" for k in OUTCOME_LABELS) + f" | {row['n']} |")
     lines += ["", f"Percent of episodes. A wrong Done is near when a success state is at most {NEAR_MOVES} moves away; "
               "otherwise the target is in view or not in its last frame (`acrg_bullet/task/outcomes.py`)."]
@@ -178,7 +196,7 @@ def perception_markdown(records: Mapping[str, Mapping], caption: str) -> str:
         for s in stores:
             row = records[s]["results"].get(method, {}).get("all")
             cells += [_cell(row, "SR"), _cell(row, "SPL")]
-        lines.append(f"| {LABELS.get(method, method)} | " + " | ".join(cells) + " |")
+        lines.append(f"| {row_label(method)} | " + " | ".join(cells) + " |")
     lines += ["", "SR in percent, SPL as a fraction: mean over repeats (variance) [bootstrap 95 % interval]; each "
               "store's own tables are in its folder."]
     return "\n".join(lines) + "\n"
