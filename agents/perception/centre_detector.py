@@ -110,9 +110,9 @@ class CentreDetector(Detector):
         n, s = batch.batch_size, batch.frame_size
         scores, labels, boxes = (t.cpu() for t in centres)
         picks = [self.select(scores[b], labels[b], boxes[b]) for b in range(n)]
+        flat = torch.cat([p + b * scores.shape[1] for b, p in enumerate(picks)])  # (state, peak) -> one index
         detr = RankedBoxes(np.repeat(np.arange(n), [len(p) for p in picks]),
-                           torch.cat([boxes[b, p] for b, p in enumerate(picks)]).double().numpy().reshape(-1, 4) * s,
-                           torch.cat([scores[b, p] for b, p in enumerate(picks)]).numpy(),
-                           torch.cat([labels[b, p] for b, p in enumerate(picks)]).numpy().astype(np.int64))
+                           boxes.reshape(-1, 4)[flat].double().numpy() * s, scores.reshape(-1)[flat].numpy(),
+                           labels.reshape(-1)[flat].numpy().astype(np.int64))
         org = detr.take(best_per_label(detr, self.org_threshold))
         return assemble(batch, detr, org, self.roi_size, self.sampling_ratio)
