@@ -132,8 +132,28 @@ def outcomes_differ(a: str, b: str, n: int) -> int:
 
 
 def score(kind: str, metrics: dict) -> float:
-    """The val number that chooses between versions, higher is better: SR, or minus AbsRel for depth."""
+    """The val number that chooses between versions, higher is better: SR, AP50 for a detector, or minus
+    AbsRel for depth."""
+    if kind == "detector":
+        return metrics["val"]["detection"]["AP50"]
     return metrics["val"]["SR"] if kind == "agent" else -metrics["val"]["AbsRel"]
+
+
+DETECTOR_PREFIX = "detector-"  # a zoo name of this prefix takes a SARPN run's centre head alone
+
+
+def head_state(state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """The centre head's tensors of a SARPN state (what a ``detector-*`` entry's file holds)."""
+    head = {k: v for k, v in state.items() if k.startswith("centres.")}
+    if not head:
+        raise ValueError("this SARPN run has no centre head (pretrain depth --centre-weight > 0): no detector")
+    return head
+
+
+def backbone_of(zoo: Zoo, weights: str) -> str | None:
+    """The backbone entry whose (rounded) weights hash is ``weights``, or None."""
+    return next((e.key for e in zoo.entries() if e.record["kind"] == "backbone"
+                 and e.record.get("weights_hash") == weights), None)
 
 
 # --- what an entry depends on ---------------------------------------------------------------------------
@@ -151,7 +171,7 @@ def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
                            f"--store {store}`, N the backbone version it was made from")
         stamps[room] = json.loads(meta.read_text())["stamps"]
     weights = {s["checkpoint"] for s in stamps.values()}
-    backbone = [e.key for e in zoo.entries() if e.record.get("weights_hash") in weights]
+    backbone = [key for key in (backbone_of(zoo, w) for w in weights) if key]
     if len(weights) != 1 or not backbone:
         raise ZooError(root / "features" / store, f"built from backbone weights {sorted(weights)}, none of them a zoo "
                                                   "entry's", "rebuild the store from a zoo backbone "
@@ -160,10 +180,15 @@ def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
     det_entry = None
     if detector not in ("oracle", "oracle-noisy"):
         hashes = {json.loads(s["detector_settings"]).get("weights") for s in stamps.values()}
-        found = [e.key for e in zoo.entries() if e.record.get("weights_hash") in hashes]
+        if hashes == {"backbone"}:  # the backbone's own centre head: the detector entry of that backbone
+            hashes = {zoo.entry(backbone[0]).record["weights_hash"]}
+        found = sorted((e for e in zoo.entries() if e.record["kind"] == "detector"
+                        and e.record.get("weights_hash") in hashes), key=lambda e: -e.version)
+        found = [e.key for e in found]
         if not found:
             raise ZooError(root / "features" / store, f"its detector {detector!r} is not a zoo entry",
-                           "add the detector to the zoo first")
+                           f"add the detector to the zoo first (`acrg-bench zoo add RUN --name "
+                           f"{DETECTOR_PREFIX}{preset}` for a backbone's centre head)")
         det_entry = found[0]
     return {"entries": {"backbone": backbone[0], "detector": det_entry},
             "store": {"name": store, "detector": detector, "precision": next(iter(stamps.values())).get("precision"),
@@ -196,6 +221,10 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
     refuse_dirty(run / "config.json", config.get("dirty"), allow_dirty, "a zoo entry",
                  f"trained from a dirty tree ({config.get('commit')}+dirty)", "retrain it from a clean commit")
     kind, net = _build(ck)
+    if name.startswith(DETECTOR_PREFIX):
+        if kind != "backbone":
+            raise ValueError(f"zoo name {name!r} is a detector's, and {run} is an agent run")
+        kind = "detector"
     net.load_state_dict(ck["state"])
     version = zoo.next_version(name)
     t0 = time.perf_counter()
@@ -206,11 +235,22 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
         if kind == "agent":
             depends = store_dependencies(zoo, ck, data)
             metrics = measure_agent(ck, state, data, ck["args"]["features"], threads, allow_dirty)
+        elif kind == "detector":  # the head alone in the file; the encoder it reads is the backbone entry's
+            backbone = backbone_of(zoo, weights_hash(state))
+            if backbone is None:
+                raise ZooError(zoo.path, f"{run}'s weights are no backbone entry's: a detector entry holds the "
+                                         "centre head of a zoo backbone", f"add the backbone first (`acrg-bench zoo "
+                                         f"add {run} --name sarpn-{ck['preset']}`)")
+            _, path, sha = rounded(head_state(state), Path(tmp) / "head")
+            depends = {"entries": {"backbone": backbone}}
+            metrics = measure_backbone(net, ck["preset"], data, config)
         else:
             depends = {"entries": {}}
             metrics = measure_backbone(net, ck["preset"], data, config)
         depends["data"] = data_digests(ck["preset"])
         record = _record(name, version, kind, ck, config, run, net, state, sha, metrics, depends)
+        if kind == "detector":  # its file's parameters; weights_hash stays the whole network's that detects
+            record["params"] = n_params(net.centres)
         record["metrics"]["seconds"] = round(time.perf_counter() - t0, 1)
         record["measured_with"]["allow_dirty"] = allow_dirty
         current = zoo.manifest["current"].get(name)
@@ -270,6 +310,8 @@ def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Pat
 
 
 def _val(kind: str, metrics: dict) -> str:
+    if kind == "detector":
+        return f"val AP50 {metrics['val']['detection']['AP50']:.4f}"
     return f"val SR {metrics['val']['SR']:.4f}" if kind == "agent" else f"val AbsRel {metrics['val']['AbsRel']:.4f}"
 
 
@@ -282,9 +324,14 @@ def list_rows(root: str | Path | None = None) -> list[str]:
         r = e.record
         mark = "*" if zoo.manifest["current"].get(r["name"]) == r["version"] else " "
         m = r["metrics"]
-        nums = (f"val SR {m['val']['SR']:.3f} test SR {m['test']['SR']:.3f}" if r["kind"] == "agent" else
-                f"val AbsRel {m['val']['AbsRel']:.3f} test AbsRel {m['test']['AbsRel']:.3f} "
-                f"delta1 {m['test']['delta1']:.3f}")
+        if r["kind"] == "agent":
+            nums = f"val SR {m['val']['SR']:.3f} test SR {m['test']['SR']:.3f}"
+        elif r["kind"] == "detector":
+            nums = (f"val AP50 {m['val']['detection']['AP50']:.3f} test AP50 {m['test']['detection']['AP50']:.3f} "
+                    f"mAP {m['test']['detection']['mAP']:.3f}")
+        else:
+            nums = (f"val AbsRel {m['val']['AbsRel']:.3f} test AbsRel {m['test']['AbsRel']:.3f} "
+                    f"delta1 {m['test']['delta1']:.3f}")
         count = ", ".join(f"{v} {k}" for k, v in r["cumulative"].items())
         lines.append(f"{mark} {PREFIX}{e.key:<16} {r['kind']:<8} {r['params'] / 1e6:6.2f} M params "
                      f"{r['bytes'] / 1e6:6.1f} MB  {count:<16} {nums}")

@@ -164,6 +164,29 @@ def test_add_measures_the_rounded_weights_and_refuses_a_worse_candidate(percepti
     assert Zoo().manifest["current"] == {"sarpn-tiny": 1}
 
 
+def test_a_detector_entry_is_a_backbone_entrys_centre_head(tiny_data, zoo_dir, tmp_path):
+    from agents.perception.pretrain import pretrain
+    from agents.runtime.checkpoints import weights_hash
+    from agents.zoo import add
+
+    torch.set_num_threads(1)
+    run = tmp_path / "sarpn"
+    pretrain(pretrain_args(tiny_data, run, steps=2, val_every=2, centre_weight=1.0), progress=False)
+    with pytest.raises(ZooError, match="add the backbone first"):
+        add(run, "detector-tiny", data=str(tiny_data), allow_dirty=True)
+    backbone = add(run, "sarpn-tiny", data=str(tiny_data), allow_dirty=True)
+    det = add(run, "detector-tiny", data=str(tiny_data), allow_dirty=True)
+    rec = det.record
+    assert rec["kind"] == "detector" and rec["depends"]["entries"] == {"backbone": "sarpn-tiny.1"}
+    assert set(det.arrays()) == {k for k in backbone.arrays() if k.startswith("centres.")}  # the head alone
+    assert rec["bytes"] < backbone.record["bytes"] / 4 and rec["params"] < backbone.record["params"] / 4
+    assert rec["metrics"]["val"]["detection"] == backbone.record["metrics"]["val"]["detection"]  # the same weights
+    ck = load_checkpoint("zoo:detector-tiny")  # the head on its backbone's encoder: the network that detects
+    assert weights_hash(ck["state"]) == rec["weights_hash"] == backbone.record["weights_hash"]
+    with pytest.raises(ZooError, match="sarpn-tiny.1 is a dependency of detector-tiny.1"):
+        Zoo().remove("sarpn-tiny.1")
+
+
 def test_a_dirty_run_is_refused_unless_allowed(perception_run, zoo_dir, tmp_path, monkeypatch):
     from acrg_bullet.roomspec import folders
     from agents.zoo import add

@@ -96,6 +96,8 @@ def zoo_checkpoint(ref: str, kind: str) -> dict[str, Any]:
                               "use the acrg-bench commit that made it, or retrain and `acrg-bench zoo add` a version")
     try:
         state = zoo_state(entry)
+        if rec["kind"] == "detector":  # the centre head alone: on the encoder of the backbone it names
+            state = {**zoo_state(Zoo().entry(rec["depends"]["entries"]["backbone"])), **state}
     except ZooError as e:
         raise CheckpointError(e.path, e.problem, e.remedy) from None
     return {"kind": kind, "format": FORMAT, "arch": dict(rec["arch"]), "preset": rec["preset"],
