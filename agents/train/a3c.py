@@ -141,14 +141,18 @@ def critic_names(model: nn.Module) -> set[str]:
 class SharedAdam(torch.optim.Adam):
     """Adam whose moments live in shared memory, created eagerly (SAVN's ``SharedAdam``; amsgrad by default).
 
+    torch's fused kernel takes the step: with one step per episode the optimiser is a large part of A3C's
+    work, and on one CPU thread the fused step over ACRG's 11.4 M parameters took 9 ms against the
+    single-tensor loop's 60 ms (``bench/speed/train.py`` prints both); the two agree to about 4e-9.
+
     Param groups may carry a ``names`` list (the parameters' names), used to apply gradients by name.
     Call :meth:`share_memory` after loading a state dict and before starting the workers.
     """
 
     def __init__(self, params: Iterable, lr: float = 1e-4, betas: tuple[float, float] = (0.9, 0.999),
-                 eps: float = 1e-3, weight_decay: float = 0.0, amsgrad: bool = True):
+                 eps: float = 1e-3, weight_decay: float = 0.0, amsgrad: bool = True, fused: bool = True):
         super().__init__(params, lr=lr, betas=betas, eps=eps, weight_decay=weight_decay, amsgrad=amsgrad,
-                         foreach=False)
+                         **({"fused": True} if fused else {"foreach": False}))
         for group in self.param_groups:
             for p in group["params"]:
                 state = self.state[p]
@@ -166,15 +170,16 @@ class SharedAdam(torch.optim.Adam):
         return self
 
 
-def make_optimizer(model: nn.Module, pretrained: set[str], args: TrainArgs) -> SharedAdam:
-    """SharedAdam over ``model``: the ``pretrained`` parameters at ``lr_pretrained``, the others at ``lr``."""
+def make_optimizer(model: nn.Module, pretrained: set[str], args: TrainArgs, fused: bool = True) -> SharedAdam:
+    """SharedAdam over ``model``: the ``pretrained`` parameters at ``lr_pretrained``, the others at ``lr``
+    (``fused``: torch's fused step; False: the single-tensor loop, for the speed benchmark)."""
     groups = []
     for want, lr in ((False, args.lr), (True, args.lr_pretrained)):
         named = [(n, p) for n, p in model.named_parameters() if (n in pretrained) == want]
         if named:
             groups.append({"params": [p for _, p in named], "names": [n for n, _ in named], "lr": lr,
                            "pretrained": want})
-    return SharedAdam(groups, lr=args.lr, eps=args.adam_eps)
+    return SharedAdam(groups, lr=args.lr, eps=args.adam_eps, fused=fused)
 
 
 def apply_updates(optimizer: torch.optim.Optimizer, updates: Iterable[Mapping[str, Tensor]]) -> int:

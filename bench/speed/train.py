@@ -15,6 +15,8 @@ Prints, in one run:
   backward at the end, fp32, 1 thread, the same workers); ACRG also with bf16 autocast; every method but bc
   also with one optimiser step per rollout (``-per-rollout``, the update before 2026-12-24: the default now
   steps once per episode) and VTNet and ACRG with the frozen encoder (``-frozen``);
+* per method, the time of one optimiser step (amsgrad Adam, fused as the trainer takes it, and the single-tensor
+  loop it took before 2026-12-25): with one step per episode it is a large part of the work;
 * the ratios: frames/s x FLOPs per frame / matrix-product rate, and the speed-up over naive;
 * memory per worker as USS and PSS (psutil if installed, else ``/proc/<pid>/smaps_rollup``), so
   that the memory-mapped feature store shared by the workers is not counted once per worker,
@@ -74,6 +76,22 @@ def matmul_gflops(dtype: torch.dtype, threads: int, n: int = 1024, seconds: floa
         best = max(best, 4 * 2 * n**3 / (time.perf_counter() - t) / 1e9)
     torch.set_num_threads(old)
     return best
+
+
+def optimiser_step_ms(method: str, fused: bool, steps: int = 20) -> float:
+    """Milliseconds of one amsgrad Adam step over ``method``'s parameters at 1 thread: the fused kernel
+    (:class:`SharedAdam`'s) or torch's single-tensor loop (before 2026-12-25)."""
+    params = [p.detach().clone().requires_grad_() for p in build(method).parameters()]
+    kind = {"fused": True} if fused else {"foreach": False}
+    opt = torch.optim.Adam(params, lr=1e-4, eps=1e-3, amsgrad=True, **kind)
+    for p in params:
+        p.grad = torch.randn_like(p) * 1e-3
+    for _ in range(3):
+        opt.step()
+    t = time.perf_counter()
+    for _ in range(steps):
+        opt.step()
+    return (time.perf_counter() - t) / steps * 1e3
 
 
 # --- FLOPs per frame -------------------------------------------------------------------------------------
@@ -170,10 +188,11 @@ class _Done(Exception):
     pass
 
 
-def training_fps(args: TrainArgs, seconds: float, naive: bool = False) -> dict:
-    """Frames/s of ``args.workers`` Hogwild workers over a window after each worker's first rollout."""
+def training_fps(args: TrainArgs, seconds: float, naive: bool = False, fused: bool = True) -> dict:
+    """Frames/s of ``args.workers`` Hogwild workers over a window after each worker's first rollout
+    (``fused``: the optimiser's fused step, else its single-tensor loop)."""
     model = build(args.method, args.variant)
-    optimizer = make_optimizer(model, set(), args)
+    optimizer = make_optimizer(model, set(), args, fused)
     state = {"seen": 0, "t0": None, "frames": 0, "episodes": 0, "lengths": [], "mem": []}
 
     def on_result(s) -> None:
@@ -211,6 +230,8 @@ def main() -> None:
     ap.add_argument("--envs", type=int, default=8, help="lockstep envs per worker")
     ap.add_argument("--seconds", type=float, default=10.0, help="measuring window per layout")
     ap.add_argument("--no-naive", action="store_true", help="skip the naive layout")
+    ap.add_argument("--optimiser-ab", action="store_true", help="also each run with the single-tensor Adam step "
+                                                                 "(before 2026-12-25), in the column 'single-tensor'")
     opts = parse_with_smoke(ap, {"methods": ["acrg"], "workers": 1, "envs": 2, "seconds": 1.0})
     torch.set_num_threads(1)
     print(machine())
@@ -219,6 +240,9 @@ def main() -> None:
     for (d, th), r in rates.items():
         print(f"matmul 1024x1024 {str(d).removeprefix('torch.'):8s} {th} thread(s): {r:7.1f} GFLOP/s")
     peak = total * rates[(torch.float32, 1)]  # the trainer's threads, each at the one-thread rate
+    for m in opts.methods:  # one step per episode: the optimiser's share of A3C's work
+        print(f"Adam step over {m}'s parameters, 1 thread: fused {optimiser_step_ms(m, True):6.1f} ms, "
+              f"single-tensor {optimiser_step_ms(m, False):6.1f} ms")
     t0 = time.perf_counter()
     data = Path(opts.data_dir) if opts.data_dir else tiny_store("acrg-bench-train-")
     print(f"data: {data} ({opts.preset}){'' if opts.data_dir else f', built in {time.perf_counter() - t0:.0f} s'}")
@@ -227,7 +251,8 @@ def main() -> None:
     print(f"layout: {opts.workers} workers x 1 thread, {opts.envs} lockstep envs each, learning pass checkpointed "
           f"beyond {base.learn_chunk} frames; naive: 1 env per worker")
     head = (f"{'method':12s} {'MACs/frame':>11s} {'GFLOP/frame':>11s} {'fps':>7s} {'naive fps':>9s} {'speed-up':>8s} "
-            f"{'of matmul':>9s} {'ep len':>6s} {'USS MiB':>8s} {'PSS MiB':>8s} {'peak RSS':>8s} {'2M episodes':>12s}")
+            f"{'of matmul':>9s} {'ep len':>6s} {'USS MiB':>8s} {'PSS MiB':>8s} {'peak RSS':>8s} {'2M episodes':>12s}"
+            + (f" {'single-tensor fps':>17s}" if opts.optimiser_ab else ""))
     print(head)
     # the default (one step per episode), then ACRG in bf16, one step per rollout, and the frozen encoder
     runs = [(m, {}) for m in opts.methods] + [("acrg", {"bf16": "on"})] * ("acrg" in opts.methods)
@@ -246,7 +271,9 @@ def main() -> None:
         gain = "-" if slow is None else f"{fast['fps'] / slow['fps']:.1f}x"
         print(f"{name:12s} {macs / 1e6:9.1f} M {flops / 1e9:11.3f} {fast['fps']:7.1f} {naive:>9s} {gain:>8s} "
               f"{fast['fps'] * flops / (peak * 1e9):9.3f} {fast['episode_length']:6.1f} {fast['uss']:8.0f} "
-              f"{fast['pss']:8.0f} {fast['peak_rss']:8.0f} {days:9.1f} d", flush=True)
+              f"{fast['pss']:8.0f} {fast['peak_rss']:8.0f} {days:9.1f} d"
+              + (f" {training_fps(args, opts.seconds, fused=False)['fps']:17.1f}" if opts.optimiser_ab else ""),
+              flush=True)
     print("-per-rollout: one optimiser step per rollout (--a3c-update rollout; the default steps per episode); "
           "-frozen: --a3c-frozen-encoder (Z kept per state: its FLOPs/frame column is still the full model's)")
     print("of matmul = fps x FLOPs/frame / fp32 matmul rate at the trainer's thread count; 2M episodes at the "
