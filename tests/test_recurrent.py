@@ -36,7 +36,19 @@ def test_the_ground_truth_table_scores_one_and_keeps_the_largest_instance():
     assert table.abs().sum() == pytest.approx(table[4].abs().sum().item())
 
 
-@pytest.mark.parametrize("variant,rows", [("bc-rnn", "detr"), ("gt-rows", "detections")])
+def test_the_visible_ground_truth_table_leaves_out_the_instances_under_the_threshold():
+    from agents.methods.recurrent import VISIBLE_FRACTION
+
+    det = torch.zeros(1, 32, 8)
+    det[0, 0] = torch.tensor([5, 0.1, 0.2, 0.5, 0.6, 10 / 128**2, 2.0, 1.5])  # 10 px of 128 x 128: visible
+    det[0, 1] = torch.tensor([7, 0.7, 0.7, 0.8, 0.8, 9 / 128**2, 3.0, 2.9])  # 9 px: not
+    table = ground_truth_table(det, VISIBLE_FRACTION)[0]
+    assert table[4, 0] == 1.0 and table[6].abs().sum() == 0
+    assert ground_truth_table(det)[0][6, 0] == 1.0  # gt-rows keeps it
+
+
+@pytest.mark.parametrize("variant,rows", [("bc-rnn", "detr"), ("gt-rows", "detections"),
+                                          ("gt-rows-visible", "detections")])
 def test_the_registry_builds_both_variants_on_their_rows(variant, rows):
     from agents.methods.registry import build
 

@@ -16,7 +16,10 @@ Two variants read two kinds of rows:
   (``detr``: label, score, box in pixels of the 300 px frame); the best row of a category is its
   most confident, and ``area`` is the box's fraction of the frame;
 * ``gt-rows`` (a calibration row): the env's built-in ``detections`` (every target-category instance
-  with at least one pixel, largest first, area the visible-pixel fraction); score 1.
+  with at least one pixel, largest first, area the visible-pixel fraction); score 1;
+* ``gt-rows-visible`` (a diagnosis): ``gt-rows`` less the instances under the task's visibility threshold,
+  which the stored rows leave out too, so that it differs from the floor's input in the area alone (the
+  visible-pixel fraction against the box's).
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from acrg_bullet.config import TARGET_CATEGORIES
+from acrg_bullet.sim.visibility import MIN_VISIBLE_PIXELS_300, REFERENCE_SIZE
 from agents.methods.base import Observations
 from agents.methods.policy import N_ACTIONS, Hidden, norm_col_init, weights_init
 from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_LABEL, DETR_SCORE
@@ -33,7 +37,9 @@ from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_LABEL, DETR_SCORE
 K = len(TARGET_CATEGORIES)
 ENTRY = 6  # [score, x1, y1, x2, y2, area]
 INPUT_DIM = ENTRY + K * ENTRY + K + N_ACTIONS  # 166
-VARIANTS = {"bc-rnn": "detr", "gt-rows": "detections"}  # variant -> the observation it reads
+VARIANTS = {"bc-rnn": "detr", "gt-rows": "detections", "gt-rows-visible": "detections-visible"}  # -> its rows
+# the task's threshold as a fraction of the frame (50 px of 300 x 300: at mini's 128 px, 10 px, its min_pixels)
+VISIBLE_FRACTION = MIN_VISIBLE_PIXELS_300 / REFERENCE_SIZE**2
 
 
 def category_table(labels: torch.Tensor, scores: torch.Tensor, boxes: torch.Tensor, areas: torch.Tensor
@@ -62,10 +68,10 @@ def detr_table(detr: torch.Tensor) -> torch.Tensor:
     return category_table(detr[..., DETR_LABEL].round().long(), detr[..., DETR_SCORE], boxes, areas)
 
 
-def ground_truth_table(detections: torch.Tensor) -> torch.Tensor:
+def ground_truth_table(detections: torch.Tensor, min_area: float = 0.0) -> torch.Tensor:
     """The env's ``detections`` [N, 32, 8] -> the category table [N, 22, 6] (score 1; ties: the largest,
-    which the env lists first)."""
-    labels = detections[..., 0].round().long()
+    which the env lists first); rows whose visible-pixel fraction is under ``min_area`` are left out."""
+    labels = detections[..., 0].round().long() * (detections[..., 5] >= min_area)
     return category_table(labels, (labels > 0).to(detections.dtype), detections[..., 1:5], detections[..., 5])
 
 
@@ -76,13 +82,17 @@ class RowsVisual(nn.Module):
 
     def __init__(self, rows: str = "detr"):
         super().__init__()
-        if rows not in ("detr", "detections"):
-            raise ValueError(f"rows {rows!r}; expected detr (stored rows) or detections (the env's)")
+        if rows not in ("detr", "detections", "detections-visible"):
+            raise ValueError(f"rows {rows!r}; expected detr (stored rows), detections (the env's) or "
+                             "detections-visible (the env's over the visibility threshold)")
         self.rows = rows
-        self.observations = (rows,)
+        self.observations = ("detr",) if rows == "detr" else ("detections",)
 
     def forward(self, obs: Observations, prev_action: torch.Tensor) -> torch.Tensor:
-        table = detr_table(obs["detr"]) if self.rows == "detr" else ground_truth_table(obs["detections"])
+        if self.rows == "detr":
+            table = detr_table(obs["detr"])
+        else:
+            table = ground_truth_table(obs["detections"], VISIBLE_FRACTION if self.rows == "detections-visible" else 0)
         target = obs["target"].long()
         own = table[torch.arange(len(target), device=target.device), target]
         return torch.cat([own, table.flatten(1), F.one_hot(target, K).to(table.dtype), prev_action.to(table.dtype)], 1)
@@ -95,7 +105,8 @@ class RecurrentModel(nn.Module):
     index an LSTM's ``(h, c)`` by batch row handle it unchanged.
 
     Args:
-        rows: ``detr`` (stored rows) or ``detections`` (the env's ground-truth rows).
+        rows: ``detr`` (stored rows), ``detections`` (the env's ground-truth rows) or ``detections-visible``
+            (those over the task's visibility threshold).
         hidden: the MLP's and the GRU's width.
     """
 

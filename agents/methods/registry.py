@@ -20,7 +20,7 @@ ORG_DROPOUT = 0.5  # the rate of org's dropout variant (the public code's dropou
 _FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
     "random": ("random",),
     "bc": ("bc",),
-    "bc-rnn": ("bc-rnn", "gt-rows"),
+    "bc-rnn": ("bc-rnn", "gt-rows", "gt-rows-visible"),
     "org": ("org", "dropout"),
     "vtnet": ("vtnet", "vtnet-release", "vtnet-image"),
 }
