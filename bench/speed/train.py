@@ -18,8 +18,9 @@ Prints, in one run:
 * per method, the time of one optimiser step (amsgrad Adam, fused as the trainer takes it, and the single-tensor
   loop it took before 2026-12-25): with one step per episode it is a large part of the work;
 * the ratios: frames/s x FLOPs per frame / matrix-product rate, and the speed-up over naive;
-* memory per worker as USS and PSS (psutil if installed, else ``/proc/<pid>/smaps_rollup``), so
-  that the memory-mapped feature store shared by the workers is not counted once per worker,
+* memory per worker as USS, PSS and anonymous memory (``/proc/<pid>/smaps_rollup``): PSS so that the
+  memory-mapped feature store shared by the workers is not counted once per worker, anonymous memory for what
+  one more worker adds (USS holds the store's pages no other process maps: all of them with one worker),
   sampled between rollouts, and the peak resident set (``VmHWM``, shared pages included);
 * the time the paper's schedule (2 million episodes) would take at the measured rate.
 
@@ -168,20 +169,16 @@ def peak_rss_mib(pid: int) -> float:
     return float("nan")
 
 
-def memory_mib(pid: int) -> tuple[float, float]:
-    """(USS, PSS) of process ``pid`` in MiB."""
-    try:
-        import psutil
-
-        m = psutil.Process(pid).memory_full_info()
-        return m.uss / 2**20, m.pss / 2**20
-    except ImportError:
-        fields = {}
-        for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines()[1:]:
-            key, value = line.split(":", 1)
-            fields[key] = int(value.split()[0])  # kB
-        uss = fields.get("Private_Clean", 0) + fields.get("Private_Dirty", 0)
-        return uss / 1024, fields.get("Pss", 0) / 1024
+def memory_mib(pid: int) -> tuple[float, float, float]:
+    """(USS, PSS, anonymous) of process ``pid`` in MiB. USS counts the clean pages of the memory-mapped store
+    that no other process maps (all of them, with one worker); anonymous memory (heap, tensors) is what each
+    further worker adds."""
+    fields = {}
+    for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines()[1:]:
+        key, value = line.split(":", 1)
+        fields[key] = int(value.split()[0])  # kB
+    uss = fields.get("Private_Clean", 0) + fields.get("Private_Dirty", 0)
+    return uss / 1024, fields.get("Pss", 0) / 1024, fields.get("Anonymous", 0) / 1024
 
 
 class _Done(Exception):
@@ -218,7 +215,8 @@ def training_fps(args: TrainArgs, seconds: float, naive: bool = False, fused: bo
     wall = time.perf_counter() - state["t0"]
     return {"fps": state["frames"] / wall, "episode_length": float(np.mean(state["lengths"])),
             "episodes": state["episodes"], "uss": max(m[0] for m in state["mem"]),
-            "pss": max(m[1] for m in state["mem"]), "peak_rss": max(m[2] for m in state["mem"])}
+            "pss": max(m[1] for m in state["mem"]), "anon": max(m[2] for m in state["mem"]),
+            "peak_rss": max(m[3] for m in state["mem"])}
 
 
 def main() -> None:
@@ -251,7 +249,8 @@ def main() -> None:
     print(f"layout: {opts.workers} workers x 1 thread, {opts.envs} lockstep envs each, learning pass checkpointed "
           f"beyond {base.learn_chunk} frames; naive: 1 env per worker")
     head = (f"{'method':12s} {'MACs/frame':>11s} {'GFLOP/frame':>11s} {'fps':>7s} {'naive fps':>9s} {'speed-up':>8s} "
-            f"{'of matmul':>9s} {'ep len':>6s} {'USS MiB':>8s} {'PSS MiB':>8s} {'peak RSS':>8s} {'2M episodes':>12s}"
+            f"{'of matmul':>9s} {'ep len':>6s} {'USS MiB':>8s} {'PSS MiB':>8s} {'anon MiB':>8s} {'peak RSS':>8s} "
+            f"{'2M episodes':>12s}"
             + (f" {'single-tensor fps':>17s}" if opts.optimiser_ab else ""))
     print(head)
     # the default (one step per episode), then ACRG in bf16, one step per rollout, and the frozen encoder
@@ -271,7 +270,7 @@ def main() -> None:
         gain = "-" if slow is None else f"{fast['fps'] / slow['fps']:.1f}x"
         print(f"{name:12s} {macs / 1e6:9.1f} M {flops / 1e9:11.3f} {fast['fps']:7.1f} {naive:>9s} {gain:>8s} "
               f"{fast['fps'] * flops / (peak * 1e9):9.3f} {fast['episode_length']:6.1f} {fast['uss']:8.0f} "
-              f"{fast['pss']:8.0f} {fast['peak_rss']:8.0f} {days:9.1f} d"
+              f"{fast['pss']:8.0f} {fast['anon']:8.0f} {fast['peak_rss']:8.0f} {days:9.1f} d"
               + (f" {training_fps(args, opts.seconds, fused=False)['fps']:17.1f}" if opts.optimiser_ab else ""),
               flush=True)
     print("-per-rollout: one optimiser step per rollout (--a3c-update rollout; the default steps per episode); "
