@@ -154,6 +154,26 @@ def test_top_per_label_keeps_the_best_row_per_label():
             assert torch.equal(depth[b, j], obs["detr_depth"][b, best])
 
 
+def test_label_order_sorts_the_slots_by_label_and_ignores_the_store_order():
+    from agents.methods.acrg import by_label
+
+    obs = fake_obs(2, seed=7)
+    g = torch.Generator().manual_seed(1)
+    for b in range(2):  # one row per label, so that the label order is the whole order
+        obs["detr"][b, :12, DETR_LABEL] = (torch.randperm(22, generator=g)[:12] + 1).float()
+    obs["target"] = obs["detr"][:, 3, DETR_LABEL].long() - 1
+    detr, depth = by_label(obs["detr"], obs["detr_depth"])
+    labels = detr[..., DETR_LABEL]
+    assert bool((labels[:, 1:] >= labels[:, :-1]).all()) and bool((labels[:, 12:] == NO_OBJECT).all())
+    model = build_acrg("label-order").eval()
+    perm = torch.randperm(12, generator=torch.Generator().manual_seed(0))  # the real rows shuffled, padding after
+    shuffled = dict(obs, detr=obs["detr"].clone(), detr_depth=obs["detr_depth"].clone())
+    shuffled["detr"][:, :12], shuffled["detr_depth"][:, :12] = obs["detr"][:, perm], obs["detr_depth"][:, perm]
+    assert torch.allclose(model.visual.encode(obs), model.visual.encode(shuffled), atol=1e-5)
+    store_order = build_acrg().eval()  # the default reads the slots as stored: the shuffle changes Z
+    assert not torch.allclose(store_order.visual.encode(obs), store_order.visual.encode(shuffled), atol=1e-5)
+
+
 @pytest.mark.parametrize("variant", list(VARIANTS))
 def test_every_variant_builds_and_runs(variant):
     model = build_acrg(variant)

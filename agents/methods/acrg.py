@@ -110,6 +110,18 @@ def graph_input(nodes: Mapping[str, torch.Tensor], names: Sequence[str]) -> torc
     return torch.stack([nodes[n] for n in names], dim=-1)
 
 
+NODE_ORDERS = ("store", "label")
+"""How the 100 node slots are ordered: ``store``, as the store writes them (by confidence, then visible pixels:
+the oracle's confidences are all 1), or ``label``, by category label (stable within a label, padding last)."""
+
+
+def by_label(detr: torch.Tensor, detr_depth: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """The rows sorted by label, ascending and stable (the store's order within a label; padding, 23, last)."""
+    order = torch.argsort(detr[..., DETR_LABEL].round(), dim=1, stable=True)
+    return (detr.gather(1, order[..., None].expand_as(detr)),
+            detr_depth.gather(1, order[..., None].expand_as(detr_depth)))
+
+
 def top_per_label(detr: torch.Tensor, detr_depth: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """The released agents' preprocessing (:func:`agents.methods.detections.top_per_label`), store padding.
 
@@ -303,8 +315,11 @@ class ACRGVisual(ActionTokenVisual):
                  ground_truth_depth: bool = False, top_per_label: bool = False, attention: str = "transformer",
                  heads: int = 8, layers: int = 1, feedforward: int = 512, dropout: float = 0.1,
                  d_model: int = 256, nodes: int = MAX_DETR_ROWS, resnet_channels: int = 512, grid: int = 7,
-                 projection_coordinates: Sequence[str] | None = None):
+                 projection_coordinates: Sequence[str] | None = None, node_order: str = "store"):
         super().__init__()
+        if node_order not in NODE_ORDERS:
+            raise ValueError(f"node_order={node_order!r}; expected one of {', '.join(NODE_ORDERS)}")
+        self.node_order = node_order
         if attention not in ATTENTIONS:
             raise ValueError(f"attention={attention!r}; expected one of {', '.join(ATTENTIONS)}")
         if (grid * grid + 1) * 64 != self.output_dim:
@@ -362,6 +377,8 @@ class ACRGVisual(ActionTokenVisual):
         detr, depth = obs["detr"].float(), obs["detr_depth"].float()
         if self.top_per_label:
             detr, depth = top_per_label(detr, depth)
+        if self.node_order == "label":
+            detr, depth = by_label(detr, depth)
         f = detr[..., DETR_FEATURE]
         nodes = node_inputs(detr, obs["target"], depth, depth_all_nodes=self.depth_all_nodes,
                             ground_truth_depth=self.ground_truth_depth)
@@ -401,6 +418,7 @@ VARIANTS: dict[str, dict] = {
     "release": {"graphs": {"ohrg": ("s", "tv1", "tv2", "th1", "th2", "i"), "atdrg": ("s", "d", "i")},
                 "top_per_label": True, "projection_coordinates": COORDINATES},  # the release's projection
     "eq-literal": {"adjacency_layers": 1, "node_projection": False},
+    "label-order": {"node_order": "label"},
 }
 """Variant name -> :class:`ACRGVisual` keyword overrides; the first is the default."""
 
@@ -427,6 +445,8 @@ VARIANT_ROWS: dict[str, str] = {
     "heads8-layers6": "Table V: 8 heads, 6 layers",
     "release": "not in the paper: the author's release (6-input horizontal, 3-input depth graph, one row per label)",
     "eq-literal": "not in the paper's tables: Eqs. (1)-(4) literally (one N x N layer per A, no node projection)",
+    "label-order": "not in the paper: the node slots sorted by category label (the release's order) instead of "
+                   "by confidence, then visible pixels",
 }
 """Variant name -> the paper row it reproduces (for ``--help`` and the docs)."""
 
