@@ -182,9 +182,8 @@ def store_dependencies(zoo: Zoo, ck: dict, data: str | None) -> dict[str, Any]:
         hashes = {json.loads(s["detector_settings"]).get("weights") for s in stamps.values()}
         if hashes == {"backbone"}:  # the backbone's own centre head: the detector entry of that backbone
             hashes = {zoo.entry(backbone[0]).record["weights_hash"]}
-        found = sorted((e for e in zoo.entries() if e.record["kind"] == "detector"
-                        and e.record.get("weights_hash") in hashes), key=lambda e: -e.version)
-        found = [e.key for e in found]
+        found = [e.key for e in sorted(zoo.entries(), key=lambda e: -e.version)
+                 if e.record["kind"] == "detector" and e.record.get("weights_hash") in hashes]
         if not found:
             raise ZooError(root / "features" / store, f"its detector {detector!r} is not a zoo entry",
                            f"add the detector to the zoo first (`acrg-bench zoo add RUN --name "
@@ -243,9 +242,9 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
                                          f"add {run} --name sarpn-{ck['preset']}`)")
             _, path, sha = rounded(head_state(state), Path(tmp) / "head")
             depends = {"entries": {"backbone": backbone}}
-            metrics = measure_backbone(net, ck["preset"], data, config)
         else:
             depends = {"entries": {}}
+        if kind != "agent":  # a backbone and its head alone are measured alike: depth and the head's boxes
             metrics = measure_backbone(net, ck["preset"], data, config)
         depends["data"] = data_digests(ck["preset"])
         record = _record(name, version, kind, ck, config, run, net, state, sha, metrics, depends)
