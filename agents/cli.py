@@ -87,6 +87,16 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
                                                                   "checkout with uncommitted changes (recorded)")
     z.add_argument("--threads", type=int, default=1, help="torch CPU threads of the measurement")
     z.set_defaults(fn=_cmd_zoo_add)
+    z = zoo.add_parser("measure", help="measure an entry's val and test numbers again from its zoo file alone, beside "
+                                       "the manifest's (the zoo found as $ACRG_WEIGHTS_DIR or weights/)")
+    z.add_argument("entry", help="NAME (the current version) or NAME.VERSION, e.g. sarpn-mini, acrg-mini.1")
+    z.add_argument("--data-dir", default=None, help="cache folder (default: $ACRG_DATA_DIR or ~/.cache/acrg-bench)")
+    z.add_argument("--out", default=None, help="folder of measure.json and measure.md "
+                                               "(default: results/zoo-measure/<entry>)")
+    z.add_argument("--allow-dirty", action="store_true", help="measure from a tree with uncommitted changes "
+                                                              "(stamped in measure.json)")
+    z.add_argument("--threads", type=int, default=1, help="torch CPU threads of the measurement")
+    z.set_defaults(fn=_cmd_zoo_measure)
     z = zoo.add_parser("remove", help="delete an entry and its file (refused while another entry depends on it); "
                                       "its record stays under the manifest's `removed`")
     z.add_argument("entry", help="the entry, NAME.VERSION (e.g. sarpn-mini.2)")
@@ -229,6 +239,14 @@ def _cmd_zoo_add(args: argparse.Namespace) -> int:
     print(json.dumps({"added": entry.ref, "file": str(entry.path), "metrics": entry.record["metrics"]}, indent=1))
     print("\n".join(list_rows(args.weights_dir)))
     return 0
+
+
+def _cmd_zoo_measure(args: argparse.Namespace) -> int:
+    from agents.zoo import measure, measure_markdown
+
+    record = measure(args.entry, args.data_dir, args.threads, args.allow_dirty, args.out)
+    print(measure_markdown(record) + f"wrote {record['out']}/measure.json and measure.md")
+    return 0 if record["within_tolerance"] else 1
 
 
 def _cmd_zoo_remove(args: argparse.Namespace) -> int:

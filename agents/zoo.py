@@ -245,7 +245,7 @@ def add(run: str | Path, name: str, data: str | None = None, root: str | Path | 
         else:
             depends = {"entries": {}}
         if kind != "agent":  # a backbone and its head alone are measured alike: depth and the head's boxes
-            metrics = measure_backbone(net, ck["preset"], data, config)
+            metrics = {**measure_backbone(net, ck["preset"], data, config), "sample_seed": config["seed"]}
         depends["data"] = data_digests(ck["preset"])
         record = _record(name, version, kind, ck, config, run, net, state, sha, metrics, depends)
         if kind == "detector":  # its file's parameters; weights_hash stays the whole network's that detects
@@ -429,4 +429,118 @@ def zoo_markdown(record: dict) -> str:
         differ = f"{r['outcomes_differ']} of {r['episodes']}" if "outcomes_differ" in r else "-"
         lines.append(f"| {method} | {r['entry'] or '-'} | {100 * r['SR']:.1f} [{100 * ci[0]:.1f}, {100 * ci[1]:.1f}] "
                      f"| {r['SPL']:.3f} | {shipped} | {diff} | {differ} |")
+    return "\n".join(lines) + "\n"
+
+
+# --- measure --------------------------------------------------------------------------------------------
+TOLERANCE_METRIC = 0.005  # |a depth or detection number - the manifest's| allowed on another machine (fp32 sums)
+
+
+def sample_seed(record: dict) -> int:
+    """The seed of a backbone entry's fixed val and test samples: recorded since ``zoo measure``, else the
+    ``--seed`` of its training command (``pretrain``'s default 0)."""
+    if "sample_seed" in record["metrics"]:
+        return int(record["metrics"]["sample_seed"])
+    words = (record["training"].get("command") or "").split()
+    return int(words[words.index("--seed") + 1]) if "--seed" in words else 0
+
+
+def _flat(metrics: dict, prefix: str = "") -> dict[str, float]:
+    """The scalar numbers of a metrics dict by dotted name (``detection.AP50``); counts and lists left out."""
+    out: dict[str, float] = {}
+    for k, v in metrics.items():
+        if isinstance(v, dict):
+            out.update(_flat(v, f"{prefix}{k}."))
+        elif isinstance(v, float):
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def measure(ref: str, data: str | None = None, threads: int = 1, allow_dirty: bool = False,
+            out: str | Path | None = None) -> dict:
+    """``zoo measure NAME[.V]``: an entry's val and test numbers measured again from the zoo's file alone, beside
+    the manifest's, so that another machine (or a later commit) can check what the zoo says.
+
+    A backbone or detector is scored on its fixed samples (the same states, seed and float32 as ``zoo add``); an
+    agent on every val and test episode of the store it records, which must have the entry's stamps on those
+    rooms. Each number is within tolerance when it differs from the manifest's by at most
+    :data:`TOLERANCE_METRIC` (SR: :data:`TOLERANCE_SR`). Writes ``measure.json`` and ``measure.md`` to ``out`` (default
+    ``results/zoo-measure/<entry>``); refused from a dirty tree unless ``allow_dirty``.
+    """
+    stamp = result_stamp("a zoo measurement", allow_dirty)
+    torch.set_num_threads(threads)
+    zoo = Zoo()
+    entry = zoo.resolve(ref if ref.startswith(PREFIX) else PREFIX + ref)
+    rec = entry.record
+    t0 = time.perf_counter()
+    if rec["kind"] == "agent":
+        metrics, tolerance = _measure_agent(entry, data, threads, allow_dirty), TOLERANCE_SR
+    else:
+        metrics, tolerance = _measure_backbone(entry, data), TOLERANCE_METRIC
+    rows = {}
+    for split in ("val", "test"):
+        shipped, now = _flat(rec["metrics"][split]), _flat(metrics[split])
+        rows[split] = {k: {"manifest": shipped[k], "now": now[k], "difference": now[k] - shipped[k]}
+                       for k in shipped if k in now}
+        if rec["kind"] == "agent":
+            rows[split]["outcomes_differ"] = outcomes_differ(metrics[split]["successes"],
+                                                             rec["metrics"][split]["successes"],
+                                                             metrics[split]["episodes"])
+    worst = max(abs(r["difference"]) for split in rows.values() for k, r in split.items()
+                if isinstance(r, dict) and "per_category" not in k)  # one small category's AP may tie-break
+    record = {"entry": entry.key, "kind": rec["kind"], "sha256": rec["sha256"], "rows": rows,
+              "max_difference": worst, "tolerance": tolerance, "within_tolerance": worst <= tolerance,
+              "seconds": round(time.perf_counter() - t0, 1), **stamp, "machine": machine(), "threads": threads}
+    folder = Path(out) if out else Path("results") / "zoo-measure" / entry.key
+    folder.mkdir(parents=True, exist_ok=True)
+    atomic_write(folder / "measure.json", json.dumps(record, indent=1) + "\n")
+    atomic_write(folder / "measure.md", measure_markdown(record))
+    return {**record, "out": str(folder)}
+
+
+def _measure_backbone(entry: Entry, data: str | None) -> dict[str, dict]:
+    from agents.perception.perception_net import PerceptionNet
+
+    rec = entry.record
+    state = zoo_state(entry)
+    if rec["kind"] == "detector":  # the head alone in its file: on the encoder of the backbone it names
+        state = {**zoo_state(Zoo().entry(rec["depends"]["entries"]["backbone"])), **state}
+    net = PerceptionNet(**{k: v for k, v in rec["arch"].items() if v is not None})
+    net.load_state_dict(state)
+    net.eval()
+    config = {"val_states": rec["metrics"]["val"]["states"], "test_states": rec["metrics"]["test"]["states"],
+              "seed": sample_seed(rec)}
+    return measure_backbone(net, rec["preset"], data, config)
+
+
+def _measure_agent(entry: Entry, data: str | None, threads: int, allow_dirty: bool) -> dict[str, dict]:
+    from agents.runtime.checkpoints import zoo_checkpoint
+
+    rec = entry.record
+    store = rec["depends"]["store"]["name"]
+    preset = get_preset(rec["preset"])
+    root = data_dir(data) / preset.name
+    rooms = [r for split in ("val", "test") for r in preset.split_rooms(split)]
+    if bad := compatible_rooms(entry, root, store, rooms):
+        raise ZooError(root / "features" / store, f"rooms {bad} were not built as {entry.key}'s store (other "
+                                                  "backbone, detector, precision or cache)",
+                       f"build it: `acrg-bench features --preset {preset.name} --checkpoint "
+                       f"{PREFIX}{rec['depends']['entries']['backbone']} --store {store}`")
+    ck = zoo_checkpoint(entry.ref, NAVIGATION)
+    return measure_agent(ck, ck["state"], data, store, threads, allow_dirty)
+
+
+def measure_markdown(record: dict) -> str:
+    """The measurement as a table: each number of val and test, the manifest's, now, and the difference."""
+    lines = [f"**zoo measure {record['entry']}** ({record['kind']}, sha256 {record['sha256'][:12]}): max |difference| "
+             f"{record['max_difference']:.4g}, tolerance {record['tolerance']} -> "
+             f"{'within' if record['within_tolerance'] else 'OUTSIDE'}; {record['machine']['cpu']}, "
+             f"{record['seconds']:.0f} s", "",
+             "| split | number | manifest | now | difference |", "|---|---|---|---|---|"]
+    for split, rows in record["rows"].items():
+        for k, r in rows.items():
+            if isinstance(r, dict) and "per_category" not in k:
+                lines.append(f"| {split} | {k} | {r['manifest']:.4f} | {r['now']:.4f} | {r['difference']:+.4f} |")
+        if "outcomes_differ" in rows:
+            lines.append(f"| {split} | outcomes differ | | {rows['outcomes_differ']} | |")
     return "\n".join(lines) + "\n"

@@ -164,6 +164,25 @@ def test_add_measures_the_rounded_weights_and_refuses_a_worse_candidate(percepti
     assert Zoo().manifest["current"] == {"sarpn-tiny": 1}
 
 
+def test_measure_reproduces_a_backbone_entry_from_its_file_alone(perception_run, zoo_dir, tmp_path):
+    """``zoo measure`` rebuilds the network from the manifest's arch and the file, on the same seeded samples:
+    the numbers equal the manifest's here (one machine), and a manifest number changed by hand shows."""
+    from agents.zoo import add, measure
+
+    data, run, _ = perception_run
+    entry = add(run, "sarpn-tiny", data=str(data), allow_dirty=True)
+    assert entry.record["metrics"]["sample_seed"] == json.loads((run / "config.json").read_text())["seed"]
+    r = measure("sarpn-tiny", data=str(data), allow_dirty=True, out=tmp_path / "m")
+    assert r["entry"] == "sarpn-tiny.1" and r["within_tolerance"] and r["max_difference"] < 1e-6
+    assert {"AbsRel", "delta1", "RMSE"} <= set(r["rows"]["test"])
+    assert "| test | AbsRel |" in (tmp_path / "m" / "measure.md").read_text()
+    zoo = Zoo()
+    zoo.manifest["entries"]["sarpn-tiny.1"]["metrics"]["test"]["AbsRel"] += 0.1
+    zoo.write()
+    r = measure("zoo:sarpn-tiny.1", data=str(data), allow_dirty=True, out=tmp_path / "m")
+    assert not r["within_tolerance"] and abs(r["rows"]["test"]["AbsRel"]["difference"] + 0.1) < 1e-9
+
+
 def test_a_detector_entry_is_a_backbone_entrys_centre_head(tiny_data, zoo_dir, tmp_path):
     from agents.perception.pretrain import pretrain
     from agents.runtime.checkpoints import weights_hash

@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from acrg_bullet.data.verify import verify_zoo
-from acrg_bullet.data.zoo import Zoo
+from acrg_bullet.data.zoo import Zoo, ZooError
 from agents.zoo import export_weights
 from tests.runs import tiny_args
 
@@ -59,6 +59,20 @@ def test_compare_zoo_reproduces_the_manifest(zoo_bc, tmp_path):
     one = eval_agent(EvalArgs(method="bc", checkpoint="zoo:bc-tiny", split="val", data_dir=str(data), allow_dirty=True))
     assert one["table"]["all"]["SR"] == entry.record["metrics"]["val"]["SR"]
     assert "zoo" in one["out"] and one["key"]["checkpoint"] == entry.record["sha256"][:16]
+
+
+def test_measure_reproduces_an_agent_entry_and_refuses_another_store(zoo_bc, tmp_path):
+    from agents.zoo import measure
+
+    data, _, entry = zoo_bc
+    r = measure("bc-tiny", data=str(data), allow_dirty=True, out=tmp_path / "m")
+    assert r["within_tolerance"] and r["rows"]["test"]["outcomes_differ"] == 0 and r["rows"]["val"]["SR"]["now"] == \
+        entry.record["metrics"]["val"]["SR"]
+    zoo = Zoo()  # the store recorded as built from other stamps: measured on it would be another agent's number
+    zoo.manifest["entries"]["bc-tiny.1"]["depends"]["store"]["room_stamps"] = {}
+    zoo.write()
+    with pytest.raises(ZooError, match="were not built as bc-tiny.1's store"):
+        measure("bc-tiny", data=str(data), allow_dirty=True, out=tmp_path / "m")
 
 
 def test_a_continued_agent_skips_imitation_and_carries_the_episodes(zoo_bc, tmp_path):
