@@ -174,6 +174,25 @@ def test_label_order_sorts_the_slots_by_label_and_ignores_the_store_order():
     assert not torch.allclose(store_order.visual.encode(obs), store_order.visual.encode(shuffled), atol=1e-5)
 
 
+def test_score_threshold_reads_low_rows_as_padding_and_leaves_the_oracles_alone():
+    from agents.methods.acrg import drop_below
+
+    obs = fake_obs(2, seed=8)
+    obs["detr"][..., DETR_SCORE] = torch.linspace(0.0, 1.0, obs["detr"].shape[1])
+    detr, depth = drop_below(obs["detr"], obs["detr_depth"], 0.3)
+    low = obs["detr"][..., DETR_SCORE] < 0.3
+    assert bool((detr[low][:, DETR_LABEL] == NO_OBJECT).all()) and bool((depth[low] == 0).all())
+    assert torch.equal(detr[~low], obs["detr"][~low]) and torch.equal(depth[~low], obs["detr_depth"][~low])
+    torch.manual_seed(0)
+    model = build_acrg("score-0.3").eval()
+    torch.manual_seed(0)
+    default = build_acrg().eval()
+    oracle = dict(obs, detr=obs["detr"].clone())
+    oracle["detr"][..., DETR_SCORE] = 1.0  # the oracle's rows: nothing dropped, the default's Z exactly
+    assert torch.equal(model.visual.encode(oracle), default.visual.encode(oracle))
+    assert not torch.allclose(model.visual.encode(obs), default.visual.encode(obs), atol=1e-5)
+
+
 @pytest.mark.parametrize("variant", list(VARIANTS))
 def test_every_variant_builds_and_runs(variant):
     model = build_acrg(variant)

@@ -51,3 +51,36 @@ def test_smoke_changes_the_defaults_and_explicit_options_win():
     assert vars(parse_with_smoke(parser(), smoke, ["--smoke"])) == {"steps": 5, "rooms": ["Bathroom_01"],
                                                                     "smoke": True}
     assert parse_with_smoke(parser(), smoke, ["--smoke", "--steps", "7"]).steps == 7
+
+
+def test_learned_vs_oracle_pools_runs_per_target(tmp_path):
+    """The per-target pooling and the rank correlation of ``experiments.learned_vs_oracle``."""
+    from acrg_bullet.task.metrics import EpisodeResult, Summary
+    from bench.experiments.learned_vs_oracle import per_target, pooled, spearman
+
+    def result(target: str, success: float) -> EpisodeResult:
+        return EpisodeResult(episode_id="e", room="r", target=target, l_opt=3, length=4, success=success)
+
+    for run, rows in (("a", [("Bowl", 1.0), ("Chair", 0.0)]), ("b", [("Bowl", 0.0), ("Chair", 0.0)])):
+        (tmp_path / run / "eval-val").mkdir(parents=True)
+        (tmp_path / run / "eval-val" / "records.json").write_text(Summary([result(*r) for r in rows]).to_json())
+    summary = pooled([str(tmp_path / "a"), str(tmp_path / "b")], "val")
+    assert per_target(summary) == {"Bowl": (2, 0.5), "Chair": (2, 0.0)}
+    assert spearman([1, 2, 3, 4], [10, 20, 30, 40]) == pytest.approx(1.0)
+    assert spearman([1, 2, 3, 4], [4, 3, 3, 1]) == pytest.approx(-0.9486832980505138)
+    with pytest.raises(SystemExit, match="no records"):
+        pooled([str(tmp_path / "missing")], "val")
+
+
+def test_target_presence_counts_categories_over_a_threshold():
+    import numpy as np
+
+    from bench.probes.target_presence import counts, presence, truth_presence
+
+    scores = np.array([[0.9, 0.2, 0.0], [0.4, 0.0, 0.0]])
+    labels = np.array([[1, 2, 23], [3, 23, 23]])
+    pred = presence(scores, labels, 0.3)
+    assert pred[0, 0] and not pred[0, 1] and pred[1, 2] and pred.sum() == 2
+    true = truth_presence([(np.array([1, 2]), np.zeros((2, 4))), (np.array([5]), np.zeros((1, 4)))])
+    assert true.sum() == 3 and true[1, 4]
+    assert counts(pred, true) == {"precision": 0.5, "recall": 1 / 3, "F1": 0.4}

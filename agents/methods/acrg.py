@@ -137,6 +137,19 @@ def top_per_label(detr: torch.Tensor, detr_depth: torch.Tensor) -> tuple[torch.T
     return _top_per_label(detr, detr_depth, pad_row=torch.tensor(DETR_PAD_ROW))
 
 
+def drop_below(detr: torch.Tensor, detr_depth: torch.Tensor, min_score: float
+               ) -> tuple[torch.Tensor, torch.Tensor]:
+    """The rows scoring under ``min_score`` replaced by the store's padding (label 23, zero depth), in place of
+    order: a learned detector's operating point read from its store (the oracle's rows all score 1).
+
+    A store keeps rows down to its detector's ``min_score`` (0.05 for the centre head): there one false row of
+    the target's label is the target node. ``bench.probes.target_presence`` measures what each threshold keeps.
+    """
+    low = (detr[..., DETR_SCORE] < min_score)[..., None]
+    return (torch.where(low, torch.as_tensor(DETR_PAD_ROW).to(detr), detr),
+            torch.where(low, torch.zeros((), dtype=detr_depth.dtype), detr_depth))
+
+
 # --- graphs ----------------------------------------------------------------------------------------
 
 
@@ -304,6 +317,8 @@ class ACRGVisual(ActionTokenVisual):
         resnet_channels: channels of the ResNet map (512).
         grid: the ResNet map's height and width (7).
         projection_coordinates: see :class:`AgentCentricRelationGraph`.
+        node_order: see :data:`NODE_ORDERS`.
+        min_score: rows scoring under it read as padding (:func:`drop_below`; 0: every stored row).
     """
 
     observations = ("resnet", "detr", "detr_depth")
@@ -315,8 +330,10 @@ class ACRGVisual(ActionTokenVisual):
                  ground_truth_depth: bool = False, top_per_label: bool = False, attention: str = "transformer",
                  heads: int = 8, layers: int = 1, feedforward: int = 512, dropout: float = 0.1,
                  d_model: int = 256, nodes: int = MAX_DETR_ROWS, resnet_channels: int = 512, grid: int = 7,
-                 projection_coordinates: Sequence[str] | None = None, node_order: str = "store"):
+                 projection_coordinates: Sequence[str] | None = None, node_order: str = "store",
+                 min_score: float = 0.0):
         super().__init__()
+        self.min_score = float(min_score)
         if node_order not in NODE_ORDERS:
             raise ValueError(f"node_order={node_order!r}; expected one of {', '.join(NODE_ORDERS)}")
         self.node_order = node_order
@@ -375,6 +392,8 @@ class ACRGVisual(ActionTokenVisual):
             ``Z`` [B, 3136]: the 49 visual tokens of 64, flattened.
         """
         detr, depth = obs["detr"].float(), obs["detr_depth"].float()
+        if self.min_score > 0:
+            detr, depth = drop_below(detr, depth, self.min_score)
         if self.top_per_label:
             detr, depth = top_per_label(detr, depth)
         if self.node_order == "label":
@@ -419,6 +438,7 @@ VARIANTS: dict[str, dict] = {
                 "top_per_label": True, "projection_coordinates": COORDINATES},  # the release's projection
     "eq-literal": {"adjacency_layers": 1, "node_projection": False},
     "label-order": {"node_order": "label"},
+    "score-0.3": {"min_score": 0.3},
 }
 """Variant name -> :class:`ACRGVisual` keyword overrides; the first is the default."""
 
@@ -447,6 +467,8 @@ VARIANT_ROWS: dict[str, str] = {
     "eq-literal": "not in the paper's tables: Eqs. (1)-(4) literally (one N x N layer per A, no node projection)",
     "label-order": "not in the paper: the node slots sorted by category label (the release's order) instead of "
                    "by confidence, then visible pixels",
+    "score-0.3": "not in the paper: rows scoring under 0.3 read as padding (a learned detector's operating point, "
+                 "chosen on val by presence F1; no change on the oracle's rows)",
 }
 """Variant name -> the paper row it reproduces (for ``--help`` and the docs)."""
 
