@@ -292,7 +292,8 @@ def _record(name: str, version: int, kind: str, ck: dict, config: dict, run: Pat
     cumulative = {k: v + int((prev or {}).get("cumulative", {}).get(k, 0)) for k, v in done.items()}
     record = {"name": name, "version": version, "kind": kind, "checkpoint_kind": ck["kind"], "method": method,
               "variant": ck["arch"].get("variant"), "preset": ck["preset"], "arch": ck["arch"],
-              "arch_version": ARCH_VERSIONS[method], "sha256": sha, "dtype": str(DTYPE).removeprefix("torch."),
+              "arch_version": ck.get("arch_version", 1) if kind == "agent" else ARCH_VERSIONS[method],  # as trained
+              "sha256": sha, "dtype": str(DTYPE).removeprefix("torch."),
               "params": n_params(net), "weights_hash": weights_hash(state),
               "training": {"command": config.get("command"), "commit": config.get("commit"),
                            "dirty": config.get("dirty"), "machine": config.get("machine"), "wall_seconds": wall,

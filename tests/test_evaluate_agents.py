@@ -150,7 +150,7 @@ def test_compare_takes_a_repeat_from_the_archive_when_its_run_is_gone(org_run, t
     with pytest.raises(ValueError, match="archived with another store"):
         compare(CompareArgs(**base, checkpoints=str(gone), out=str(tmp_path / "d")), progress=False)
     # nor repeats of another base recipe or architecture version (tiny's base: paper)
-    assert {k: stored["key"][k] for k in ("base", "arch_version")} == {"base": "paper", "arch_version": 1}
+    assert {k: stored["key"][k] for k in ("base", "arch_version")} == {"base": "paper", "arch_version": 2}
     for key, other in (("base", "dagger"), ("arch_version", 0)):
         summary.write_text(json.dumps({**stored, "key": {**stored["key"], "store": live_store, key: other}}))
         with pytest.raises(ValueError, match=f"archived with another {key}"):

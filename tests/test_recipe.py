@@ -163,6 +163,11 @@ def test_a_run_holds_its_recipe_and_a_run_of_the_code_before_resumes_and_compare
     differ = recipe_differences(compare, "org", None, 0, old)
     assert differ["episodes"] == [6, 8]  # tiny_args' flags, not tiny's recipe
     assert not {"dagger_val", "warm_start", "dagger_frozen_encoder"} & set(differ)
+    assert config["arch_version"] == 2 and "arch_version" not in recipe_differences(compare, "org", None, 0,
+                                                                                     tmp_path / "full" / "config.json")
+    del config["arch_version"]  # a run of the code before the key: version 1, the critic with a ReLU
+    old.write_text(json.dumps(config))
+    assert recipe_differences(compare, "org", None, 0, old)["arch_version"] == [1, 2]
 
 
 def test_an_unknown_a3c_update_names_the_valid_ones():

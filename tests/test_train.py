@@ -673,3 +673,27 @@ def test_a3c_with_a_frozen_encoder_moves_only_what_follows_it(tiny_store, tmp_pa
     encoder = {n for n, _ in build("vtnet").visual.named_parameters() if not n.startswith("embed_action")}
     assert moved and not moved & {f"visual.{n}" for n in encoder}  # the encoder stayed as pretrained
     assert any(k.startswith("policy.") for k in moved) and any(k.startswith("visual.embed_action") for k in moved)
+
+
+def test_the_critic_is_the_public_codes_and_version_1_weights_still_act(tmp_path):
+    """Version 2 of ORG, VTNet and ACRG has the public code's critic, affine in the LSTM output (no ReLU). A
+    version-1 checkpoint (no ``arch_version`` key) keeps its parameter names: it loads and acts (acting reads the
+    actor alone), and training on it is refused naming the change."""
+    from agents.methods.registry import build
+    from agents.train.navigation_checkpoint import CheckpointError, load_checkpoint, load_model, save_checkpoint
+
+    torch.manual_seed(0)
+    model = build("acrg")
+    critic = model.policy.critic
+    h1, h2 = torch.randn(3, 512), torch.randn(3, 512)
+    assert torch.allclose(critic(0.3 * h1 + 0.7 * h2), 0.3 * critic(h1) + 0.7 * critic(h2), atol=1e-5)
+    old = {"arch": {"method": "acrg", "variant": "acrg"}, "preset": "tiny", "state": model.state_dict()}
+    save_checkpoint(tmp_path / "old.pt", old)
+    with pytest.raises(CheckpointError, match="architecture version 1 of acrg, this code trains version 2 .*no ReLU"):
+        load_checkpoint(tmp_path / "old.pt")
+    loaded, ck = load_model(tmp_path / "old.pt")  # evaluation: the same actor, the same actions
+    x = torch.randn(2, model.policy.input_dim)
+    hidden = model.policy.initial_state(2)
+    assert torch.equal(loaded.policy(x, hidden)[0], model.policy(x, hidden)[0])
+    save_checkpoint(tmp_path / "new.pt", {**old, "arch_version": 2})
+    assert load_checkpoint(tmp_path / "new.pt")["arch_version"] == 2

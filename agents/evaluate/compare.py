@@ -80,6 +80,7 @@ from agents.evaluate.tables import (
 )
 from agents.methods.registry import run_dirname, run_name
 from agents.recipe import BASES, base_matters, default_base, other_base, resolve_recipe
+from agents.runtime.checkpoints import ARCH_VERSIONS
 from agents.train.curves import plot_curves, read_run
 
 log = logging.getLogger(__name__)
@@ -130,7 +131,10 @@ def recipe_differences(args: CompareArgs, method: str, variant: str | None, seed
     if "val_episodes" in stored:  # a run records the count it validated on; the recipe's 0 means all of them
         total = len(json.loads((data_dir(args.data_dir) / args.preset / "episodes_val.json").read_text())["episodes"])
         recipe["val_episodes"] = min(recipe["val_episodes"] or total, total)
-    return {k: [stored[k], v] for k, v in recipe.items() if k not in RUN_LOCAL and k in stored and stored[k] != v}
+    differ = {k: [stored[k], v] for k, v in recipe.items() if k not in RUN_LOCAL and k in stored and stored[k] != v}
+    if (have := stored.get("arch_version", 1)) != ARCH_VERSIONS[method]:  # runs before the key: version 1
+        differ["arch_version"] = [have, ARCH_VERSIONS[method]]
+    return differ
 
 
 def _recipe_note(recipes: dict[str, dict[int, dict]]) -> str:

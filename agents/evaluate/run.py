@@ -25,6 +25,8 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+import torch
+
 from acrg_bullet.data.features import file_digest, store_stamp
 from acrg_bullet.data.presets import data_dir, get_preset
 from acrg_bullet.data.zoo import Zoo, is_ref
@@ -66,7 +68,20 @@ def eval_key(method: str, preset: str, split: str, features: str, checkpoint: st
             "episodes": file_digest(root / f"episodes_{split}.json")[:16], "subset": subset, "seed": seed,
             "store": store_stamp(root, features)[:16],
             "base": (base or run_base(checkpoint)) if trained else None,
-            "arch_version": ARCH_VERSIONS.get(method) if trained else None}
+            "arch_version": checkpoint_arch(checkpoint, method) if trained else None}
+
+
+def checkpoint_arch(checkpoint: str | Path | None, method: str) -> int:
+    """The architecture version of an agent's weights: a zoo entry's, its run's ``config.json``'s (1 before the
+    key), the checkpoint's own; without a checkpoint (an archived repeat asked for) the version this code trains."""
+    if checkpoint is None:
+        return ARCH_VERSIONS[method]
+    if is_ref(checkpoint):
+        return int(Zoo().resolve(str(checkpoint)).record["arch_version"])
+    config = Path(checkpoint).parent / "config.json"
+    if config.is_file():
+        return int(json.loads(config.read_text()).get("arch_version", 1))
+    return int(torch.load(checkpoint, map_location="cpu", weights_only=False).get("arch_version", 1))
 
 
 def run_base(checkpoint: str | Path | None) -> str | None:

@@ -58,7 +58,10 @@ class ActorCritic(nn.Module):
         self.input_dim = input_dim
         self.lstm = nn.LSTM(input_dim, HIDDEN, num_layers=LSTM_LAYERS)
         self.actor = nn.Linear(HIDDEN, N_ACTIONS)
-        self.critic = nn.Sequential(nn.Linear(HIDDEN, 64), nn.ReLU(), nn.Linear(64, 1))
+        # The public code's critic: Linear(512, 64) then Linear(64, 1), no ReLU between (architecture version 2;
+        # version 1 had one). The Identity keeps version 1's parameter names, so its weights load and act alike:
+        # acting reads the actor alone.
+        self.critic = nn.Sequential(nn.Linear(HIDDEN, 64), nn.Identity(), nn.Linear(64, 1))
         self.reset_parameters()
 
     def reset_parameters(self) -> None:
@@ -66,8 +69,9 @@ class ActorCritic(nn.Module):
         with torch.no_grad():
             self.actor.weight.copy_(norm_col_init(self.actor.weight, 0.01))
             self.actor.bias.zero_()
-            self.critic[2].weight.copy_(norm_col_init(self.critic[2].weight, 1.0))
-            self.critic[2].bias.zero_()
+            for layer in (self.critic[0], self.critic[2]):  # norm_col_init(1.0) on both, as the public code
+                layer.weight.copy_(norm_col_init(layer.weight, 1.0))
+                layer.bias.zero_()
             for name, p in self.lstm.named_parameters():
                 if name.startswith("bias"):
                     p.zero_()

@@ -25,7 +25,17 @@ from acrg_bullet.roomspec.io import DataFileError
 FORMAT = 1
 # The layout version of each zoo method's module: bump it when a change of code makes old weights unloadable,
 # so that an old entry is refused by name instead of failing inside load_state_dict.
-ARCH_VERSIONS = {"sarpn": 1, "detr": 1, "bc": 1, "bc-rnn": 1, "org": 1, "vtnet": 1, "acrg": 1}
+ARCH_VERSIONS = {"sarpn": 1, "detr": 1, "bc": 1, "bc-rnn": 1, "org": 2, "vtnet": 2, "acrg": 2}
+CRITIC_FIX = "version 2: the critic as the public code's, Linear(512, 64) then Linear(64, 1) with no ReLU between"
+ARCH_NOTES = {"org": CRITIC_FIX, "vtnet": CRITIC_FIX, "acrg": CRITIC_FIX}  # what the current version changed
+# Older versions whose weights this code loads and acts with exactly (evaluation), but does not train on: version 1
+# differs only in the critic, which acting never reads.
+ACTS_AS_CURRENT = {"org": {1}, "vtnet": {1}, "acrg": {1}}
+
+
+def arch_supported(method: str, version: int, training: bool) -> bool:
+    """Whether this code can use weights of ``method``'s architecture ``version``: to act with, or to train on."""
+    return version == ARCH_VERSIONS[method] or (not training and version in ACTS_AS_CURRENT.get(method, set()))
 
 
 class CheckpointError(DataFileError):
@@ -90,7 +100,7 @@ def zoo_checkpoint(ref: str, kind: str) -> dict[str, Any]:
         raise CheckpointError(entry.path, f"zoo entry {entry.key} holds an {rec['checkpoint_kind']} network, "
                                           f"expected an {kind} one", "pass a zoo name of the right kind")
     want = ARCH_VERSIONS.get(rec["method"])
-    if rec["arch_version"] != want:
+    if not arch_supported(rec["method"], rec["arch_version"], training=False):
         raise CheckpointError(entry.path, f"zoo entry {entry.key}: architecture version {rec['arch_version']} of "
                                           f"{rec['method']}, this code builds version {want}",
                               "use the acrg-bench commit that made it, or retrain and `acrg-bench zoo add` a version")
@@ -100,5 +110,6 @@ def zoo_checkpoint(ref: str, kind: str) -> dict[str, Any]:
             state = {**zoo_state(Zoo().entry(rec["depends"]["entries"]["backbone"])), **state}
     except ZooError as e:
         raise CheckpointError(e.path, e.problem, e.remedy) from None
-    return {"kind": kind, "format": FORMAT, "arch": dict(rec["arch"]), "preset": rec["preset"],
+    return {"kind": kind, "format": FORMAT, "arch": dict(rec["arch"]), "arch_version": rec["arch_version"],
+            "preset": rec["preset"],
             "step": rec["cumulative"].get("steps"), "state": state, "zoo": entry, **rec.get("checkpoint", {})}

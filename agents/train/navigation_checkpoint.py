@@ -20,7 +20,7 @@ from typing import Any
 from torch import nn
 
 from acrg_bullet.data.features import META, store_folder
-from agents.runtime.checkpoints import CheckpointError, read_checkpoint
+from agents.runtime.checkpoints import ARCH_NOTES, ARCH_VERSIONS, CheckpointError, arch_supported, read_checkpoint
 from agents.runtime.checkpoints import save_checkpoint as write_checkpoint
 
 KIND = "acrg-bench navigation"
@@ -34,13 +34,21 @@ def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
 
 
 def load_checkpoint(path: str | os.PathLike, arch: dict[str, Any] | None = None,
-                    preset: str | None = None) -> dict[str, Any]:
-    """Read a training checkpoint; refuse one of another kind, format, method/variant (``arch``) or ``preset``.
+                    preset: str | None = None, training: bool = True) -> dict[str, Any]:
+    """Read a training checkpoint; refuse one of another kind, format, method/variant (``arch``) or ``preset``,
+    or of an architecture version this code cannot train on (``training``; to act with, when False).
 
     Raises:
         CheckpointError: naming the file, what differs and what to do.
     """
     ck = read_checkpoint(path, KIND, "train one with `acrg-bench train --method NAME`")  # a path or a zoo: name
+    method, have = ck["arch"]["method"], ck.get("arch_version", 1)  # checkpoints before the key: version 1
+    if not arch_supported(method, have, training):
+        raise CheckpointError(path, f"architecture version {have} of {method}, this code "
+                                    f"{'trains' if training else 'builds'} version {ARCH_VERSIONS[method]} "
+                                    f"({ARCH_NOTES.get(method, '')})",
+                              "retrain it with this code (it still evaluates), or use the acrg-bench commit that "
+                              "made it" if training else "use the acrg-bench commit that made it")
     if arch is not None and ck["arch"] != arch:
         raise CheckpointError(path, f"made for method {ck['arch']['method']!r} variant {ck['arch']['variant']!r}, "
                                     f"expected method {arch['method']!r} variant {arch['variant']!r}",
@@ -55,7 +63,7 @@ def load_model(path: str | os.PathLike) -> tuple[nn.Module, dict[str, Any]]:
     """The trained network of a checkpoint (eval mode, on CPU) and the checkpoint dict."""
     from agents.methods.registry import build
 
-    ck = load_checkpoint(path)
+    ck = load_checkpoint(path, training=False)
     model = build(ck["arch"]["method"], ck["arch"]["variant"])
     model.load_state_dict(ck["state"])
     return model.eval(), ck

@@ -56,6 +56,7 @@ from agents.config import TrainArgs
 from agents.methods.agent import ModelAgent
 from agents.methods.registry import build, check_variant, run_dirname
 from agents.recipe import Recipe, base_of, imitation_parts, other_base, resolve_recipe
+from agents.runtime.checkpoints import ARCH_VERSIONS
 from agents.runtime.device import pick_device
 from agents.runtime.logs import RunLog
 from agents.runtime.nan_guard import NonFiniteLoss, nonfinite_message
@@ -131,7 +132,8 @@ class RunState:
 
 def _payload(args: TrainArgs, variant: str, digest: str, model: nn.Module, st: RunState,
              optimizer: torch.optim.Optimizer | None) -> dict[str, Any]:
-    return {"arch": {"method": args.method, "variant": variant}, "preset": args.preset, "stage": st.stage,
+    return {"arch": {"method": args.method, "variant": variant}, "arch_version": ARCH_VERSIONS[args.method],
+            "preset": args.preset, "stage": st.stage,
             "counters": asdict(st.counters), "state": model.state_dict(), "pretrained": st.pretrained,
             "optimizer": None if optimizer is None else optimizer.state_dict(), "imitation": st.imitation,
             "best": st.best, "last_val": st.last_val, "args": asdict(args), "features": digest,
@@ -348,7 +350,8 @@ def _open_run(args: TrainArgs, recipe: Recipe, out: Path, device: torch.device, 
         continued = json.loads((out / "config.json").read_text())["continued_from"]
     out.mkdir(parents=True, exist_ok=True)
     config = {**asdict(args), "variant": variant, "imitation": "none (continued)" if continued else mode,
-              "continued_from": continued, "train_rooms": list(envs.base.rooms),
+              "arch_version": ARCH_VERSIONS[args.method], "continued_from": continued,
+              "train_rooms": list(envs.base.rooms),
               "val_episodes": validator.episodes, "features_digest": digest, "device": str(device),
               "precision": precision_record(device, args.bf16), **code_version()}
     atomic_write(out / "config.json", json.dumps(config, indent=1) + "\n")
