@@ -180,6 +180,14 @@ def outcome_markdown(outcomes: Mapping[str, Mapping[str, float]], caption: str) 
     return "\n".join(lines) + "\n"
 
 
+def sr_ratio(row: Mapping | None, ref: Mapping | None) -> str:
+    """The ratio of two rows' mean SR (all episodes), e.g. a learned store's against the oracle's; ``-`` if
+    either is missing or the reference is 0."""
+    if not row or not ref or row["all"]["SR"]["mean"] is None or not ref["all"]["SR"]["mean"]:
+        return "-"
+    return f"{row['all']['SR']['mean'] / ref['all']['SR']['mean']:.2f}"
+
+
 def perception_markdown(records: Mapping[str, Mapping], caption: str) -> str:
     """Methods (rows) under each feature store (columns): SR all and SPL all, the detection issue's table.
 
@@ -188,15 +196,19 @@ def perception_markdown(records: Mapping[str, Mapping], caption: str) -> str:
     """
     stores = list(records)
     methods = list(dict.fromkeys(m for r in records.values() for m in r["results"]))
+    ref = stores[0]
     lines = [f"**Perception.** {caption}", "",
-             "| Method | " + " | ".join(f"SR all, {s} | SPL all, {s}" for s in stores) + " |",
-             "|---|" + "---|" * (2 * len(stores))]
+             "| Method | " + " | ".join(f"SR all, {s} | SPL all, {s}" for s in stores)
+             + "".join(f" | SR {s} / {ref}" for s in stores[1:]) + " |",
+             "|---|" + "---|" * (3 * len(stores) - 1)]
     for method in methods:
         cells = []
         for s in stores:
             row = records[s]["results"].get(method, {}).get("all")
             cells += [_cell(row, "SR"), _cell(row, "SPL")]
+        cells += [sr_ratio(records[s]["results"].get(method), records[ref]["results"].get(method))
+                  for s in stores[1:]]
         lines.append(f"| {row_label(method)} | " + " | ".join(cells) + " |")
-    lines += ["", "SR in percent, SPL as a fraction: mean over repeats (variance) [bootstrap 95 % interval]; each "
-              "store's own tables are in its folder."]
+    lines += ["", "SR in percent, SPL as a fraction: mean over repeats (variance) [bootstrap 95 % interval]; "
+              f"SR s / {ref}: the ratio of the mean SRs; each store's own tables are in its folder."]
     return "\n".join(lines) + "\n"
