@@ -106,6 +106,19 @@ def zoo_agents(methods: list[str], owner: str = "mini") -> dict[str, Entry]:
     return found
 
 
+def continued_method(agents: dict[str, Entry]) -> str:
+    """The agent the demo continues: ACRG if this code trains its architecture version, else the first that is
+    (the version-1 ORG, VTNet and ACRG entries evaluate, but training on them is refused)."""
+    from agents.runtime.checkpoints import arch_supported
+
+    able = [m for m in ("acrg", *agents) if m in agents
+            and arch_supported(agents[m].record["method"], agents[m].record["arch_version"], training=True)]
+    if not able:
+        raise ZooError(Zoo().path, f"no zoo agent of {sorted(agents)} has this code's architecture version, so none "
+                                   "can be continued", "add one trained by this code (`acrg-bench zoo add RUN`)")
+    return able[0]
+
+
 def _zoo_demo(args: DemoArgs, out: Path, root: Path, threads: int, stage, stages: dict[str, float]) -> int:
     """Stages 2-4 of the module docstring."""
     agents = zoo_agents([m for m in args.methods if m != "random"], ZOO_OWNER)
@@ -113,7 +126,7 @@ def _zoo_demo(args: DemoArgs, out: Path, root: Path, threads: int, stage, stages
     store, backbone = first["store"]["name"], f"zoo:{first['entries']['backbone']}"
     stage("features", lambda: _features(args, backbone, threads, store))
     result = stage("zoo agents", lambda: _zoo_compare(args, out / "results", threads))
-    method = "acrg" if "acrg" in agents else next(iter(agents))
+    method = continued_method(agents)
     run = stage(f"continue {method}", lambda: _continue(args, agents[method], store, root / "runs-demo", threads))
     curve = _curve(run, out / "results" / "continued_curve.png", f"{agents[method].key} continued on demo for "
                                                                  f"{args.train_minutes:g} min (A3C)")

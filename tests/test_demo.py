@@ -78,3 +78,13 @@ def test_the_zoo_demo_evaluates_the_zoo_agents_and_continues_one(perception_run,
     zoo = json.loads((tmp_path / "demo" / "results" / "zoo.json").read_text())
     assert zoo["rows"]["bc"]["outcomes_differ"] == 0  # the same store, rebuilt from the same zoo weights
     assert (tmp_path / "demo" / "results" / "continued_curve.png").is_file()
+
+
+def test_the_demo_continues_an_agent_this_code_can_train():
+    """The committed zoo's ORG, VTNet and ACRG are architecture version 1, which this code evaluates but does not
+    train on: the demo continues bc instead of failing at that stage."""
+    from agents.demo import continued_method, zoo_agents
+
+    agents = zoo_agents(["bc", "org", "vtnet", "acrg"])
+    assert {agents[m].record["arch_version"] for m in ("org", "vtnet", "acrg")} == {1}
+    assert continued_method(agents) == "bc"
