@@ -355,6 +355,15 @@ def compatible_rooms(entry: Entry, root: Path, store: str, rooms: list[str]) -> 
     return bad
 
 
+def require_compatible(entry: Entry, root: Path, store: str, rooms: list[str]) -> None:
+    """Raise the ZooError that names the rooms of ``rooms`` not built as ``entry``'s store, and the build command."""
+    if bad := compatible_rooms(entry, root, store, rooms):
+        raise ZooError(root / "features" / store, f"rooms {bad} were not built as {entry.key}'s store (other "
+                                                  "backbone, detector, precision or cache)",
+                       f"build it: `acrg-bench features --preset {root.name} --checkpoint "
+                       f"{PREFIX}{entry.record['depends']['entries']['backbone']} --store {store}`")
+
+
 def compare_zoo(args, progress: bool = True) -> dict:
     """``compare --zoo``: each method's current zoo agent (``<method>-<preset>``, the preset whose episodes
     ``args.preset`` uses) evaluated on ``args.split`` on the store it records, beside the manifest's number.
@@ -386,11 +395,8 @@ def compare_zoo(args, progress: bool = True) -> dict:
             continue
         store = entry.record["depends"]["store"]["name"] if entry else next(
             (e.record["depends"]["store"]["name"] for e in agents.values()), args.features)
-        if entry is not None and (bad := compatible_rooms(entry, root, store, rooms)):
-            raise ZooError(root / "features" / store, f"rooms {bad} were not built as {entry.key}'s store (other "
-                                                      "backbone, detector, precision or cache)",
-                           f"build it: `acrg-bench features --preset {preset.name} --checkpoint "
-                           f"{PREFIX}{entry.record['depends']['entries']['backbone']} --store {store}`")
+        if entry is not None:
+            require_compatible(entry, root, store, rooms)
         folder = out / (entry.key if entry else "random") / f"eval-{args.split}"
         r = eval_agent(EvalArgs(method=method, checkpoint=entry.ref if entry else None, split=args.split,
                                 preset=preset.name, data_dir=args.data_dir, features=store, out=str(folder),
@@ -522,11 +528,7 @@ def _measure_agent(entry: Entry, data: str | None, threads: int, allow_dirty: bo
     preset = get_preset(rec["preset"])
     root = data_dir(data) / preset.name
     rooms = [r for split in ("val", "test") for r in preset.split_rooms(split)]
-    if bad := compatible_rooms(entry, root, store, rooms):
-        raise ZooError(root / "features" / store, f"rooms {bad} were not built as {entry.key}'s store (other "
-                                                  "backbone, detector, precision or cache)",
-                       f"build it: `acrg-bench features --preset {preset.name} --checkpoint "
-                       f"{PREFIX}{rec['depends']['entries']['backbone']} --store {store}`")
+    require_compatible(entry, root, store, rooms)
     ck = zoo_checkpoint(entry.ref, NAVIGATION)
     return measure_agent(ck, ck["state"], data, store, threads, allow_dirty)
 

@@ -79,9 +79,9 @@ def main() -> int:
     def sr(summary: Summary) -> float:
         return float(np.mean([r.success > 0 for r in summary.results]))
 
-    rows = {}
+    rows, on_learned = {}, per_target(learned)
     for target, (n, sr_o) in per_target(oracle).items():
-        n_l, sr_l = per_target(learned).get(target, (0, float("nan")))
+        n_l, sr_l = on_learned.get(target, (0, float("nan")))
         rows[target] = {"episodes_oracle": n, "episodes_learned": n_l, "SR_oracle": sr_o, "SR_learned": sr_l,
                         "ratio": sr_l / sr_o if sr_o > 0 else None, "AP50": ap.get(target, {}).get("AP50")}
     both = [(r["AP50"], r["ratio"]) for r in rows.values() if r["AP50"] is not None and r["ratio"] is not None]
