@@ -88,3 +88,20 @@ def test_the_demo_continues_an_agent_this_code_can_train():
     agents = zoo_agents(["bc", "org", "vtnet", "acrg"])
     assert {agents[m].record["arch_version"] for m in ("org", "vtnet", "acrg")} == {1}
     assert continued_method(agents) == "bc"
+
+
+def test_the_demo_builds_each_store_its_zoo_agents_read(tmp_path):
+    """While the zoo moves to a new backbone one agent at a time, its agents read two stores: the demo builds both,
+    each from its own backbone, and refuses one store name claimed by two backbones."""
+    from acrg_bullet.data.zoo import Entry, ZooError
+    from agents.demo import agent_stores
+
+    def agent(key: str, store: str, backbone: str) -> Entry:
+        return Entry(key, {"depends": {"store": {"name": store}, "entries": {"backbone": backbone}}}, tmp_path)
+
+    agents = {"bc": agent("bc-mini.1", "old", "sarpn-mini.1"), "acrg": agent("acrg-mini.2", "new", "sarpn-mini.4"),
+              "org": agent("org-mini.1", "old", "sarpn-mini.1")}
+    assert agent_stores(agents) == {"old": "zoo:sarpn-mini.1", "new": "zoo:sarpn-mini.4"}
+    agents["vtnet"] = agent("vtnet-mini.2", "new", "sarpn-mini.3")
+    with pytest.raises(ZooError, match="different backbones"):
+        agent_stores(agents)
