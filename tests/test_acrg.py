@@ -193,6 +193,27 @@ def test_score_threshold_reads_low_rows_as_padding_and_leaves_the_oracles_alone(
     assert not torch.allclose(model.visual.encode(obs), default.visual.encode(obs), atol=1e-5)
 
 
+def test_unit_confidence_scores_the_kept_rows_1_and_leaves_padding_and_the_oracle_alone():
+    from agents.methods.acrg import unit_confidence
+
+    obs = fake_obs(2, seed=9)
+    obs["detr"][..., DETR_SCORE] = torch.linspace(0.0, 1.0, obs["detr"].shape[1])
+    obs["detr"][:, -5:, DETR_LABEL] = NO_OBJECT
+    detr = unit_confidence(obs["detr"])
+    real = obs["detr"][..., DETR_LABEL] != NO_OBJECT
+    assert bool((detr[real][:, DETR_SCORE] == 1).all())
+    assert torch.equal(detr[~real], obs["detr"][~real])
+    others = [c for c in range(detr.shape[-1]) if c != DETR_SCORE]
+    assert torch.equal(detr[..., others], obs["detr"][..., others])
+    torch.manual_seed(0)
+    model = build_acrg("score-0.3-c1").eval()
+    torch.manual_seed(0)
+    default = build_acrg().eval()
+    oracle = dict(obs, detr=obs["detr"].clone())
+    oracle["detr"][..., DETR_SCORE] = torch.where(real, 1.0, 0.0)  # the oracle's rows: the default's Z exactly
+    assert torch.equal(model.visual.encode(oracle), default.visual.encode(oracle))
+
+
 @pytest.mark.parametrize("variant", list(VARIANTS))
 def test_every_variant_builds_and_runs(variant):
     model = build_acrg(variant)

@@ -146,8 +146,16 @@ def drop_below(detr: torch.Tensor, detr_depth: torch.Tensor, min_score: float
     the target's label is the target node. ``bench.probes.target_presence`` measures what each threshold keeps.
     """
     low = (detr[..., DETR_SCORE] < min_score)[..., None]
-    return (torch.where(low, torch.as_tensor(DETR_PAD_ROW).to(detr), detr),
+    return (torch.where(low, torch.tensor(DETR_PAD_ROW).to(detr), detr),
             torch.where(low, torch.zeros((), dtype=detr_depth.dtype), detr_depth))
+
+
+def unit_confidence(detr: torch.Tensor) -> torch.Tensor:
+    """Every row that is not padding scored 1, as the oracle scores its rows: the learned detector's boxes and
+    features without its confidences, so that a run with and without it measures what ACRG's ``c`` carries."""
+    padding = detr[..., DETR_LABEL] == DETR_PAD_ROW[DETR_LABEL]
+    return torch.cat([detr[..., :DETR_SCORE], torch.where(padding, detr[..., DETR_SCORE], 1.0)[..., None],
+                      detr[..., DETR_SCORE + 1:]], dim=-1)
 
 
 # --- graphs ----------------------------------------------------------------------------------------
@@ -319,6 +327,7 @@ class ACRGVisual(ActionTokenVisual):
         projection_coordinates: see :class:`AgentCentricRelationGraph`.
         node_order: see :data:`NODE_ORDERS`.
         min_score: rows scoring under it read as padding (:func:`drop_below`; 0: every stored row).
+        unit_confidence: the rows kept score 1 (:func:`unit_confidence`), as the oracle's do.
     """
 
     observations = ("resnet", "detr", "detr_depth")
@@ -331,9 +340,10 @@ class ACRGVisual(ActionTokenVisual):
                  heads: int = 8, layers: int = 1, feedforward: int = 512, dropout: float = 0.1,
                  d_model: int = 256, nodes: int = MAX_DETR_ROWS, resnet_channels: int = 512, grid: int = 7,
                  projection_coordinates: Sequence[str] | None = None, node_order: str = "store",
-                 min_score: float = 0.0):
+                 min_score: float = 0.0, unit_confidence: bool = False):
         super().__init__()
         self.min_score = float(min_score)
+        self.unit_confidence = unit_confidence
         if node_order not in NODE_ORDERS:
             raise ValueError(f"node_order={node_order!r}; expected one of {', '.join(NODE_ORDERS)}")
         self.node_order = node_order
@@ -394,6 +404,8 @@ class ACRGVisual(ActionTokenVisual):
         detr, depth = obs["detr"].float(), obs["detr_depth"].float()
         if self.min_score > 0:
             detr, depth = drop_below(detr, depth, self.min_score)
+        if self.unit_confidence:
+            detr = unit_confidence(detr)
         if self.top_per_label:
             detr, depth = top_per_label(detr, depth)
         if self.node_order == "label":
@@ -439,6 +451,7 @@ VARIANTS: dict[str, dict] = {
     "eq-literal": {"adjacency_layers": 1, "node_projection": False},
     "label-order": {"node_order": "label"},
     "score-0.3": {"min_score": 0.3},
+    "score-0.3-c1": {"min_score": 0.3, "unit_confidence": True},
 }
 """Variant name -> :class:`ACRGVisual` keyword overrides; the first is the default."""
 
@@ -469,6 +482,8 @@ VARIANT_ROWS: dict[str, str] = {
                    "by confidence, then visible pixels",
     "score-0.3": "not in the paper: rows scoring under 0.3 read as padding (a learned detector's operating point, "
                  "chosen on val by presence F1; no change on the oracle's rows)",
+    "score-0.3-c1": "not in the paper: score-0.3 with the kept rows scored 1, as the oracle's are (what the learned "
+                    "confidences carry; no change on the oracle's rows)",
 }
 """Variant name -> the paper row it reproduces (for ``--help`` and the docs)."""
 
