@@ -697,3 +697,14 @@ def test_the_critic_is_the_public_codes_and_version_1_weights_still_act(tmp_path
     assert torch.equal(loaded.policy(x, hidden)[0], model.policy(x, hidden)[0])
     save_checkpoint(tmp_path / "new.pt", {**old, "arch_version": 2})
     assert load_checkpoint(tmp_path / "new.pt")["arch_version"] == 2
+
+
+def test_the_score_threshold_variants_train_as_the_default_on_oracle_rows(tiny_store, tmp_path):
+    """On an oracle store every row scores 1, so ``score-0.3`` and ``score-0.3-c1`` train exactly as ACRG's
+    default does: the learned-versus-oracle table may pair either with the default's oracle runs."""
+    states = {}
+    for variant in ("acrg", "score-0.3", "score-0.3-c1"):
+        train(tiny_args(tiny_store, tmp_path / variant, variant=variant), progress=False)
+        states[variant] = torch.load(tmp_path / variant / "last.pt", weights_only=False)["state"]
+    for variant in ("score-0.3", "score-0.3-c1"):
+        assert all(torch.equal(states["acrg"][k], states[variant][k]) for k in states["acrg"]), variant
