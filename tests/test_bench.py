@@ -72,6 +72,22 @@ def test_learned_vs_oracle_pools_runs_per_target(tmp_path):
         pooled([str(tmp_path / "missing")], "val")
 
 
+def test_the_learned_over_oracle_ratio_interval_holds_the_ratio_and_widens_with_seed_spread():
+    import numpy as np
+
+    from bench.experiments.learned_vs_oracle import ratio_interval
+
+    rng = np.random.default_rng(0)
+    oracle = [(rng.random(400) < 0.4).astype(float) for _ in range(3)]
+    steady = [(rng.random(400) < 0.28).astype(float) for _ in range(3)]
+    spread = [(rng.random(400) < p).astype(float) for p in (0.14, 0.28, 0.42)]  # the same mean, seeds apart
+    low, high = ratio_interval(steady, oracle)
+    truth = np.mean([r.mean() for r in steady]) / np.mean([r.mean() for r in oracle])
+    assert low < truth < high and high - low < 0.3
+    wide = ratio_interval(spread, oracle)
+    assert wide[1] - wide[0] > 1.5 * (high - low)
+
+
 def test_target_presence_counts_categories_over_a_threshold():
     import numpy as np
 

@@ -7,7 +7,9 @@ Reads each run folder's ``eval-<split>/records.json`` (written by ``acrg-bench e
 pools the repeats of each store, and reports per target category: episodes, SR on each store, their ratio, and
 the detector entry's AP50 for that category on test (the zoo manifest's). Also each store's outcome fractions
 (success, Done near, Done far in view, Done far not in view, step limit) and the Spearman rank correlation
-between a category's AP50 and its SR ratio. Prints the machine first; nothing is trained or evaluated here.
+between a category's AP50 and its SR ratio, and the learned-over-oracle SR ratio with a 95 % interval from a
+bootstrap over seeds, then episodes (:func:`ratio_interval`). Prints the machine first; nothing is trained or
+evaluated here.
 """
 
 from __future__ import annotations
@@ -36,6 +38,26 @@ def pooled(runs: list[str], split: str) -> Summary:
                              f"--split {split} --out {run}/eval-{split}`)")
         results += Summary.from_json(path.read_text()).results
     return Summary(results)
+
+
+def successes(runs: list[str], split: str) -> list[np.ndarray]:
+    """Each run's per-episode success (0/1) on ``split``, in its records' order."""
+    return [np.array([r.success > 0 for r in Summary.from_json((Path(run) / f"eval-{split}" / "records.json")
+                                                                .read_text()).results], float) for run in runs]
+
+
+def ratio_interval(learned: list[np.ndarray], oracle: list[np.ndarray], seed: int = 0, resamples: int = 2000
+                   ) -> tuple[float, float]:
+    """95 % percentile interval of mean SR(learned) / mean SR(oracle), resampling each store's seeds with
+    replacement, then each drawn seed's episodes: the seed-level spread counts, not the episodes' alone."""
+    rng = np.random.default_rng(seed)
+
+    def draw(runs: list[np.ndarray]) -> float:
+        picked = rng.integers(len(runs), size=len(runs))
+        return float(np.mean([runs[i][rng.integers(len(runs[i]), size=len(runs[i]))].mean() for i in picked]))
+
+    ratios = [draw(learned) / max(draw(oracle), 1e-9) for _ in range(resamples)]
+    return float(np.percentile(ratios, 2.5)), float(np.percentile(ratios, 97.5))
 
 
 def mean_outcomes(runs: list[str], split: str) -> dict[str, float]:
@@ -85,14 +107,21 @@ def main() -> int:
         rows[target] = {"episodes_oracle": n, "episodes_learned": n_l, "SR_oracle": sr_o, "SR_learned": sr_l,
                         "ratio": sr_l / sr_o if sr_o > 0 else None, "AP50": ap.get(target, {}).get("AP50")}
     both = [(r["AP50"], r["ratio"]) for r in rows.values() if r["AP50"] is not None and r["ratio"] is not None]
+    per_seed = {"learned": successes(a.learned, a.split), "oracle": successes(a.oracle, a.split)}
+    ratio = sr(learned) / sr(oracle) if sr(oracle) > 0 else None
     result = {"split": a.split, "learned": a.learned, "oracle": a.oracle, "detector": a.detector,
               "SR": {"learned": sr(learned), "oracle": sr(oracle)},
+              "SR_per_seed": {k: [float(v.mean()) for v in runs] for k, runs in per_seed.items()},
+              "ratio": ratio, "ratio_ci95": ratio_interval(per_seed["learned"], per_seed["oracle"]),
               "outcomes": {"learned": mean_outcomes(a.learned, a.split), "oracle": mean_outcomes(a.oracle, a.split)},
               "targets": rows, "spearman_AP50_ratio": spearman(*map(list, zip(*both))) if both else None,
               "machine": machine(), "commit": checkout_commit()}
     lines = [f"**Learned against oracle store, per target ({a.split}, {len(a.learned)} + {len(a.oracle)} runs "
-             f"pooled)**: SR {100 * result['SR']['learned']:.1f} % against {100 * result['SR']['oracle']:.1f} %; "
-             f"Spearman(AP50, SR ratio) = {result['spearman_AP50_ratio']:.2f}", "",
+             f"pooled)**: SR {100 * result['SR']['learned']:.1f} % against {100 * result['SR']['oracle']:.1f} %, "
+             f"ratio {ratio:.2f} [{result['ratio_ci95'][0]:.2f}, {result['ratio_ci95'][1]:.2f}] (95 %, bootstrap over "
+             f"seeds, then episodes); Spearman(AP50, SR ratio) = {result['spearman_AP50_ratio']:.2f}", "",
+             "Per seed, SR (%): learned " + ", ".join(f"{100 * v:.2f}" for v in result["SR_per_seed"]["learned"])
+             + "; oracle " + ", ".join(f"{100 * v:.2f}" for v in result["SR_per_seed"]["oracle"]), "",
              "| target | episodes | SR oracle (%) | SR learned (%) | ratio | detector AP50 (test) |",
              "|---|---|---|---|---|---|"]
     for t, r in sorted(rows.items(), key=lambda kv: -(kv[1]["AP50"] or 0)):
