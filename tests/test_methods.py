@@ -251,7 +251,7 @@ def test_obs_to_tensors():
 
 def test_registry_names_and_errors():
     assert METHODS == ("random", "bc", "bc-rnn", "org", "vtnet", "acrg")
-    assert variants("vtnet") == ["vtnet", "vtnet-release", "vtnet-image"]
+    assert variants("vtnet") == ["vtnet", "vtnet-release", "vtnet-image", "score-0.3"]
     with pytest.raises(ValueError, match="random, bc, bc-rnn, org, vtnet, acrg"):
         build("savn")
     with pytest.raises(ValueError, match="vtnet, vtnet-release"):
@@ -335,3 +335,29 @@ def test_model_agent_memo_gives_the_same_actions_and_forgets_z_when_the_weights_
     small(obs_to_tensors(a, model.observations))
     small(obs_to_tensors(b, model.observations))  # full at 2 rows: emptied, then b's two rows stored
     assert small.misses == 4 and len(small._z) == 2
+
+
+@pytest.mark.parametrize("method", ["org", "vtnet"])
+def test_score_threshold_variants_drop_low_rows_and_leave_the_oracles_alone(method):
+    """``score-0.3`` of ORG and VTNet reads a learned detector's rows under 0.3 as absent, as ACRG's does: on rows
+    that score 1 (the oracle's) it is the default exactly; with low rows it is not; with only low rows it is the
+    default on a state without detections."""
+    obs = tensors(make_obs(4, seed=3))
+    torch.manual_seed(0)
+    threshold = build(method, "score-0.3").eval()
+    torch.manual_seed(0)
+    default = build(method).eval()
+    prev = one_hot_actions(torch.tensor([-1, 0, 1, 2]))
+    oracle = {k: v.clone() for k, v in obs.items()}
+    oracle["detr"][..., 256] = torch.where(oracle["detr"][..., 257] == NO_OBJECT, 0.0, 1.0)
+    oracle["org"][..., 516] = torch.where(oracle["org"].abs().sum(-1) > 0, 1.0, 0.0)
+    with torch.no_grad():
+        assert torch.equal(threshold.visual(oracle, prev), default.visual(oracle, prev))
+        low = {k: v.clone() for k, v in obs.items()}
+        low["detr"][..., 256] = torch.where(low["detr"][..., 257] == NO_OBJECT, 0.0, 0.1)
+        low["org"][..., 516] = torch.where(low["org"].abs().sum(-1) > 0, 0.1, 0.0)
+        empty = tensors(make_obs(4, seed=3, empty=True))
+        empty["target"], empty["resnet"] = obs["target"], obs["resnet"]
+        assert not torch.allclose(threshold.visual(low, prev), default.visual(low, prev))
+        assert torch.allclose(threshold.visual(low, prev), default.visual(empty, prev), atol=1e-6)
+

@@ -29,6 +29,7 @@ from torch.nn.functional import one_hot, relu
 from agents.methods.attention import MultiHeadAttention, SiameseAttention, Transformer, sine_position_embedding
 from agents.methods.base import ActionTokenVisual, NavigationModel, Observations
 from agents.methods.complexity import component_parameters as _component_parameters
+from agents.methods.detections import drop_below as _drop_below
 from agents.methods.detections import top_per_label as _top_per_label
 from agents.methods.policy import N_ACTIONS, weights_init
 from agents.perception.detect import (
@@ -139,15 +140,8 @@ def top_per_label(detr: torch.Tensor, detr_depth: torch.Tensor) -> tuple[torch.T
 
 def drop_below(detr: torch.Tensor, detr_depth: torch.Tensor, min_score: float
                ) -> tuple[torch.Tensor, torch.Tensor]:
-    """The rows scoring under ``min_score`` replaced by the store's padding (label 23, zero depth), in place of
-    order: a learned detector's operating point read from its store (the oracle's rows all score 1).
-
-    A store keeps rows down to its detector's ``min_score`` (0.05 for the centre head): there one false row of
-    the target's label is the target node. ``bench.probes.target_presence`` measures what each threshold keeps.
-    """
-    low = (detr[..., DETR_SCORE] < min_score)[..., None]
-    return (torch.where(low, torch.tensor(DETR_PAD_ROW).to(detr), detr),
-            torch.where(low, torch.zeros((), dtype=detr_depth.dtype), detr_depth))
+    """:func:`agents.methods.detections.drop_below` on the DETR rows and their depths (padded with zeros)."""
+    return _drop_below(detr, detr_depth, min_score=min_score)
 
 
 def unit_confidence(detr: torch.Tensor) -> torch.Tensor:

@@ -1,4 +1,5 @@
-"""Detection preprocessing shared by the DETR-reading methods (VTNet, ACRG's ``release`` variant).
+"""Detection preprocessing shared by the DETR-reading methods (VTNet, ACRG's ``release`` variant), and the
+score threshold of the ``score-0.3`` variants (:func:`drop_below`).
 
 The released VTNet and ACRG agents keep one DETR row per category (``process_detr_input``): the
 most confident, in label order, ahead of the rest. VTNet pads the rest with zeros (the release's
@@ -9,7 +10,19 @@ from __future__ import annotations
 
 import torch
 
-from agents.perception.detect import DETR_LABEL, DETR_SCORE, N_CATEGORIES
+from agents.perception.detect import DETR_LABEL, DETR_PAD_ROW, DETR_SCORE, N_CATEGORIES
+
+
+def drop_below(detr: torch.Tensor, *aligned: torch.Tensor, min_score: float) -> tuple[torch.Tensor, ...]:
+    """The rows scoring under ``min_score`` replaced by the store's padding (label 23; ``aligned`` rows zeros), in
+    place of order: a learned detector's operating point read from its store (the oracle's rows all score 1).
+
+    A store keeps rows down to its detector's ``min_score`` (0.05 for the centre head), about 38 a state, most of
+    them false. ``bench.probes.target_presence`` measures what each threshold keeps.
+    """
+    low = (detr[..., DETR_SCORE] < min_score)[..., None]
+    return (torch.where(low, torch.tensor(DETR_PAD_ROW).to(detr), detr),
+            *(torch.where(low, torch.zeros((), dtype=a.dtype), a) for a in aligned))
 
 
 def top_per_label(detr: torch.Tensor, *aligned: torch.Tensor,

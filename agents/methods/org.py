@@ -103,14 +103,18 @@ class ORGVisual(Visual):
         out_channels: channels after the fusion, 64.
         graph_depth: adjacency layers (see :class:`LearnedAdjacency`).
         dropout: dropout on the image map and the fused map (the public code's ``dropout_rate``, 0).
+        min_score: a category's row scoring under it reads as absent (zeros, as the store writes an absent
+            category): variant ``score-0.3``, a learned detector's operating point; 0 keeps every stored row.
     """
 
     observations = ("resnet", "org")
     output_dim = 3136
 
     def __init__(self, n_categories: int = N_CATEGORIES, resnet_channels: int = 512, image_channels: int = 64,
-                 action_dim: int = 10, out_channels: int = 64, graph_depth: int = 4, dropout: float = 0.0):
+                 action_dim: int = 10, out_channels: int = 64, graph_depth: int = 4, dropout: float = 0.0,
+                 min_score: float = 0.0):
         super().__init__()
+        self.min_score = float(min_score)
         self.graph = RelationGraph(n_categories, depth=graph_depth)
         self.image = nn.Conv2d(resnet_channels, image_channels, 1)
         self.embed_action = nn.Linear(N_ACTIONS, action_dim)
@@ -127,7 +131,10 @@ class ORGVisual(Visual):
 
     def forward(self, obs: Observations, prev_action: torch.Tensor) -> torch.Tensor:
         """``resnet`` [N,512,7,7], ``org`` [N,22,517], ``target`` [N], ``prev_action`` [N,6] -> [N, 3136]."""
-        appearance, info = org_nodes(obs["org"], obs["target"])
+        rows = obs["org"]
+        if self.min_score > 0:  # an absent category's row is zeros in the store
+            rows = rows * (rows[..., ORG_SCORE:ORG_SCORE + 1] >= self.min_score).to(rows.dtype)
+        appearance, info = org_nodes(rows, obs["target"])
         graph = self.graph(appearance, info)  # [N, 22, 7, 7]
         image = self.dropout(F.relu(self.image(obs["resnet"])))  # [N, 64, 7, 7]
         h, w = image.shape[-2:]

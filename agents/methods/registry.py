@@ -17,12 +17,13 @@ CLONED_METHODS = ("bc", "bc-rnn")  # the floors: DAgger only, no A3C
 # the methods with a transformer: imitation can pretrain it (the paper's attention stage) and DAgger freeze it
 ATTENTION_METHODS = ("vtnet", "acrg")
 ORG_DROPOUT = 0.5  # the rate of org's dropout variant (the public code's dropout_rate is 0)
+ORG_MIN_SCORE = 0.3  # org's score-0.3 variant: a learned detector's rows under it read as absent (as ACRG's)
 _FIXED_VARIANTS: dict[str, tuple[str, ...]] = {
     "random": ("random",),
     "bc": ("bc",),
     "bc-rnn": ("bc-rnn", "gt-rows", "gt-rows-visible"),
-    "org": ("org", "dropout"),
-    "vtnet": ("vtnet", "vtnet-release", "vtnet-image"),
+    "org": ("org", "dropout", "score-0.3"),
+    "vtnet": ("vtnet", "vtnet-release", "vtnet-image", "score-0.3"),
 }
 
 
@@ -96,7 +97,8 @@ def build(method: str, variant: str | None = None) -> nn.Module:
         from agents.methods.org import ORGVisual
 
         # variant dropout: 0.5 on the image and fused maps, against the memorising of 12 train rooms
-        return NavigationModel(ORGVisual(dropout=ORG_DROPOUT if variant == "dropout" else 0.0))
+        return NavigationModel(ORGVisual(dropout=ORG_DROPOUT if variant == "dropout" else 0.0,
+                                         min_score=ORG_MIN_SCORE if variant == "score-0.3" else 0.0))
     if method == "vtnet":
         from agents.methods.vtnet import VARIANTS, VTNetVisual
 

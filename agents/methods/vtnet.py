@@ -21,6 +21,7 @@ from torch import nn
 
 from agents.methods.attention import Transformer, sine_position_embedding
 from agents.methods.base import ActionTokenVisual, Observations
+from agents.methods.detections import drop_below
 from agents.methods.detections import top_per_label as _top_per_label
 from agents.methods.policy import N_ACTIONS, weights_init
 from agents.perception.detect import BOX_FRAME, DETR_BOX, DETR_FEATURE, DETR_LABEL, DETR_SCORE
@@ -32,6 +33,8 @@ VARIANTS: dict[str, dict[str, int | bool]] = {
     # ours, not the paper's: the global descriptor is also the decoder's input (the release feeds zeros), so
     # the frame's content reaches the output, not only the attention weights over the detection tokens
     "vtnet-image": {"nhead": 4, "num_encoder_layers": 2, "num_decoder_layers": 2, "image_input": True},
+    # ours: a learned detector's rows under 0.3 read as padding, as ACRG's score-0.3 (no change on the oracle's)
+    "score-0.3": {"nhead": 4, "num_encoder_layers": 2, "num_decoder_layers": 2, "min_score": 0.3},
 }
 
 
@@ -145,6 +148,8 @@ class VTNetVisual(ActionTokenVisual):
         d_model: token width, 256.
         token_dim: width of each of the 50 output tokens, 64.
         rep_dropout: dropout after the token reduction (the public code's ``dropout_rate``, 0).
+        min_score: rows scoring under it read as "no object" (:func:`~agents.methods.detections.drop_below`,
+            variant ``score-0.3``; 0: every stored row).
         image_input: the global descriptor is the decoder's input as well as its query positions (variant
             ``vtnet-image``; the public code's input is zeros: a state without detections then gives the
             same output whatever the frame shows).
@@ -162,9 +167,10 @@ class VTNetVisual(ActionTokenVisual):
 
     def __init__(self, nhead: int = 4, num_encoder_layers: int = 2, num_decoder_layers: int = 2,
                  dim_feedforward: int = 512, dropout: float = 0.1, d_model: int = 256, token_dim: int = 64,
-                 rep_dropout: float = 0.0, image_input: bool = False):
+                 rep_dropout: float = 0.0, image_input: bool = False, min_score: float = 0.0):
         super().__init__()
         self.image_input = image_input
+        self.min_score = float(min_score)
         self.merge_padding = True
         self.local_descriptor = LocalDescriptor(256, d_model)
         self.global_descriptor = GlobalDescriptor(512, d_model)
@@ -192,7 +198,8 @@ class VTNetVisual(ActionTokenVisual):
 
     def encode(self, obs: Observations) -> torch.Tensor:
         """``resnet`` [N,512,7,7], ``detr`` [N,100,264], ``target`` [N] -> the 49 tokens flattened [N, 3136]."""
-        rows, key_bias = top_per_label(obs["detr"]), None
+        detr = drop_below(obs["detr"], min_score=self.min_score)[0] if self.min_score > 0 else obs["detr"]
+        rows, key_bias = top_per_label(detr), None
         if self.merge_padding:
             rows, key_bias = merge_padding(rows)  # [N, K, 264]: the same output, on fewer tokens
         local = self.local_descriptor(rows, obs["target"])  # [N, 100 or K, 256]
