@@ -81,12 +81,12 @@ def test_the_zoo_demo_evaluates_the_zoo_agents_and_continues_one(perception_run,
 
 
 def test_the_demo_continues_an_agent_this_code_can_train():
-    """The committed zoo's ORG, VTNet and ACRG are architecture version 1, which this code evaluates but does not
-    train on: the demo continues bc instead of failing at that stage."""
+    """The committed zoo's VTNet and ACRG are architecture version 1, which this code evaluates but does not train
+    on: the demo continues the first trainable agent (bc) instead of failing at that stage."""
     from agents.demo import continued_method, zoo_agents
 
     agents = zoo_agents(["bc", "org", "vtnet", "acrg"])
-    assert {agents[m].record["arch_version"] for m in ("org", "vtnet", "acrg")} == {1}
+    assert {agents[m].record["arch_version"] for m in ("vtnet", "acrg")} == {1}
     assert continued_method(agents) == "bc"
 
 
